@@ -1,0 +1,4 @@
+"""ALMemory service."""
+from .service import ALMemory, ALMemoryConfig
+
+__all__ = ["ALMemory", "ALMemoryConfig"]

@@ -1,0 +1,343 @@
+"""ALMemory: NAOqi's shared memory over Zenoh.
+
+- a store of the latest value and timestamp of every key (:class:`~shared_memory.store.KeyStore`);
+- the DCM sensor frame ingested as individual keys;
+- events: declared, raised (by RPC or by any process publishing on ``event/<name>``),
+  recorded with a bounded history, delivered to subscribers through Zenoh;
+- data keys that a client subscribed to are forwarded on ``event/<key>`` when they change;
+- wildcard reads through the ``data/**`` queryable, and writes by a put on ``data/<key>``.
+"""
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+import zenoh
+from pydantic import Field
+
+from shared_memory.codec import CodecError, decode, encode, type_name
+from shared_memory.errors import BadArgumentsError, KeyNotFoundError
+from shared_memory.store import KeyStore
+
+from ..runtime.config import ServiceConfig
+from ..runtime.rpc import rpc
+from ..runtime.shell import Context, Service
+
+log = logging.getLogger("zenoqi.almemory")
+
+KEY_ADDED = "ALMemory/KeyAdded"
+KEY_REMOVED = "ALMemory/KeyRemoved"
+LAST_ERROR = "ALMemory/LastError"
+
+
+class ALMemoryConfig(ServiceConfig):
+    history_size: int = Field(default=100, ge=1, le=100000)
+    max_keys: int = Field(default=100000, ge=1)
+    #: where the store is persisted (None: not persisted)
+    persist_path: str | None = None
+    persist_every_s: float = Field(default=5.0, gt=0)
+
+
+class ALMemory(Service):
+    name = "ALMemory"
+    config_model = ALMemoryConfig
+    default_config = "almemory.yaml"
+
+    def __init__(self, config: ALMemoryConfig, stack) -> None:
+        super().__init__(config, stack)
+        self.store = KeyStore(history_size=config.history_size)
+        self._subscribers: Counter[str] = Counter()
+        self._keyexprs: dict[str, zenoh.KeyExpr | None] = {}
+        self._decl: list = []
+        self._persist_timer: threading.Timer | None = None
+        self._stopping = False
+
+    # -- shell hooks ---------------------------------------------------------------------
+    def start(self, ctx: Context) -> None:
+        super().start(ctx)
+        k = ctx.keys
+        self._load()
+        for ev in (KEY_ADDED, KEY_REMOVED):
+            self.store.declare_event(ev)
+        z = ctx.z
+        remote = zenoh.Locality.REMOTE
+        self._decl += [
+            z.declare_subscriber(k.sensors(), self._on_frame_sample),
+            z.declare_subscriber(k.insert(), self._on_insert_sample),
+            z.declare_subscriber(k.event("**"), self._on_event_sample, allowed_origin=remote),
+            z.declare_subscriber(k.data("**"), self._on_put_sample, allowed_origin=remote),
+            z.declare_queryable(k.data("**"), self._on_data_query),
+        ]
+        self._schedule_persist()
+
+    def stop(self) -> None:
+        self._stopping = True
+        if self._persist_timer is not None:
+            self._persist_timer.cancel()
+        for d in self._decl:
+            try:
+                d.undeclare()
+            except Exception:
+                pass
+        self._save()
+
+    # -- persistence ---------------------------------------------------------------------
+    def _load(self) -> None:
+        path = self.config.persist_path
+        if not path or not Path(path).exists():
+            return
+        try:
+            with self.store.lock:
+                self.store.restore(decode(Path(path).read_bytes(), 1 << 30))
+            log.info("restored %d keys from %s", len(self.store), path)
+        except (CodecError, ValueError, OSError, TypeError, IndexError) as exc:
+            log.error("could not restore %s: %s (starting empty)", path, exc)
+
+    def _save(self) -> None:
+        path = self.config.persist_path
+        if not path:
+            return
+        with self.store.lock:
+            blob = encode(self.store.snapshot())
+        tmp = Path(path + ".tmp")
+        tmp.write_bytes(blob)
+        tmp.replace(path)  # atomic: a crash never leaves a half-written file
+
+    def _schedule_persist(self) -> None:
+        if not self.config.persist_path or self._stopping:
+            return
+        def tick() -> None:
+            try:
+                self._save()
+            except OSError as exc:
+                log.error("persist failed: %s", exc)
+            self._schedule_persist()
+        self._persist_timer = threading.Timer(self.config.persist_every_s, tick)
+        self._persist_timer.daemon = True
+        self._persist_timer.start()
+
+    # -- internal writes -----------------------------------------------------------------
+    def _publish_event(self, name: str, value: Any) -> None:
+        if self.ctx is not None and self._keyexpr(name) is not None:
+            self.ctx.z.put(self.ctx.keys.event(name), encode(value))
+
+    def _keyexpr(self, key: str) -> zenoh.KeyExpr | None:
+        """The Zenoh key of a NAOqi key, or None when the name is not a valid key expression."""
+        if key not in self._keyexprs:
+            try:
+                self._keyexprs[key] = zenoh.KeyExpr(self.ctx.keys.data(key))
+            except Exception:
+                self._keyexprs[key] = None
+        return self._keyexprs[key]
+
+    def _write(self, pairs: list[tuple[str, Any]], ts: float | None = None) -> None:
+        """Insert pairs atomically, then tell subscribers (KeyAdded, forwarded changes)."""
+        with self.store.lock:
+            if len(self.store) + len(pairs) > self.config.max_keys:
+                new = sum(1 for k, _ in pairs if k not in self.store)
+                if len(self.store) + new > self.config.max_keys:
+                    raise BadArgumentsError(f"ALMemory is full ({self.config.max_keys} keys)")
+            added = self.store.insert_many(pairs, ts)
+            watched = [(k, v) for k, v in pairs if self._subscribers[k]] if self._subscribers else []
+            for k in added:
+                self.store.raise_event(KEY_ADDED, k)
+        for k in added:
+            self._publish_event(KEY_ADDED, k)
+        for k, v in watched:
+            self._publish_event(k, v)
+
+    def _bad_input(self, what: str, exc: Exception) -> None:
+        msg = f"{what}: {exc}"
+        log.warning(msg)
+        with self.store.lock:
+            self.store.insert(LAST_ERROR, msg)
+
+    def _on_frame_sample(self, sample: zenoh.Sample) -> None:
+        try:
+            frame = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
+            values = frame["values"]
+            if not isinstance(values, dict):
+                raise TypeError("'values' is not a map")
+            pairs = list(values.items())
+            self._write(pairs)
+            self._write([("DCM/Cycle", frame.get("cycle")), ("DCM/Time", frame.get("time"))])
+        except Exception as exc:
+            self._bad_input("sensor frame rejected", exc)
+
+    def _on_insert_sample(self, sample: zenoh.Sample) -> None:
+        try:
+            values = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
+            if not isinstance(values, dict):
+                raise TypeError(f"insert payload must be a map of key -> value, got {type_name(values)}")
+            self._write(list(values.items()))
+        except Exception as exc:
+            self._bad_input("insert rejected", exc)
+
+    def _on_put_sample(self, sample: zenoh.Sample) -> None:
+        key = self.ctx.keys.strip_data(str(sample.key_expr))
+        try:
+            if sample.kind == zenoh.SampleKind.DELETE:
+                self.removeData(key)
+                return
+            self._write([(key, decode(sample.payload.to_bytes(), self.config.max_payload_bytes))])
+        except Exception as exc:
+            self._bad_input(f"put on {key!r} rejected", exc)
+
+    def _on_event_sample(self, sample: zenoh.Sample) -> None:
+        name = self.ctx.keys.strip_event(str(sample.key_expr))
+        try:
+            value = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
+        except CodecError as exc:
+            self._bad_input(f"event {name!r} rejected", exc)
+            return
+        with self.store.lock:
+            self.store.raise_event(name, value)
+
+    def _on_data_query(self, query: zenoh.Query) -> None:
+        qk = query.key_expr
+        with self.store.lock:
+            items = [(k, e.value) for k, e in self.store.items()]
+        for key, value in items:
+            ke = self._keyexpr(key)
+            if ke is not None and ke.intersects(qk):
+                try:
+                    query.reply(ke, encode(value))
+                except CodecError:
+                    pass
+        query.drop()
+
+    # -- NAOqi API -----------------------------------------------------------------------
+    @rpc
+    def getData(self, key: str) -> Any:
+        """The value of ``key``; an error naming the key when it does not exist."""
+        with self.store.lock:
+            return self.store.get(key)
+
+    @rpc
+    def getListData(self, keys: list[str]) -> list[Any]:
+        with self.store.lock:
+            return self.store.get_many(keys)
+
+    @rpc
+    def getDataList(self, filter: str) -> list[str]:
+        """Keys whose name contains ``filter``."""
+        with self.store.lock:
+            return sorted(k for k in self.store.keys() if filter in k)
+
+    @rpc
+    def getDataListName(self) -> list[str]:
+        with self.store.lock:
+            return sorted(self.store.keys())
+
+    @rpc
+    def insertData(self, key: str, value: Any) -> None:
+        self._write([(key, value)])
+
+    @rpc
+    def insertListData(self, list: list[list[Any]]) -> None:
+        """``[[key, value], ...]``: all inserted or, on any bad pair, none."""
+        pairs = []
+        for i, item in enumerate(list):
+            if len(item) != 2 or not isinstance(item[0], str):
+                raise BadArgumentsError(f"insertListData: item {i} must be [key, value], got {item!r:.80}")
+            pairs.append((item[0], item[1]))
+        self._write(pairs)
+
+    @rpc
+    def removeData(self, key: str) -> None:
+        with self.store.lock:
+            self.store.remove(key)
+            self.store.raise_event(KEY_REMOVED, key)
+        self._keyexprs.pop(key, None)
+        self._publish_event(KEY_REMOVED, key)
+
+    @rpc
+    def declareEvent(self, name: str) -> None:
+        with self.store.lock:
+            new = self.store.declare_event(name)
+            if new:
+                self.store.raise_event(KEY_ADDED, name)
+        if new:
+            self._publish_event(KEY_ADDED, name)
+
+    @rpc
+    def raiseEvent(self, name: str, value: Any) -> None:
+        with self.store.lock:
+            self.store.raise_event(name, value)
+        self._publish_event(name, value)
+
+    @rpc
+    def raiseMicroEvent(self, name: str, value: Any) -> None:
+        self.raiseEvent(name, value)
+
+    @rpc
+    def subscribeToEvent(self, name: str, callbackModule: str, callbackMethod: str = "") -> None:
+        """Register interest: data keys are then forwarded to ``event/<name>`` on change."""
+        KeyStore.check_key(name)
+        with self.store.lock:
+            self._subscribers[name] += 1
+
+    @rpc
+    def subscribeToMicroEvent(self, name: str, callbackModule: str, callbackMessage: str = "",
+                              callbackMethod: str = "") -> None:
+        self.subscribeToEvent(name, callbackModule, callbackMethod)
+
+    @rpc
+    def unsubscribeToEvent(self, name: str, callbackModule: str) -> None:
+        with self.store.lock:
+            if self._subscribers[name] <= 0:
+                raise BadArgumentsError(f"no subscription to {name!r}")
+            self._subscribers[name] -= 1
+            if self._subscribers[name] == 0:
+                del self._subscribers[name]
+
+    @rpc
+    def unsubscribeToMicroEvent(self, name: str, callbackModule: str) -> None:
+        self.unsubscribeToEvent(name, callbackModule)
+
+    @rpc
+    def getSubscribers(self, name: str) -> int:
+        with self.store.lock:
+            return self._subscribers.get(name, 0)
+
+    @rpc
+    def getTimestamp(self, key: str) -> list[Any]:
+        """``[value, seconds, microseconds]`` of the last write, as NAOqi."""
+        with self.store.lock:
+            e = self.store.entry(key)
+        frac, whole = math.modf(e.timestamp)
+        return [e.value, int(whole), int(round(frac * 1e6))]
+
+    @rpc
+    def getEventHistory(self, name: str) -> list[list[Any]]:
+        """The last ``history_size`` occurrences as ``[value, timestamp]``."""
+        with self.store.lock:
+            return self.store.history(name)
+
+    @rpc
+    def getEventList(self) -> list[str]:
+        with self.store.lock:
+            return self.store.events()
+
+    @rpc
+    def getMicroEventList(self) -> list[str]:
+        return self.getEventList()
+
+    @rpc
+    def getType(self, key: str) -> str:
+        with self.store.lock:
+            return type_name(self.store.get(key))
+
+    @rpc
+    def getDescriptionList(self, keys: list[str]) -> list[list[Any]]:
+        with self.store.lock:
+            return [[k, type_name(self.store.get(k))] for k in keys]
+
+    @rpc
+    def version(self) -> str:
+        from importlib.metadata import version
+        return version("zenoqi")

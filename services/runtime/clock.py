@@ -1,0 +1,108 @@
+"""Clocks the scheduler runs on: ``wall`` (real time) and ``sim`` (ticks from the DCM).
+
+Both expose ``now()`` and ``sleep_until(t)`` so that :class:`~services.runtime.scheduler.Scheduler`
+is the same code in either mode. The sim clock also tells the DCM when this service has
+finished a tick, which is what lets a simulated run go faster than real time and stay
+deterministic (the lockstep of ROS's use_sim_time with a synchronous simulator).
+"""
+from __future__ import annotations
+
+import threading
+import time
+from abc import ABC, abstractmethod
+from typing import Callable
+
+
+class ClockStopped(Exception):
+    """Raised from a wait when the clock has been stopped (service shutting down)."""
+
+
+class Clock(ABC):
+    @abstractmethod
+    def now(self) -> float:
+        """Current time in seconds on this clock."""
+
+    @abstractmethod
+    def sleep_until(self, t: float) -> None:
+        """Block until ``now() >= t`` (or raise :class:`ClockStopped`)."""
+
+    def stop(self) -> None:
+        """Wake every waiter with :class:`ClockStopped`."""
+
+
+class WallClock(Clock):
+    """Monotonic real time; sleeps with an interruptible event wait."""
+
+    def __init__(self) -> None:
+        self._stopped = threading.Event()
+
+    def now(self) -> float:
+        return time.monotonic()
+
+    def sleep_until(self, t: float) -> None:
+        while True:
+            remaining = t - time.monotonic()
+            if remaining <= 0:
+                return
+            if self._stopped.wait(remaining):
+                raise ClockStopped()
+
+    def stop(self) -> None:
+        self._stopped.set()
+
+
+class SimClock(Clock):
+    """Time is the DCM time carried by each sensor frame (tick).
+
+    ``on_tick(cycle, t)`` is fed by the frame subscriber. When the scheduler asks to sleep,
+    the service is done with every tick it has seen, so those are acknowledged through
+    ``ack(cycle)``; then the clock waits for a tick at or past the deadline.
+    """
+
+    EPS = 1e-9
+
+    def __init__(self, ack: Callable[[int], None], timeout: float | None = None) -> None:
+        self._ack = ack
+        self._timeout = timeout
+        self._cond = threading.Condition()
+        self._time: float | None = None
+        self._cycle = -1
+        self._acked = -1
+        self._stopped = False
+
+    def on_tick(self, cycle: int, t: float) -> None:
+        with self._cond:
+            if cycle <= self._cycle:
+                return  # duplicate or stale tick
+            self._cycle, self._time = cycle, t
+            self._cond.notify_all()
+
+    def now(self) -> float:
+        with self._cond:
+            while self._time is None:
+                if self._stopped:
+                    raise ClockStopped()
+                if not self._cond.wait(self._timeout):
+                    raise TimeoutError("no tick from the DCM: is it running with clock 'sim'?")
+            return self._time
+
+    def _ack_seen(self) -> None:
+        if self._cycle > self._acked:
+            self._acked = self._cycle
+            self._ack(self._cycle)
+
+    def sleep_until(self, t: float) -> None:
+        with self._cond:
+            while True:
+                if self._stopped:
+                    raise ClockStopped()
+                self._ack_seen()
+                if self._time is not None and self._time + self.EPS >= t:
+                    return
+                if not self._cond.wait(self._timeout):
+                    raise TimeoutError(f"no tick reached t={t:.3f} s (last {self._time})")
+
+    def stop(self) -> None:
+        with self._cond:
+            self._stopped = True
+            self._cond.notify_all()

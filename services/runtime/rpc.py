@@ -1,0 +1,142 @@
+"""RPC over Zenoh queryables: ``<ns>/<Service>/rpc/<method>``.
+
+Request payload: msgpack ``{"args": [...], "kwargs": {...}}`` (a bare list is taken as args).
+Reply: ``{"ok": result}``, or an error reply ``{"type": ..., "message": ...}``. Arguments are
+validated against the method's type hints (pydantic ``validate_call``) before it runs.
+"""
+from __future__ import annotations
+
+import inspect
+import logging
+import threading
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any, Callable
+
+import zenoh
+from pydantic import ValidationError, validate_call
+
+from shared_memory.codec import CodecError, decode, encode
+from shared_memory.errors import (
+    BadArgumentsError, BadPayloadError, RemoteException, UnknownMethodError, ZenoqiError,
+)
+
+log = logging.getLogger(__name__)
+
+
+def rpc(fn: Callable) -> Callable:
+    """Mark a method as remotely callable under its own (NAOqi) name."""
+    fn.__zenoqi_rpc__ = True
+    return fn
+
+
+def rpc_methods(obj: object) -> dict[str, Callable]:
+    """The bound methods of ``obj`` marked with :func:`rpc`, wrapped with type validation."""
+    out = {}
+    for name in dir(type(obj)):
+        attr = getattr(type(obj), name, None)
+        if callable(attr) and getattr(attr, "__zenoqi_rpc__", False):
+            out[name] = validate_call(getattr(obj, name))
+    return out
+
+
+def _explain(method: str, exc: ValidationError, params: list[str]) -> str:
+    parts = []
+    for err in exc.errors():
+        loc_parts = list(err["loc"])
+        if loc_parts and isinstance(loc_parts[0], int) and loc_parts[0] < len(params):
+            loc_parts[0] = params[loc_parts[0]]  # name the parameter, not its position
+        loc = ".".join(str(p) for p in loc_parts)
+        got = err.get("input")
+        got_s = f" (got {type(got).__name__} {got!r:.60})" if err["type"] not in {"missing_argument"} else ""
+        parts.append(f"argument {loc}: {err['msg']}{got_s}")
+    return f"{method}: " + "; ".join(parts)
+
+
+def dispatch(service: str, methods: dict[str, Callable], method: str, payload: bytes | None,
+             max_bytes: int, lock: threading.RLock | None = None) -> Any:
+    """Decode, validate and run one call; raise a typed :class:`ZenoqiError` on failure."""
+    fn = methods.get(method)
+    if fn is None:
+        raise UnknownMethodError(
+            f"{service} has no method {method!r} (methods: {', '.join(sorted(methods))})")
+    args: list = []
+    kwargs: dict = {}
+    if payload:
+        try:
+            req = decode(payload, max_bytes)
+        except CodecError as exc:
+            raise BadPayloadError(f"{service}.{method}: {exc}") from None
+        if isinstance(req, list):
+            args = req
+        elif isinstance(req, dict) and set(req) <= {"args", "kwargs"}:
+            args = req.get("args", [])
+            kwargs = req.get("kwargs", {})
+            if not isinstance(args, list) or not isinstance(kwargs, dict):
+                raise BadPayloadError(f"{service}.{method}: 'args' must be a list and 'kwargs' a map")
+            if not all(isinstance(k, str) for k in kwargs):
+                raise BadPayloadError(f"{service}.{method}: keyword names must be strings")
+        else:
+            raise BadPayloadError(
+                f"{service}.{method}: request must be a map {{args, kwargs}} or a list of arguments")
+    try:
+        if lock is None:
+            return fn(*args, **kwargs)
+        with lock:
+            return fn(*args, **kwargs)
+    except ValidationError as exc:
+        # validate_call titles its errors with the method's name; others came from inside
+        if exc.title.rsplit(".", 1)[-1] == method:
+            params = list(inspect.signature(fn).parameters)
+            raise BadArgumentsError(_explain(f"{service}.{method}", exc, params)) from None
+        raise RemoteException(f"{service}.{method}: {exc}") from None
+    except ZenoqiError:
+        raise
+    except (ValueError, TypeError) as exc:
+        raise BadArgumentsError(f"{service}.{method}: {exc}") from None
+    except Exception as exc:
+        log.exception("%s.%s raised", service, method)
+        raise RemoteException(f"{service}.{method} raised {type(exc).__name__}: {exc}") from None
+
+
+class RpcServer:
+    """Answers the queryable of one service with a small thread pool.
+
+    The pool keeps a slow (blocking) method from holding Zenoh's own threads.
+    """
+
+    def __init__(self, session: zenoh.Session, key_expr: str, service: str,
+                 methods: dict[str, Callable], lock: threading.RLock | None = None,
+                 workers: int = 4, max_bytes: int = 4 * 1024 * 1024) -> None:
+        self.service = service
+        self.methods = methods
+        self._lock = lock
+        self._max = max_bytes
+        self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"{service}-rpc")
+        self._queryable = session.declare_queryable(key_expr, self._on_query)
+
+    def _on_query(self, query: zenoh.Query) -> None:
+        try:
+            self._pool.submit(self._answer, query)
+        except RuntimeError:
+            pass  # shutting down
+
+    def _answer(self, query: zenoh.Query) -> None:
+        method = str(query.key_expr).rsplit("/", 1)[-1]
+        payload = query.payload.to_bytes() if query.payload is not None else None
+        try:
+            result = dispatch(self.service, self.methods, method, payload, self._max, self._lock)
+            body = encode({"ok": result})
+        except ZenoqiError as exc:
+            query.reply_err(encode(exc.to_wire()))
+            query.drop()
+            return
+        except CodecError as exc:
+            query.reply_err(encode(RemoteException(f"{self.service}.{method}: result {exc}").to_wire()))
+            query.drop()
+            return
+        query.reply(query.key_expr, body)
+        query.drop()
+
+    def close(self) -> None:
+        self._queryable.undeclare()
+        self._pool.shutdown(wait=False, cancel_futures=True)

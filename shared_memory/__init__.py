@@ -1,0 +1,12 @@
+"""The ALMemory data model and client: key store, NAOqi names, codec, Zenoh helpers."""
+from .client import Session, connect
+from .errors import (
+    BadArgumentsError, BadPayloadError, CallTimeoutError, KeyNotFoundError, RemoteException,
+    UnknownMethodError, UnknownServiceError, ZenoqiError,
+)
+
+__all__ = [
+    "connect", "Session", "ZenoqiError", "UnknownServiceError", "UnknownMethodError",
+    "BadArgumentsError", "RemoteException", "CallTimeoutError", "KeyNotFoundError",
+    "BadPayloadError",
+]

@@ -1,0 +1,240 @@
+"""The qi-style client: ``connect()`` -> ``session.service("ALMemory").getData(key)``.
+
+A NAOqi user's ALMemory code ports by changing the import and the connect line::
+
+    from shared_memory import connect
+    session = connect("tcp/127.0.0.1:7447")
+    memory = session.service("ALMemory")
+    memory.insertData("myKey", 42)
+    sub = memory.subscriber("myEvent")
+    sub.signal.connect(lambda value: print(value))
+"""
+from __future__ import annotations
+
+import threading
+from typing import Any, Callable
+
+import zenoh
+
+from .codec import CodecError, decode, encode
+from .errors import BadPayloadError, CallTimeoutError, UnknownServiceError, from_wire
+from .zconf import Keys, ZenohSettings
+
+
+class Session:
+    """A connection to one robot's services over Zenoh."""
+
+    def __init__(self, zsession: zenoh.Session, namespace: str = "nao", timeout: float = 5.0,
+                 owns: bool = True) -> None:
+        self.z = zsession
+        self.keys = Keys(namespace)
+        self.timeout = timeout
+        self._owns = owns
+        self._proxies: dict[str, ServiceProxy] = {}
+
+    # -- services -------------------------------------------------------------------------
+    def service(self, name: str) -> "ServiceProxy":
+        """A proxy exposing the service's NAOqi methods (checked alive at first use)."""
+        if name not in self._proxies:
+            cls = ALMemoryProxy if name == "ALMemory" else ServiceProxy
+            self._proxies[name] = cls(self, name)
+        return self._proxies[name]
+
+    def services(self) -> list[str]:
+        """Names of the services whose liveliness token is up."""
+        names = set()
+        for reply in self.z.liveliness().get(self.keys.alive_all(), timeout=min(self.timeout, 2.0)):
+            if reply.ok is not None:
+                names.add(str(reply.ok.key_expr).rsplit("/", 1)[-1])
+        return sorted(names)
+
+    def is_alive(self, name: str) -> bool:
+        for reply in self.z.liveliness().get(self.keys.alive(name), timeout=min(self.timeout, 2.0)):
+            if reply.ok is not None:
+                return True
+        return False
+
+    def call(self, service: str, method: str, *args: Any, _timeout: float | None = None,
+             **kwargs: Any) -> Any:
+        """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure."""
+        timeout = self.timeout if _timeout is None else _timeout
+        payload = encode({"args": list(args), "kwargs": kwargs})
+        replies = self.z.get(self.keys.rpc(service, method), payload=payload, timeout=timeout)
+        for reply in replies:
+            if reply.ok is not None:
+                try:
+                    body = decode(reply.ok.payload.to_bytes())
+                except CodecError as exc:
+                    raise BadPayloadError(f"{service}.{method}: bad reply: {exc}") from None
+                return body.get("ok") if isinstance(body, dict) else body
+            try:
+                err = decode(reply.err.payload.to_bytes())
+            except CodecError:
+                err = {"type": "RemoteException", "message": repr(reply.err.payload.to_bytes()[:200])}
+            raise from_wire(err)
+        if not self.is_alive(service):
+            raise UnknownServiceError(f"no live service named {service!r} (alive: {', '.join(self.services()) or 'none'})")
+        raise CallTimeoutError(f"{service}.{method} did not answer within {timeout:.1f} s")
+
+    # -- plain pub/sub ----------------------------------------------------------------------
+    def subscribe(self, key_expr: str, callback: Callable[[str, Any], None]) -> zenoh.Subscriber:
+        """Subscribe to a raw Zenoh key; callback(key, decoded value)."""
+        def on_sample(sample: zenoh.Sample) -> None:
+            try:
+                value = decode(sample.payload.to_bytes())
+            except CodecError:
+                return
+            callback(str(sample.key_expr), value)
+        return self.z.declare_subscriber(key_expr, on_sample)
+
+    def close(self) -> None:
+        for p in self._proxies.values():
+            p._close()
+        if self._owns:
+            self.z.close()
+
+    def __enter__(self) -> "Session":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class ServiceProxy:
+    """Attribute access becomes a remote call: ``proxy.getData("k")``."""
+
+    def __init__(self, session: Session, name: str) -> None:
+        self._session = session
+        self._name = name
+
+    def __getattr__(self, method: str) -> Callable[..., Any]:
+        if method.startswith("_"):
+            raise AttributeError(method)
+
+        def call(*args: Any, **kwargs: Any) -> Any:
+            return self._session.call(self._name, method, *args, **kwargs)
+
+        call.__name__ = method
+        return call
+
+    def _close(self) -> None:
+        pass
+
+    def __repr__(self) -> str:
+        return f"<ServiceProxy {self._name}>"
+
+
+class Signal:
+    """qi.Signal-like: ``connect(cb)`` returns a link id, ``disconnect(id)`` removes it."""
+
+    def __init__(self) -> None:
+        self._callbacks: dict[int, Callable[[Any], None]] = {}
+        self._next = 1
+        self._lock = threading.Lock()
+
+    def connect(self, callback: Callable[[Any], None]) -> int:
+        with self._lock:
+            link, self._next = self._next, self._next + 1
+            self._callbacks[link] = callback
+        return link
+
+    def disconnect(self, link: int) -> bool:
+        with self._lock:
+            return self._callbacks.pop(link, None) is not None
+
+    def __call__(self, value: Any) -> None:
+        with self._lock:
+            callbacks = list(self._callbacks.values())
+        for cb in callbacks:
+            cb(value)
+
+
+class Subscriber:
+    """What ``ALMemory.subscriber(name)`` returns: a :class:`Signal` fed by the event key."""
+
+    def __init__(self, proxy: "ALMemoryProxy", name: str) -> None:
+        self.name = name
+        self.signal = Signal()
+        self._proxy = proxy
+        self._sub = proxy._listen(name, lambda key, value, message: self.signal(value))
+
+    def unsubscribe(self) -> None:
+        if self._sub is not None:
+            self._proxy._unlisten(self.name, self._sub)
+            self._sub = None
+
+
+class ALMemoryProxy(ServiceProxy):
+    """ALMemory with its client-side event methods (callbacks run in this process)."""
+
+    def __init__(self, session: Session, name: str) -> None:
+        super().__init__(session, name)
+        self._subs: dict[str, list] = {}
+        self._lock = threading.Lock()
+
+    def _listen(self, name: str, callback: Callable[[str, Any, str], None], message: str = "") -> zenoh.Subscriber:
+        keys = self._session.keys
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            try:
+                value = decode(sample.payload.to_bytes())
+            except CodecError:
+                return
+            callback(keys.strip_event(str(sample.key_expr)), value, message)
+
+        # Declare first, then tell ALMemory so that data keys are forwarded on change.
+        sub = self._session.z.declare_subscriber(keys.event(name), on_sample)
+        self._session.call(self._name, "subscribeToEvent", name, message or "client")
+        with self._lock:
+            self._subs.setdefault(name, []).append(sub)
+        return sub
+
+    def _unlisten(self, name: str, sub: zenoh.Subscriber) -> None:
+        with self._lock:
+            subs = self._subs.get(name, [])
+            if sub in subs:
+                subs.remove(sub)
+        sub.undeclare()
+        try:
+            self._session.call(self._name, "unsubscribeToEvent", name, "client")
+        except Exception:
+            pass  # ALMemory gone: nothing to unregister
+
+    def subscriber(self, name: str) -> Subscriber:
+        """``memory.subscriber("evt").signal.connect(cb)``: cb(value) on each raise/change."""
+        return Subscriber(self, name)
+
+    def subscribeToEvent(self, name: str, callback: Callable[[str, Any, str], None] | str,
+                         method: str | None = None) -> None:
+        """NAOqi's subscribeToEvent: here the callback is a callable(key, value, message)."""
+        if not callable(callback):
+            raise TypeError(
+                "subscribeToEvent needs a callable(key, value, message) in zenoqi "
+                f"(got module name {callback!r}); NAOqi's module callbacks have no remote objects here")
+        self._listen(name, callback, message=method or "")
+
+    def unsubscribeToEvent(self, name: str, *_: Any) -> None:
+        with self._lock:
+            subs = self._subs.pop(name, [])
+        if not subs:
+            raise ValueError(f"not subscribed to {name!r}")
+        for sub in subs:
+            self._unlisten(name, sub)
+
+    def _close(self) -> None:
+        with self._lock:
+            subs = [s for lst in self._subs.values() for s in lst]
+            self._subs.clear()
+        for s in subs:
+            try:
+                s.undeclare()
+            except Exception:
+                pass
+
+
+def connect(url: str = "tcp/127.0.0.1:7447", namespace: str = "nao", timeout: float = 5.0,
+            settings: ZenohSettings | None = None) -> Session:
+    """Open a session to the robot whose Zenoh endpoint is ``url``."""
+    if settings is None:
+        settings = ZenohSettings(mode="peer", connect=[url])
+    return Session(settings.open(), namespace=namespace, timeout=timeout)

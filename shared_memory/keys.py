@@ -1,0 +1,121 @@
+"""NAOqi's names: joints, chains and the ALMemory keys the DCM publishes."""
+from __future__ import annotations
+
+#: The 25 motors in LoLA's order (RHipYawPitch is not a motor: it follows LHipYawPitch).
+MOTOR_JOINTS: tuple[str, ...] = (
+    "HeadYaw", "HeadPitch",
+    "LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
+    "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
+    "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",
+    "RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw",
+    "LHand", "RHand",
+)
+
+#: The 26 joint names in NAOqi's Body order (ALMotion.getBodyNames("Body")).
+BODY_JOINTS: tuple[str, ...] = (
+    "HeadYaw", "HeadPitch",
+    "LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw", "LHand",
+    "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
+    "RHipYawPitch", "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",
+    "RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw", "RHand",
+)
+
+CHAINS: dict[str, tuple[str, ...]] = {
+    "Head": ("HeadYaw", "HeadPitch"),
+    "LArm": ("LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw", "LHand"),
+    "LLeg": ("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"),
+    "RLeg": ("RHipYawPitch", "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"),
+    "RArm": ("RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw", "RHand"),
+}
+CHAINS["Body"] = BODY_JOINTS
+CHAINS["JointActuators"] = tuple(j for j in BODY_JOINTS if j != "RHipYawPitch")
+CHAINS["Joints"] = BODY_JOINTS
+CHAINS["Arms"] = CHAINS["LArm"] + CHAINS["RArm"]
+CHAINS["Legs"] = CHAINS["LLeg"] + CHAINS["RLeg"]
+
+FSR_POINTS: tuple[str, ...] = ("FrontLeft", "FrontRight", "RearLeft", "RearRight")
+FEET: tuple[str, ...] = ("LFoot", "RFoot")
+INERTIAL: tuple[str, ...] = (
+    "AngleX", "AngleY", "AngleZ", "GyroscopeX", "GyroscopeY", "GyroscopeZ",
+    "AccelerometerX", "AccelerometerY", "AccelerometerZ",
+)
+TOUCH: tuple[str, ...] = (
+    "Head/Touch/Front", "Head/Touch/Middle", "Head/Touch/Rear", "ChestBoard/Button",
+    "LHand/Touch/Back", "LHand/Touch/Left", "LHand/Touch/Right",
+    "RHand/Touch/Back", "RHand/Touch/Left", "RHand/Touch/Right",
+    "LFoot/Bumper/Left", "LFoot/Bumper/Right", "RFoot/Bumper/Left", "RFoot/Bumper/Right",
+)
+
+DEV = "Device/SubDeviceList"
+
+
+def expand(names: str | list[str] | tuple[str, ...]) -> list[str]:
+    """Expand chain names ("LLeg", "Body", ...) into joints, as ALMotion does.
+
+    Raises ``ValueError`` naming the first unknown name.
+    """
+    if isinstance(names, str):
+        names = [names]
+    out: list[str] = []
+    for n in names:
+        if n in CHAINS:
+            out.extend(CHAINS[n])
+        elif n in BODY_JOINTS:
+            out.append(n)
+        else:
+            raise ValueError(f"unknown joint or chain name {n!r}")
+    return out
+
+
+def joint_position_sensor(j: str) -> str:
+    return f"{DEV}/{j}/Position/Sensor/Value"
+
+
+def joint_position_actuator(j: str) -> str:
+    return f"{DEV}/{j}/Position/Actuator/Value"
+
+
+def joint_hardness_actuator(j: str) -> str:
+    return f"{DEV}/{j}/Hardness/Actuator/Value"
+
+
+def joint_current(j: str) -> str:
+    return f"{DEV}/{j}/ElectricCurrent/Sensor/Value"
+
+
+def joint_temperature(j: str) -> str:
+    return f"{DEV}/{j}/Temperature/Sensor/Value"
+
+
+def joint_temperature_status(j: str) -> str:
+    return f"{DEV}/{j}/Temperature/Sensor/Status"
+
+
+def fsr(foot: str, point: str) -> str:
+    return f"{DEV}/{foot}/FSR/{point}/Sensor/Value"
+
+
+def fsr_total(foot: str) -> str:
+    return f"{DEV}/{foot}/FSR/TotalWeight/Sensor/Value"
+
+
+def fsr_cop(foot: str, axis: str) -> str:
+    return f"{DEV}/{foot}/FSR/CenterOfPressure/{axis}/Sensor/Value"
+
+
+def inertial(name: str) -> str:
+    return f"{DEV}/InertialSensor/{name}/Sensor/Value"
+
+
+def touch(name: str) -> str:
+    return f"{DEV}/{name}/Sensor/Value"
+
+
+BATTERY_CHARGE = f"{DEV}/Battery/Charge/Sensor/Value"
+BATTERY_CURRENT = f"{DEV}/Battery/Current/Sensor/Value"
+BATTERY_TEMPERATURE = f"{DEV}/Battery/Temperature/Sensor/Value"
+
+#: Every actuator a DCM accepts in ``set``: Position and Hardness of every motor.
+ACTUATOR_KEYS: tuple[str, ...] = tuple(
+    k for j in MOTOR_JOINTS for k in (joint_position_actuator(j), joint_hardness_actuator(j))
+)

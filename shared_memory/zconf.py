@@ -1,0 +1,92 @@
+"""Zenoh session settings and the key layout every process agrees on."""
+from __future__ import annotations
+
+import json
+from typing import Literal
+
+import zenoh
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+
+class ZenohSettings(BaseModel):
+    """How a process joins the Zenoh network (validated; unknown fields are errors)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    mode: Literal["peer", "client", "router"] = "peer"
+    listen: list[str] = Field(default_factory=list)
+    connect: list[str] = Field(default_factory=list)
+    multicast_scouting: bool = False
+    #: extra Zenoh configuration merged in as JSON5 paths, e.g. {"transport/link/tls": {...}}
+    extra: dict[str, object] = Field(default_factory=dict)
+
+    @field_validator("listen", "connect")
+    @classmethod
+    def _endpoints(cls, v: list[str]) -> list[str]:
+        for e in v:
+            proto, sep, rest = e.partition("/")
+            if not sep or not rest or proto not in {"tcp", "udp", "tls", "quic", "unixsock-stream", "ws"}:
+                raise ValueError(f"bad Zenoh endpoint {e!r}: expected PROTO/ADDRESS, e.g. tcp/127.0.0.1:7447")
+        return v
+
+    def to_config(self) -> zenoh.Config:
+        conf = zenoh.Config()
+        conf.insert_json5("mode", json.dumps(self.mode))
+        conf.insert_json5("scouting/multicast/enabled", json.dumps(self.multicast_scouting))
+        if self.listen:
+            conf.insert_json5("listen/endpoints", json.dumps(self.listen))
+        if self.connect:
+            conf.insert_json5("connect/endpoints", json.dumps(self.connect))
+            # keep retrying a peer that is not up yet (the launcher starts them in any order)
+            conf.insert_json5("connect/timeout_ms", json.dumps(-1 if self.mode != "client" else 0))
+        for path, value in self.extra.items():
+            conf.insert_json5(path, json.dumps(value))
+        return conf
+
+    def open(self) -> zenoh.Session:
+        return zenoh.open(self.to_config())
+
+
+class Keys:
+    """The Zenoh key layout under one robot namespace (``nao`` by default)."""
+
+    def __init__(self, namespace: str = "nao") -> None:
+        if not namespace or any(c in namespace for c in "*$#?/ "):
+            raise ValueError(f"bad robot namespace {namespace!r}")
+        self.ns = namespace
+
+    def alive(self, service: str) -> str:
+        return f"{self.ns}/alive/{service}"
+
+    def alive_all(self) -> str:
+        return f"{self.ns}/alive/*"
+
+    def rpc(self, service: str, method: str = "*") -> str:
+        return f"{self.ns}/{service}/rpc/{method}"
+
+    def data(self, key: str = "**") -> str:
+        return f"{self.ns}/ALMemory/data/{key}"
+
+    def event(self, name: str = "**") -> str:
+        return f"{self.ns}/ALMemory/event/{name}"
+
+    def insert(self) -> str:
+        """Batched inserts (a msgpack map of key -> value) into ALMemory, fire and forget."""
+        return f"{self.ns}/ALMemory/insert"
+
+    def sensors(self) -> str:
+        return f"{self.ns}/DCM/sensors"
+
+    def actuators(self) -> str:
+        return f"{self.ns}/DCM/actuators"
+
+    def tick_done(self, service: str = "*") -> str:
+        return f"{self.ns}/clock/done/{service}"
+
+    def strip_data(self, key_expr: str) -> str:
+        prefix = f"{self.ns}/ALMemory/data/"
+        return key_expr[len(prefix):] if key_expr.startswith(prefix) else key_expr
+
+    def strip_event(self, key_expr: str) -> str:
+        prefix = f"{self.ns}/ALMemory/event/"
+        return key_expr[len(prefix):] if key_expr.startswith(prefix) else key_expr
