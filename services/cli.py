@@ -1,0 +1,254 @@
+"""``zenoqi``: the command line for a running stack.
+
+    zenoqi memory get KEY...          zenoqi memory list [SUBSTRING]
+    zenoqi memory set KEY VALUE       zenoqi watch KEY_OR_EVENT
+    zenoqi call SERVICE METHOD ARGS   zenoqi services
+    zenoqi up [--stack FILE]          zenoqi down
+
+Values and arguments are read as YAML scalars or flow collections (``1``, ``0.5``, ``true``,
+``[1, 2]``, ``{a: 1}``); anything else is a string. ``--json`` prints machine-readable output.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import signal
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from shared_memory.errors import ZenoqiError
+
+from .runtime.config import ConfigError, StackConfig, load_model, resolve
+
+
+def parse_value(text: str) -> Any:
+    try:
+        return yaml.safe_load(text) if text.strip() else text
+    except yaml.YAMLError:
+        return text
+
+
+def _jsonable(v: Any) -> Any:
+    if isinstance(v, bytes):
+        return {"binary": v.hex()}
+    if isinstance(v, dict):
+        return {str(k): _jsonable(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_jsonable(x) for x in v]
+    return v
+
+
+def _show(args: argparse.Namespace, value: Any, human: str | None = None) -> None:
+    if args.json:
+        print(json.dumps(_jsonable(value)))
+    else:
+        print(human if human is not None else _fmt(value))
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    if isinstance(v, (list, dict)):
+        return json.dumps(_jsonable(v))
+    return str(v)
+
+
+def _session(args: argparse.Namespace):
+    from shared_memory.client import Session
+    stack = _stack(args)
+    settings = stack.client_zenoh()
+    if args.connect:
+        settings = settings.model_copy(update={"connect": [args.connect]})
+    return Session(settings.open(), namespace=args.namespace or stack.namespace, timeout=args.timeout)
+
+
+def _stack(args: argparse.Namespace) -> StackConfig:
+    return load_model(resolve(args.stack, "stack.yaml"), StackConfig)
+
+
+# -- commands ---------------------------------------------------------------------------
+def cmd_memory(args: argparse.Namespace) -> int:
+    with _session(args) as s:
+        mem = s.service("ALMemory")
+        if args.op == "get":
+            values = mem.getListData(args.keys)
+            if args.json:
+                print(json.dumps(_jsonable(dict(zip(args.keys, values)))))
+            else:
+                for k, v in zip(args.keys, values):
+                    print(f"{k} = {_fmt(v)}" if len(args.keys) > 1 else _fmt(v))
+        elif args.op == "list":
+            keys = mem.getDataList(args.substring or "")
+            _show(args, keys, "\n".join(keys))
+        elif args.op == "set":
+            value = parse_value(args.value)
+            mem.insertData(args.key, value)
+            _show(args, {"key": args.key, "value": value}, f"{args.key} = {_fmt(value)}")
+    return 0
+
+
+def cmd_watch(args: argparse.Namespace) -> int:
+    done = threading.Event()
+    count = [0]
+    with _session(args) as s:
+        mem = s.service("ALMemory")
+
+        def on_change(key: str, value: Any, _msg: str) -> None:
+            count[0] += 1
+            if args.json:
+                print(json.dumps({"key": key, "value": _jsonable(value), "time": time.time()}), flush=True)
+            else:
+                print(f"{time.strftime('%H:%M:%S')} {key} = {_fmt(value)}", flush=True)
+            if args.count and count[0] >= args.count:
+                done.set()
+
+        mem.subscribeToEvent(args.key, on_change)
+        signal.signal(signal.SIGINT, lambda *_: done.set())
+        signal.signal(signal.SIGTERM, lambda *_: done.set())
+        done.wait(args.seconds)
+    return 0
+
+
+def cmd_call(args: argparse.Namespace) -> int:
+    with _session(args) as s:
+        result = s.call(args.service, args.method, *[parse_value(a) for a in args.args])
+        _show(args, result)
+    return 0
+
+
+def cmd_services(args: argparse.Namespace) -> int:
+    with _session(args) as s:
+        names = s.services()
+        _show(args, names, "\n".join(names) if names else "(no service alive)")
+    return 0
+
+
+def cmd_up(args: argparse.Namespace) -> int:
+    from .runtime.launcher import Supervisor, pid_file
+    stack_path = resolve(args.stack, "stack.yaml")
+    sup = Supervisor(stack_path, names=args.only or None, log_dir=args.log_dir)
+    pf = pid_file(sup.stack.namespace)
+    if pf.exists():
+        try:
+            os.kill(int(pf.read_text()), 0)
+            print(f"a stack for {sup.stack.namespace!r} is already up (pid {pf.read_text().strip()}); "
+                  "run 'zenoqi down' first", file=sys.stderr)
+            return 1
+        except (ProcessLookupError, ValueError):
+            pf.unlink()
+    stop = threading.Event()
+    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    pf.write_text(str(os.getpid()))
+    try:
+        sup.start(wait_timeout=args.timeout_start)
+        print(f"up: {', '.join(sup.names)} (logs in {args.log_dir}); 'zenoqi down' or Ctrl-C stops", flush=True)
+        stop.wait()
+    finally:
+        codes = sup.stop()
+        pf.unlink(missing_ok=True)
+        print("down: " + ", ".join(f"{n} ({c})" for n, c in codes.items()), flush=True)
+    return 0
+
+
+def cmd_down(args: argparse.Namespace) -> int:
+    from .runtime.launcher import pid_file
+    stack = _stack(args)
+    pf = pid_file(stack.namespace)
+    if not pf.exists():
+        print(f"no stack is up for {stack.namespace!r} ({pf} not found)", file=sys.stderr)
+        return 1
+    pid = int(pf.read_text())
+    try:
+        os.kill(pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pf.unlink(missing_ok=True)
+        print("the launcher was already gone", file=sys.stderr)
+        return 1
+    for _ in range(300):
+        if not pf.exists():
+            print("down")
+            return 0
+        time.sleep(0.1)
+    print(f"launcher {pid} did not stop in 30 s", file=sys.stderr)
+    return 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="zenoqi", description="NAOqi's programming model over Zenoh.")
+    p.add_argument("--stack", help="stack config (default configs/stack.yaml)")
+    p.add_argument("--connect", help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
+    p.add_argument("--namespace", help="robot namespace (default from the stack file)")
+    p.add_argument("--timeout", type=float, default=5.0, help="seconds to wait for a reply")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    m = sub.add_parser("memory", help="read and write ALMemory")
+    msub = m.add_subparsers(dest="op", required=True)
+    g = msub.add_parser("get", help="values of keys")
+    g.add_argument("keys", nargs="+")
+    ls = msub.add_parser("list", help="keys containing a substring")
+    ls.add_argument("substring", nargs="?")
+    st = msub.add_parser("set", help="insert a value")
+    st.add_argument("key")
+    st.add_argument("value")
+    m.set_defaults(func=cmd_memory)
+
+    w = sub.add_parser("watch", help="print a key's changes or an event's occurrences")
+    w.add_argument("key")
+    w.add_argument("--count", type=int, default=0, help="stop after N updates")
+    w.add_argument("--seconds", type=float, default=None, help="stop after S seconds")
+    w.set_defaults(func=cmd_watch)
+
+    c = sub.add_parser("call", help="call a service method")
+    c.add_argument("service")
+    c.add_argument("method")
+    c.add_argument("args", nargs="*")
+    c.set_defaults(func=cmd_call)
+
+    sv = sub.add_parser("services", help="services that are alive")
+    sv.set_defaults(func=cmd_services)
+
+    up = sub.add_parser("up", help="start the configured services, supervised")
+    up.add_argument("--only", nargs="*", help="start only these services")
+    up.add_argument("--log-dir", default="out/logs")
+    up.add_argument("--timeout-start", type=float, default=60.0)
+    up.set_defaults(func=cmd_up)
+    dn = sub.add_parser("down", help="stop a stack started with 'zenoqi up'")
+    dn.set_defaults(func=cmd_down)
+
+    _extend(sub)
+    return p
+
+
+def _extend(sub: argparse._SubParsersAction) -> None:
+    """Commands of the other packages (simulator, benchmarks) register here when present."""
+    import importlib
+    import importlib.util
+    for mod in ("robot_sim.cli", "services.bench"):
+        if importlib.util.find_spec(mod) is not None:
+            importlib.import_module(mod).register(sub)
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ZenoqiError as exc:
+        print(f"error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    except ConfigError as exc:
+        print(f"error: bad config: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,84 @@
+"""Shared fixtures: a stack file on free loopback ports, and services as real processes."""
+from __future__ import annotations
+
+import socket
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+CONFIGS = REPO / "configs"
+
+
+def free_ports(n: int) -> list[int]:
+    socks, ports = [], []
+    for _ in range(n):
+        s = socket.socket()
+        s.bind(("127.0.0.1", 0))
+        socks.append(s)
+        ports.append(s.getsockname()[1])
+    for s in socks:
+        s.close()
+    return ports
+
+
+def write_stack(tmp_path: Path, services: list[str], clock: str = "sim",
+                overrides: dict | None = None, service_configs: dict | None = None) -> Path:
+    """A stack file for ``services`` on fresh ports; per-service configs copied from configs/."""
+    base = yaml.safe_load((CONFIGS / "stack.yaml").read_text())
+    all_names = ["ALMemory", "DCM", "ALRobotPose", "ALMotion"]
+    ports = dict(zip(all_names, free_ports(len(all_names))))
+    stack = {
+        "namespace": "nao",
+        "clock": clock,
+        "host": "127.0.0.1",
+        "ports": {n: ports[n] for n in services},
+        "services": {},
+        "sim_participants": [n for n in base.get("sim_participants", []) if n in services],
+    }
+    for name in services:
+        entry = dict(base["services"][name])
+        cfg_name = entry.get("config")
+        if cfg_name:
+            cfg = yaml.safe_load((CONFIGS / cfg_name).read_text()) or {}
+            cfg.update((service_configs or {}).get(name, {}))
+            (tmp_path / cfg_name).write_text(yaml.safe_dump(cfg))
+        stack["services"][name] = entry
+    stack.update(overrides or {})
+    path = tmp_path / "stack.yaml"
+    path.write_text(yaml.safe_dump(stack))
+    return path
+
+
+@pytest.fixture
+def stack_factory(tmp_path):
+    def make(services, **kw):
+        return write_stack(tmp_path, services, **kw)
+    return make
+
+
+@pytest.fixture
+def almemory(tmp_path):
+    """ALMemory as a real process; yields (stack_path, client session)."""
+    from services.runtime.launcher import Supervisor
+    from shared_memory.client import Session
+    from services.runtime.config import StackConfig, load_model
+
+    path = write_stack(tmp_path, ["ALMemory"])
+    sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
+    sup.start(wait_timeout=30)
+    stack = load_model(path, StackConfig)
+    session = Session(stack.client_zenoh().open(), timeout=5.0)
+    try:
+        yield path, session, sup
+    finally:
+        session.close()
+        sup.stop()
+
+
+def cli(*args: str, stack: Path, timeout: float = 30.0):
+    import subprocess
+    return subprocess.run([sys.executable, "-m", "services.cli", "--stack", str(stack), *args],
+                          capture_output=True, text=True, timeout=timeout)

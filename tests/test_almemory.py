@@ -1,0 +1,147 @@
+"""ALMemory as a real process, used from the client over Zenoh on loopback."""
+import os
+import signal
+import threading
+import time
+
+import msgpack
+import pytest
+
+from shared_memory.codec import encode
+from shared_memory.errors import (
+    BadArgumentsError, BadPayloadError, KeyNotFoundError, UnknownMethodError, UnknownServiceError,
+)
+
+
+def wait_for(pred, timeout=5.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if pred():
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def test_naoqi_surface(almemory):
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    m.insertData("myKey", 0.1)
+    assert m.getData("myKey") == 0.1 and m.getType("myKey") == "float"
+    m.insertListData([["a/x", 1], ["a/y", "two"], ["b", [1, 2.5]]])
+    assert m.getListData(["a/x", "a/y", "b"]) == [1, "two", [1, 2.5]]
+    assert m.getDataList("a/") == ["a/x", "a/y"]
+    assert {"myKey", "a/x", "b"} <= set(m.getDataListName())
+    value, sec, usec = m.getTimestamp("myKey")
+    assert value == 0.1 and abs(sec + usec * 1e-6 - time.time()) < 60
+    m.removeData("b")
+    with pytest.raises(KeyNotFoundError, match="'b'"):
+        m.getData("b")
+    m.declareEvent("zEvent")
+    assert "zEvent" in m.getEventList()
+    for i in range(3):
+        m.raiseEvent("zEvent", i)
+    assert [v for v, _ in m.getEventHistory("zEvent")] == [0, 1, 2]
+    assert "ALMemory/KeyAdded" in m.getEventList()
+
+
+def test_events_and_data_subscriptions(almemory):
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    got, raw = [], []
+    sub = m.subscriber("touched")
+    sub.signal.connect(got.append)
+    m.subscribeToEvent("someData", lambda k, v, msg: raw.append((k, v)))
+    m.raiseEvent("touched", {"where": "head"})
+    m.insertData("someData", 7)
+    added = []
+    m.subscriber("ALMemory/KeyAdded").signal.connect(added.append)
+    m.insertData("brandNew", 1)
+    assert wait_for(lambda: got and raw and "brandNew" in added)
+    assert got == [{"where": "head"}] and raw == [("someData", 7)]
+    sub.unsubscribe()
+    m.raiseEvent("touched", 2)
+    time.sleep(0.2)
+    assert got == [{"where": "head"}]
+
+
+def test_wildcard_queries_and_puts(almemory):
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    m.insertListData([["Device/SubDeviceList/HeadYaw/Position/Sensor/Value", 0.1],
+                      ["Device/SubDeviceList/HeadPitch/Position/Sensor/Value", -0.2],
+                      ["Device/SubDeviceList/HeadYaw/Hardness/Actuator/Value", 1.0]])
+    replies = s.z.get("nao/ALMemory/data/Device/SubDeviceList/*/Position/Sensor/Value", timeout=3)
+    got = {str(r.ok.key_expr): msgpack.unpackb(r.ok.payload.to_bytes()) for r in replies}
+    assert got == {"nao/ALMemory/data/Device/SubDeviceList/HeadYaw/Position/Sensor/Value": 0.1,
+                   "nao/ALMemory/data/Device/SubDeviceList/HeadPitch/Position/Sensor/Value": -0.2}
+    s.z.put("nao/ALMemory/data/put/key", encode([1, 2]))
+    assert wait_for(lambda: "put/key" in m.getDataList("put/"))
+    assert m.getData("put/key") == [1, 2]
+
+
+def test_sensor_frame_is_ingested(almemory):
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    frame = {"cycle": 12, "time": 0.12, "values": {"Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value": 2.5}}
+    s.z.put("nao/DCM/sensors", encode(frame))
+    assert wait_for(lambda: "DCM/Cycle" in m.getDataList("DCM/"))
+    assert m.getData("Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value") == 2.5
+    assert m.getData("DCM/Cycle") == 12
+
+
+def test_bad_input_gets_clear_errors_and_nothing_is_lost(almemory):
+    _, s, sup = almemory
+    m = s.service("ALMemory")
+    m.insertData("keep", "me")
+    with pytest.raises(BadArgumentsError, match="key"):
+        m.getData(42)
+    with pytest.raises(BadArgumentsError, match="missing|required"):
+        m.insertData("only-key")
+    with pytest.raises(UnknownMethodError, match="getDta"):
+        m.getDta("keep")
+    with pytest.raises(BadArgumentsError, match=r"item 1 must be \[key, value\]"):
+        m.insertListData([["ok", 1], ["broken"]])
+    assert "ok" not in m.getDataList("ok")  # all-or-nothing
+    with pytest.raises(UnknownServiceError, match="NoSuchService"):
+        s.service("NoSuchService").getData("x")
+    # raw malformed and oversized payloads straight on the queryable
+    for payload, pattern in [(b"\xc1\xc1", "malformed"), (encode({"bogus": 1}), "request must be"),
+                             (encode({"args": "x"}), "'args' must be a list")]:
+        replies = list(s.z.get("nao/ALMemory/rpc/getData", payload=payload, timeout=3))
+        assert replies and replies[0].err is not None
+        err = msgpack.unpackb(replies[0].err.payload.to_bytes())
+        assert err["type"] == "BadPayloadError" and pattern in err["message"]
+    big = encode({"args": ["k", "x" * (5 * 1024 * 1024)]})
+    replies = list(s.z.get("nao/ALMemory/rpc/insertData", payload=big, timeout=5))
+    assert "exceeds the limit" in msgpack.unpackb(replies[0].err.payload.to_bytes())["message"]
+    # garbage on the fire-and-forget paths is reported in a key, never a crash
+    s.z.put("nao/ALMemory/insert", b"\xc1")
+    s.z.put("nao/DCM/sensors", encode({"no": "values"}))
+    assert wait_for(lambda: "ALMemory/LastError" in m.getDataList("LastError"))
+    assert m.getData("keep") == "me"
+    assert all(c.proc.poll() is None for c in sup.children.values())
+
+
+def test_persistence_across_restart(tmp_path, stack_factory):
+    from services.runtime.config import StackConfig, load_model
+    from services.runtime.launcher import Supervisor
+    from shared_memory.client import Session
+
+    db = tmp_path / "mem.msgpack"
+    path = stack_factory(["ALMemory"], service_configs={"ALMemory": {"persist_path": str(db)}})
+    stack = load_model(path, StackConfig)
+    for round_ in range(2):
+        sup = Supervisor(path, restart=False)
+        sup.start(wait_timeout=30)
+        s = Session(stack.client_zenoh().open())
+        try:
+            m = s.service("ALMemory")
+            if round_ == 0:
+                m.insertData("persisted", {"a": 1})
+                m.raiseEvent("evt", 1)
+            else:
+                assert m.getData("persisted") == {"a": 1}
+                assert "evt" in m.getEventList()
+        finally:
+            s.close()
+            sup.stop()

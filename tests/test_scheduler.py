@@ -1,0 +1,110 @@
+"""The scheduler against a fake clock: deadlines, overruns, skipping, statistics."""
+import pytest
+
+from services.runtime.clock import Clock, SimClock
+from services.runtime.scheduler import RingBuffer, Scheduler
+
+
+class FakeClock(Clock):
+    """Time moves only when someone sleeps or a step 'works' (advance)."""
+
+    def __init__(self, wake_latency: float = 0.0) -> None:
+        self.t = 0.0
+        self.wake_latency = wake_latency
+        self.once = 0.0  # extra latency for the next wake-up only
+        self.sleeps: list[float] = []
+
+    def now(self) -> float:
+        return self.t
+
+    def sleep_until(self, t: float) -> None:
+        self.sleeps.append(t)
+        if t > self.t:
+            self.t = t + self.wake_latency + self.once
+            self.once = 0.0
+
+    def advance(self, dt: float) -> None:
+        self.t += dt
+
+
+def test_absolute_deadlines_do_not_drift():
+    clock = FakeClock()
+    sched = Scheduler(0.01, clock, perf=clock.now)
+    sched.run(lambda k, t: clock.advance(0.004), max_cycles=100)
+    assert clock.sleeps[:3] == [0.0, pytest.approx(0.01), pytest.approx(0.02)]
+    assert clock.sleeps[99] == pytest.approx(0.99)  # no accumulated drift
+    assert sched.stats.count == 100 and sched.stats.overruns == 0
+    assert sched.stats.summary()["ExecP50Ms"] == pytest.approx(4.0)
+
+
+def test_overrun_skips_missed_slots_without_burst():
+    clock = FakeClock()
+    sched = Scheduler(0.01, clock, perf=clock.now)
+    starts = []
+
+    def step(k, t):
+        starts.append((k, round(t, 6)))
+        clock.advance(0.025 if k == 2 else 0.001)
+
+    sched.run(step, max_cycles=6)
+    # cycle 2 ran from 0.02 to 0.045: slots 3 and 4 are skipped, next start is slot 5 at 0.05
+    assert starts == [(0, 0.0), (1, 0.01), (2, 0.02), (5, 0.05), (6, 0.06), (7, 0.07)]
+    assert sched.stats.overruns == 1 and sched.stats.skipped == 2
+
+
+def test_late_wakeup_is_overrun_and_skipped():
+    clock = FakeClock()
+    sched = Scheduler(0.01, clock, perf=clock.now)
+    seen = []
+
+    def step(k, t):
+        seen.append(k)
+        if k == 1:
+            clock.once = 0.015  # the next wake-up comes 1.5 periods late
+
+    sched.run(step, max_cycles=4)
+    assert sched.stats.overruns == 1
+    assert 2 not in seen and seen[:2] == [0, 1]
+
+
+def test_jitter_is_measured():
+    clock = FakeClock(wake_latency=0.0003)
+    sched = Scheduler(0.02, clock, perf=clock.now)
+    sched.run(lambda k, t: None, max_cycles=10)
+    s = sched.stats.summary()
+    assert s["JitterP99Ms"] == pytest.approx(0.3, abs=1e-6) and s["Count"] == 10
+
+
+@pytest.mark.parametrize("bad", [0, -1, float("nan"), float("inf")])
+def test_bad_period(bad):
+    with pytest.raises(ValueError, match="period"):
+        Scheduler(bad, FakeClock())
+
+
+def test_ring_buffer_keeps_last():
+    rb = RingBuffer(3)
+    for i in range(5):
+        rb.add(i)
+    assert sorted(rb.values().tolist()) == [2, 3, 4]
+
+
+def test_sim_clock_steps_every_other_tick_and_acks_all():
+    acks = []
+    clock = SimClock(acks.append, timeout=1.0)
+    sched = Scheduler(0.02, clock)
+    ran = []
+    import threading
+
+    th = threading.Thread(target=sched.run, args=(lambda k, t: ran.append(round(t, 3)),),
+                          kwargs={"max_cycles": 3})
+    th.start()
+    for n in range(6):
+        clock.on_tick(n, n * 0.01)
+        # the DCM waits for the ack of tick n before sending n + 1
+        for _ in range(200):
+            if acks and acks[-1] >= n or (n == 4 and len(ran) == 3):
+                break
+            threading.Event().wait(0.005)
+    th.join(2)
+    assert ran == [0.0, 0.02, 0.04]
+    assert acks[:4] == [0, 1, 2, 3]
