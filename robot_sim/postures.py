@@ -1,0 +1,69 @@
+"""Named postures: joint angles (left side given, right mirrored) and a torso attitude."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import yaml
+
+from shared_memory.keys import BODY_JOINTS
+
+PATH = Path(__file__).resolve().parent / "data" / "postures.yaml"
+#: joints whose angle changes sign between the left and right side
+_MIRROR_SIGN = ("ShoulderRoll", "ElbowYaw", "ElbowRoll", "WristYaw", "HipRoll", "AnkleRoll")
+
+
+@dataclass(frozen=True)
+class Posture:
+    name: str
+    family: str
+    torso_roll: float
+    torso_pitch: float
+    angles: dict[str, float]  # all 26 body joints but the hands
+
+
+def mirror(left: dict[str, float]) -> dict[str, float]:
+    """Complete a left-side joint map with its right-side mirror (and zeros elsewhere)."""
+    out = {j: 0.0 for j in BODY_JOINTS if j not in ("LHand", "RHand")}
+    for name, v in left.items():
+        if name not in out:
+            raise ValueError(f"unknown joint {name!r} in a posture")
+        out[name] = float(v)
+        if name.startswith("L"):
+            r = "R" + name[1:]
+            sign = -1.0 if name.endswith(_MIRROR_SIGN) else 1.0
+            if r not in left:
+                out[r] = sign * float(v)
+    return out
+
+
+def swap_sides(angles: dict[str, float]) -> dict[str, float]:
+    """The left-right mirror image of a full joint map."""
+    out = {}
+    for name, v in angles.items():
+        other = {"L": "R", "R": "L"}.get(name[0], "") + name[1:] if name[0] in "LR" else name
+        sign = -1.0 if name.endswith(_MIRROR_SIGN) else 1.0
+        out[other] = sign * v
+    return out
+
+
+@lru_cache(maxsize=1)
+def postures() -> dict[str, Posture]:
+    raw = yaml.safe_load(PATH.read_text())["postures"]
+    out: dict[str, Posture] = {}
+    for name, p in raw.items():
+        if "mirror_of" in p:
+            src = raw[p["mirror_of"]]
+            out[name] = Posture(name, p["family"], -float(src["torso"][0]), float(src["torso"][1]),
+                                swap_sides(mirror(src["joints"])))
+        else:
+            out[name] = Posture(name, p["family"], float(p["torso"][0]), float(p["torso"][1]), mirror(p["joints"]))
+    return out
+
+
+def get(name: str) -> Posture:
+    ps = postures()
+    if name not in ps:
+        raise ValueError(f"unknown posture {name!r}; known: {', '.join(ps)}")
+    return ps[name]
