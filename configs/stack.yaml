@@ -10,4 +10,5 @@ ports:
   ALMotion: 7450
 services:
   ALMemory: {module: services.almemory, config: almemory.yaml}
+  DCM: {module: services.dcm, config: dcm.yaml}
 sim_participants: []

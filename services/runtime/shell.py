@@ -74,6 +74,10 @@ class Service:
     def step(self, cycle: int, t: float) -> None:
         pass
 
+    def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
+        """A service that owns time (the DCM) returns its own clock; others get the default."""
+        return None
+
     def on_stats(self, stats: CycleStats) -> None:
         """Publish cycle statistics as ALMemory keys ``<Service>/CycleStats/<field>``."""
         if self.ctx is not None:
@@ -120,7 +124,7 @@ class Shell:
             svc.start(Context(self.z, self.keys, svc.name))
         cfg = svc.config
         if cfg.period_ms is not None:
-            self.clock = self._make_clock()
+            self.clock = svc.make_clock(self.z, self.keys) or self._make_clock()
             self.scheduler = Scheduler(cfg.period_ms / 1000.0, self.clock)
         if svc.wants_frames or isinstance(self.clock, SimClock):
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))

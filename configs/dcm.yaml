@@ -1,0 +1,11 @@
+# DCM: the 10 ms device bridge.
+period_ms: 10
+backend: mujoco          # mujoco (simulated NAO) | mock (mirrors commands)
+backend_params:
+  posture: Crouch        # where the simulated robot starts, at rest (a NAO at rest crouches)
+  stiffness: 0.0         # stiffness after start-up; ALMotion.wakeUp raises it
+  seed: 0
+  encoder_noise: 0.0     # rad, standard deviation
+ack_timeout_s: 5.0
+wait_participants_s: 60
+publish_truth: false

@@ -1,0 +1,4 @@
+"""DCM service: the 10 ms device bridge."""
+from .service import DCM, DCMConfig
+
+__all__ = ["DCM", "DCMConfig"]

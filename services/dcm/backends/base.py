@@ -1,0 +1,49 @@
+"""The DCM backend seam, after ros2_control's hardware interface.
+
+configure(params) -> activate() -> [read() / write(positions, stiffness) / step(dt)]* -> deactivate()
+
+``read`` returns every sensor under its NAOqi key; ``write`` takes joint targets and
+stiffness by joint name. A backend that owns time (a simulator) advances in ``step``.
+"""
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import Any
+
+
+class BackendError(RuntimeError):
+    """The robot (or what stands in for it) failed: socket gone, simulator error, end of log."""
+
+
+class Backend(ABC):
+    #: True when the backend is the clock (simulation, replay): the DCM steps it
+    owns_time: bool = False
+
+    @abstractmethod
+    def configure(self, params: dict[str, Any]) -> None:
+        """Validate parameters and prepare; raise ValueError naming a bad parameter."""
+
+    @abstractmethod
+    def activate(self) -> None:
+        """Connect / start; after this read() and write() work."""
+
+    @abstractmethod
+    def read(self) -> dict[str, Any]:
+        """The latest sensor values under NAOqi keys."""
+
+    @abstractmethod
+    def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
+        """Send joint targets [rad] and stiffness [0..1] by joint name."""
+
+    def step(self, dt: float) -> None:
+        """Advance the backend's own time (simulators); real robots ignore it."""
+
+    def deactivate(self) -> None:
+        """Disconnect; the backend may be activated again."""
+
+    # optional hooks for fault injection and scenarios
+    def inject(self, kind: str, params: dict[str, Any]) -> None:
+        raise ValueError(f"backend {type(self).__name__} does not support fault {kind!r}")
+
+    def ground_truth(self) -> dict[str, Any] | None:
+        return None

@@ -1,0 +1,73 @@
+"""``mujoco``: the simulated NAO of robot_sim, in the posture and scenario of the config."""
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .base import Backend, BackendError
+
+
+class MujocoParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    posture: str = "Crouch"
+    stiffness: float = Field(default=0.0, ge=0.0, le=1.0)
+    seed: int = 0
+    encoder_noise: float = Field(default=0.0, ge=0.0, le=0.1)
+    fsr_noise: float = Field(default=0.0, ge=0.0, le=1.0)
+    settle_s: float = Field(default=1.0, ge=0.0, le=10.0)
+
+
+class MujocoBackend(Backend):
+    owns_time = True
+
+    def configure(self, params: dict[str, Any]) -> None:
+        try:
+            self.params = MujocoParams.model_validate(params)
+        except ValidationError as exc:
+            raise ValueError(f"mujoco backend: {exc.errors()[0]['loc']}: {exc.errors()[0]['msg']}") from None
+        from robot_sim.postures import get
+        get(self.params.posture)  # fails now, with the list, on an unknown posture
+        self.sim = None
+
+    def activate(self) -> None:
+        from robot_sim.sim import NaoSim
+        p = self.params
+        self.sim = NaoSim(seed=p.seed, encoder_noise=p.encoder_noise, fsr_noise=p.fsr_noise)
+        # settle holding the posture, then leave the stiffness the config asks for
+        self.sim.set_posture(p.posture, settle=p.settle_s, stiffness=1.0)
+        self.sim.set_stiffness(p.stiffness)
+
+    def read(self) -> dict[str, Any]:
+        try:
+            return self.sim.read_sensors()
+        except Exception as exc:  # a MuJoCo error is the robot failing
+            raise BackendError(f"simulator read failed: {exc}") from exc
+
+    def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
+        self.sim.set_targets(positions)
+        self.sim.set_stiffness(stiffness)
+
+    def step(self, dt: float) -> None:
+        try:
+            self.sim.step(dt)
+        except Exception as exc:
+            raise BackendError(f"simulator step failed: {exc}") from exc
+        if not all(abs(x) < 1e3 for x in self.sim.d.qpos[:3]):
+            raise BackendError("simulator diverged (torso position not finite)")
+
+    def inject(self, kind: str, params: dict[str, Any]) -> None:
+        s = self.sim
+        if kind == "push":
+            s.push(float(params["direction"]), float(params["impulse"]), float(params.get("duration", 0.05)))
+        elif kind == "encoder":
+            s.add_encoder_fault(str(params["joint"]), str(params.get("mode", "drift")), float(params["amount"]))
+        elif kind == "hold":
+            s.hold(bool(params.get("on", True)), float(params.get("lift", 0.0)))
+        elif kind == "posture":
+            s.set_posture(str(params["name"]), settle=float(params.get("settle", 1.0)))
+        else:
+            raise ValueError(f"mujoco backend: unknown fault or scenario {kind!r} (push, encoder, hold, posture)")
+
+    def ground_truth(self) -> dict[str, Any]:
+        return self.sim.ground_truth()

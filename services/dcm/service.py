@@ -1,0 +1,347 @@
+"""DCM: the only process that touches the robot.
+
+Every 10 ms: read the backend, publish one sensor frame on ``<ns>/DCM/sensors``, compute each
+actuator's value from its timed commands, write them to the backend, and (for a simulator)
+step it. Under the sim clock the DCM owns time: it moves to the next tick only when the
+participating services have acknowledged the last one.
+"""
+from __future__ import annotations
+
+import logging
+import time
+from typing import Any, Literal
+
+import zenoh
+from pydantic import Field
+
+from shared_memory import keys as K
+from shared_memory.codec import CodecError, decode, encode
+from shared_memory.errors import BadArgumentsError
+from shared_memory.zconf import Keys
+
+from ..runtime.clock import Clock
+from ..runtime.config import ServiceConfig
+from ..runtime.lockstep import LockstepClock
+from ..runtime.rpc import rpc
+from ..runtime.shell import Context, Service
+from . import backends
+from .commands import CommandError, Timeline, parse_commands
+
+log = logging.getLogger("zenoqi.dcm")
+PREFIX = K.DEV + "/"
+STATUS = "DCM/Status"
+ERROR_EVENT = "DCM/BackendError"
+
+
+class DCMConfig(ServiceConfig):
+    period_ms: float | None = Field(default=10.0, gt=0, le=1000)
+    backend: Literal["mujoco", "mock"] = "mujoco"
+    backend_params: dict[str, Any] = Field(default_factory=dict)
+    #: seconds to wait for the sim participants' acks before going on (and counting it)
+    ack_timeout_s: float = Field(default=5.0, gt=0)
+    #: seconds to wait at start for the sim participants to come up
+    wait_participants_s: float = Field(default=60.0, ge=0)
+    #: publish the simulator's ground truth on <ns>/sim/truth (evaluation only)
+    publish_truth: bool = False
+
+
+def joint_limits() -> dict[str, tuple[float, float]]:
+    from robot_sim.model import joint_map
+    limits = {n: (j.lower, j.upper) for n, j in joint_map().items()}
+    limits["LHand"] = limits["RHand"] = (0.0, 1.0)
+    return limits
+
+
+class DCM(Service):
+    name = "DCM"
+    config_model = DCMConfig
+    default_config = "dcm.yaml"
+
+    def __init__(self, config: DCMConfig, stack) -> None:
+        super().__init__(config, stack)
+        self.backend = backends.create(config.backend)
+        self.backend.configure(dict(config.backend_params))
+        self.limits = joint_limits()
+        self.timelines: dict[str, Timeline] = {}
+        self.aliases: dict[str, list[str]] = {}
+        self.status = "starting"
+        self.clamped = 0
+        self.faults: dict[str, Any] = {}
+        self._t0_wall = time.monotonic()
+        self._now_ms = 0.0
+        self._lockstep: LockstepClock | None = None
+        self._decl: list = []
+        self.last_frame: dict[str, Any] = {}
+
+    # -- time ----------------------------------------------------------------------------
+    def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
+        if self.stack.clock != "sim":
+            return None
+        self._lockstep = LockstepClock(self.stack.sim_participants, self.config.ack_timeout_s)
+        return self._lockstep
+
+    # -- lifecycle -----------------------------------------------------------------------
+    def start(self, ctx: Context) -> None:
+        super().start(ctx)
+        self.backend.activate()
+        first = self.backend.read()
+        for j in K.MOTOR_JOINTS:
+            self.timelines[K.joint_position_actuator(j)] = Timeline(float(first.get(K.joint_position_sensor(j), 0.0)))
+            self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(first.get(K.joint_hardness_actuator(j), 0.0)))
+        z, k = ctx.z, ctx.keys
+        self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
+        if self._lockstep is not None:
+            self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
+            self._wait_participants()
+        self._set_status("ok")
+
+    def _wait_participants(self) -> None:
+        names = set(self.stack.sim_participants)
+        deadline = time.monotonic() + self.config.wait_participants_s
+        while names and time.monotonic() < deadline:
+            for r in self.ctx.z.liveliness().get(self.ctx.keys.alive_all(), timeout=1.0):
+                if r.ok is not None:
+                    names.discard(str(r.ok.key_expr).rsplit("/", 1)[-1])
+            if names:
+                time.sleep(0.05)
+        if names:
+            log.warning("sim participants not alive after %.0f s: %s", self.config.wait_participants_s, sorted(names))
+
+    def stop(self) -> None:
+        for d in self._decl:
+            try:
+                d.undeclare()
+            except Exception:
+                pass
+        try:
+            self.backend.deactivate()
+        except Exception as exc:
+            log.error("backend deactivate failed: %s", exc)
+
+    def _set_status(self, status: str) -> None:
+        if status == self.status:
+            return
+        self.status = status
+        if self.ctx is not None:
+            self.ctx.memory_insert({STATUS: status})
+            if status != "ok":
+                self.ctx.raise_event(ERROR_EVENT, status)
+
+    # -- commands ------------------------------------------------------------------------
+    def _on_ack(self, sample: zenoh.Sample) -> None:
+        try:
+            cycle = int(decode(sample.payload.to_bytes()))
+        except (CodecError, TypeError, ValueError):
+            return
+        self._lockstep.on_ack(str(sample.key_expr).rsplit("/", 1)[-1], cycle)
+
+    def _on_actuators(self, sample: zenoh.Sample) -> None:
+        """Fire-and-forget commands: one ``set`` command or a list of them."""
+        try:
+            cmds = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
+            if isinstance(cmds, list) and cmds and isinstance(cmds[0], str):
+                cmds = [cmds]
+            if not isinstance(cmds, list):
+                raise CommandError("actuator payload must be a set command or a list of them")
+            for c in cmds:
+                self.set(c)
+        except Exception as exc:
+            msg = f"actuator command rejected: {exc}"
+            log.warning(msg)
+            if self.ctx:
+                self.ctx.memory_insert({"DCM/LastError": msg})
+
+    def _resolve(self, name: Any) -> str:
+        if not isinstance(name, str):
+            raise CommandError(f"actuator name must be a string, got {type(name).__name__}")
+        key = name if name.startswith(PREFIX) else PREFIX + name
+        if key not in self.timelines:
+            raise CommandError(f"unknown actuator {name!r} (e.g. 'HeadYaw/Position/Actuator/Value')")
+        return key
+
+    def _clamp(self, key: str, cmds: list[tuple[float, float]]) -> tuple[list[tuple[float, float]], list[str]]:
+        joint = key[len(PREFIX):].split("/", 1)[0]
+        lo, hi = (0.0, 1.0) if "/Hardness/" in key else self.limits[joint]
+        out, notes = [], []
+        for t, v in cmds:
+            c = min(max(v, lo), hi)
+            if c != v:
+                notes.append(f"{key[len(PREFIX):]}: {v:.4g} clamped to {c:.4g}")
+            out.append((t, c))
+        return out, notes
+
+    def _apply(self, key: str, update: str, cmds: list[tuple[float, float]]) -> list[str]:
+        cmds, notes = self._clamp(key, cmds)
+        self.timelines[key].add(update, cmds, self._now_ms)
+        if notes:
+            self.clamped += len(notes)
+            log.info("; ".join(notes))
+        return notes
+
+    @rpc
+    def set(self, command: list[Any]) -> list[str]:
+        """NAOqi DCM.set: ``[key or alias, update type, [[value, time], ...]]``.
+
+        Returns notes on values clamped to the joint limits (empty when none).
+        """
+        if not isinstance(command, list) or len(command) != 3:
+            raise CommandError(f"set takes [name, updateType, [[value, time], ...]], got {command!r:.80}")
+        name, update, raw = command
+        if isinstance(name, str) and name in self.aliases:
+            notes = []
+            cmds = parse_commands(raw, name)
+            for key in self.aliases[name]:
+                notes += self._apply(key, update, cmds)
+            return notes
+        key = self._resolve(name)
+        return self._apply(key, update, parse_commands(raw, key))
+
+    @rpc
+    def createAlias(self, alias: list[Any]) -> list[Any]:
+        """``[aliasName, [actuator keys]]``: one name for several actuators, in that order."""
+        if not isinstance(alias, list) or len(alias) != 2 or not isinstance(alias[0], str) or not isinstance(alias[1], list):
+            raise CommandError("createAlias takes [aliasName, [actuator key, ...]]")
+        keys = [self._resolve(n) for n in alias[1]]
+        self.aliases[alias[0]] = keys
+        return [alias[0], keys]
+
+    @rpc
+    def setAlias(self, command: list[Any]) -> list[str]:
+        """NAOqi's two forms:
+
+        - time-mixed: ``[alias, update, "time-mixed", [[[v, t], ...] per actuator]]``
+        - time-separate: ``[alias, update, "time-separate", importance, [t, ...], [[v per time] per actuator]]``
+        """
+        if not isinstance(command, list) or len(command) < 4:
+            raise CommandError("setAlias takes [alias, updateType, 'time-mixed' | 'time-separate', ...]")
+        alias, update, form = command[0], command[1], command[2]
+        if alias not in self.aliases:
+            raise CommandError(f"unknown alias {alias!r}; create it with createAlias")
+        keys = self.aliases[alias]
+        if form == "time-mixed":
+            per = command[3]
+            if not isinstance(per, list) or len(per) != len(keys):
+                raise CommandError(f"time-mixed: {len(keys)} command lists expected, one per actuator of {alias!r}")
+            parsed = [parse_commands(c, k) for k, c in zip(keys, per)]
+        elif form == "time-separate":
+            if len(command) != 6:
+                raise CommandError("time-separate takes [alias, update, 'time-separate', importance, times, values]")
+            times, values = command[4], command[5]
+            if not isinstance(times, list) or not isinstance(values, list) or len(values) != len(keys):
+                raise CommandError(f"time-separate: a list of times and {len(keys)} value lists expected")
+            parsed = []
+            for k, vs in zip(keys, values):
+                if not isinstance(vs, list) or len(vs) != len(times):
+                    raise CommandError(f"time-separate: {k} needs {len(times)} values, one per time")
+                parsed.append(parse_commands([[v, t] for v, t in zip(vs, times)], k))
+        else:
+            raise CommandError(f"unknown setAlias form {form!r}: 'time-mixed' or 'time-separate'")
+        notes: list[str] = []
+        for k, cmds in zip(keys, parsed):  # all parsed before any is applied
+            notes += self._apply(k, update, cmds)
+        return notes
+
+    @rpc
+    def getTime(self, offset: int = 0) -> int:
+        """DCM time in ms, plus ``offset`` ms (to time a command in the future)."""
+        return int(round(self._now_ms)) + offset
+
+    @rpc
+    def getPrefix(self) -> str:
+        return PREFIX
+
+    @rpc
+    def getStatus(self) -> dict[str, Any]:
+        return {"status": self.status, "backend": self.config.backend, "clamped": self.clamped,
+                "faults": sorted(self.faults), "time_ms": self.getTime()}
+
+    @rpc
+    def injectFault(self, kind: str, params: dict[str, Any] | None = None) -> None:
+        """Faults and scenario events for tests and benchmarks.
+
+        DCM-level: ``fsr_dropout`` {foot, point?}, ``inertial_spike`` {sensor, value, cycles},
+        ``drop_frames`` {count}, ``late_frame`` {ms}, ``clear``; anything else goes to the
+        backend (mujoco: ``push`` {direction, impulse}, ``encoder`` {joint, mode, amount},
+        ``hold`` {on}, ``posture`` {name}).
+        """
+        params = params or {}
+        if kind == "clear":
+            self.faults.clear()
+        elif kind == "fsr_dropout":
+            foot = params.get("foot")
+            if foot not in K.FEET:
+                raise BadArgumentsError(f"fsr_dropout: foot must be one of {K.FEET}, got {foot!r}")
+            pts = [params["point"]] if "point" in params else list(K.FSR_POINTS)
+            for p in pts:
+                if p not in K.FSR_POINTS:
+                    raise BadArgumentsError(f"fsr_dropout: unknown point {p!r}")
+            self.faults[f"fsr_dropout:{foot}"] = pts
+        elif kind == "inertial_spike":
+            if params.get("sensor") not in K.INERTIAL:
+                raise BadArgumentsError(f"inertial_spike: sensor must be one of {K.INERTIAL}")
+            self.faults["inertial_spike"] = [params["sensor"], float(params.get("value", 10.0)), int(params.get("cycles", 1))]
+        elif kind == "drop_frames":
+            self.faults["drop_frames"] = int(params.get("count", 1))
+        elif kind == "late_frame":
+            ms = float(params.get("ms", 5.0))
+            if not 0 <= ms <= 1000:
+                raise BadArgumentsError("late_frame: ms must be in [0, 1000]")
+            self.faults["late_frame"] = ms
+        else:
+            self.backend.inject(kind, params)
+
+    # -- the cycle -----------------------------------------------------------------------
+    def _faulted(self, values: dict[str, Any]) -> bool:
+        """Apply DCM-level faults to a frame; False when the frame is to be dropped."""
+        for name, pts in list(self.faults.items()):
+            if name.startswith("fsr_dropout:"):
+                foot = name.split(":", 1)[1]
+                for p in pts:
+                    values[K.fsr(foot, p)] = 0.0
+                values[K.fsr_total(foot)] = sum(values.get(K.fsr(foot, p), 0.0) for p in K.FSR_POINTS)
+        spike = self.faults.get("inertial_spike")
+        if spike:
+            values[K.inertial(spike[0])] = values.get(K.inertial(spike[0]), 0.0) + spike[1]
+            spike[2] -= 1
+            if spike[2] <= 0:
+                del self.faults["inertial_spike"]
+        if "late_frame" in self.faults:
+            time.sleep(self.faults.pop("late_frame") / 1000.0)
+        if self.faults.get("drop_frames", 0) > 0:
+            self.faults["drop_frames"] -= 1
+            return False
+        return True
+
+    def step(self, cycle: int, t: float) -> None:
+        if self.status.startswith("error"):
+            return
+        now_ms = t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0
+        self._now_ms = now_ms
+        try:
+            values = self.backend.read()
+            publish = self._faulted(values)
+            if publish:
+                frame = {"cycle": cycle, "time": now_ms / 1000.0, "values": values}
+                self.ctx.z.put(self.ctx.keys.sensors(), encode(frame))
+                self.last_frame = values
+            if self.config.publish_truth:
+                gt = self.backend.ground_truth()
+                if gt is not None:
+                    self.ctx.z.put(f"{self.ctx.keys.ns}/sim/truth", encode({"cycle": cycle, **gt}))
+            if self._lockstep is not None:
+                self._lockstep.published(cycle if publish else self._lockstep.expected)
+            pos, stiff = {}, {}
+            for j in K.MOTOR_JOINTS:
+                pos[j] = self.timelines[K.joint_position_actuator(j)].advance(now_ms)
+                stiff[j] = self.timelines[K.joint_hardness_actuator(j)].advance(now_ms)
+            self.backend.write(pos, stiff)
+            if self.backend.owns_time:
+                self.backend.step(self.config.period_ms / 1000.0)
+        except Exception as exc:
+            log.exception("backend failed")
+            self._set_status(f"error: {exc}")
+
+    def on_stats(self, stats) -> None:
+        super().on_stats(stats)
+        if self._lockstep is not None:
+            self.ctx.memory_insert({"DCM/LockstepTimeouts": self._lockstep.timeouts})

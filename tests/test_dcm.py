@@ -1,0 +1,140 @@
+"""DCM: backends, aliases, faults, and DCM + ALMemory as processes moving a simulated joint."""
+import time
+
+import pytest
+
+from services.dcm.backends import create
+from services.dcm.service import DCM, DCMConfig
+from services.runtime.config import StackConfig, load_model
+from services.runtime.launcher import Supervisor
+from shared_memory import keys as K
+from shared_memory.client import Session
+from shared_memory.errors import BadArgumentsError
+
+
+def offline_dcm(backend="mock"):
+    """A DCM object with no Zenoh: its pure command path."""
+    return DCM(DCMConfig(backend=backend), StackConfig())
+
+
+def prime(dcm):
+    from shared_memory import keys as K
+    from services.dcm.commands import Timeline
+    for j in K.MOTOR_JOINTS:
+        dcm.timelines[K.joint_position_actuator(j)] = Timeline(0.0)
+        dcm.timelines[K.joint_hardness_actuator(j)] = Timeline(0.0)
+
+
+def test_mock_backend_mirrors_commands():
+    b = create("mock")
+    b.configure({})
+    b.activate()
+    b.write({"HeadYaw": 0.3, "LHipYawPitch": -0.2}, {"HeadYaw": 1.0})
+    r = b.read()
+    assert r[K.joint_position_sensor("HeadYaw")] == 0.3
+    assert r[K.joint_position_sensor("RHipYawPitch")] == -0.2
+    assert r[K.joint_hardness_actuator("HeadYaw")] == 1.0
+
+
+def test_unknown_backend_and_params():
+    with pytest.raises(ValueError, match="unknown DCM backend 'nao5'"):
+        create("nao5")
+    b = create("mujoco")
+    with pytest.raises(ValueError, match="posture"):
+        b.configure({"posture": "Handstand"})
+    with pytest.raises(ValueError, match="seeed"):
+        b.configure({"seeed": 1})
+
+
+def test_set_clamps_and_rejects():
+    dcm = offline_dcm()
+    prime(dcm)
+    notes = dcm.set(["HeadPitch/Position/Actuator/Value", "ClearAll", [[2.0, 100]]])
+    assert notes and "clamped to 0.5149" in notes[0]
+    assert dcm.timelines[K.joint_position_actuator("HeadPitch")].pending == [(100.0, 0.514872)]
+    from services.dcm.commands import CommandError
+    with pytest.raises(CommandError, match="unknown actuator 'Nose"):
+        dcm.set(["Nose/Position/Actuator/Value", "ClearAll", [[0.0, 0]]])
+    with pytest.raises(CommandError, match="update type"):
+        dcm.set(["HeadYaw/Position/Actuator/Value", "Replace", [[0.0, 0]]])
+
+
+def test_alias_forms():
+    dcm = offline_dcm()
+    prime(dcm)
+    dcm.createAlias(["head", ["HeadYaw/Position/Actuator/Value", "HeadPitch/Position/Actuator/Value"]])
+    dcm.setAlias(["head", "ClearAll", "time-separate", 0, [100, 200], [[0.1, 0.2], [0.3, 0.4]]])
+    assert dcm.timelines[K.joint_position_actuator("HeadPitch")].pending == [(100.0, 0.3), (200.0, 0.4)]
+    dcm.setAlias(["head", "ClearAll", "time-mixed", [[[0.5, 50]], [[-0.5, 60], [-0.6, 70]]]])
+    assert dcm.timelines[K.joint_position_actuator("HeadYaw")].pending == [(50.0, 0.5)]
+    assert len(dcm.timelines[K.joint_position_actuator("HeadPitch")].pending) == 2
+    from services.dcm.commands import CommandError
+    with pytest.raises(CommandError, match="2 values"):
+        dcm.setAlias(["head", "ClearAll", "time-separate", 0, [1, 2], [[0.1], [0.2, 0.3]]])
+    assert dcm.timelines[K.joint_position_actuator("HeadPitch")].pending[0] == (60.0, -0.5)  # untouched
+
+
+def test_dcm_level_faults():
+    dcm = offline_dcm()
+    dcm.injectFault("fsr_dropout", {"foot": "LFoot"})
+    dcm.injectFault("drop_frames", {"count": 1})
+    v = {K.fsr("LFoot", p): 1.0 for p in K.FSR_POINTS}
+    assert dcm._faulted(v) is False and v[K.fsr_total("LFoot")] == 0.0
+    assert dcm._faulted(dict(v)) is True
+    with pytest.raises(BadArgumentsError, match="foot"):
+        dcm.injectFault("fsr_dropout", {"foot": "Tail"})
+
+
+@pytest.fixture
+def stack(tmp_path, stack_factory):
+    path = stack_factory(["ALMemory", "DCM"], clock="sim")
+    sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
+    sup.start(wait_timeout=60)
+    s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=10)
+    try:
+        yield s, sup
+    finally:
+        s.close()
+        sup.stop()
+
+
+def wait_value(mem, key, pred, timeout=20.0):
+    end = time.monotonic() + timeout
+    v = None
+    while time.monotonic() < end:
+        try:
+            v = mem.getData(key)
+            if pred(v):
+                return v
+        except Exception:
+            pass
+        time.sleep(0.05)
+    raise AssertionError(f"{key} never satisfied the condition (last {v!r})")
+
+
+def test_set_moves_simulated_joint_seen_through_almemory(stack):
+    s, _ = stack
+    dcm, mem = s.service("DCM"), s.service("ALMemory")
+    key = K.joint_position_sensor("HeadYaw")
+    wait_value(mem, key, lambda v: v is not None)
+    t = dcm.getTime()
+    dcm.set(["HeadYaw/Hardness/Actuator/Value", "ClearAll", [[1.0, t]]])
+    dcm.set(["HeadYaw/Position/Actuator/Value", "ClearAll", [[0.8, t + 1000]]])
+    mid = wait_value(mem, key, lambda v: 0.2 < v < 0.6)  # passes through the interpolation
+    final = wait_value(mem, key, lambda v: abs(v - 0.8) < 0.04)  # P servo: small steady error
+    assert mid < final
+    assert dcm.getTime() > t + 1000
+    assert mem.getData("DCM/Status") == "ok"
+    assert mem.getData("DCM/CycleStats/Count") > 50
+
+
+def test_bad_actuator_payload_keeps_dcm_up(stack):
+    s, sup = stack
+    s.z.put("nao/DCM/actuators", b"\xc1garbage")
+    from shared_memory.codec import encode
+    s.z.put("nao/DCM/actuators", encode(["Nose/Position/Actuator/Value", "ClearAll", [[0, 0]]]))
+    mem = s.service("ALMemory")
+    v = wait_value(mem, "DCM/LastError", lambda v: "Nose" in v)
+    assert "unknown actuator" in v
+    assert s.service("DCM").getStatus()["status"] == "ok"
+    assert all(c.proc.poll() is None for c in sup.children.values())
