@@ -343,5 +343,7 @@ class DCM(Service):
 
     def on_stats(self, stats) -> None:
         super().on_stats(stats)
+        extra: dict[str, Any] = {STATUS: self.status, "DCM/Clamped": self.clamped}
         if self._lockstep is not None:
-            self.ctx.memory_insert({"DCM/LockstepTimeouts": self._lockstep.timeouts})
+            extra["DCM/LockstepTimeouts"] = self._lockstep.timeouts
+        self.ctx.memory_insert(extra)
