@@ -1,0 +1,124 @@
+"""Offscreen pictures of the simulated NAO: PNG of a state, GIF of a run, optional overlays.
+
+Uses MuJoCo's renderer; on a machine without a GPU it runs on OSMesa (``MUJOCO_GL=osmesa``,
+set by the package unless the caller chose a backend). Overlays: the support polygon of the soles in
+contact (green) and the ground projection of the true CoM (red).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from PIL import Image
+
+from .sim import NaoSim
+
+
+def convex_hull(points: np.ndarray) -> np.ndarray:
+    """2-D convex hull (Andrew's monotone chain), counter-clockwise, no repeated point."""
+    pts = sorted(map(tuple, np.asarray(points, float)))
+    if len(pts) <= 2:
+        return np.array(pts)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def sole_polygon(sim: NaoSim, min_force: float = 1.0) -> np.ndarray:
+    """Ground-truth support polygon: hull of the sole-box corners of the feet touching the floor."""
+    contacts = sim.floor_contacts()
+    corners = []
+    for foot, body in (("LSole", "LAnkleRoll"), ("RSole", "RAnkleRoll")):
+        if contacts.get(body, 0.0) < min_force:
+            continue
+        g = sim.m.geom(foot).id
+        pos, R, half = sim.d.geom_xpos[g], sim.d.geom_xmat[g].reshape(3, 3), sim.m.geom_size[g]
+        for sx in (-1, 1):
+            for sy in (-1, 1):
+                corners.append((pos + R @ (half * [sx, sy, -1]))[:2])
+    return convex_hull(np.array(corners)) if corners else np.zeros((0, 2))
+
+
+class Renderer:
+    """A reusable offscreen renderer with a camera that follows the robot."""
+
+    def __init__(self, sim: NaoSim, width: int = 640, height: int = 480, azimuth: float = 135.0,
+                 elevation: float = -20.0, distance: float = 1.3) -> None:
+        self.sim = sim
+        self.r = mujoco.Renderer(sim.m, height, width)
+        self.cam = mujoco.MjvCamera()
+        self.cam.azimuth, self.cam.elevation, self.cam.distance = azimuth, elevation, distance
+
+    def _add(self, scene, type_, size, pos, rgba, mat=np.eye(3)) -> None:
+        if scene.ngeom >= scene.maxgeom:
+            return
+        mujoco.mjv_initGeom(scene.geoms[scene.ngeom], type_, np.asarray(size, float), np.asarray(pos, float),
+                            np.asarray(mat, float).flatten(), np.asarray(rgba, np.float32))
+        scene.ngeom += 1
+
+    def _line(self, scene, a, b, rgba, width=0.006) -> None:
+        if scene.ngeom >= scene.maxgeom:
+            return
+        g = scene.geoms[scene.ngeom]
+        mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).flatten(),
+                            np.asarray(rgba, np.float32))
+        mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, width, np.asarray(a, float), np.asarray(b, float))
+        scene.ngeom += 1
+
+    def render(self, overlays: bool = True, polygon: np.ndarray | None = None) -> np.ndarray:
+        d = self.sim.d
+        self.cam.lookat[:] = [d.qpos[0], d.qpos[1], 0.2]
+        self.r.update_scene(d, self.cam)
+        if overlays:
+            scene = self.r.scene
+            poly = sole_polygon(self.sim) if polygon is None else polygon
+            z = 0.003
+            for i in range(len(poly)):
+                a, b = poly[i], poly[(i + 1) % len(poly)]
+                self._line(scene, [a[0], a[1], z], [b[0], b[1], z], [0.1, 0.9, 0.2, 1])
+            com = self.sim.com()
+            self._add(scene, mujoco.mjtGeom.mjGEOM_SPHERE, [0.012, 0, 0], [com[0], com[1], z], [0.9, 0.1, 0.1, 1])
+            self._line(scene, com, [com[0], com[1], z], [0.9, 0.1, 0.1, 0.6], width=0.002)
+        return self.r.render().copy()
+
+    def close(self) -> None:
+        self.r.close()
+
+
+def save_png(image: np.ndarray, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(image).save(path)
+    return path
+
+
+def save_gif(frames: list[np.ndarray], path: str | Path, fps: float = 20.0) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    imgs = [Image.fromarray(f) for f in frames]
+    imgs[0].save(path, save_all=True, append_images=imgs[1:], duration=int(1000 / fps), loop=0, optimize=True)
+    return path
+
+
+def filmstrip(frames: list[np.ndarray], columns: int | None = None) -> np.ndarray:
+    """Frames side by side (one row unless ``columns`` wraps them)."""
+    cols = columns or len(frames)
+    rows = -(-len(frames) // cols)
+    h, w, _ = frames[0].shape
+    out = np.full((rows * h, cols * w, 3), 255, np.uint8)
+    for i, f in enumerate(frames):
+        r, c = divmod(i, cols)
+        out[r * h:(r + 1) * h, c * w:(c + 1) * w] = f
+    return out
