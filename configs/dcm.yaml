@@ -3,7 +3,7 @@ period_ms: 10
 backend: mujoco          # mujoco (simulated NAO) | mock (mirrors commands)
 backend_params:
   posture: Crouch        # where the simulated robot starts, at rest (a NAO at rest crouches)
-  stiffness: 0.0         # stiffness after start-up; ALMotion.wakeUp raises it
+  stiffness: 1.0         # stiffness after start-up (the simulated gears do not hold a limp crouch)
   seed: 0
   encoder_noise: 0.0     # rad, standard deviation
 ack_timeout_s: 5.0

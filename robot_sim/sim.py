@@ -383,6 +383,7 @@ class NaoSim:
             "time": self.time,
             "com": self.com().tolist(),
             "contacts": self.floor_contacts(),
+            "qpos": d.qpos.tolist(),
             "torso_pos": d.xpos[self.torso].tolist(),
             "torso_quat": d.xquat[self.torso].tolist(),
             "bodies": {m.body(b).name: d.xpos[b].tolist() for b in range(1, m.nbody)},
