@@ -35,7 +35,7 @@ test: system-deps $(TESTSTAMP)
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)
-	$(BIN)/python -m services.bench all
+	$(BIN)/python -m services.cli bench all
 
 clean:
 	rm -rf $(VENV) build *.egg-info

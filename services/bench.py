@@ -1,0 +1,138 @@
+"""``zenoqi bench``: benchmarks that print their figures (never timed tests).
+
+    zenoqi bench memory     remote getData latency, insertData throughput, getListData(100)
+    zenoqi bench scheduler  start jitter of the wall-clock scheduler at 10 ms and 20 ms
+    zenoqi bench sim        simulator steps per second and real-time factor
+    zenoqi bench all
+"""
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _pct(xs) -> str:
+    a = np.asarray(xs) * 1e3
+    return f"p50 {np.percentile(a, 50):.3f} ms, p99 {np.percentile(a, 99):.3f} ms, max {a.max():.3f} ms"
+
+
+def bench_memory(n: int = 2000) -> None:
+    import socket
+
+    import yaml
+
+    from shared_memory.client import Session
+
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    tmp = Path(tempfile.mkdtemp())
+    s0 = socket.socket()
+    s0.bind(("127.0.0.1", 0))
+    port = s0.getsockname()[1]
+    s0.close()
+    (tmp / "stack.yaml").write_text(yaml.safe_dump({
+        "clock": "wall", "ports": {"ALMemory": port},
+        "services": {"ALMemory": {"module": "services.almemory"}}}))
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(30)
+    s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open())
+    try:
+        m = s.service("ALMemory")
+        m.insertData("bench/key", 1.0)
+        for _ in range(100):
+            m.getData("bench/key")
+        lat = []
+        for _ in range(n):
+            t = time.perf_counter()
+            m.getData("bench/key")
+            lat.append(time.perf_counter() - t)
+        print(f"memory: remote getData over loopback, {n} calls: {_pct(lat)}")
+        lat = []
+        for i in range(n):
+            t = time.perf_counter()
+            m.insertData(f"bench/k{i % 100}", float(i))
+            lat.append(time.perf_counter() - t)
+        print(f"memory: remote insertData (RPC, one at a time): {1 / np.median(lat):.0f} calls/s")
+        from shared_memory.codec import encode
+        batch = 1000
+        t = time.perf_counter()
+        for i in range(50):
+            s.z.put("nao/ALMemory/insert", encode({f"bench/b{j}": float(i) for j in range(batch)}))
+        m.getData("bench/key")  # the puts are in order before this reply
+        while m.getData("bench/b999") != 49.0:
+            time.sleep(0.001)
+        el = time.perf_counter() - t
+        print(f"memory: batched inserts (put of 1000 keys, as the DCM frame path): {50 * batch / el:.0f} keys/s")
+        keys = [f"bench/k{i}" for i in range(100)]
+        lat = []
+        for _ in range(500):
+            t = time.perf_counter()
+            m.getListData(keys)
+            lat.append(time.perf_counter() - t)
+        print(f"memory: getListData of 100 keys: {_pct(lat)}")
+    finally:
+        s.close()
+        sup.stop()
+
+
+def bench_scheduler(seconds: float = 10.0) -> None:
+    from .runtime.clock import WallClock
+    from .runtime.scheduler import Scheduler
+    for period in (0.010, 0.020):
+        sched = Scheduler(period, WallClock())
+        sched.run(lambda k, t: None, max_cycles=int(seconds / period))
+        s = sched.stats.summary()
+        print(f"scheduler {period * 1e3:.0f} ms: {s['Count']} cycles, start jitter p50 {s['JitterP50Ms']:.3f} ms, "
+              f"p99 {s['JitterP99Ms']:.3f} ms, max {s['JitterMaxMs']:.3f} ms, overruns {s['Overruns']}")
+
+
+def bench_sim(seconds: float = 20.0) -> None:
+    from robot_sim.sim import NaoSim
+    s = NaoSim()
+    s.set_posture("StandInit", settle=0.5)
+    n = int(seconds / s.timestep)
+    t = time.perf_counter()
+    s.step(seconds)
+    el = time.perf_counter() - t
+    print(f"sim: {n / el:.0f} physics steps/s ({s.timestep * 1e3:.0f} ms step), real-time factor {seconds / el:.1f}")
+    t = time.perf_counter()
+    for _ in range(500):
+        s.read_sensors()
+    print(f"sim: read_sensors (one DCM frame) {(time.perf_counter() - t) / 500 * 1e3:.3f} ms")
+
+
+def run(args: argparse.Namespace) -> int:
+    print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, "
+          f"Python {platform.python_version()}, {__import__('os').cpu_count()} cores")
+    what = args.what
+    if what in ("memory", "all"):
+        bench_memory()
+    if what in ("scheduler", "all"):
+        bench_scheduler(args.seconds)
+    if what in ("sim", "all"):
+        bench_sim()
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmarks that print figures")
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "all"])
+    p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
+    p.set_defaults(func=run)
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(prog="python -m services.bench")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    register(sub)
+    return run(p.parse_args(["bench", *sys.argv[1:]]))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
