@@ -3,6 +3,7 @@
     zenoqi bench memory     remote getData latency, insertData throughput, getListData(100)
     zenoqi bench scheduler  start jitter of the wall-clock scheduler at 10 ms and 20 ms
     zenoqi bench sim        simulator steps per second and real-time factor
+    zenoqi bench dcm        DCM cycle jitter and overruns, wall clock, MuJoCo backend
     zenoqi bench all
 """
 from __future__ import annotations
@@ -81,6 +82,50 @@ def bench_memory(n: int = 2000) -> None:
         sup.stop()
 
 
+def bench_dcm(seconds: float = 60.0) -> None:
+    """ALMemory + DCM (MuJoCo backend) as processes in the wall clock; the DCM's own statistics."""
+    import socket
+
+    import yaml
+
+    from shared_memory.client import Session
+
+    from .runtime.config import StackConfig, config_dir, load_model
+    from .runtime.launcher import Supervisor
+    tmp = Path(tempfile.mkdtemp())
+    socks = [socket.socket() for _ in range(2)]
+    for so in socks:
+        so.bind(("127.0.0.1", 0))
+    ports = [so.getsockname()[1] for so in socks]
+    for so in socks:
+        so.close()
+    (tmp / "dcm.yaml").write_text((config_dir() / "dcm.yaml").read_text())
+    (tmp / "stack.yaml").write_text(yaml.safe_dump({
+        "clock": "wall", "ports": {"ALMemory": ports[0], "DCM": ports[1]},
+        "services": {"ALMemory": {"module": "services.almemory"},
+                     "DCM": {"module": "services.dcm", "config": "dcm.yaml"}}}))
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(60)
+    s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open())
+    try:
+        m = s.service("ALMemory")
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            time.sleep(min(10.0, max(0.0, end - time.monotonic())))
+            print(f"\r  dcm: {seconds - max(0.0, end - time.monotonic()):.0f} / {seconds:.0f} s", end="",
+                  file=sys.stderr, flush=True)
+        print(file=sys.stderr)
+        st = {k: m.getData(f"DCM/CycleStats/{k}") for k in
+              ("Count", "Overruns", "Skipped", "JitterP50Ms", "JitterP99Ms", "JitterMaxMs", "ExecP50Ms", "ExecP99Ms")}
+        share = 100.0 * st["Overruns"] / max(1, st["Count"] + st["Skipped"])
+        print(f"dcm (wall, mujoco, {seconds:.0f} s): {st['Count']} cycles, start jitter p50 {st['JitterP50Ms']:.3f} ms, "
+              f"p99 {st['JitterP99Ms']:.3f} ms, max {st['JitterMaxMs']:.3f} ms; exec p50 {st['ExecP50Ms']:.3f} ms, "
+              f"p99 {st['ExecP99Ms']:.3f} ms; overruns {st['Overruns']} ({share:.2f}%), skipped {st['Skipped']}")
+    finally:
+        s.close()
+        sup.stop()
+
+
 def bench_scheduler(seconds: float = 10.0) -> None:
     from .runtime.clock import WallClock
     from .runtime.scheduler import Scheduler
@@ -117,12 +162,15 @@ def run(args: argparse.Namespace) -> int:
         bench_scheduler(args.seconds)
     if what in ("sim", "all"):
         bench_sim()
+    if what in ("dcm", "all"):
+        bench_dcm(args.dcm_seconds)
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "all"])
+    p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.set_defaults(func=run)
 
