@@ -20,7 +20,7 @@ import zenoh
 from pydantic import Field
 
 from shared_memory.codec import CodecError, decode, encode, type_name
-from shared_memory.errors import BadArgumentsError, KeyNotFoundError
+from shared_memory.errors import BadArgumentsError
 from shared_memory.store import KeyStore
 
 from ..runtime.config import ServiceConfig
