@@ -1,7 +1,4 @@
 """ALMemory as a real process, used from the client over Zenoh on loopback."""
-import os
-import signal
-import threading
 import time
 
 import msgpack
@@ -9,7 +6,7 @@ import pytest
 
 from shared_memory.codec import encode
 from shared_memory.errors import (
-    BadArgumentsError, BadPayloadError, KeyNotFoundError, UnknownMethodError, UnknownServiceError,
+    BadArgumentsError, KeyNotFoundError, UnknownMethodError, UnknownServiceError,
 )
 
 
