@@ -12,28 +12,9 @@ import mujoco
 import numpy as np
 from PIL import Image
 
+from services.motion.geometry import convex_hull
+
 from .sim import NaoSim
-
-
-def convex_hull(points: np.ndarray) -> np.ndarray:
-    """2-D convex hull (Andrew's monotone chain), counter-clockwise, no repeated point."""
-    pts = sorted(map(tuple, np.asarray(points, float)))
-    if len(pts) <= 2:
-        return np.array(pts)
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower, upper = [], []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])
 
 
 def sole_polygon(sim: NaoSim, min_force: float = 1.0) -> np.ndarray:

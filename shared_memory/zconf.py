@@ -80,6 +80,10 @@ class Keys:
     def actuators(self) -> str:
         return f"{self.ns}/DCM/actuators"
 
+    def pose(self) -> str:
+        """ALRobotPose's classification, every cycle (ALMotion's posture pre-filter reads it)."""
+        return f"{self.ns}/ALRobotPose/state"
+
     def tick_done(self, service: str = "*") -> str:
         return f"{self.ns}/clock/done/{service}"
 

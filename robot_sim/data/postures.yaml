@@ -30,10 +30,11 @@ postures:
     torso: [-0.04, 0.093]
     joints: {LShoulderPitch: 2.069, LShoulderRoll: 0.178, LElbowYaw: -0.637, LElbowRoll: -0.25, LWristYaw: -0.146, LHipPitch: 0.093, LKneePitch: 1.608, LAnklePitch: 0.819}
   Sit:
+    # the patent's "sitting with arms in front": legs stretched and apart, hands forward
     family: Sitting
-    torso: [0.0, -0.15]
-    joints: {LShoulderPitch: 0.3, LShoulderRoll: 0.1, LElbowYaw: -1.0, LElbowRoll: -1.0,
-             LHipPitch: -1.5, LKneePitch: 1.3, LAnklePitch: -0.2, LHipRoll: 0.2}
+    torso: [0.0, -0.045]
+    joints: {LShoulderPitch: 1.017, LShoulderRoll: -0.208, LElbowYaw: -0.134, LElbowRoll: -0.04,
+             LHipRoll: 0.637, LHipPitch: -1.53, LKneePitch: 0.0, LAnklePitch: 0.454}
   SitRelax:
     family: Sitting
     torso: [0.043, -0.435]

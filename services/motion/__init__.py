@@ -1,0 +1,1 @@
+"""ALMotion: joint control, postures and the fall manager (patent claims 1-14)."""

@@ -1,0 +1,258 @@
+"""Fall detection (the patent's virtual polygon and two baselines) and the protective reflex.
+
+Pure logic: observations in, decisions and DCM commands out; ALMotion's shell does the I/O.
+
+- :class:`FootContact`: a foot is in contact when its 4 FSRs weigh more than ``on_kg``,
+  and stays so until they weigh less than ``off_kg`` (hysteresis).
+- :class:`VirtualPolygonDetector`: the invention: CoM projection outside the virtual
+  polygon, only in the postures that allow detection.
+- :class:`PriorArtDetector`: CoM projection outside the polygon of the feet in contact
+  (Figs. 1-2 of the patent), no posture filter.
+- :class:`TiltDetector`: the inertial unit's tilt over a threshold, as RoboCup teams do.
+- :class:`FallManager`: runs every detector each cycle (shadow mode), lets the chosen one
+  act, and drives the reflex: legs limp at once, the sector's protective posture, then
+  arms, head and pelvis limp when the movement is done.
+"""
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from shared_memory import keys as K
+
+from .geometry import DEFAULT_SECTORS, clockwise_angle, exit_direction, sector, signed_distance
+from .support import Support
+
+#: leg joints whose stiffness is cut at once (the pelvis, HipYawPitch, is not a leg joint here)
+LEG_JOINTS = tuple(j for s in "LR" for j in (f"{s}HipRoll", f"{s}HipPitch", f"{s}KneePitch",
+                                               f"{s}AnklePitch", f"{s}AnkleRoll"))
+#: cut when the protective movement is done
+UPPER_JOINTS = tuple(j for c in ("Head", "LArm", "RArm") for j in K.CHAINS[c] if j not in ("LHand", "RHand"))
+PELVIS = ("LHipYawPitch",)
+
+#: Protective postures per sector [rad]; arms symmetric unless a side is named.
+DEFAULT_REFLEXES: dict[str, dict[str, float]] = {
+    # head back, arms forward, pelvis closed
+    "Forward": {"HeadPitch": -0.6, "LShoulderPitch": -0.2, "RShoulderPitch": -0.2, "LShoulderRoll": 0.1,
+                "RShoulderRoll": -0.1, "LElbowRoll": -0.3, "RElbowRoll": 0.3, "LElbowYaw": -1.5,
+                "RElbowYaw": 1.5, "LHipYawPitch": 0.0},
+    # head forward, arms back, pelvis closed
+    "Back": {"HeadPitch": 0.5, "LShoulderPitch": 2.0, "RShoulderPitch": 2.0, "LShoulderRoll": 0.3,
+             "RShoulderRoll": -0.3, "LElbowRoll": -0.1, "RElbowRoll": 0.1, "LHipYawPitch": 0.0},
+    # head forward, arms against the body, pelvis open
+    "Left": {"HeadPitch": 0.5, "LShoulderPitch": 1.6, "RShoulderPitch": 1.6, "LShoulderRoll": 0.0,
+             "RShoulderRoll": 0.0, "LElbowRoll": -0.05, "RElbowRoll": 0.05, "LHipYawPitch": -0.6},
+    "Right": {"HeadPitch": 0.5, "LShoulderPitch": 1.6, "RShoulderPitch": 1.6, "LShoulderRoll": 0.0,
+              "RShoulderRoll": 0.0, "LElbowRoll": -0.05, "RElbowRoll": 0.05, "LHipYawPitch": -0.6},
+}
+
+
+class FootContact:
+    """Per-foot contact from the FSR total weight, with hysteresis."""
+
+    def __init__(self, on_kg: float = 0.3, off_kg: float = 0.15) -> None:
+        if not 0 <= off_kg <= on_kg:
+            raise ValueError(f"foot contact thresholds need 0 <= off_kg <= on_kg, got on {on_kg}, off {off_kg}")
+        self.on_kg, self.off_kg = on_kg, off_kg
+        self.state = {f: False for f in K.FEET}
+
+    def update(self, weights: Mapping[str, float]) -> list[str]:
+        """Feed ``{foot: kg}``; returns the feet in contact."""
+        for f in K.FEET:
+            w = float(weights.get(f, 0.0))
+            self.state[f] = w > self.off_kg if self.state[f] else w > self.on_kg
+        return [f for f in K.FEET if self.state[f]]
+
+
+@dataclass
+class Observation:
+    """What the detectors see in one cycle."""
+
+    time_ms: float
+    support: Support | None      # with the virtual polygon of the posture's extremities
+    angle_x: float               # inertial roll [rad]
+    angle_y: float               # inertial pitch [rad]
+    detection_allowed: bool      # the posture pre-filter (claim 6)
+
+
+@dataclass
+class Decision:
+    falling: bool
+    direction: float | None = None  # clockwise deg, x forward
+    margin: float | None = None     # m outside the polygon (negative inside) or rad over threshold
+
+    def to_dict(self) -> dict:
+        return {"falling": self.falling, "direction": self.direction, "margin": self.margin}
+
+
+class Detector(ABC):
+    """A fall detector: one decision per cycle, confirmed over ``confirm_cycles`` cycles."""
+
+    name: str = "detector"
+
+    def __init__(self, confirm_cycles: int = 1) -> None:
+        if confirm_cycles < 1:
+            raise ValueError(f"confirm_cycles must be >= 1, got {confirm_cycles}")
+        self.confirm_cycles = confirm_cycles
+        self._count = 0
+
+    @abstractmethod
+    def raw(self, obs: Observation) -> Decision:
+        """The condition in this cycle alone."""
+
+    def decide(self, obs: Observation) -> Decision:
+        d = self.raw(obs)
+        self._count = self._count + 1 if d.falling else 0
+        d.falling = self._count >= self.confirm_cycles
+        return d
+
+    def reset(self) -> None:
+        self._count = 0
+
+
+class PolygonDetector(Detector):
+    """CoM projection more than ``margin_m`` outside a support polygon."""
+
+    def __init__(self, margin_m: float = 0.0, confirm_cycles: int = 1) -> None:
+        super().__init__(confirm_cycles)
+        self.margin_m = margin_m
+
+    @abstractmethod
+    def polygon(self, s: Support) -> np.ndarray: ...
+
+    def applies(self, obs: Observation) -> bool:
+        return True
+
+    def raw(self, obs: Observation) -> Decision:
+        s = obs.support
+        if s is None or not self.applies(obs):
+            return Decision(False)
+        poly = self.polygon(s)
+        m = signed_distance(poly, s.com)
+        return Decision(m > self.margin_m, exit_direction(poly, s.com), m)
+
+
+class VirtualPolygonDetector(PolygonDetector):
+    name = "virtual"
+
+    def polygon(self, s: Support) -> np.ndarray:
+        return s.virtual_polygon
+
+    def applies(self, obs: Observation) -> bool:
+        return obs.detection_allowed
+
+
+class PriorArtDetector(PolygonDetector):
+    name = "prior_art"
+
+    def polygon(self, s: Support) -> np.ndarray:
+        return s.first_polygon
+
+
+class TiltDetector(Detector):
+    """Torso tilt from the vertical over ``threshold`` rad; direction is where the trunk leans."""
+
+    name = "tilt"
+
+    def __init__(self, threshold: float = 0.6, confirm_cycles: int = 1) -> None:
+        super().__init__(confirm_cycles)
+        if not 0 < threshold < np.pi / 2:
+            raise ValueError(f"tilt threshold must be in (0, pi/2) rad, got {threshold}")
+        self.threshold = threshold
+
+    def raw(self, obs: Observation) -> Decision:
+        lean = np.array([np.sin(obs.angle_y), -np.sin(obs.angle_x)])
+        tilt = float(np.arccos(np.clip(np.cos(obs.angle_x) * np.cos(obs.angle_y), -1, 1)))
+        return Decision(tilt > self.threshold, clockwise_angle(lean), tilt - self.threshold)
+
+
+def stiffness_commands(joints: Sequence[str], value: float, t_ms: float) -> list[list]:
+    """DCM ``set`` commands: these joints' hardness to ``value`` at ``t_ms``, pending ones dropped."""
+    return [[K.joint_hardness_actuator(j)[len(K.DEV) + 1:], "ClearAll", [[value, t_ms]]] for j in joints]
+
+
+def position_commands(targets: Mapping[str, float], t0_ms: float, t1_ms: float,
+                      current: Mapping[str, float]) -> list[list]:
+    """Move each joint from its current angle at ``t0_ms`` to its target at ``t1_ms``."""
+    out = []
+    for j, v in targets.items():
+        key = K.joint_position_actuator(j)[len(K.DEV) + 1:]
+        out.append([key, "ClearAll", [[float(current.get(j, v)), t0_ms], [float(v), t1_ms]]])
+    return out
+
+
+@dataclass
+class FallEvent:
+    """What the fall manager wants said this cycle."""
+
+    commands: list[list] = field(default_factory=list)
+    events: dict[str, object] = field(default_factory=dict)
+
+
+class FallManager:
+    """Shadow-runs every detector; the ``acting`` one triggers the reflex when enabled.
+
+    States: ``Monitoring`` -> ``Falling`` (reflex running) -> ``Fallen`` (everything limp,
+    until :meth:`rearm`).
+    """
+
+    def __init__(self, detectors: Sequence[Detector], acting: str, move_ms: float = 300.0,
+                 settle_ms: float = 200.0, sectors: Mapping[str, tuple[float, float]] = DEFAULT_SECTORS,
+                 reflexes: Mapping[str, Mapping[str, float]] = DEFAULT_REFLEXES) -> None:
+        self.detectors = {d.name: d for d in detectors}
+        if acting not in self.detectors:
+            raise ValueError(f"acting detector {acting!r} is not one of {sorted(self.detectors)}")
+        missing = set(sectors) - set(reflexes)
+        if missing:
+            raise ValueError(f"no protective posture for sector(s) {sorted(missing)}")
+        if move_ms <= 0 or settle_ms < 0:
+            raise ValueError("move_ms must be > 0 and settle_ms >= 0")
+        self.acting = acting
+        self.move_ms, self.settle_ms = move_ms, settle_ms
+        self.sectors, self.reflexes = dict(sectors), {k: dict(v) for k, v in reflexes.items()}
+        self.enabled = True
+        self.state = "Monitoring"
+        self.decisions: dict[str, Decision] = {}
+        self.fall_time_ms: float | None = None
+        self.fall_direction: float | None = None
+        self.fall_sector: str | None = None
+        self._phase = 0
+
+    def rearm(self) -> None:
+        self.state, self._phase = "Monitoring", 0
+        for d in self.detectors.values():
+            d.reset()
+
+    @property
+    def busy(self) -> bool:
+        """A reflex is running (it preempts every other motion task)."""
+        return self.state == "Falling"
+
+    def step(self, obs: Observation, current: Mapping[str, float]) -> FallEvent:
+        out = FallEvent()
+        self.decisions = {n: d.decide(obs) for n, d in self.detectors.items()}
+        now = obs.time_ms
+        if self.state == "Monitoring":
+            d = self.decisions[self.acting]
+            if self.enabled and d.falling:
+                self.state, self._phase = "Falling", 1
+                self.fall_time_ms, self.fall_direction = now, d.direction
+                self.fall_sector = sector(d.direction if d.direction is not None else 0.0, self.sectors)
+                out.commands += stiffness_commands(LEG_JOINTS, 0.0, now)
+                targets = self.reflexes[self.fall_sector]
+                out.commands += stiffness_commands(list(targets), 1.0, now)
+                out.commands += position_commands(targets, now, now + self.move_ms, current)
+                out.events["ALMotion/RobotIsFalling"] = {"direction": d.direction, "sector": self.fall_sector,
+                                                         "detector": self.acting, "time": now / 1000.0}
+        elif self.state == "Falling":
+            t = now - self.fall_time_ms
+            if self._phase == 1 and t >= self.move_ms:
+                self._phase = 2
+                out.commands += stiffness_commands(UPPER_JOINTS + PELVIS, 0.0, now)
+            if self._phase == 2 and t >= self.move_ms + self.settle_ms:
+                self.state = "Fallen"
+                out.events["robotHasFallen"] = {"sector": self.fall_sector, "time": now / 1000.0}
+        return out

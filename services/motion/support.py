@@ -1,0 +1,123 @@
+r"""Support polygons and the CoM projection (patent claims 1-5 and 7), pure numpy.
+
+Inputs are the FK points of the extremities in the torso frame, the feet in contact, the
+true vertical and the CoM. The **ground frame** G has its z along the projection axis
+:math:`u`, its x along the torso's x projected on the ground (egocentric, x forward) and its
+origin under the support sole(s); the ground level is the lowest corner of a sole in contact.
+
+- first polygon: :math:`\mathrm{hull}(\{\text{sole corners of the feet in contact}\})`;
+- near contact: an extremity whose lowest point :math:`z_G - r` is under :math:`h_0`;
+- virtual polygon: the hull of the first polygon and the ground projections of the
+  near-contact extremities (every corner for a foot);
+- CoM projection: :math:`\Pi_G(c)` along :math:`u`.
+
+Claim 7: with a foot not flat on the ground the trunk-foot chain no longer gives the
+vertical; when the inertial unit's vertical and the sole's normal differ by more than a
+tolerance, the projection axis is the inertial vertical.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry import convex_hull
+
+FEET = ("LFoot", "RFoot")
+
+
+def imu_vertical(angle_x: float, angle_y: float) -> np.ndarray:
+    r"""The up direction in the torso frame from NAOqi's AngleX (roll) and AngleY (pitch).
+
+    With :math:`R = R_y(\theta) R_x(\phi)` the torso's attitude, :math:`u = R^T e_z
+    = (-\sin\theta,\ \sin\phi\cos\theta,\ \cos\phi\cos\theta)`.
+    """
+    sp, cp = np.sin(angle_x), np.cos(angle_x)
+    st, ct = np.sin(angle_y), np.cos(angle_y)
+    return np.array([-st, sp * ct, cp * ct])
+
+
+def angle_between(a: np.ndarray, b: np.ndarray) -> float:
+    c = float(np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b)))
+    return float(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+def projection_axis(sole_normal: np.ndarray, imu_up: np.ndarray | None, tolerance: float) -> tuple[np.ndarray, float]:
+    """Claim 7: the axis to project along and the sole/IMU disagreement angle [rad].
+
+    The sole normal (the foot assumed flat) unless the inertial vertical differs from it by
+    more than ``tolerance``; without an inertial unit (``None``) always the sole normal.
+    """
+    n = np.asarray(sole_normal, float) / np.linalg.norm(sole_normal)
+    if imu_up is None:
+        return n, 0.0
+    u = np.asarray(imu_up, float) / np.linalg.norm(imu_up)
+    tilt = angle_between(n, u)
+    return (u if tilt > tolerance else n), tilt
+
+
+def ground_rotation(up: np.ndarray) -> np.ndarray:
+    """Columns x, y, z of the ground frame in torso coordinates (z = ``up``, x = torso x on the ground)."""
+    z = np.asarray(up, float) / np.linalg.norm(up)
+    x = np.array([1.0, 0.0, 0.0]) - z[0] * z
+    if np.linalg.norm(x) < 1e-6:  # trunk horizontal, facing the ground or the sky
+        x = np.array([0.0, 0.0, -np.sign(z[0]) or 1.0]) - z[2] * z
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+@dataclass
+class Support:
+    """One cycle's support geometry, in the ground frame (metres)."""
+
+    contact_feet: list[str]
+    first_polygon: np.ndarray
+    virtual_polygon: np.ndarray
+    com: np.ndarray                       # CoM projection on the ground (2,)
+    com_height: float
+    heights: dict[str, float]             # lowest point of each tested extremity above the ground
+    near: list[str]                       # tested extremities within h0 of the ground
+    tilt: float                           # sole normal vs inertial vertical [rad]
+    axis: np.ndarray = field(repr=False)  # projection axis in the torso frame
+
+    def to_dict(self) -> dict:
+        return {"contactFeet": self.contact_feet, "firstPolygon": self.first_polygon.tolist(),
+                "virtualPolygon": self.virtual_polygon.tolist(), "com": self.com.tolist(),
+                "comHeight": self.com_height, "near": self.near, "tilt": self.tilt,
+                "heights": self.heights}
+
+
+def analyse(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: np.ndarray,
+            contact_feet: Iterable[str], up: np.ndarray, tested: Iterable[str], h0: float) -> Support | None:
+    """Build the first and virtual polygons and project the CoM (None with no foot in contact).
+
+    ``points``: extremity name -> (k, 3) torso-frame points (``LFoot``/``RFoot`` are sole
+    corners); ``tested``: the extremities that may join the virtual polygon.
+    """
+    feet = [f for f in FEET if f in set(contact_feet)]
+    if not feet:
+        return None
+    R = ground_rotation(up)
+    support_pts = np.vstack([points[f] for f in feet])
+    origin = support_pts.mean(axis=0)
+    ground = lambda p: (np.asarray(p, float) - origin) @ R  # noqa: E731 - torso -> ground frame
+    sole_g = ground(support_pts)
+    level = float(sole_g[:, 2].min())
+    first = convex_hull(sole_g[:, :2])
+    heights: dict[str, float] = {}
+    near: list[str] = []
+    extra = []
+    for name in tested:
+        if name in feet:
+            continue
+        pg = ground(points[name])
+        h = float(pg[:, 2].min() - radii.get(name, 0.0) - level)
+        heights[name] = h
+        if h < h0:
+            near.append(name)
+            extra.append(pg[:, :2])
+    virtual = convex_hull(np.vstack([first] + extra)) if extra else first
+    cg = ground(com)
+    return Support(feet, first, virtual, cg[:2], float(cg[2] - level), heights, near,
+                   0.0, R[:, 2])

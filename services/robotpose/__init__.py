@@ -1,0 +1,1 @@
+"""ALRobotPose: posture classification, the fall manager's pre-filter (claim 6)."""
