@@ -11,4 +11,6 @@ ports:
 services:
   ALMemory: {module: services.almemory, config: almemory.yaml}
   DCM: {module: services.dcm, config: dcm.yaml}
-sim_participants: []
+  ALRobotPose: {module: services.robotpose, config: robotpose.yaml}
+  ALMotion: {module: services.motion, config: motion.yaml}
+sim_participants: [ALRobotPose, ALMotion]

@@ -44,11 +44,15 @@ class BadPayloadError(ZenoqiError):
     """A payload that is not valid msgpack, too large, or of the wrong shape."""
 
 
+class MotionRefused(ZenoqiError):
+    """A motion command refused because of the robot's state (fallen, limp, reflex running)."""
+
+
 _BY_NAME = {
     cls.__name__: cls
     for cls in (
         UnknownServiceError, UnknownMethodError, BadArgumentsError, RemoteException,
-        CallTimeoutError, KeyNotFoundError, BadPayloadError,
+        CallTimeoutError, KeyNotFoundError, BadPayloadError, MotionRefused,
     )
 }
 

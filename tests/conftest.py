@@ -46,6 +46,8 @@ def write_stack(tmp_path: Path, services: list[str], clock: str = "sim",
             cfg.update((service_configs or {}).get(name, {}))
             (tmp_path / cfg_name).write_text(yaml.safe_dump(cfg))
         stack["services"][name] = entry
+    if "ALRobotPose" in services:  # the reference postures file the service reads
+        (tmp_path / "robot_pose_references.yaml").write_text((CONFIGS / "robot_pose_references.yaml").read_text())
     stack.update(overrides or {})
     path = tmp_path / "stack.yaml"
     path.write_text(yaml.safe_dump(stack))

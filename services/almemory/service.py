@@ -47,8 +47,8 @@ class ALMemory(Service):
     config_model = ALMemoryConfig
     default_config = "almemory.yaml"
 
-    def __init__(self, config: ALMemoryConfig, stack) -> None:
-        super().__init__(config, stack)
+    def __init__(self, config: ALMemoryConfig, stack, config_dir=None) -> None:
+        super().__init__(config, stack, config_dir)
         self.store = KeyStore(history_size=config.history_size)
         self._subscribers: Counter[str] = Counter()
         self._keyexprs: dict[str, zenoh.KeyExpr | None] = {}

@@ -57,8 +57,8 @@ class DCM(Service):
     config_model = DCMConfig
     default_config = "dcm.yaml"
 
-    def __init__(self, config: DCMConfig, stack) -> None:
-        super().__init__(config, stack)
+    def __init__(self, config: DCMConfig, stack, config_dir=None) -> None:
+        super().__init__(config, stack, config_dir)
         self.backend = backends.create(config.backend)
         self.backend.configure(dict(config.backend_params))
         self.limits = joint_limits()
@@ -72,28 +72,33 @@ class DCM(Service):
         self._lockstep: LockstepClock | None = None
         self._decl: list = []
         self.last_frame: dict[str, Any] = {}
+        self._last_bytes: bytes | None = None
 
     # -- time ----------------------------------------------------------------------------
     def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
         if self.stack.clock != "sim":
             return None
-        self._lockstep = LockstepClock(self.stack.sim_participants, self.config.ack_timeout_s)
+        self._lockstep = LockstepClock(self.stack.sim_participants, self.config.ack_timeout_s, resend=self._resend)
         return self._lockstep
 
     # -- lifecycle -----------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
         super().start(ctx)
         self.backend.activate()
-        first = self.backend.read()
-        for j in K.MOTOR_JOINTS:
-            self.timelines[K.joint_position_actuator(j)] = Timeline(float(first.get(K.joint_position_sensor(j), 0.0)))
-            self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(first.get(K.joint_hardness_actuator(j), 0.0)))
+        self._sync_timelines()
         z, k = ctx.z, ctx.keys
         self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
         if self._lockstep is not None:
             self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
             self._wait_participants()
         self._set_status("ok")
+
+    def _sync_timelines(self) -> None:
+        """Every actuator holds what the robot does now (pending commands dropped)."""
+        now = self.backend.read()
+        for j in K.MOTOR_JOINTS:
+            self.timelines[K.joint_position_actuator(j)] = Timeline(float(now.get(K.joint_position_sensor(j), 0.0)), self._now_ms)
+            self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(now.get(K.joint_hardness_actuator(j), 0.0)), self._now_ms)
 
     def _wait_participants(self) -> None:
         names = set(self.stack.sim_participants)
@@ -128,6 +133,10 @@ class DCM(Service):
                 self.ctx.raise_event(ERROR_EVENT, status)
 
     # -- commands ------------------------------------------------------------------------
+    def _resend(self) -> None:
+        if self._last_bytes is not None and self.ctx is not None:
+            self.ctx.z.put(self.ctx.keys.sensors(), self._last_bytes)
+
     def _on_ack(self, sample: zenoh.Sample) -> None:
         try:
             cycle = int(decode(sample.payload.to_bytes()))
@@ -289,6 +298,8 @@ class DCM(Service):
             self.faults["late_frame"] = ms
         else:
             self.backend.inject(kind, params)
+            if kind == "posture":  # the robot was put somewhere else: hold it there
+                self._sync_timelines()
 
     # -- the cycle -----------------------------------------------------------------------
     def _faulted(self, values: dict[str, Any]) -> bool:
@@ -322,7 +333,8 @@ class DCM(Service):
             publish = self._faulted(values)
             if publish:
                 frame = {"cycle": cycle, "time": now_ms / 1000.0, "values": values}
-                self.ctx.z.put(self.ctx.keys.sensors(), encode(frame))
+                self._last_bytes = encode(frame)
+                self.ctx.z.put(self.ctx.keys.sensors(), self._last_bytes)
                 self.last_frame = values
             if self.config.publish_truth:
                 gt = self.backend.ground_truth()
@@ -346,4 +358,5 @@ class DCM(Service):
         extra: dict[str, Any] = {STATUS: self.status, "DCM/Clamped": self.clamped}
         if self._lockstep is not None:
             extra["DCM/LockstepTimeouts"] = self._lockstep.timeouts
+            extra["DCM/LockstepResends"] = self._lockstep.resends
         self.ctx.memory_insert(extra)

@@ -8,6 +8,7 @@ keys ``robotPose`` / ``robotPoseSince``, and raises ``robotPoseChanged`` and
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 import time
 from typing import Any
 
@@ -16,7 +17,7 @@ from pydantic import Field, model_validator
 from shared_memory import keys as K
 
 from ..motion.fall import FootContact
-from ..runtime.config import ConfigError, ServiceConfig, Strict, config_dir
+from ..runtime.config import ConfigError, ServiceConfig, Strict
 from ..runtime.rpc import rpc
 from ..runtime.shell import Context, Service
 from .classifier import Classifier, Weights, load_references, sample
@@ -88,9 +89,11 @@ class ALRobotPose(Service):
     default_config = "robotpose.yaml"
     wants_frames = True
 
-    def __init__(self, config: RobotPoseConfig, stack) -> None:
-        super().__init__(config, stack)
-        path = config_dir() / config.references if not config.references.startswith("/") else config.references
+    def __init__(self, config: RobotPoseConfig, stack, config_dir: Path | None = None) -> None:
+        super().__init__(config, stack, config_dir)
+        path = Path(config.references)
+        if not path.is_absolute():
+            path = self.config_dir / path
         try:
             refs = load_references(path)
         except (OSError, ValueError) as exc:

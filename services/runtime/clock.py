@@ -73,6 +73,8 @@ class SimClock(Clock):
     def on_tick(self, cycle: int, t: float) -> None:
         with self._cond:
             if cycle <= self._cycle:
+                if cycle == self._cycle and cycle <= self._acked:
+                    self._ack(cycle)  # the DCM resent a tick we acked: our ack was lost
                 return  # duplicate or stale tick
             self._cycle, self._time = cycle, t
             self._cond.notify_all()

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import logging
 import threading
+import time
+from typing import Callable
 
 from .clock import Clock, ClockStopped
 
@@ -12,8 +14,13 @@ log = logging.getLogger("zenoqi.lockstep")
 class LockstepClock(Clock):
     """Sim time that jumps to each deadline once all participants acknowledged the last tick."""
 
-    def __init__(self, participants: list[str], ack_timeout: float = 5.0) -> None:
+    def __init__(self, participants: list[str], ack_timeout: float = 5.0,
+                 resend: Callable[[], None] | None = None, resend_every: float = 0.1) -> None:
         self.t = 0.0
+        #: called while acks are missing: a tick (or its ack) lost before the routes were up
+        self.resend = resend
+        self.resend_every = resend_every
+        self.resends = 0
         self.participants = list(participants)
         self.ack_timeout = ack_timeout
         self.expected = -1
@@ -40,7 +47,17 @@ class LockstepClock(Clock):
 
     def sleep_until(self, t: float) -> None:
         with self._cond:
-            ok = self._cond.wait_for(lambda: self._stopped or not self.waiting_for(), self.ack_timeout)
+            done = lambda: self._stopped or not self.waiting_for()  # noqa: E731
+            deadline = time.monotonic() + self.ack_timeout
+            ok = self._cond.wait_for(done, min(self.resend_every, self.ack_timeout))
+            while not ok and self.resend is not None and time.monotonic() < deadline:
+                self.resends += 1
+                self._cond.release()
+                try:
+                    self.resend()
+                finally:
+                    self._cond.acquire()
+                ok = self._cond.wait_for(done, min(self.resend_every, max(0.0, deadline - time.monotonic())))
             if self._stopped:
                 raise ClockStopped()
             if not ok:

@@ -11,6 +11,7 @@ import logging
 import signal
 import sys
 import threading
+from pathlib import Path
 from typing import Any, ClassVar
 
 import zenoh
@@ -20,6 +21,7 @@ from shared_memory.zconf import Keys
 
 from .clock import Clock, SimClock, WallClock
 from .config import ConfigError, ServiceConfig, StackConfig, load_model, resolve
+from .config import config_dir as default_config_dir
 from .rpc import RpcServer, rpc_methods
 from .scheduler import CycleStats, Scheduler
 
@@ -29,10 +31,12 @@ log = logging.getLogger("zenoqi")
 class Context:
     """What a running service may do to the outside world (given by the shell)."""
 
-    def __init__(self, z: zenoh.Session, keys: Keys, name: str) -> None:
+    def __init__(self, z: zenoh.Session, keys: Keys, name: str, lock: threading.RLock | None = None) -> None:
         self.z = z
         self.keys = keys
         self.name = name
+        #: the lock the shell holds around step, on_frame and RPC calls (for Conditions)
+        self.lock = lock or threading.RLock()
 
     def memory_insert(self, values: dict[str, Any]) -> None:
         """Insert keys into ALMemory, fire and forget (no round trip on a cycle)."""
@@ -55,9 +59,11 @@ class Service:
     #: subscribe to the DCM sensor frame (always done under the sim clock, for the ticks)
     wants_frames: ClassVar[bool] = False
 
-    def __init__(self, config: ServiceConfig, stack: StackConfig) -> None:
+    def __init__(self, config: ServiceConfig, stack: StackConfig, config_dir: Path | None = None) -> None:
         self.config = config
         self.stack = stack
+        #: where this service's config file lives: files it names are relative to it
+        self.config_dir = config_dir or default_config_dir()
         self.ctx: Context | None = None
         self.frame: dict | None = None
 
@@ -120,12 +126,12 @@ class Shell:
     def open(self) -> None:
         svc = self.service
         self.z = self.stack.zenoh_for(svc.name).open()
-        with self.lock:
-            svc.start(Context(self.z, self.keys, svc.name))
         cfg = svc.config
-        if cfg.period_ms is not None:
+        if cfg.period_ms is not None:  # before start: the DCM's start needs its lockstep clock
             self.clock = svc.make_clock(self.z, self.keys) or self._make_clock()
             self.scheduler = Scheduler(cfg.period_ms / 1000.0, self.clock)
+        with self.lock:
+            svc.start(Context(self.z, self.keys, svc.name, self.lock))
         if svc.wants_frames or isinstance(self.clock, SimClock):
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
         self.rpc = RpcServer(self.z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
@@ -182,8 +188,9 @@ def parse_args(service_cls: type[Service], argv: list[str] | None) -> argparse.N
 
 def load_service(service_cls: type[Service], stack_path: str | None, config_path: str | None) -> Service:
     stack = load_model(resolve(stack_path, "stack.yaml"), StackConfig)
-    cfg = load_model(resolve(config_path, service_cls.default_config), service_cls.config_model)
-    return service_cls(cfg, stack)
+    cfg_file = resolve(config_path, service_cls.default_config)
+    cfg = load_model(cfg_file, service_cls.config_model)
+    return service_cls(cfg, stack, config_dir=cfg_file.parent if cfg_file else None)
 
 
 def main_for(service_cls: type[Service], argv: list[str] | None = None) -> int:

@@ -1,0 +1,28 @@
+# ALMotion: motion and the fall manager, 20 ms.
+period_ms: 20
+wake_up_s: 0.5               # stiffness ramp of wakeUp
+wake_up_posture: StandInit
+rest_posture: Crouch
+posture_speed_fraction: 0.5
+fall_manager:
+  enabled: true
+  acting: virtual            # virtual (the patent) | prior_art (feet polygon) | tilt (IMU threshold)
+  h0: 0.045                  # near-contact height [m]: see docs/FALL_MANAGER.md
+  contact_on_kg: 0.3         # foot contact from its 4 FSRs, with hysteresis
+  contact_off_kg: 0.15
+  imu_correction: true       # claim 7: project along the IMU vertical when the foot is not flat
+  tilt_tolerance: 0.05       # rad
+  margin_m: 0.0
+  confirm_cycles: 1
+  tilt_threshold: 0.6        # rad, the tilt baseline
+  detection_poses: [Stand, Crouch]
+  pose_timeout_s: 1.0
+  extremities:
+    default: [LFoot, RFoot, LHand, RHand, LFingers, RFingers, LElbow, RElbow, LKnee, RKnee, Buttocks]
+  sectors:                   # clockwise positive, x forward [deg]
+    Forward: [-60, 60]
+    Right: [60, 120]
+    Back: [120, -120]
+    Left: [-120, -60]
+  move_ms: 300               # protective movement, then arms, head and pelvis limp
+  settle_ms: 200

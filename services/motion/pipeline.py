@@ -1,0 +1,64 @@
+"""The fall manager's cycle as one pure object: sensor frame values in, decisions and commands out.
+
+ALMotion runs it on the DCM's frames; the evaluation runs the very same object on a
+simulator read directly (faster than the processes, same code).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from shared_memory import keys as K
+
+from .config import FallManagerConfig
+from .fall import (DEFAULT_REFLEXES, FallEvent, FallManager, FootContact, Observation, PriorArtDetector,
+                   TiltDetector, VirtualPolygonDetector)
+from .kinematics import Kinematics
+from .support import FEET, Support, analyse, imu_vertical, projection_axis
+
+
+class FallPipeline:
+    """FK + CoM + contacts + polygons + detectors + reflex, for one robot."""
+
+    def __init__(self, fm: FallManagerConfig, kinematics: Kinematics | None = None) -> None:
+        self.cfg = fm
+        self.kin = kinematics or Kinematics()
+        self.contact = FootContact(fm.contact_on_kg, fm.contact_off_kg)
+        reflexes = {**DEFAULT_REFLEXES, **fm.reflexes}
+        self.manager = FallManager(
+            [VirtualPolygonDetector(fm.margin_m, fm.confirm_cycles), PriorArtDetector(fm.margin_m, fm.confirm_cycles),
+             TiltDetector(fm.tilt_threshold, fm.confirm_cycles)],
+            fm.acting, fm.move_ms, fm.settle_ms, fm.sectors, reflexes)
+        self.manager.enabled = fm.enabled
+        self.support: Support | None = None
+        self.com = np.zeros(3)
+
+    def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None) -> Observation:
+        """Geometry of one frame; ``pose`` None means no pre-filter is available (detect)."""
+        fm = self.cfg
+        self.kin.update_from_frame(values)
+        self.com = self.kin.com()
+        weights = {f: float(values.get(K.fsr_total(f), 0.0)) for f in FEET}
+        feet = self.contact.update(weights)
+        allowed = pose is None or pose in fm.detection_poses
+        tested = fm.extremities.get(pose or "default", fm.extremities["default"])
+        ax, ay = float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0))
+        self.support = None
+        if feet:
+            foot = max(feet, key=lambda f: weights[f])
+            imu_up = imu_vertical(ax, ay) if fm.imu_correction else None
+            axis, tilt = projection_axis(self.kin.sole_axis(foot), imu_up, fm.tilt_tolerance)
+            self.support = analyse(self.kin.points(), self.kin.radii(), self.com, feet, axis, tested, fm.h0)
+            self.support.tilt = tilt
+        return Observation(now_ms, self.support, ax, ay, allowed)
+
+    def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
+             commanded: Mapping[str, float] | None = None) -> FallEvent:
+        obs = self.observe(values, now_ms, pose)
+        if self.manager.state == "Fallen" and pose in self.cfg.detection_poses:
+            self.manager.rearm()  # put back on its feet (the pose held for ALRobotPose's stable time)
+        if commanded is None:
+            commanded = {j: float(values.get(K.joint_position_actuator(j), 0.0)) for j in K.BODY_JOINTS}
+        return self.manager.step(obs, commanded)

@@ -1,0 +1,462 @@
+"""ALMotion: joint control through the DCM, predefined postures and the fall manager.
+
+Every 20 ms, on the latest DCM sensor frame: forward kinematics and CoM (Pinocchio) on the
+measured angles, foot contact from the FSRs, the support polygons and the CoM projection,
+every fall detector (the acting one may trigger the reflex), then the keys and events.
+Motion methods send NAOqi timed commands on ``<ns>/DCM/actuators``; blocking ones wait on
+DCM time, so they work the same under the wall and the sim clock.
+"""
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from typing import Any
+
+import numpy as np
+import zenoh
+
+from robot_sim import model as nao_model
+from robot_sim.postures import postures as posture_table
+from shared_memory import keys as K
+from shared_memory.codec import CodecError, decode
+from shared_memory.errors import BadArgumentsError, MotionRefused
+
+from ..runtime.rpc import rpc
+from ..runtime.shell import Context, Service
+from .config import MotionConfig
+from .fall import stiffness_commands
+from .pipeline import FallPipeline
+
+log = logging.getLogger("zenoqi.motion")
+HANDS = ("LHand", "RHand")
+#: goToPosture targets that keep the robot on its feet (planned as one joint interpolation)
+ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
+FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT = 0, 1, 2
+
+
+def _joint_table() -> tuple[dict[str, tuple[float, float]], dict[str, float]]:
+    limits, speed = {}, {}
+    for n, j in nao_model.joint_map().items():
+        limits[n], speed[n] = (j.lower, j.upper), j.velocity
+    for h in HANDS:
+        limits[h], speed[h] = (0.0, 1.0), 2.0
+    return limits, speed
+
+
+def _as_list(x: Any) -> list:
+    return list(x) if isinstance(x, (list, tuple)) else [x]
+
+
+class ALMotion(Service):
+    name = "ALMotion"
+    config_model = MotionConfig
+    default_config = "motion.yaml"
+    wants_frames = True
+
+    def __init__(self, config: MotionConfig, stack, config_dir=None) -> None:
+        super().__init__(config, stack, config_dir)
+        fm = config.fall_manager
+        self.limits, self.speed = _joint_table()
+        for p in (config.wake_up_posture, config.rest_posture):
+            if p not in ON_FEET:
+                raise BadArgumentsError(f"wake_up/rest posture must be one of {ON_FEET}, got {p!r}")
+        self.pipeline = FallPipeline(fm)
+        self.fall = self.pipeline.manager
+        self.values: dict[str, Any] = {}
+        self.now_ms = 0.0
+        self.pose: dict[str, Any] | None = None
+        self._pose_wall = 0.0
+        self.support = None
+        self.com_torso = np.zeros(3)
+        self.awake = False
+        self._generation = 0  # bumped when the reflex preempts the motion tasks
+        self.cond: threading.Condition | None = None
+        self._decl: list = []
+        self.exec_ns: list[int] = []
+
+    # -- shell hooks ---------------------------------------------------------------------
+    def start(self, ctx: Context) -> None:
+        super().start(ctx)
+        self.cond = threading.Condition(ctx.lock)
+        self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
+        ctx.memory_insert({"ALMotion/FallManager/Enabled": self.fall.enabled,
+                           "ALMotion/FallManager/State": self.fall.state})
+
+    def stop(self) -> None:
+        for d in self._decl:
+            try:
+                d.undeclare()
+            except Exception:
+                pass
+
+    def _on_pose(self, sample: zenoh.Sample) -> None:
+        try:
+            state = decode(sample.payload.to_bytes())
+            if not isinstance(state, dict) or not isinstance(state.get("pose"), str):
+                raise CodecError("pose state must be a map with a 'pose' string")
+        except CodecError as exc:
+            log.warning("dropped a bad pose message: %s", exc)
+            return
+        with self.ctx.lock:
+            self.pose, self._pose_wall = state, time.monotonic()
+
+    def on_frame(self, frame: dict) -> None:
+        values = frame.get("values")
+        if isinstance(values, dict):
+            self.frame, self.values = frame, values
+
+    # -- the cycle -----------------------------------------------------------------------
+    def _angles(self, sensors: bool = True) -> dict[str, float]:
+        key = K.joint_position_sensor if sensors else K.joint_position_actuator
+        return {j: float(self.values.get(key(j), 0.0)) for j in K.BODY_JOINTS}
+
+    def _pose_for_filter(self) -> str | None:
+        """ALRobotPose's pose, or None when it has gone quiet (then detection runs anyway)."""
+        if self.pose is None or time.monotonic() - self._pose_wall > self.config.fall_manager.pose_timeout_s:
+            return None
+        return self.pose["pose"]
+
+    def step(self, cycle: int, t: float) -> None:
+        if self.frame is None:
+            return
+        t0 = time.perf_counter_ns()
+        self.now_ms = float(self.frame["time"]) * 1000.0
+        was = self.fall.state
+        out = self.pipeline.step(self.values, self.now_ms, self._pose_for_filter(), self._angles(sensors=False))
+        self.support, self.com_torso = self.pipeline.support, self.pipeline.com
+        decide_ns = time.perf_counter_ns() - t0
+        if out.commands:
+            self.ctx.publish(self.ctx.keys.actuators(), out.commands)
+        if self.fall.state == "Falling" and was != "Falling":
+            self._generation += 1  # preempt every motion task
+            self.awake = False
+        for name, value in out.events.items():
+            self.ctx.raise_event(name, value)
+        self._publish_keys(decide_ns)
+        self.exec_ns.append(decide_ns)
+        if len(self.exec_ns) > 2000:
+            del self.exec_ns[:1000]
+        if self.cond is not None:
+            self.cond.notify_all()
+
+    def _publish_keys(self, decide_ns: int) -> None:
+        f = self.fall
+        keys: dict[str, Any] = {"ALMotion/FallManager/State": f.state,
+                                "ALMotion/FallManager/Enabled": f.enabled,
+                                "ALMotion/FallManager/CycleMs": decide_ns / 1e6}
+        s = self.support
+        keys["ALMotion/FallManager/FirstPolygon"] = s.first_polygon.tolist() if s else []
+        keys["ALMotion/FallManager/VirtualPolygon"] = s.virtual_polygon.tolist() if s else []
+        keys["ALMotion/FallManager/CoMProjection"] = s.com.tolist() if s else []
+        keys["ALMotion/FallManager/NearContact"] = s.near if s else []
+        keys["ALMotion/FallManager/FootTilt"] = s.tilt if s else 0.0
+        for n, d in f.decisions.items():
+            keys[f"ALMotion/FallManager/Detector/{n}"] = d.to_dict()
+        if f.fall_time_ms is not None:
+            keys["ALMotion/FallManager/Direction"] = f.fall_direction
+            keys["ALMotion/FallManager/Sector"] = f.fall_sector
+            keys["ALMotion/FallManager/DecisionTime"] = f.fall_time_ms / 1000.0
+        self.ctx.memory_insert(keys)
+
+    # -- helpers for motion ----------------------------------------------------------------
+    def _send(self, cmds: list[list]) -> None:
+        if cmds:
+            self.ctx.publish(self.ctx.keys.actuators(), cmds)
+
+    def _names(self, names: Any) -> list[str]:
+        try:
+            out = K.expand(names)
+        except ValueError as exc:
+            raise BadArgumentsError(str(exc)) from None
+        return [n for n in out if n != "RHipYawPitch"] if len(out) > 1 else out
+
+    def _check_can_move(self, joints: list[str] | None = None) -> None:
+        f = self.fall
+        if f.state != "Monitoring":
+            raise MotionRefused(f"ALMotion: motion refused, the fall manager is in state {f.state} "
+                                f"(fall {f.fall_sector or ''}); put the robot back on its feet first")
+        if joints is not None:
+            limp = [j for j in joints if float(self.values.get(K.joint_hardness_actuator(j), 0.0)) <= 0.0]
+            if limp:
+                raise MotionRefused(f"ALMotion: joints {', '.join(limp[:6])}{'...' if len(limp) > 6 else ''} are limp "
+                                    "(stiffness 0): call wakeUp or setStiffnesses first")
+
+    def _clamp(self, j: str, a: float) -> float:
+        lo, hi = self.limits["LHipYawPitch" if j == "RHipYawPitch" else j]
+        return float(min(max(a, lo), hi))
+
+    def _wait_until(self, end_ms: float, what: str) -> None:
+        gen = self._generation
+        timeout = self.config.blocking_timeout_s
+        ok = self.cond.wait_for(lambda: self.now_ms >= end_ms or self._generation != gen, timeout)
+        if self._generation != gen:
+            raise MotionRefused(f"ALMotion.{what}: preempted by the fall manager")
+        if not ok:
+            raise MotionRefused(f"ALMotion.{what}: DCM time did not reach the end of the motion within {timeout:.0f} s")
+
+    def _interpolate(self, names: list[str], angle_lists: list[list[float]], time_lists: list[list[float]],
+                     absolute: bool, what: str) -> float:
+        """Check and send joint trajectories; returns the end time [DCM ms]."""
+        if len(angle_lists) != len(names) or len(time_lists) != len(names):
+            raise BadArgumentsError(f"ALMotion.{what}: {len(names)} joints need as many angle and time lists")
+        current = self._angles(sensors=False)
+        now = self.now_ms
+        cmds, end = [], now
+        for j, angles, times in zip(names, angle_lists, time_lists):
+            angles, times = _as_list(angles), _as_list(times)
+            if len(angles) != len(times) or not angles:
+                raise BadArgumentsError(f"ALMotion.{what}: {j} has {len(angles)} angles for {len(times)} times")
+            if any(b <= a for a, b in zip([0.0] + times, times)):
+                raise BadArgumentsError(f"ALMotion.{what}: times of {j} must be positive and increasing, got {times}")
+            prev, prev_t, pts = current[j], 0.0, [[current[j], now]]
+            for a, tt in zip(angles, times):
+                target = self._clamp(j, a if absolute else prev + a)
+                need = abs(target - prev) / (tt - prev_t)
+                if need > self.speed[j] * 1.0001:
+                    raise BadArgumentsError(f"ALMotion.{what}: {j} would move at {need:.2f} rad/s, over its "
+                                            f"limit of {self.speed[j]:.2f} rad/s (segment ending at {tt} s)")
+                pts.append([target, now + tt * 1000.0])
+                prev, prev_t = target, tt
+            cmds.append([K.joint_position_actuator(j)[len(K.DEV) + 1:], "ClearAll", pts])
+            end = max(end, now + times[-1] * 1000.0)
+        self._send(cmds)
+        return end
+
+    # -- stiffness ------------------------------------------------------------------------
+    @rpc
+    def setStiffnesses(self, names: str | list[str], stiffnesses: float | list[float]) -> None:
+        """Stiffness of joints or chains at once (0..1)."""
+        joints = self._names(names)
+        vals = _as_list(stiffnesses)
+        if len(vals) == 1:
+            vals = vals * len(joints)
+        if len(vals) != len(joints):
+            raise BadArgumentsError(f"ALMotion.setStiffnesses: {len(joints)} joints but {len(vals)} stiffnesses")
+        for j, s in zip(joints, vals):
+            if not 0.0 <= s <= 1.0:
+                raise BadArgumentsError(f"ALMotion.setStiffnesses: stiffness of {j} must be in [0, 1], got {s}")
+        if self.fall.busy:
+            raise MotionRefused("ALMotion.setStiffnesses: the fall manager's reflex is running")
+        self._send([c for j, s in zip(joints, vals) for c in stiffness_commands([j], float(s), self.now_ms)])
+
+    @rpc
+    def getStiffnesses(self, names: str | list[str]) -> list[float]:
+        return [float(self.values.get(K.joint_hardness_actuator(j), 0.0)) for j in self._names(names)]
+
+    @rpc
+    def stiffnessInterpolation(self, names: str | list[str], stiffnessLists: Any, timeLists: Any) -> None:
+        """Blocking stiffness trajectories: one list per joint (or one for all)."""
+        joints = self._names(names)
+        sl, tl = _as_list(stiffnessLists), _as_list(timeLists)
+        if not isinstance(sl[0], list):
+            sl, tl = [sl] * len(joints), [tl] * len(joints)
+        if len(sl) != len(joints) or len(tl) != len(joints):
+            raise BadArgumentsError(f"ALMotion.stiffnessInterpolation: {len(joints)} joints need as many lists")
+        now, end, cmds = self.now_ms, self.now_ms, []
+        for j, ss, ts in zip(joints, sl, tl):
+            if len(ss) != len(ts) or any(not 0 <= s <= 1 for s in ss) or any(b <= a for a, b in zip([0.0] + ts, ts)):
+                raise BadArgumentsError(f"ALMotion.stiffnessInterpolation: {j}: stiffnesses in [0, 1] and "
+                                        f"increasing positive times, as many of each")
+            cur = float(self.values.get(K.joint_hardness_actuator(j), 0.0))
+            key = K.joint_hardness_actuator(j)[len(K.DEV) + 1:]
+            cmds.append([key, "ClearAll", [[cur, now]] + [[float(s), now + t * 1000.0] for s, t in zip(ss, ts)]])
+            end = max(end, now + ts[-1] * 1000.0)
+        if self.fall.busy:
+            raise MotionRefused("ALMotion.stiffnessInterpolation: the fall manager's reflex is running")
+        self._send(cmds)
+        self._wait_until(end, "stiffnessInterpolation")
+
+    # -- joints ----------------------------------------------------------------------------
+    @rpc
+    def setAngles(self, names: str | list[str], angles: float | list[float], fractionMaxSpeed: float) -> None:
+        """Non-blocking: each joint to its angle at ``fractionMaxSpeed`` of its maximum speed."""
+        self._set_angles(names, angles, fractionMaxSpeed, absolute=True, what="setAngles")
+
+    @rpc
+    def changeAngles(self, names: str | list[str], changes: float | list[float], fractionMaxSpeed: float) -> None:
+        """Non-blocking: add ``changes`` to the current commanded angles."""
+        self._set_angles(names, changes, fractionMaxSpeed, absolute=False, what="changeAngles")
+
+    def _set_angles(self, names, angles, fraction: float, absolute: bool, what: str) -> None:
+        joints = self._names(names)
+        vals = _as_list(angles)
+        if len(vals) != len(joints):
+            raise BadArgumentsError(f"ALMotion.{what}: {len(joints)} joints but {len(vals)} angles")
+        if not 0.0 < fraction <= 1.0:
+            raise BadArgumentsError(f"ALMotion.{what}: fractionMaxSpeed must be in (0, 1], got {fraction}")
+        self._check_can_move(joints)
+        cur = self._angles(sensors=False)
+        times, targets = [], []
+        for j, a in zip(joints, vals):
+            tgt = self._clamp(j, a if absolute else cur[j] + a)
+            targets.append([tgt])
+            times.append([max(abs(tgt - cur[j]) / (self.speed[j] * fraction), self.config.period_ms / 1000.0)])
+        self._interpolate(joints, targets, times, True, what)
+
+    @rpc
+    def angleInterpolation(self, names: str | list[str], angleLists: Any, timeLists: Any, isAbsolute: bool = True) -> None:
+        """Blocking: joint trajectories through ``angleLists`` at ``timeLists`` [s]."""
+        joints = self._names(names)
+        al, tl = _as_list(angleLists), _as_list(timeLists)
+        if len(joints) == 1 and not isinstance(al[0], list):
+            al, tl = [al], [tl]
+        self._check_can_move(joints)
+        end = self._interpolate(joints, al, tl, isAbsolute, "angleInterpolation")
+        self._wait_until(end, "angleInterpolation")
+
+    @rpc
+    def angleInterpolationWithSpeed(self, names: str | list[str], targetAngles: float | list[float],
+                                    maxSpeedFraction: float) -> None:
+        """Blocking setAngles."""
+        joints = self._names(names)
+        self._set_angles(joints, targetAngles, maxSpeedFraction, True, "angleInterpolationWithSpeed")
+        cur = self._angles(sensors=False)
+        dur = max(abs(self._clamp(j, a) - cur[j]) / (self.speed[j] * maxSpeedFraction)
+                  for j, a in zip(joints, _as_list(targetAngles)))
+        self._wait_until(self.now_ms + dur * 1000.0 + self.config.period_ms, "angleInterpolationWithSpeed")
+
+    @rpc
+    def getAngles(self, names: str | list[str], useSensors: bool) -> list[float]:
+        a = self._angles(sensors=useSensors)
+        return [a[j] for j in self._names(names)]
+
+    @rpc
+    def getLimits(self, name: str | list[str]) -> list[list[float]]:
+        """Per joint: [min angle, max angle, max velocity, max torque] as in NAOqi."""
+        table = nao_model.joint_map()
+        out = []
+        for j in self._names(name):
+            lo, hi = self.limits[j]
+            out.append([lo, hi, self.speed[j], table[j].effort if j in table else 0.0])
+        return out
+
+    @rpc
+    def getBodyNames(self, name: str) -> list[str]:
+        return self._names(name)
+
+    @rpc
+    def openHand(self, handName: str) -> None:
+        self._hand(handName, 1.0)
+
+    @rpc
+    def closeHand(self, handName: str) -> None:
+        self._hand(handName, 0.0)
+
+    def _hand(self, hand: str, value: float) -> None:
+        if hand not in HANDS:
+            raise BadArgumentsError(f"ALMotion: hand must be 'LHand' or 'RHand', got {hand!r}")
+        self.angleInterpolationWithSpeed(hand, value, 1.0)
+
+    # -- wake up, rest, postures -----------------------------------------------------------------
+    @rpc
+    def wakeUp(self) -> None:
+        """Stiffness on, then StandInit (from Crouch or any posture on the feet)."""
+        self._check_can_move()
+        self.stiffnessInterpolation("Body", [1.0], [self.config.wake_up_s])
+        self.awake = True
+        self.ctx.raise_event("robotIsWakeUp", True)
+        self.goToPosture(self.config.wake_up_posture, 0.6)
+
+    @rpc
+    def rest(self) -> None:
+        """To the rest posture (Crouch), then every joint limp."""
+        if self.fall.state == "Monitoring":
+            self.goToPosture(self.config.rest_posture, 0.6)
+        if self.fall.busy:
+            raise MotionRefused("ALMotion.rest: the fall manager's reflex is running")
+        self._send(stiffness_commands(self._names("Body"), 0.0, self.now_ms))
+        self.awake = False
+        self.ctx.raise_event("robotIsWakeUp", False)
+
+    @rpc
+    def robotIsWakeUp(self) -> bool:
+        return self.awake
+
+    @rpc
+    def goToPosture(self, postureName: str, maxSpeedFraction: float) -> bool:
+        """Blocking: to a predefined posture. Postures on the feet are reached by one whole-body
+        interpolation timed by the slowest joint; sitting and lying are not planned yet (refused)."""
+        table = posture_table()
+        if postureName not in table:
+            raise BadArgumentsError(f"ALMotion.goToPosture: unknown posture {postureName!r}; "
+                                    f"known: {', '.join(ON_FEET)}")
+        if postureName not in ON_FEET:
+            raise MotionRefused(f"ALMotion.goToPosture({postureName}): transitions off the feet "
+                                "(sitting, lying) are not implemented yet")
+        if not 0.0 < maxSpeedFraction <= 1.0:
+            raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {maxSpeedFraction}")
+        self._check_can_move()
+        if self.pose is not None and self.pose.get("pose") not in ("Stand", "Crouch"):
+            raise MotionRefused(f"ALMotion.goToPosture({postureName}): from pose {self.pose.get('pose')} "
+                                "the robot must get up first (not implemented yet)")
+        joints = [j for j in K.BODY_JOINTS if j not in HANDS and j != "RHipYawPitch"]
+        limp = [j for j in joints if float(self.values.get(K.joint_hardness_actuator(j), 0.0)) < 1.0]
+        if limp:
+            self.stiffnessInterpolation(limp, [1.0], [0.3])
+        target = table[postureName].angles
+        cur = self._angles(sensors=False)
+        frac = maxSpeedFraction * self.config.posture_speed_fraction
+        dur = max(0.5, max(abs(self._clamp(j, target[j]) - cur[j]) / (self.speed[j] * frac) for j in joints))
+        end = self._interpolate(joints, [[target[j]] for j in joints], [[dur]] * len(joints), True, "goToPosture")
+        self._wait_until(end + 2 * self.config.period_ms, "goToPosture")
+        return True
+
+    @rpc
+    def getPostureList(self) -> list[str]:
+        return list(ON_FEET)
+
+    @rpc
+    def stopMove(self) -> None:
+        """Stop every joint where it is (pending DCM commands dropped)."""
+        a = self._angles(sensors=True)
+        self._send([[K.joint_position_actuator(j)[len(K.DEV) + 1:], "ClearAll", [[a[j], self.now_ms]]]
+                    for j in K.BODY_JOINTS if j != "RHipYawPitch"])
+        self._generation += 1
+
+    # -- fall manager ----------------------------------------------------------------------
+    @rpc
+    def setFallManagerEnabled(self, enable: bool) -> None:
+        """NAOqi: turn the fall manager's reflex on or off (the detectors keep running)."""
+        self.fall.enabled = bool(enable)
+        self.ctx.memory_insert({"ALMotion/FallManager/Enabled": self.fall.enabled})
+
+    @rpc
+    def getFallManagerEnabled(self) -> bool:
+        return self.fall.enabled
+
+    @rpc
+    def getFallManagerState(self) -> dict[str, Any]:
+        """Everything the fall manager decided in the last cycle."""
+        s = self.support
+        return {"state": self.fall.state, "enabled": self.fall.enabled, "acting": self.fall.acting,
+                "support": s.to_dict() if s else None,
+                "decisions": {n: d.to_dict() for n, d in self.fall.decisions.items()},
+                "fall": {"time": (self.fall.fall_time_ms or 0) / 1000.0, "direction": self.fall.fall_direction,
+                         "sector": self.fall.fall_sector} if self.fall.fall_time_ms is not None else None,
+                "pose": self.pose.get("pose") if self.pose else None}
+
+    @rpc
+    def getSupportPolygon(self, space: int = FRAME_ROBOT, useSensorValues: bool = True) -> list[list[float]]:
+        """The polygon of the feet in contact, in the ground frame (FRAME_ROBOT; others refused)."""
+        if space != FRAME_ROBOT:
+            raise BadArgumentsError("ALMotion.getSupportPolygon: only FRAME_ROBOT (2) is supported")
+        return self.support.first_polygon.tolist() if self.support else []
+
+    @rpc
+    def getCOM(self, name: str = "Body", space: int = FRAME_TORSO, useSensorValues: bool = True) -> list[float]:
+        """Whole-body CoM: FRAME_TORSO (0) or FRAME_ROBOT (2, over the support, z up)."""
+        if name != "Body":
+            raise BadArgumentsError(f"ALMotion.getCOM: only 'Body' is supported, got {name!r}")
+        if space == FRAME_TORSO:
+            return self.com_torso.tolist()
+        if space == FRAME_ROBOT:
+            if self.support is None:
+                raise MotionRefused("ALMotion.getCOM: no foot in contact, FRAME_ROBOT is undefined")
+            return self.support.com.tolist() + [self.support.com_height]
+        raise BadArgumentsError(f"ALMotion.getCOM: space must be 0 (FRAME_TORSO) or 2 (FRAME_ROBOT), got {space}")
+
+    @rpc
+    def getSummary(self) -> str:
+        return (f"ALMotion: awake={self.awake} fallManager={self.fall.state} "
+                f"enabled={self.fall.enabled} pose={self.pose.get('pose') if self.pose else None}")
