@@ -1,0 +1,133 @@
+"""Detectors, the reflex state machine, foot contact and the FK model against MuJoCo."""
+import numpy as np
+import pytest
+
+from robot_sim.sim import NaoSim
+from services.motion.config import FallManagerConfig
+from services.motion.fall import (LEG_JOINTS, FallManager, FootContact, Observation, PriorArtDetector,
+                                  TiltDetector, UPPER_JOINTS, VirtualPolygonDetector)
+from services.motion.kinematics import Kinematics, relative
+from services.motion.pipeline import FallPipeline
+from services.motion.support import Support
+from shared_memory import keys as K
+
+SQ = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]], float)
+WIDE = np.array([[0, -0.1], [0.1, -0.1], [0.1, 0.1], [0, 0.1]], float)
+
+
+def obs(com, first=SQ, virtual=WIDE, allowed=True, t=0.0, ax=0.0, ay=0.0):
+    s = Support(["LFoot"], first, virtual, np.array(com, float), 0.3, {}, [], 0.0, np.array([0, 0, 1.0]))
+    return Observation(t, s, ax, ay, allowed)
+
+
+def test_virtual_polygon_keeps_quiet_where_the_prior_art_fires():
+    o = obs([0.05, -0.05])  # outside the single foot, inside foot + near extremities
+    assert PriorArtDetector().decide(o).falling
+    assert not VirtualPolygonDetector().decide(o).falling
+    d = VirtualPolygonDetector().decide(obs([0.05, -0.15]))
+    assert d.falling and d.direction == pytest.approx(90.0) and d.margin == pytest.approx(0.05)
+
+
+def test_posture_prefilter_and_confirmation():
+    assert not VirtualPolygonDetector().decide(obs([0.5, 0.0], allowed=False)).falling
+    d = VirtualPolygonDetector(confirm_cycles=2)
+    assert not d.decide(obs([0.5, 0])).falling and d.decide(obs([0.5, 0])).falling
+    assert not d.decide(obs([0.05, 0])).falling
+
+
+def test_tilt_baseline():
+    t = TiltDetector(0.6)
+    assert not t.decide(obs([0, 0], ay=0.5)).falling
+    d = t.decide(obs([0, 0], ay=0.7))
+    assert d.falling and d.direction == pytest.approx(0.0)
+    assert t.decide(obs([0, 0], ax=0.7)).direction == pytest.approx(90.0)  # rolled right
+    with pytest.raises(ValueError, match="tilt threshold"):
+        TiltDetector(2.0)
+
+
+def test_reflex_sequence_legs_first_then_upper_body():
+    fm = FallManager([VirtualPolygonDetector()], "virtual", move_ms=300, settle_ms=200)
+    assert fm.step(obs([0.05, 0.0], t=0), {}).commands == []
+    out = fm.step(obs([-0.05, 0.0], t=20), {})  # CoM behind: backward fall
+    assert fm.state == "Falling" and fm.fall_sector == "Back"
+    assert "ALMotion/RobotIsFalling" in out.events
+    limp = {c[0].split("/")[0] for c in out.commands if "/Hardness/" in c[0] and c[2][-1][0] == 0.0}
+    assert limp == set(LEG_JOINTS) and "LHipYawPitch" not in limp
+    moves = {c[0].split("/")[0]: c[2][-1] for c in out.commands if "/Position/" in c[0]}
+    assert moves["LShoulderPitch"] == [2.0, 320.0] and moves["HeadPitch"][0] > 0  # arms back, head forward
+    assert fm.step(obs([-0.05, 0], t=200), {}).commands == []
+    out = fm.step(obs([-0.05, 0], t=320), {})
+    assert {c[0].split("/")[0] for c in out.commands} == set(UPPER_JOINTS) | {"LHipYawPitch"}
+    out = fm.step(obs([-0.05, 0], t=520), {})
+    assert fm.state == "Fallen" and "robotHasFallen" in out.events
+    assert fm.step(obs([-0.05, 0], t=540), {}).commands == []  # no second reflex
+    fm.rearm()
+    assert fm.state == "Monitoring"
+
+
+def test_disabled_fall_manager_does_nothing_but_still_decides():
+    fm = FallManager([VirtualPolygonDetector()], "virtual")
+    fm.enabled = False
+    out = fm.step(obs([1.0, 0.0]), {})
+    assert out.commands == [] and out.events == {} and fm.state == "Monitoring"
+    assert fm.decisions["virtual"].falling
+
+
+def test_bad_fall_manager_configs():
+    with pytest.raises(ValueError, match="acting detector 'wobble'"):
+        FallManager([VirtualPolygonDetector()], "wobble")
+    with pytest.raises(ValueError, match="off_kg"):
+        FootContact(0.1, 0.2)
+    with pytest.raises(ValueError, match="unknown extremity 'Tail'"):
+        FallManagerConfig(extremities={"default": ["Tail"]})
+    with pytest.raises(ValueError, match="each direction once"):
+        FallManagerConfig(sectors={"Forward": [-60, 60], "Back": [120, -120]})
+    with pytest.raises(ValueError, match="unknown joint 'Nose'"):
+        FallManagerConfig(reflexes={"Forward": {"Nose": 1.0}})
+
+
+def test_foot_contact_hysteresis():
+    c = FootContact(0.3, 0.15)
+    assert c.update({"LFoot": 0.2, "RFoot": 0.4}) == ["RFoot"]
+    assert c.update({"LFoot": 0.2, "RFoot": 0.2}) == ["RFoot"]  # above off: stays
+    assert c.update({"LFoot": 0.31, "RFoot": 0.1}) == ["LFoot"]
+
+
+def test_fk_matches_the_simulator_and_relative_transform():
+    sim = NaoSim()
+    sim.set_posture("StandInit", settle=0.5)
+    k = Kinematics()
+    k.update_from_frame(sim.read_sensors())
+    torso = sim.d.xpos[sim.torso]
+    Rt = sim.d.xmat[sim.torso].reshape(3, 3)
+    site = sim.d.site("LLeg").xpos
+    H = k.placement("LAnkleRoll")
+    assert np.allclose(Rt.T @ (sim.d.body("LAnkleRoll").xpos - torso), H[:3, 3], atol=1e-5)
+    assert np.allclose(Rt.T @ (sim.com() - torso), k.com(), atol=1e-5)
+    # 4H1 = 0H4^-1 0H1: the left sole in the right foot's frame
+    F = relative(k.placement("RAnkleRoll"), H)
+    assert F[1, 3] == pytest.approx(0.1, abs=0.005)  # feet 10 cm apart
+    assert np.allclose(relative(H, H), np.eye(4))
+    assert np.allclose(k.points()["LFoot"].mean(0)[:2], (Rt.T @ (site - torso))[:2], atol=0.04)
+
+
+def test_pipeline_on_the_simulator_standing_is_quiet_and_push_is_caught():
+    pipe = FallPipeline(FallManagerConfig())
+    sim = NaoSim()
+    sim.set_posture("StandInit")
+    first = {}
+    for k in range(200):
+        if k == 50:
+            sim.push(0.0, 3.0)
+        v = sim.read_sensors()
+        if k % 2 == 0:
+            pipe.step(v, k * 10.0, "Stand")
+            for n, d in pipe.manager.decisions.items():
+                if d.falling:
+                    first.setdefault(n, (k, d.direction))
+        if k == 40:
+            assert first == {}, "standing raised an alarm"
+            assert pipe.support is not None and len(pipe.support.first_polygon) >= 4
+        sim.step(0.01)
+    assert abs(first["virtual"][1]) < 60  # forward
+    assert first["virtual"][0] <= first["tilt"][0]  # the polygon sees it before the tilt does
