@@ -257,6 +257,8 @@ class NaoSim:
         p = get_posture(posture) if isinstance(posture, str) else posture
         self.d.time = 0.0
         self._held = None
+        self._push_until = -1.0  # time restarts at 0: a push or fault timed on the old clock must go
+        self.faults.clear()
         self.set_joint_angles(p.angles)
         self.set_stiffness(stiffness)
         self.place_on_floor(roll=p.torso_roll, pitch=p.torso_pitch)

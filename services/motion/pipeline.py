@@ -55,10 +55,14 @@ class FallPipeline:
         return Observation(now_ms, self.support, ax, ay, allowed)
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
-             commanded: Mapping[str, float] | None = None) -> FallEvent:
+             commanded: Mapping[str, float] | None = None, pose_since_ms: float | None = None) -> FallEvent:
+        """One cycle. ``pose_since_ms``: when ALRobotPose's pose began; a fallen robot re-arms
+        once it is seen in a detection pose that began after the fall (put back on its feet)."""
         obs = self.observe(values, now_ms, pose)
-        if self.manager.state == "Fallen" and pose in self.cfg.detection_poses:
-            self.manager.rearm()  # put back on its feet (the pose held for ALRobotPose's stable time)
+        m = self.manager
+        if (m.state == "Fallen" and pose in self.cfg.detection_poses and pose_since_ms is not None
+                and m.fall_time_ms is not None and pose_since_ms > m.fall_time_ms):
+            m.rearm()
         if commanded is None:
             commanded = {j: float(values.get(K.joint_position_actuator(j), 0.0)) for j in K.BODY_JOINTS}
         return self.manager.step(obs, commanded)

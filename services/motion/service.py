@@ -123,7 +123,9 @@ class ALMotion(Service):
         t0 = time.perf_counter_ns()
         self.now_ms = float(self.frame["time"]) * 1000.0
         was = self.fall.state
-        out = self.pipeline.step(self.values, self.now_ms, self._pose_for_filter(), self._angles(sensors=False))
+        pose = self._pose_for_filter()
+        since = float(self.pose.get("since", 0.0)) * 1000.0 if pose is not None else None
+        out = self.pipeline.step(self.values, self.now_ms, pose, self._angles(sensors=False), since)
         self.support, self.com_torso = self.pipeline.support, self.pipeline.com
         decide_ns = time.perf_counter_ns() - t0
         if out.commands:

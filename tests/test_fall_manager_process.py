@@ -1,0 +1,173 @@
+"""The fall manager through the real processes: ALMemory, DCM (MuJoCo), ALRobotPose, ALMotion.
+
+Each case resets the simulated robot to StandInit, waits for the fall manager to re-arm,
+wakes the robot with ALMotion and then pushes it (or holds it, or loses a foot's FSRs).
+Impact is read from the simulator's ground truth, which only the test sees.
+"""
+import threading
+import time
+
+import pytest
+
+from services.runtime.config import StackConfig, load_model
+from services.runtime.launcher import Supervisor
+from shared_memory import keys as K
+from shared_memory.client import Session
+from shared_memory.errors import BadArgumentsError, MotionRefused
+
+from conftest import write_stack
+
+FEET_BODIES = {"LAnkleRoll", "RAnkleRoll"}
+
+
+class Rig:
+    def __init__(self, tmp):
+        self.path = write_stack(tmp, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"],
+                                service_configs={"DCM": {"publish_truth": True}})
+        self.sup = Supervisor(self.path, log_dir=tmp / "logs", restart=False)
+        self.sup.start(wait_timeout=60)
+        self.s = Session(load_model(self.path, StackConfig).client_zenoh().open(), timeout=30)
+        self.mem, self.dcm = self.s.service("ALMemory"), self.s.service("DCM")
+        self.motion, self.pose = self.s.service("ALMotion"), self.s.service("ALRobotPose")
+        self.lock = threading.Lock()
+        self.events: list = []
+        self.impact_ms: float | None = None
+        self.truth_time = 0.0
+        for ev in ("ALMotion/RobotIsFalling", "robotHasFallen"):
+            self.mem.subscriber(ev).signal.connect(lambda v, ev=ev: self._event(ev, v))
+        self._truth = self.s.subscribe("nao/sim/truth", self._on_truth)
+        self.actuator_cmds: list = []
+        self._act = self.s.subscribe("nao/DCM/actuators", lambda _k, v: self.actuator_cmds.append(v))
+
+    def _event(self, ev, v):
+        with self.lock:
+            self.events.append((ev, v))
+
+    def _on_truth(self, _k, gt):
+        with self.lock:
+            self.truth_time = gt["time"]
+            if self.impact_ms is None and set(b for b, f in gt["contacts"].items() if f > 1.0) - FEET_BODIES:
+                self.impact_ms = self.dcm_now()
+
+    def dcm_now(self):
+        return self._last_dcm
+
+    def wait(self, ms):
+        t0 = self.dcm.getTime()
+        while self.dcm.getTime() < t0 + ms:
+            time.sleep(0.02)
+
+    def wait_for(self, cond, ms=5000, what=""):
+        t0 = self.dcm.getTime()
+        while not cond():
+            assert self.dcm.getTime() < t0 + ms, f"timed out waiting for {what}"
+            time.sleep(0.02)
+
+    def standing(self):
+        self.dcm.injectFault("posture", {"name": "StandInit"})
+        self.wait_for(lambda: self.motion.getFallManagerState()["state"] == "Monitoring"
+                      and self.pose.getPosture() == "Stand", 8000, "re-arm standing")
+        self.motion.wakeUp()
+        self.wait(300)
+        with self.lock:
+            self.events.clear()
+            self.impact_ms = None
+        self.actuator_cmds.clear()
+
+    def close(self):
+        self.s.close()
+        self.sup.stop()
+
+
+@pytest.fixture(scope="module")
+def rig(tmp_path_factory):
+    r = Rig(tmp_path_factory.mktemp("fallstack"))
+    r._last_dcm = 0
+    # the truth subscriber needs the DCM time of each sample: take it from the sensor frames
+    r._frames = r.s.subscribe("nao/DCM/sensors", lambda _k, f: setattr(r, "_last_dcm", f["time"] * 1000.0))
+    try:
+        yield r
+    finally:
+        r.close()
+
+
+def test_wake_up_from_crouch_to_stand_and_stay_quiet(rig):
+    rig.wait_for(lambda: rig.pose.getPosture() == "Crouch", 5000, "Crouch")
+    rig.motion.wakeUp()
+    assert rig.motion.robotIsWakeUp()
+    rig.wait(1000)
+    assert rig.pose.getPosture() == "Stand"
+    st = rig.motion.getFallManagerState()
+    assert st["state"] == "Monitoring" and not any(d["falling"] for d in st["decisions"].values())
+    assert rig.events == []
+    poly = rig.motion.getSupportPolygon(2, True)
+    assert len(poly) >= 4 and rig.motion.getCOM("Body", 2, True)[2] > 0.2
+
+
+@pytest.mark.parametrize("direction,impulse,sector", [(0, 3.0, "Forward"), (180, 3.0, "Back"),
+                                                      (90, 6.0, "Right"), (-90, 6.0, "Left")])
+def test_push_is_caught_before_impact_in_its_sector_and_legs_go_limp(rig, direction, impulse, sector):
+    rig.standing()
+    rig.dcm.injectFault("push", {"direction": direction, "impulse": impulse})
+    rig.wait_for(lambda: any(e == "robotHasFallen" for e, _ in rig.events), 4000, "robotHasFallen")
+    rig.wait_for(lambda: rig.impact_ms is not None, 3000, "impact")
+    falling = [v for e, v in rig.events if e == "ALMotion/RobotIsFalling"]
+    assert len(falling) == 1 and falling[0]["sector"] == sector
+    assert falling[0]["time"] * 1000.0 < rig.impact_ms, "detected after impact"
+    legs = rig.motion.getStiffnesses("LLeg") + rig.motion.getStiffnesses("RLeg")
+    assert max(legs[1:6] + legs[7:]) == 0.0  # every leg joint but the pelvis
+    cut = [c for batch in rig.actuator_cmds for c in batch if "/Hardness/" in c[0] and c[0].startswith("LKneePitch")]
+    assert cut and cut[0][2][-1][0] == 0.0
+    with pytest.raises(MotionRefused, match="fall manager"):
+        rig.motion.setAngles("HeadYaw", 0.3, 0.1)
+
+
+def test_held_robot_and_lost_foot_contact_raise_no_alarm(rig):
+    rig.standing()
+    # Fig. 1c: one foot's FSRs read nothing (a foot lifted or its contact lost) while FK puts it on the floor
+    rig.dcm.injectFault("fsr_dropout", {"foot": "LFoot"})
+    rig.wait(600)
+    st = rig.motion.getFallManagerState()
+    assert st["support"]["contactFeet"] == ["RFoot"] and "LFoot" in st["support"]["near"]
+    assert st["decisions"]["prior_art"]["falling"] and not st["decisions"]["virtual"]["falling"]
+    rig.dcm.injectFault("clear")
+    rig.wait(200)
+    rig.dcm.injectFault("hold", {"on": True, "lift": 0.15})
+    rig.wait(1500)
+    assert rig.pose.getPosture() == "Unknown"
+    st = rig.motion.getFallManagerState()
+    assert st["support"] is None and st["state"] == "Monitoring"
+    rig.dcm.injectFault("hold", {"on": False})
+    assert rig.events == []
+
+
+def test_disabled_fall_manager_does_nothing(rig):
+    rig.standing()
+    rig.motion.setFallManagerEnabled(False)
+    try:
+        assert rig.motion.getFallManagerEnabled() is False
+        rig.dcm.injectFault("push", {"direction": 0, "impulse": 3.0})
+        rig.wait_for(lambda: rig.impact_ms is not None, 3000, "impact")
+        rig.wait(300)
+        assert rig.events == []
+        assert min(rig.motion.getStiffnesses("LLeg")[1:]) == 1.0
+    finally:
+        rig.motion.setFallManagerEnabled(True)
+
+
+def test_encoder_fault_engages_the_protective_posture(rig):
+    """An MRE fault on an ankle: the measured CoM leaves the polygon and the reflex runs."""
+    rig.standing()
+    rig.dcm.injectFault("encoder", {"joint": "LAnklePitch", "mode": "jump", "amount": 0.5})
+    rig.dcm.injectFault("encoder", {"joint": "RAnklePitch", "mode": "jump", "amount": 0.5})
+    rig.wait_for(lambda: any(e == "ALMotion/RobotIsFalling" for e, _ in rig.events), 3000, "reflex")
+
+
+def test_bad_motion_calls_are_clear_errors(rig):
+    with pytest.raises(BadArgumentsError, match="unknown joint or chain name 'Tail'"):
+        rig.motion.setAngles("Tail", 0.1, 0.1)
+    with pytest.raises(BadArgumentsError, match="fractionMaxSpeed"):
+        rig.motion.setAngles("HeadYaw", 0.1, 3.0)
+    with pytest.raises(BadArgumentsError, match="unknown posture 'Handstand'"):
+        rig.motion.goToPosture("Handstand", 0.5)
+    assert rig.motion.getLimits("HeadYaw")[0][:2] == pytest.approx([-2.08567, 2.08567])
