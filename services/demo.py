@@ -1,8 +1,9 @@
 """``make run``: the stack on the embedded simulated NAO, driven the way a NAOqi user would.
 
-ALMemory and the DCM (MuJoCo backend, sim clock) come up as separate processes; a client
-wakes the robot (stiffness, then StandInit through DCM timed commands), reads its sensors
-through ALMemory, pushes it, prints what happens and saves a filmstrip to ``out/``.
+ALMemory, the DCM (MuJoCo backend, sim clock), ALRobotPose and ALMotion come up as four
+processes; a client wakes the robot with ALMotion.wakeUp, reads its posture, support polygon
+and CoM, pushes it; the fall manager detects the fall, cuts the legs and takes the
+protective posture; the events are printed and a filmstrip is saved to ``out/``.
 """
 from __future__ import annotations
 
@@ -15,7 +16,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from robot_sim.postures import get as posture
 from shared_memory import keys as K
 from shared_memory.client import Session
 
@@ -44,7 +44,7 @@ def wait_sim(dcm, until_ms: int) -> None:
 def main() -> int:
     stack_path = prepare_configs(OUT / "demo-configs")
     stack = load_model(stack_path, StackConfig)
-    print("zenoqi demo: starting ALMemory and DCM (MuJoCo NAO V6, sim clock) ...", flush=True)
+    print("zenoqi demo: starting ALMemory, DCM (MuJoCo NAO V6, sim clock), ALRobotPose, ALMotion ...", flush=True)
     sup = Supervisor(stack_path, log_dir=OUT / "logs", restart=False)
     try:
         sup.start(wait_timeout=60)
@@ -65,36 +65,37 @@ def main() -> int:
     try:
         print("services alive:", ", ".join(s.services()))
         mem, dcm = s.service("ALMemory"), s.service("DCM")
+        motion, pose = s.service("ALMotion"), s.service("ALRobotPose")
         events = []
-        for ev in ("DCM/BackendError", "ALMotion/RobotIsFalling", "robotHasFallen"):
-            mem.subscriber(ev).signal.connect(lambda v, ev=ev: events.append((ev, v)))
-
-        # wake up: stiffness on, then StandInit in 1.5 s (one alias, time-separate form)
-        joints = [j for j in K.MOTOR_JOINTS if j not in ("LHand", "RHand")]
-        dcm.createAlias(["body/hardness", [K.joint_hardness_actuator(j) for j in joints]])
-        dcm.createAlias(["body/position", [K.joint_position_actuator(j) for j in joints]])
+        for ev in ("robotIsWakeUp", "robotPoseChanged", "PostureFamilyChanged", "ALMotion/RobotIsFalling",
+                   "robotHasFallen", "DCM/BackendError"):
+            mem.subscriber(ev).signal.connect(lambda v, ev=ev: events.append((dcm.getTime(), ev, v)))
+        wait_sim(dcm, 500)
+        print(f"ALRobotPose: {pose.getActualPoseAndTime()[0]} ({pose.getPostureFamily()})")
         t = dcm.getTime()
-        dcm.setAlias(["body/hardness", "ClearAll", "time-separate", 0, [t + 10], [[1.0] for _ in joints]])
-        target = posture("StandInit").angles
-        dcm.setAlias(["body/position", "ClearAll", "time-separate", 0, [t + 1500], [[target[j]] for j in joints]])
-        print(f"wakeUp: stiffness 1, StandInit over 1.5 s (DCM time {t} ms)")
-        wait_sim(dcm, t + 2500)
+        motion.wakeUp()
+        print(f"ALMotion.wakeUp(): stiffness on, Crouch -> StandInit ({dcm.getTime() - t} ms of DCM time)")
+        wait_sim(dcm, dcm.getTime() + 800)
         weight = mem.getData(K.fsr_total("LFoot")) + mem.getData(K.fsr_total("RFoot"))
-        pitch = mem.getData(K.inertial("AngleY"))
-        print(f"standing: FSR total {weight:.2f} kg, torso AngleY {np.degrees(pitch):.1f} deg, "
-              f"DCM cycles {mem.getData('DCM/CycleStats/Count')}, "
-              f"exec p50 {mem.getData('DCM/CycleStats/ExecP50Ms'):.2f} ms")
-
+        com = motion.getCOM("Body", 2, True)
+        poly = np.array(motion.getSupportPolygon(2, True))
+        print(f"standing: pose {pose.getPosture()}, FSR total {weight:.2f} kg, CoM {com[2]:.3f} m above the "
+              f"ground, support polygon {np.ptp(poly[:, 0]) * 100:.0f} x {np.ptp(poly[:, 1]) * 100:.0f} cm, "
+              f"fall manager {motion.getFallManagerState()['state']}")
         t = dcm.getTime()
         dcm.injectFault("push", {"direction": 0.0, "impulse": 3.0})
-        print(f"push: 3 N*s forward at DCM time {t} ms")
-        wait_sim(dcm, t + 2000)
-        pitch = mem.getData(K.inertial("AngleY"))
-        weight = mem.getData(K.fsr_total("LFoot")) + mem.getData(K.fsr_total("RFoot"))
-        print(f"after the push: torso AngleY {np.degrees(pitch):.1f} deg, FSR total {weight:.2f} kg")
-        print("fall manager: not in this build yet (ALMotion, issue #6): the robot falls unprotected")
-        for name, value in events:
-            print(f"event {name}: {value}")
+        print(f"push: 3 N*s forward on the torso at DCM time {t} ms")
+        wait_sim(dcm, t + 2500)
+        st = motion.getFallManagerState()
+        legs = motion.getStiffnesses("LLeg")[1:] + motion.getStiffnesses("RLeg")[1:]
+        print(f"fall manager: {st['state']}, fall sector {st['fall']['sector'] if st['fall'] else None}, "
+              f"leg stiffness now max {max(legs):.1f}")
+        print("events:")
+        for when, name, value in events:
+            print(f"  {when:6d} ms  {name}: {value}")
+        for n in ("ALMotion", "ALRobotPose", "DCM"):
+            print(f"{n} cycles: {mem.getData(f'{n}/CycleStats/Count')}, overruns "
+                  f"{mem.getData(f'{n}/CycleStats/Overruns')}, exec p50 {mem.getData(f'{n}/CycleStats/ExecP50Ms'):.2f} ms")
     finally:
         truth.undeclare()
         s.close()
@@ -107,21 +108,20 @@ def _pictures(snapshots: list[tuple[float, list[float]]]) -> None:
     if not snapshots:
         print("no ground truth received: no picture")
         return
-    import mujoco
-
-    from robot_sim.render import Renderer, filmstrip, save_png
+    from robot_sim.render import Renderer, filmstrip, save_png  # first: it picks the GL backend
     from robot_sim.sim import NaoSim
+    import mujoco
     sim = NaoSim()
     rend = Renderer(sim, width=360, height=300)
-    picks = np.linspace(0, len(snapshots) - 1, 6).round().astype(int)
+    picks = np.linspace(len(snapshots) // 3, len(snapshots) - 1, 6).round().astype(int)
     frames = []
     for i in picks:
         sim.d.qpos[:] = snapshots[i][1]
         mujoco.mj_forward(sim.m, sim.d)
-        frames.append(rend.render(overlays=False))
+        frames.append(rend.render(overlays=True))
     rend.close()
     path = save_png(filmstrip(frames), OUT / "demo_filmstrip.png")
-    print(f"picture: {path} (wake up, stand, push, fall; {snapshots[-1][0]:.1f} s of sim time)")
+    print(f"picture: {path} (standing, push, protected fall; green: soles in contact, red: CoM; {snapshots[-1][0]:.1f} s of sim time)")
 
 
 if __name__ == "__main__":
