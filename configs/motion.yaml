@@ -26,3 +26,4 @@ fall_manager:
     Left: [-120, -60]
   move_ms: 300               # protective movement, then arms, head and pelvis limp
   settle_ms: 200
+  rearm_ms: 1000             # a fallen robot seen upright this long is monitored again

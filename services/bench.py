@@ -4,6 +4,8 @@
     zenoqi bench scheduler  start jitter of the wall-clock scheduler at 10 ms and 20 ms
     zenoqi bench sim        simulator steps per second and real-time factor
     zenoqi bench dcm        DCM cycle jitter and overruns, wall clock, MuJoCo backend
+    zenoqi bench fall       fall-manager cycle cost; virtual polygon vs prior art vs tilt on 24 pushes
+    zenoqi bench pose       ALRobotPose confusion matrix over perturbed postures, cost per cycle
     zenoqi bench all
 """
 from __future__ import annotations
@@ -152,6 +154,100 @@ def bench_sim(seconds: float = 20.0) -> None:
     print(f"sim: read_sensors (one DCM frame) {(time.perf_counter() - t) / 500 * 1e3:.3f} ms")
 
 
+def _fall_run(direction: float, impulse: float, seed: int, pipe, record: list | None = None) -> dict:
+    """One push on the simulated robot with the fall pipeline in shadow mode (no reflex applied)."""
+    from robot_sim.sim import NaoSim
+    sim = NaoSim(seed=seed, encoder_noise=0.002, fsr_noise=0.02)
+    sim.set_posture("StandInit")
+    first: dict[str, tuple[float, float]] = {}
+    impact = None
+    for k in range(300):
+        if k == 50:
+            sim.push(direction, impulse)
+        v = sim.read_sensors()
+        if k % 2 == 0:
+            t0 = time.perf_counter()
+            obs = pipe.observe(v, k * 10.0, "Stand")
+            decisions = {n: d.decide(obs) for n, d in pipe.manager.detectors.items()}
+            if record is not None:
+                record.append(time.perf_counter() - t0)
+            for n, d in decisions.items():
+                if d.falling and n not in first:
+                    first[n] = (k * 10.0, d.direction)
+        if impact is None and set(b for b, f in sim.floor_contacts().items() if f > 1.0) - {"LAnkleRoll", "RAnkleRoll"}:
+            impact = k * 10.0
+        sim.step(0.01)
+    return {"first": first, "impact": impact, "fell": sim.d.qpos[2] < 0.2}
+
+
+def bench_fall() -> None:
+    """Fall-manager cycle cost, and the three detectors side by side on the same pushes."""
+    from services.motion.config import FallManagerConfig
+    from services.motion.geometry import sector
+    from services.motion.pipeline import FallPipeline
+    costs: list[float] = []
+    rows = []
+    directions = [0, 45, 90, 135, 180, -135, -90, -45]
+    impulses = [1.5, 3.0, 6.0]
+    n = len(directions) * len(impulses)
+    for i, (d, imp) in enumerate((d, imp) for d in directions for imp in impulses):
+        pipe = FallPipeline(FallManagerConfig())
+        r = _fall_run(d, imp, seed=i, pipe=pipe, record=costs)
+        rows.append((d, imp, r))
+        print(f"  [{i + 1}/{n}] push {d:+4d} deg {imp:.1f} N*s: {'fell' if r['fell'] else 'stood'}", flush=True)
+    print(f"fall manager cycle (FK + CoM + contacts + polygons + 3 detectors), {len(costs)} cycles: {_pct(costs)}")
+    print("detector    falls caught  lead before impact (median)  right sector  false alarms (pushes survived)")
+    for det in ("virtual", "prior_art", "tilt"):
+        falls = [(d, r) for d, _, r in rows if r["fell"]]
+        stood = [r for _, _, r in rows if not r["fell"]]
+        caught = [(d, r) for d, r in falls if det in r["first"] and (r["impact"] is None or r["first"][det][0] < r["impact"])]
+        leads = [r["impact"] - r["first"][det][0] for _, r in caught if r["impact"] is not None]
+        want = lambda d: sector(d)  # noqa: E731
+        right = sum(1 for d, r in caught if sector(r["first"][det][1]) == want(d))
+        false = sum(1 for r in stood if det in r["first"])
+        print(f"{det:10s}  {len(caught):2d}/{len(falls):2d}         {np.median(leads) if leads else float('nan'):6.0f} ms"
+              f"                    {right:2d}/{len(caught):2d}         {false}/{len(stood)}")
+
+
+def bench_pose(per_posture: int = 40) -> None:
+    """ALRobotPose confusion matrix over perturbed postures in the simulator, and the cost per cycle."""
+    from robot_sim.postures import Posture, get
+    from robot_sim.sim import NaoSim
+    from services.robotpose.references import CLASSES
+    from services.robotpose.service import ALRobotPose, RobotPoseConfig
+    from .runtime.config import StackConfig, config_dir
+    svc = ALRobotPose(RobotPoseConfig(), StackConfig(), config_dir=config_dir())
+    labels = sorted({p for _, p in CLASSES.values()}) + ["Unknown"]
+    M = np.zeros((len(CLASSES), len(labels)), int)
+    rng = np.random.default_rng(0)
+    costs = []
+    sim = NaoSim(seed=0, encoder_noise=0.005, fsr_noise=0.02)
+    for i, name in enumerate(CLASSES):
+        p = get(name)
+        for _ in range(per_posture):
+            angles = {j: a + rng.normal(0, 0.05) for j, a in p.angles.items()}
+            sim.set_posture(Posture(name, p.family, p.torso_roll + rng.normal(0, 0.03),
+                                    p.torso_pitch + rng.normal(0, 0.03), angles), settle=1.0)
+            svc.contacts.state = {f: False for f in svc.contacts.state}
+            v = sim.read_sensors()
+            t0 = time.perf_counter()
+            pose, _, _ = svc.classify_frame(v)
+            costs.append(time.perf_counter() - t0)
+            M[i, labels.index(pose)] += 1
+        print(f"  [{i + 1}/{len(CLASSES)}] {name}", flush=True)
+    print("confusion (rows: posture set in the simulator, columns: ALRobotPose's pose)")
+    print(f"{'':12s}" + "".join(f"{lab[:7]:>8s}" for lab in labels))
+    correct = 0
+    wrong_standing = 0
+    for i, name in enumerate(CLASSES):
+        print(f"{name:12s}" + "".join(f"{x:8d}" for x in M[i]))
+        correct += M[i, labels.index(CLASSES[name][1])]
+        if CLASSES[name][1] not in ("Stand", "Crouch"):
+            wrong_standing += M[i, labels.index("Stand")] + M[i, labels.index("Crouch")]
+    print(f"correct {correct}/{M.sum()} ({100 * correct / M.sum():.1f}%), non-standing labelled Stand/Crouch: {wrong_standing}")
+    print(f"classification per cycle: {_pct(costs)}")
+
+
 def run(args: argparse.Namespace) -> int:
     print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, "
           f"Python {platform.python_version()}, {__import__('os').cpu_count()} cores")
@@ -164,12 +260,16 @@ def run(args: argparse.Namespace) -> int:
         bench_sim()
     if what in ("dcm", "all"):
         bench_dcm(args.dcm_seconds)
+    if what in ("fall", "all"):
+        bench_fall()
+    if what in ("pose", "all"):
+        bench_pose()
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.set_defaults(func=run)

@@ -60,7 +60,11 @@ class Rig:
     def wait_for(self, cond, ms=5000, what=""):
         t0 = self.dcm.getTime()
         while not cond():
-            assert self.dcm.getTime() < t0 + ms, f"timed out waiting for {what}"
+            if self.dcm.getTime() > t0 + ms:
+                st = self.motion.getFallManagerState()
+                raise AssertionError(f"timed out waiting for {what}: fall manager {st['state']} (fall {st['fall']}), "
+                                     f"ALMotion's pose {st['pose']}, ALRobotPose {self.pose.getActualPoseAndTime()} "
+                                     f"raw {self.mem.getData('ALRobotPose/RawPose')}")
             time.sleep(0.02)
 
     def standing(self):

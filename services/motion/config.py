@@ -38,6 +38,8 @@ class FallManagerConfig(Strict):
     sectors: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_SECTORS))
     #: protective postures per sector (joint -> rad); missing sectors use the built-in ones
     reflexes: dict[str, dict[str, float]] = Field(default_factory=dict)
+    #: a fallen robot seen upright (raw pose in detection_poses) this long re-arms [ms]
+    rearm_ms: float = Field(default=1000.0, ge=0, le=60000)
     move_ms: float = Field(default=300.0, gt=0, le=5000)
     settle_ms: float = Field(default=200.0, ge=0, le=5000)
 

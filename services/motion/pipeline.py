@@ -34,6 +34,7 @@ class FallPipeline:
         self.manager.enabled = fm.enabled
         self.support: Support | None = None
         self.com = np.zeros(3)
+        self._upright_since: float | None = None
 
     def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None) -> Observation:
         """Geometry of one frame; ``pose`` None means no pre-filter is available (detect)."""
@@ -55,14 +56,18 @@ class FallPipeline:
         return Observation(now_ms, self.support, ax, ay, allowed)
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
-             commanded: Mapping[str, float] | None = None, pose_since_ms: float | None = None) -> FallEvent:
-        """One cycle. ``pose_since_ms``: when ALRobotPose's pose began; a fallen robot re-arms
-        once it is seen in a detection pose that began after the fall (put back on its feet)."""
+             commanded: Mapping[str, float] | None = None, raw_pose: str | None = None) -> FallEvent:
+        """One cycle. ``raw_pose``: ALRobotPose's undebounced pose; a fallen robot re-arms once
+        it has been seen in a detection pose for ``rearm_ms`` (put back on its feet)."""
         obs = self.observe(values, now_ms, pose)
         m = self.manager
-        if (m.state == "Fallen" and pose in self.cfg.detection_poses and pose_since_ms is not None
-                and m.fall_time_ms is not None and pose_since_ms > m.fall_time_ms):
-            m.rearm()
+        if m.state == "Fallen":
+            if raw_pose in self.cfg.detection_poses:
+                self._upright_since = now_ms if self._upright_since is None else self._upright_since
+                if now_ms - self._upright_since >= self.cfg.rearm_ms:
+                    m.rearm()
+            else:
+                self._upright_since = None
         if commanded is None:
             commanded = {j: float(values.get(K.joint_position_actuator(j), 0.0)) for j in K.BODY_JOINTS}
-        return self.manager.step(obs, commanded)
+        return m.step(obs, commanded)

@@ -124,8 +124,8 @@ class ALMotion(Service):
         self.now_ms = float(self.frame["time"]) * 1000.0
         was = self.fall.state
         pose = self._pose_for_filter()
-        since = float(self.pose.get("since", 0.0)) * 1000.0 if pose is not None else None
-        out = self.pipeline.step(self.values, self.now_ms, pose, self._angles(sensors=False), since)
+        raw = self.pose.get("raw") if pose is not None else None
+        out = self.pipeline.step(self.values, self.now_ms, pose, self._angles(sensors=False), raw)
         self.support, self.com_torso = self.pipeline.support, self.pipeline.com
         decide_ns = time.perf_counter_ns() - t0
         if out.commands:
