@@ -119,11 +119,12 @@ def test_set_moves_simulated_joint_seen_through_almemory(stack):
     wait_value(mem, key, lambda v: v is not None)
     t = dcm.getTime()
     dcm.set(["HeadYaw/Hardness/Actuator/Value", "ClearAll", [[1.0, t]]])
-    dcm.set(["HeadYaw/Position/Actuator/Value", "ClearAll", [[0.8, t + 1000]]])
+    # long enough that the poll sees the middle: with no participant the sim runs ~15x real time
+    dcm.set(["HeadYaw/Position/Actuator/Value", "ClearAll", [[0.8, t + 20000]]])
     mid = wait_value(mem, key, lambda v: 0.2 < v < 0.6)  # passes through the interpolation
     final = wait_value(mem, key, lambda v: abs(v - 0.8) < 0.04)  # P servo: small steady error
     assert mid < final
-    assert dcm.getTime() > t + 1000
+    assert dcm.getTime() > t + 18000  # 0.76 is reached at 95% of the ramp
     assert mem.getData("DCM/Status") == "ok"
     assert mem.getData("DCM/CycleStats/Count") > 50
 
