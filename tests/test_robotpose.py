@@ -25,7 +25,8 @@ def pose_service():
 
 def test_reference_file_is_what_the_script_records():
     refs = {r.name: r for r in load_references(REFS)}
-    assert set(refs) == set(CLASSES)
+    assert {n.split("#")[0] for n in refs} == set(CLASSES)
+    assert all(refs[n].pose == CLASSES[n.split("#")[0]][1] for n in refs)
     again = record("Crouch")
     assert np.allclose(sample(again["joints"], again["contacts"], again["imu"]["AngleX"], again["imu"]["AngleY"]),
                        refs["Crouch"].vector, atol=2e-3)

@@ -35,35 +35,88 @@ REST_TOLERANCE = 0.03  # rad (and m) of motion over the last second that still c
 CONTACT_KG = 0.3
 
 
-def record(name: str, settle: float = 2.0) -> dict:
-    """One posture's reference entry, from the simulator at rest."""
+#: extra references per posture: the posture set a little off (joints, torso) and settled, so
+#: that the spread a real robot shows (feet touching or not, a limb resting elsewhere) is covered
+VARIANTS = 8
+VARIANT_JOINT_SD = 0.05   # rad
+VARIANT_TORSO_SD = 0.03   # rad
+#: a variant whose torso ends farther than this from the nominal attitude left the posture
+VARIANT_MAX_TILT = 0.35   # rad
+SEED = 100
+
+
+def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], float, float] | None = None,
+           label: str | None = None) -> dict:
+    """One reference entry, from the simulator at rest in posture ``name`` (optionally set off by
+    ``offsets`` = (joint offsets, torso roll offset, torso pitch offset))."""
+    from robot_sim.postures import Posture, get
     from robot_sim.sim import NaoSim
     sim = NaoSim()
-    sim.set_posture(name, settle=settle)
+    p = get(name)
+    if offsets is not None:
+        dj, dr, dp = offsets
+        p = Posture(name, p.family, p.torso_roll + dr, p.torso_pitch + dp,
+                    {j: a + dj.get(j, 0.0) for j, a in p.angles.items()})
+    sim.set_posture(p, settle=settle)
     before = sim.d.qpos.copy()
     sim.step(1.0)
     moved = float(np.abs(sim.d.qpos - before).max())
     if moved > REST_TOLERANCE:
-        raise RuntimeError(f"posture {name} is not at rest in the simulator (moved {moved:.3f} in 1 s)")
+        raise RuntimeError(f"posture {label or name} is not at rest in the simulator (moved {moved:.3f} in 1 s)")
     r = sim.read_sensors()
     cls, pose = CLASSES[name]
     return {
-        "name": name, "class": cls, "pose": pose, "family": FAMILIES[pose],
+        "name": label or name, "class": cls, "pose": pose, "family": FAMILIES[pose],
         "joints": {j: round(r[K.joint_position_sensor(j)], 4) for j in JOINTS},
         "contacts": {f: bool(r[K.fsr_total(f)] > CONTACT_KG) for f in K.FEET},
         "imu": {a: round(r[K.inertial(a)], 4) for a in ("AngleX", "AngleY")},
     }
 
 
-def build(names: list[str] | None = None) -> dict:
-    return {"references": [record(n) for n in (names or list(CLASSES))]}
+def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VARIANTS) -> list[dict]:
+    """Up to ``count`` perturbed settles of ``name`` that stayed in the posture (a few tries each)."""
+    from robot_sim.postures import get
+    out = []
+    joints = list(get(name).angles)
+    for attempt in range(3 * count):
+        if len(out) == count:
+            break
+        offsets = ({j: float(rng.normal(0, VARIANT_JOINT_SD)) for j in joints},
+                   float(rng.normal(0, VARIANT_TORSO_SD)), float(rng.normal(0, VARIANT_TORSO_SD)))
+        try:
+            e = record(name, offsets=offsets, label=f"{name}#{len(out) + 1}")
+        except RuntimeError:
+            continue
+        tilt = max(abs(e["imu"][a] - nominal["imu"][a]) for a in ("AngleX", "AngleY"))
+        if tilt <= VARIANT_MAX_TILT:
+            out.append(e)
+    return out
+
+
+def build(names: list[str] | None = None, count: int = VARIANTS, progress=None) -> dict:
+    rng = np.random.default_rng(SEED)
+    refs = []
+    for n in names or list(CLASSES):
+        nominal = record(n)
+        refs.append(nominal)
+        refs += variants(n, nominal, rng, count)
+        if progress:
+            progress(n)
+    return {"references": refs}
 
 
 def write(path: Path | None = None) -> Path:
     path = path or config_dir() / PATH_NAME
-    header = ("# Reference postures of ALRobotPose, recorded from the simulated NAO at rest.\n"
+    header = ("# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
+              f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, {VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
               "# Regenerate with: python -m services.robotpose.references\n")
-    path.write_text(header + yaml.safe_dump(build(), sort_keys=False, width=110))
+    data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
+    body = ["references:"]
+    for e in data["references"]:  # one line per datum group: reviewable and diffable
+        body.append(f"- name: {e['name']}\n  class: {e['class']}\n  pose: {e['pose']}\n  family: {e['family']}")
+        for k in ("joints", "contacts", "imu"):
+            body.append(f"  {k}: " + yaml.safe_dump(e[k], default_flow_style=True, width=10000, sort_keys=False).strip())
+    path.write_text(header + "\n".join(body) + "\n")
     return path
 
 
