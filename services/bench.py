@@ -6,6 +6,7 @@
     zenoqi bench dcm        DCM cycle jitter and overruns, wall clock, MuJoCo backend
     zenoqi bench fall       fall-manager cycle cost; virtual polygon vs prior art vs tilt on 24 pushes
     zenoqi bench pose       ALRobotPose confusion matrix over perturbed postures, cost per cycle
+    zenoqi bench latency    wall clock: fall condition in a DCM frame -> leg stiffness cut at the DCM
     zenoqi bench all
 """
 from __future__ import annotations
@@ -84,28 +85,118 @@ def bench_memory(n: int = 2000) -> None:
         sup.stop()
 
 
-def bench_dcm(seconds: float = 60.0) -> None:
-    """ALMemory + DCM (MuJoCo backend) as processes in the wall clock; the DCM's own statistics."""
+def _temp_stack(services: list[str], clock: str, configs: dict[str, dict] | None = None) -> Path:
+    """A stack of ``services`` on free loopback ports in a temp dir, configs copied from configs/."""
+    import shutil
     import socket
 
     import yaml
 
-    from shared_memory.client import Session
-
-    from .runtime.config import StackConfig, config_dir, load_model
-    from .runtime.launcher import Supervisor
+    from .runtime.config import config_dir
     tmp = Path(tempfile.mkdtemp())
-    socks = [socket.socket() for _ in range(2)]
+    for f in config_dir().glob("*.yaml"):
+        shutil.copy(f, tmp / f.name)
+    socks = [socket.socket() for _ in services]
     for so in socks:
         so.bind(("127.0.0.1", 0))
-    ports = [so.getsockname()[1] for so in socks]
+    ports = {n: so.getsockname()[1] for n, so in zip(services, socks)}
     for so in socks:
         so.close()
-    (tmp / "dcm.yaml").write_text((config_dir() / "dcm.yaml").read_text())
+    base = yaml.safe_load((config_dir() / "stack.yaml").read_text())
+    for name, extra in (configs or {}).items():
+        cfg_file = tmp / base["services"][name]["config"]
+        cfg = yaml.safe_load(cfg_file.read_text()) or {}
+        cfg.update(extra)
+        cfg_file.write_text(yaml.safe_dump(cfg))
     (tmp / "stack.yaml").write_text(yaml.safe_dump({
-        "clock": "wall", "ports": {"ALMemory": ports[0], "DCM": ports[1]},
-        "services": {"ALMemory": {"module": "services.almemory"},
-                     "DCM": {"module": "services.dcm", "config": "dcm.yaml"}}}))
+        "clock": clock, "ports": ports, "services": {n: base["services"][n] for n in services},
+        "sim_participants": [n for n in base.get("sim_participants", []) if n in services]}))
+    return tmp
+
+
+def bench_latency(pushes: int = 10) -> None:
+    """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
+    the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both)."""
+    import threading
+
+    from services.motion.config import FallManagerConfig
+    from services.motion.pipeline import FallPipeline
+    from shared_memory.client import Session
+
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    tmp = _temp_stack(["ALMemory", "DCM", "ALRobotPose", "ALMotion"], "wall")
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(60)
+    s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open(), timeout=30)
+    lock = threading.Lock()
+    frames: list[tuple[float, dict]] = []   # (arrival, frame)
+    cuts: list[float] = []                  # arrival of a LKneePitch hardness-0 command
+    recording = threading.Event()
+
+    def on_frame(_k, f):
+        if recording.is_set():
+            with lock:
+                frames.append((time.perf_counter(), f))
+
+    def on_act(_k, cmds):
+        t = time.perf_counter()
+        if isinstance(cmds, list) and any(isinstance(c, list) and c and c[0] == "LKneePitch/Hardness/Actuator/Value"
+                                          and c[2][-1][0] == 0.0 for c in cmds):
+            with lock:
+                cuts.append(t)
+
+    subs = [s.subscribe("nao/DCM/sensors", on_frame), s.subscribe("nao/DCM/actuators", on_act)]
+    lat: list[float] = []
+    try:
+        motion, dcm, pose = s.service("ALMotion"), s.service("DCM"), s.service("ALRobotPose")
+        for i in range(pushes):
+            dcm.injectFault("posture", {"name": "StandInit"})
+            end = time.monotonic() + 10
+            while (motion.getFallManagerState()["state"] != "Monitoring" or pose.getPosture() != "Stand") \
+                    and time.monotonic() < end:
+                time.sleep(0.05)
+            motion.wakeUp()
+            time.sleep(0.5)
+            with lock:
+                frames.clear()
+                cuts.clear()
+            recording.set()
+            dcm.injectFault("push", {"direction": [0, 180, 90, -90][i % 4], "impulse": 3.0 if i % 4 < 2 else 6.0})
+            time.sleep(2.0)
+            recording.clear()
+            with lock:
+                fr, cut = list(frames), list(cuts)
+            # the first frame in which the acting detector's condition holds, on every 10 ms frame
+            pipe = FallPipeline(FallManagerConfig())
+            first = None
+            for arrival, f in fr:
+                obs = pipe.observe(f["values"], f["time"] * 1000.0, "Stand")
+                if pipe.manager.detectors["virtual"].raw(obs).falling:
+                    first = arrival
+                    break
+            if first is not None and cut:
+                lat.append(cut[0] - first)
+                print(f"  [{i + 1}/{pushes}] {1e3 * lat[-1]:.1f} ms", flush=True)
+            else:
+                print(f"  [{i + 1}/{pushes}] no fall condition or no cut seen", flush=True)
+    finally:
+        for sub in subs:
+            sub.undeclare()
+        s.close()
+        sup.stop()
+    if lat:
+        print(f"fall latency (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness cut "
+              f"on nao/DCM/actuators), {len(lat)} falls: {_pct(lat)}")
+
+
+def bench_dcm(seconds: float = 60.0) -> None:
+    """ALMemory + DCM (MuJoCo backend) as processes in the wall clock; the DCM's own statistics."""
+    from shared_memory.client import Session
+
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    tmp = _temp_stack(["ALMemory", "DCM"], "wall")
     sup = Supervisor(tmp / "stack.yaml", restart=False)
     sup.start(60)
     s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open())
@@ -155,6 +246,7 @@ def bench_sim(seconds: float = 20.0) -> None:
 
 
 def _fall_run(direction: float, impulse: float, seed: int, pipe, record: list | None = None) -> dict:
+    """``record`` collects the 20 ms frames the pipeline saw (to time it alone afterwards)."""
     """One push on the simulated robot with the fall pipeline in shadow mode (no reflex applied)."""
     from robot_sim.sim import NaoSim
     sim = NaoSim(seed=seed, encoder_noise=0.002, fsr_noise=0.02)
@@ -166,11 +258,10 @@ def _fall_run(direction: float, impulse: float, seed: int, pipe, record: list | 
             sim.push(direction, impulse)
         v = sim.read_sensors()
         if k % 2 == 0:
-            t0 = time.perf_counter()
             obs = pipe.observe(v, k * 10.0, "Stand")
             decisions = {n: d.decide(obs) for n, d in pipe.manager.detectors.items()}
             if record is not None:
-                record.append(time.perf_counter() - t0)
+                record.append(v)
             for n, d in decisions.items():
                 if d.falling and n not in first:
                     first[n] = (k * 10.0, d.direction)
@@ -185,17 +276,27 @@ def bench_fall() -> None:
     from services.motion.config import FallManagerConfig
     from services.motion.geometry import sector
     from services.motion.pipeline import FallPipeline
-    costs: list[float] = []
+    frames: list[dict] = []
     rows = []
     directions = [0, 45, 90, 135, 180, -135, -90, -45]
     impulses = [1.5, 3.0, 6.0]
     n = len(directions) * len(impulses)
     for i, (d, imp) in enumerate((d, imp) for d in directions for imp in impulses):
         pipe = FallPipeline(FallManagerConfig())
-        r = _fall_run(d, imp, seed=i, pipe=pipe, record=costs)
+        r = _fall_run(d, imp, seed=i, pipe=pipe, record=frames)
         rows.append((d, imp, r))
         print(f"  [{i + 1}/{n}] push {d:+4d} deg {imp:.1f} N*s: {'fell' if r['fell'] else 'stood'}", flush=True)
-    print(f"fall manager cycle (FK + CoM + contacts + polygons + 3 detectors), {len(costs)} cycles: {_pct(costs)}")
+    # the cycle alone, as ALMotion runs it (no physics in between to evict the caches)
+    pipe = FallPipeline(FallManagerConfig())
+    costs = []
+    for k, v in enumerate(frames):
+        t0 = time.perf_counter()
+        obs = pipe.observe(v, k * 20.0, "Stand")
+        for det in pipe.manager.detectors.values():
+            det.decide(obs)
+        costs.append(time.perf_counter() - t0)
+    print(f"fall manager cycle (FK + CoM + contacts + polygons + 3 detectors) on the {len(costs)} frames "
+          f"of the runs: {_pct(costs)}")
     print("detector    falls caught  lead before impact (median)  right sector  false alarms (pushes survived)")
     for det in ("virtual", "prior_art", "tilt"):
         falls = [(d, r) for d, _, r in rows if r["fell"]]
@@ -304,12 +405,14 @@ def run(args: argparse.Namespace) -> int:
         bench_fall()
     if what in ("pose", "all"):
         bench_pose()
+    if what in ("latency", "all"):
+        bench_latency()
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.set_defaults(func=run)

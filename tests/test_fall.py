@@ -9,7 +9,6 @@ from services.motion.fall import (LEG_JOINTS, FallManager, FootContact, Observat
 from services.motion.kinematics import Kinematics, relative
 from services.motion.pipeline import FallPipeline
 from services.motion.support import Support
-from shared_memory import keys as K
 
 SQ = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]], float)
 WIDE = np.array([[0, -0.1], [0.1, -0.1], [0.1, 0.1], [0, 0.1]], float)

@@ -11,7 +11,6 @@ import pytest
 
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.errors import BadArgumentsError, MotionRefused
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from services.motion.geometry import (DEFAULT_SECTORS, clockwise_angle, closest_point, contains, convex_hull,
-                                      exit_direction, sector, signed_distance, validate_sectors)
+                                      exit_direction, locate, sector, signed_distance, validate_sectors)
 
 SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
 
@@ -57,3 +57,8 @@ def test_sector_configs_are_validated():
         validate_sectors({"Forward": (-60, 60), "Right": (60, 120), "Back": (130, -120), "Left": (-120, -60)})
     with pytest.raises(ValueError, match="each direction once"):
         validate_sectors({"Forward": (-90, 90), "Right": (60, 120), "Back": (120, -120), "Left": (-120, -90)})
+
+
+def test_locate_is_distance_and_direction_in_one_pass():
+    for p in ([1.5, 0.5], [0.5, -0.5], [0.5, 0.5], [2.0, 2.0]):
+        assert locate(SQUARE, p) == pytest.approx((signed_distance(SQUARE, p), exit_direction(SQUARE, p)))

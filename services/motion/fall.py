@@ -23,7 +23,7 @@ import numpy as np
 
 from shared_memory import keys as K
 
-from .geometry import DEFAULT_SECTORS, clockwise_angle, exit_direction, sector, signed_distance
+from .geometry import DEFAULT_SECTORS, clockwise_angle, locate, sector
 from .support import Support
 
 #: leg joints whose stiffness is cut at once (the pelvis, HipYawPitch, is not a leg joint here)
@@ -130,9 +130,8 @@ class PolygonDetector(Detector):
         s = obs.support
         if s is None or not self.applies(obs):
             return Decision(False)
-        poly = self.polygon(s)
-        m = signed_distance(poly, s.com)
-        return Decision(m > self.margin_m, exit_direction(poly, s.com), m)
+        m, direction = locate(self.polygon(s), s.com)
+        return Decision(m > self.margin_m, direction, m)
 
 
 class VirtualPolygonDetector(PolygonDetector):

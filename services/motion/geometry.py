@@ -45,6 +45,11 @@ def convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1], float)
 
 
+def _next(poly: np.ndarray) -> np.ndarray:
+    """Each vertex's successor (cheaper than ``np.roll`` on small arrays)."""
+    return np.concatenate([poly[1:], poly[:1]])
+
+
 def closest_point(point: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     """The point of the polygon's boundary nearest to ``point`` (a vertex or on an edge)."""
     p = np.asarray(point, float)
@@ -54,7 +59,7 @@ def closest_point(point: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     if len(poly) == 1:
         return poly[0].copy()
     a = poly
-    b = np.roll(poly, -1, axis=0)
+    b = _next(poly)
     ab = b - a
     L = np.einsum("ij,ij->i", ab, ab)
     t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.where(L > 0, L, 1.0), 0.0, 1.0)
@@ -68,7 +73,7 @@ def contains(polygon: np.ndarray, point: np.ndarray, eps: float = 1e-9) -> bool:
     if len(poly) < 3:
         return False
     p = np.asarray(point, float)
-    e = np.roll(poly, -1, axis=0) - poly
+    e = _next(poly) - poly
     r = p - poly
     return bool(np.all(e[:, 0] * r[:, 1] - e[:, 1] * r[:, 0] >= -eps))
 
@@ -100,6 +105,18 @@ def exit_direction(polygon: np.ndarray, point: np.ndarray) -> float:
     if contains(poly, p) or np.linalg.norm(v) < 1e-12:
         v = p - poly.mean(axis=0)
     return clockwise_angle(v)
+
+
+def locate(polygon: np.ndarray, point: np.ndarray) -> tuple[float, float]:
+    """``(signed_distance, exit_direction)`` in one pass (what a detector needs each cycle)."""
+    p = np.asarray(point, float)
+    poly = np.asarray(polygon, float).reshape(-1, 2)
+    v = p - closest_point(p, poly)
+    dist = float(np.hypot(v[0], v[1]))
+    inside = contains(poly, p)
+    if inside or dist < 1e-12:
+        v = p - poly.mean(axis=0)
+    return (-dist if inside else dist), clockwise_angle(v)
 
 
 def _wrap(a: float) -> float:

@@ -108,15 +108,19 @@ def analyse(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: n
     heights: dict[str, float] = {}
     near: list[str] = []
     extra = []
-    for name in tested:
-        if name in feet:
-            continue
-        pg = ground(points[name])
-        h = float(pg[:, 2].min() - radii.get(name, 0.0) - level)
-        heights[name] = h
-        if h < h0:
-            near.append(name)
-            extra.append(pg[:, :2])
+    names = [n for n in tested if n not in feet]
+    if names:  # every tested point to the ground frame in one product
+        counts = [len(points[n]) for n in names]
+        allg = ground(np.vstack([points[n] for n in names]))
+        start = 0
+        for name, c in zip(names, counts):
+            pg = allg[start:start + c]
+            start += c
+            h = float(pg[:, 2].min() - radii.get(name, 0.0) - level)
+            heights[name] = h
+            if h < h0:
+                near.append(name)
+                extra.append(pg[:, :2])
     virtual = convex_hull(np.vstack([first] + extra)) if extra else first
     cg = ground(com)
     return Support(feet, first, virtual, cg[:2], float(cg[2] - level), heights, near,
