@@ -56,6 +56,20 @@ def load_table(path: Path = TABLE) -> dict:
     return yaml.safe_load(Path(path).read_text())
 
 
+def fsr_positions(table: dict | None = None) -> dict[str, np.ndarray]:
+    """Each foot's 4 FSR positions (FrontLeft, FrontRight, RearLeft, RearRight) in its ankle frame [m]."""
+    t = table or load_table()
+    frames = {f["name"]: f["pos"] for f in t["frames"]}
+    return {foot: np.array([frames[f"{foot}/FSR/{p}"] for p in ("FrontLeft", "FrontRight", "RearLeft", "RearRight")], float)
+            for foot in ("LFoot", "RFoot")}
+
+
+def center_of_pressure(loads: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    r"""Centre of pressure of one foot, :math:`\sum_i f_i p_i / \sum_i f_i` (x, y), 0 when unloaded."""
+    total = float(np.sum(loads))
+    return (loads @ positions[:, :2]) / total if total > 1e-6 else np.zeros(2)
+
+
 def joints(table: dict | None = None) -> list[Joint]:
     t = table or load_table()
     return [Joint(j["name"], j["parent"], np.array(j["offset"], float), np.array(j["axis"], float),

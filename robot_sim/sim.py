@@ -89,9 +89,7 @@ class NaoSim:
         self.torso = m.body("Torso").id
         self.sole_geom = {"LFoot": m.geom("LSole").id, "RFoot": m.geom("RSole").id}
         self.foot_body = {"LFoot": m.body("LAnkleRoll").id, "RFoot": m.body("RAnkleRoll").id}
-        table = nao_model.load_table()
-        self.fsr_local = {foot: np.array([next(f["pos"] for f in table["frames"] if f["name"] == f"{foot}/FSR/{p}")
-                                          for p in K.FSR_POINTS]) for foot in K.FEET}
+        self.fsr_local = nao_model.fsr_positions()
         self.floor = m.geom("floor").id
         self._push_force = np.zeros(3)
         self._push_until = -1.0
@@ -338,7 +336,7 @@ class NaoSim:
                 out[K.fsr(foot, p)] = float(v)
             total = float(ld.sum())
             out[K.fsr_total(foot)] = total
-            cop = (ld @ self.fsr_local[foot][:, :2]) / total if total > 1e-6 else np.zeros(2)
+            cop = nao_model.center_of_pressure(ld, self.fsr_local[foot])
             out[K.fsr_cop(foot, "X")] = float(cop[0])
             out[K.fsr_cop(foot, "Y")] = float(cop[1])
         roll, pitch, yaw = rpy_from_quat(d.sensor("torso_quat").data)

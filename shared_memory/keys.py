@@ -115,6 +115,31 @@ BATTERY_CHARGE = f"{DEV}/Battery/Charge/Sensor/Value"
 BATTERY_CURRENT = f"{DEV}/Battery/Current/Sensor/Value"
 BATTERY_TEMPERATURE = f"{DEV}/Battery/Temperature/Sensor/Value"
 
+def led(name: str) -> str:
+    return f"{DEV}/{name}/Actuator/Value"
+
+
+_RGB = ("Red", "Green", "Blue")
+#: NAO V6's LED actuators grouped as LoLA's command fields, in each field's order (eyes are
+#: planar: the 8 reds, then greens, then blues, going round from 0 degrees).
+LEDS: dict[str, tuple[str, ...]] = {
+    "Chest": tuple(led(f"ChestBoard/Led/{c}") for c in _RGB),
+    "LFoot": tuple(led(f"LFoot/Led/{c}") for c in _RGB),
+    "RFoot": tuple(led(f"RFoot/Led/{c}") for c in _RGB),
+    "LEar": tuple(led(f"Ears/Led/Left/{a}Deg") for a in range(0, 360, 36)),
+    "REar": tuple(led(f"Ears/Led/Right/{a}Deg") for a in range(0, 360, 36)),
+    "LEye": tuple(led(f"Face/Led/{c}/Left/{a}Deg") for c in _RGB for a in range(0, 360, 45)),
+    "REye": tuple(led(f"Face/Led/{c}/Right/{a}Deg") for c in _RGB for a in range(0, 360, 45)),
+    "Skull": tuple(led(f"Head/Led/{n}") for n in (
+        "Front/Left/0", "Front/Left/1", "Front/Right/0", "Front/Right/1", "Middle/Left/0", "Middle/Right/0",
+        "Rear/Left/0", "Rear/Left/1", "Rear/Left/2", "Rear/Right/0", "Rear/Right/1", "Rear/Right/2")),
+}
+LED_KEYS: tuple[str, ...] = tuple(k for group in LEDS.values() for k in group)
+
+SONAR_LEFT = f"{DEV}/US/Left/Sensor/Value"
+SONAR_RIGHT = f"{DEV}/US/Right/Sensor/Value"
+BATTERY_STATUS = f"{DEV}/Battery/Status/Sensor/Value"
+
 #: Every actuator a DCM accepts in ``set``: Position and Hardness of every motor.
 ACTUATOR_KEYS: tuple[str, ...] = tuple(
     k for j in MOTOR_JOINTS for k in (joint_position_actuator(j), joint_hardness_actuator(j))

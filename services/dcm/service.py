@@ -35,7 +35,7 @@ ERROR_EVENT = "DCM/BackendError"
 
 class DCMConfig(ServiceConfig):
     period_ms: float | None = Field(default=10.0, gt=0, le=1000)
-    backend: Literal["mujoco", "mock"] = "mujoco"
+    backend: Literal["mujoco", "mock", "replay", "lola"] = "mujoco"
     backend_params: dict[str, Any] = Field(default_factory=dict)
     #: seconds to wait for the sim participants' acks before going on (and counting it)
     ack_timeout_s: float = Field(default=5.0, gt=0)
@@ -43,6 +43,8 @@ class DCMConfig(ServiceConfig):
     wait_participants_s: float = Field(default=60.0, ge=0)
     #: publish the simulator's ground truth on <ns>/sim/truth (evaluation only)
     publish_truth: bool = False
+    #: record every frame and command to this MCAP file (None: no recording)
+    record: str | None = None
 
 
 def joint_limits() -> dict[str, tuple[float, float]]:
@@ -59,6 +61,8 @@ class DCM(Service):
 
     def __init__(self, config: DCMConfig, stack, config_dir=None) -> None:
         super().__init__(config, stack, config_dir)
+        if config.backend == "lola" and stack.clock != "wall":
+            raise ValueError("DCM: the lola backend runs on the robot's own time; set 'clock: wall' in the stack config")
         self.backend = backends.create(config.backend)
         self.backend.configure(dict(config.backend_params))
         self.limits = joint_limits()
@@ -73,6 +77,10 @@ class DCM(Service):
         self._decl: list = []
         self.last_frame: dict[str, Any] = {}
         self._last_bytes: bytes | None = None
+        self.recorder = None
+        if config.record:
+            from .recorder import Recorder
+            self.recorder = Recorder(config.record)
 
     # -- time ----------------------------------------------------------------------------
     def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
@@ -99,6 +107,8 @@ class DCM(Service):
         for j in K.MOTOR_JOINTS:
             self.timelines[K.joint_position_actuator(j)] = Timeline(float(now.get(K.joint_position_sensor(j), 0.0)), self._now_ms)
             self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(now.get(K.joint_hardness_actuator(j), 0.0)), self._now_ms)
+        for k in self.backend.leds:
+            self.timelines[k] = Timeline(float(now.get(k, 0.0)), self._now_ms)
 
     def _wait_participants(self) -> None:
         names = set(self.stack.sim_participants)
@@ -122,6 +132,8 @@ class DCM(Service):
             self.backend.deactivate()
         except Exception as exc:
             log.error("backend deactivate failed: %s", exc)
+        if self.recorder is not None:
+            self.recorder.close()
 
     def _set_status(self, status: str) -> None:
         if status == self.status:
@@ -170,7 +182,7 @@ class DCM(Service):
 
     def _clamp(self, key: str, cmds: list[tuple[float, float]]) -> tuple[list[tuple[float, float]], list[str]]:
         joint = key[len(PREFIX):].split("/", 1)[0]
-        lo, hi = (0.0, 1.0) if "/Hardness/" in key else self.limits[joint]
+        lo, hi = (0.0, 1.0) if "/Hardness/" in key or "/Led/" in key else self.limits[joint]
         out, notes = [], []
         for t, v in cmds:
             c = min(max(v, lo), hi)
@@ -182,6 +194,8 @@ class DCM(Service):
     def _apply(self, key: str, update: str, cmds: list[tuple[float, float]]) -> list[str]:
         cmds, notes = self._clamp(key, cmds)
         self.timelines[key].add(update, cmds, self._now_ms)
+        if self.recorder is not None:
+            self.recorder.command(self._now_ms / 1000.0, [key[len(PREFIX):], update, [[v, t] for t, v in cmds]])
         if notes:
             self.clamped += len(notes)
             log.info("; ".join(notes))
@@ -262,7 +276,7 @@ class DCM(Service):
     @rpc
     def getStatus(self) -> dict[str, Any]:
         return {"status": self.status, "backend": self.config.backend, "clamped": self.clamped,
-                "faults": sorted(self.faults), "time_ms": self.getTime()}
+                "faults": sorted(self.faults), "time_ms": self.getTime(), "backend_stats": self.backend.stats()}
 
     @rpc
     def injectFault(self, kind: str, params: dict[str, Any] | None = None) -> None:
@@ -334,6 +348,8 @@ class DCM(Service):
             if publish:
                 frame = {"cycle": cycle, "time": now_ms / 1000.0, "values": values}
                 self._last_bytes = encode(frame)
+                if self.recorder is not None:
+                    self.recorder.frame(cycle, now_ms / 1000.0, values)
                 self.ctx.z.put(self.ctx.keys.sensors(), self._last_bytes)
                 self.last_frame = values
             if self.config.publish_truth:
@@ -347,6 +363,8 @@ class DCM(Service):
                 pos[j] = self.timelines[K.joint_position_actuator(j)].advance(now_ms)
                 stiff[j] = self.timelines[K.joint_hardness_actuator(j)].advance(now_ms)
             self.backend.write(pos, stiff)
+            if self.backend.leds:
+                self.backend.write_leds({k: self.timelines[k].advance(now_ms) for k in self.backend.leds})
             if self.backend.owns_time:
                 self.backend.step(self.config.period_ms / 1000.0)
         except Exception as exc:

@@ -4,6 +4,9 @@ from __future__ import annotations
 from .base import Backend, BackendError
 
 
+KINDS = ("mujoco", "mock", "replay", "lola")
+
+
 def create(kind: str) -> Backend:
     if kind == "mujoco":
         from .mujoco_backend import MujocoBackend
@@ -11,7 +14,13 @@ def create(kind: str) -> Backend:
     if kind == "mock":
         from .mock import MockBackend
         return MockBackend()
-    raise ValueError(f"unknown DCM backend {kind!r}; available: mujoco, mock")
+    if kind == "replay":
+        from .replay import ReplayBackend
+        return ReplayBackend()
+    if kind == "lola":
+        from .lola import LolaBackend
+        return LolaBackend()
+    raise ValueError(f"unknown DCM backend {kind!r}; available: {', '.join(KINDS)}")
 
 
 __all__ = ["Backend", "BackendError", "create"]

@@ -18,6 +18,8 @@ class BackendError(RuntimeError):
 class Backend(ABC):
     #: True when the backend is the clock (simulation, replay): the DCM steps it
     owns_time: bool = False
+    #: the LED actuator keys this robot has (the DCM accepts ``set`` on these)
+    leds: tuple[str, ...] = ()
 
     @abstractmethod
     def configure(self, params: dict[str, Any]) -> None:
@@ -34,6 +36,13 @@ class Backend(ABC):
     @abstractmethod
     def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
         """Send joint targets [rad] and stiffness [0..1] by joint name."""
+
+    def write_leds(self, values: dict[str, float]) -> None:
+        """Send LED intensities [0..1] by NAOqi LED actuator key (only keys in ``leds``)."""
+
+    def stats(self) -> dict[str, Any]:
+        """Backend figures worth showing in the DCM's status (frames exchanged, ...)."""
+        return {}
 
     def step(self, dt: float) -> None:
         """Advance the backend's own time (simulators); real robots ignore it."""

@@ -10,6 +10,7 @@ from .base import Backend
 
 class MockBackend(Backend):
     owns_time = False
+    leds = K.LED_KEYS
 
     def configure(self, params: dict[str, Any]) -> None:
         unknown = set(params) - {"initial"}
@@ -18,6 +19,7 @@ class MockBackend(Backend):
         self.positions = {j: 0.0 for j in K.BODY_JOINTS}
         self.stiffness = {j: 0.0 for j in K.BODY_JOINTS}
         self.positions.update(params.get("initial", {}))
+        self.led_values = {k: 0.0 for k in self.leds}
 
     def activate(self) -> None:
         pass
@@ -35,6 +37,7 @@ class MockBackend(Backend):
         for n in K.INERTIAL:
             out[K.inertial(n)] = -9.81 if n == "AccelerometerZ" else 0.0
         out[K.BATTERY_CHARGE] = 1.0
+        out.update(self.led_values)
         return out
 
     def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
@@ -42,3 +45,6 @@ class MockBackend(Backend):
         self.stiffness.update(stiffness)
         if "LHipYawPitch" in positions:
             self.positions["RHipYawPitch"] = positions["LHipYawPitch"]
+
+    def write_leds(self, values: dict[str, float]) -> None:
+        self.led_values.update(values)

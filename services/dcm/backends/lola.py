@@ -1,0 +1,179 @@
+"""``lola``: a real NAO V6 through LoLA, the robot's low-level Unix socket.
+
+LoLA sends a sensor frame every 12 ms and expects exactly one command map back for each.
+That exchange runs in its own thread, paced by the robot, not by the DCM's 10 ms cycle:
+the thread answers every frame at once with the latest targets ``write`` left (the previous
+ones again when the DCM has not written since), and keeps the newest frame for ``read``.
+A socket that closes, a garbled frame or frames that stop coming put the backend in error,
+which the DCM reports (``DCM/Status`` and the ``DCM/BackendError`` event).
+"""
+from __future__ import annotations
+
+import logging
+import socket
+import threading
+import time
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from shared_memory import keys as K
+
+from . import lola_protocol as P
+from .base import Backend, BackendError
+
+log = logging.getLogger("DCM.lola")
+
+
+class LolaParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    #: LoLA's socket on the robot
+    socket: str = "/tmp/robocup"
+    #: how long activate() retries connecting (LoLA may still be starting)
+    connect_timeout_s: float = Field(default=10.0, ge=0.0, le=600.0)
+    #: a gap between frames longer than this is the robot gone
+    frame_timeout_s: float = Field(default=0.1, gt=0.0, le=10.0)
+    #: LoLA's IMU axes to NAOqi's, per axis (check on a robot: teams flip some)
+    accelerometer_signs: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    gyroscope_signs: tuple[float, float, float] = (1.0, 1.0, 1.0)
+
+
+class LolaBackend(Backend):
+    owns_time = False
+    leds = K.LED_KEYS
+
+    def configure(self, params: dict[str, Any]) -> None:
+        try:
+            self.params = LolaParams.model_validate(params)
+        except ValidationError as exc:
+            e = exc.errors()[0]
+            raise ValueError(f"lola backend: {'.'.join(map(str, e['loc']))}: {e['msg']}") from None
+        for name, signs in (("accelerometer_signs", self.params.accelerometer_signs),
+                            ("gyroscope_signs", self.params.gyroscope_signs)):
+            if any(s not in (1.0, -1.0) for s in signs):
+                raise ValueError(f"lola backend: {name} must be three of 1 or -1, got {signs}")
+        self._sock: socket.socket | None = None
+        self._thread: threading.Thread | None = None
+
+    # -- lifecycle -----------------------------------------------------------------------
+    def activate(self) -> None:
+        p = self.params
+        self._lock = threading.Lock()
+        self._frame: dict[str, list] | None = None
+        self._frame_at = 0.0
+        self._error: str | None = None
+        self._stop = threading.Event()
+        self._positions: dict[str, float] = {}
+        self._stiffness: dict[str, float] = {}
+        self._leds: dict[str, float] = {}
+        self._command = P.pack(P.command_map({}, {}, {}))  # limp until the DCM writes
+        self.frames = self.replies = self.bad_frames = 0
+        self.max_gap_ms = 0.0
+        self.robot_config: list[str] = []
+        self._sock = self._connect(p.socket, p.connect_timeout_s)
+        self._thread = threading.Thread(target=self._exchange, name="lola", daemon=True)
+        self._thread.start()
+        deadline = time.monotonic() + max(1.0, p.connect_timeout_s)
+        while self._frame is None and self._error is None and time.monotonic() < deadline:
+            time.sleep(0.002)
+        if self._frame is None:
+            self.deactivate()
+            raise BackendError(self._error or f"lola backend: no frame from {p.socket} within {deadline:.0f} s")
+
+    @staticmethod
+    def _connect(path: str, timeout_s: float) -> socket.socket:
+        deadline = time.monotonic() + timeout_s
+        while True:
+            s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            try:
+                s.connect(path)
+                return s
+            except OSError as exc:
+                s.close()
+                if time.monotonic() >= deadline:
+                    raise BackendError(f"lola backend: cannot connect to {path}: {exc.strerror or exc}") from None
+                time.sleep(0.05)
+
+    def deactivate(self) -> None:
+        if self._thread is not None:
+            self._stop.set()
+        if self._sock is not None:
+            try:
+                self._sock.shutdown(socket.SHUT_RDWR)
+            except OSError:
+                pass
+            self._sock.close()
+            self._sock = None
+        if self._thread is not None:
+            self._thread.join(timeout=1.0)
+            self._thread = None
+
+    # -- the exchange (robot-paced thread) -----------------------------------------------
+    def _exchange(self) -> None:
+        sock, unpack = self._sock, P.unpacker()
+        while not self._stop.is_set():
+            try:
+                data = sock.recv(4096)
+            except OSError as exc:
+                self._fail(f"lola backend: socket error: {exc}")
+                return
+            if not data:
+                self._fail("lola backend: LoLA closed the socket")
+                return
+            unpack.feed(data)
+            try:
+                for raw in unpack:
+                    self._on_frame(raw, sock)
+            except P.ProtocolError as exc:
+                self.bad_frames += 1
+                self._fail(f"lola backend: bad frame: {exc}")
+                return
+            except Exception as exc:  # undecodable bytes: the stream cannot be resynchronised
+                self._fail(f"lola backend: undecodable data on the socket: {exc}")
+                return
+
+    def _on_frame(self, raw: Any, sock: socket.socket) -> None:
+        frame = P.normalise(raw)
+        now = time.monotonic()
+        with self._lock:
+            if self._frame is not None:
+                self.max_gap_ms = max(self.max_gap_ms, (now - self._frame_at) * 1000.0)
+            self._frame, self._frame_at = frame, now
+            if "RobotConfig" in frame:
+                self.robot_config = frame["RobotConfig"]
+            reply = self._command
+        self.frames += 1
+        sock.sendall(reply)  # exactly one command map per frame
+        self.replies += 1
+
+    def _fail(self, msg: str) -> None:
+        if not self._stop.is_set():
+            log.error(msg)
+            self._error = msg
+
+    # -- DCM side ------------------------------------------------------------------------
+    def read(self) -> dict[str, Any]:
+        if self._error:
+            raise BackendError(self._error)
+        with self._lock:
+            frame, at, commanded = self._frame, self._frame_at, dict(self._positions)
+        gap = time.monotonic() - at
+        if gap > self.params.frame_timeout_s:
+            raise BackendError(f"lola backend: no frame from LoLA for {gap * 1000:.0f} ms "
+                               f"(limit {self.params.frame_timeout_s * 1000:.0f} ms)")
+        return P.to_naoqi(frame, commanded, self.params.accelerometer_signs, self.params.gyroscope_signs)
+
+    def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
+        with self._lock:
+            self._positions.update(positions)
+            self._stiffness.update(stiffness)
+            self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+
+    def write_leds(self, values: dict[str, float]) -> None:
+        with self._lock:
+            self._leds.update(values)
+            self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+
+    def stats(self) -> dict[str, Any]:
+        return {"frames": self.frames, "replies": self.replies, "bad_frames": self.bad_frames,
+                "max_gap_ms": round(self.max_gap_ms, 2), "robot_config": self.robot_config}

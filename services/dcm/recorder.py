@@ -1,0 +1,70 @@
+"""Record the DCM's frames and commands to an MCAP file, and read them back.
+
+MCAP is the log container ROS 2 and Foxglove read. Messages are JSON with a JSON schema, so a
+log opens as is in Foxglove Studio or ``mcap cat``: topic ``/nao/DCM/sensors`` (one message
+per DCM frame: cycle, time, values under NAOqi keys) and ``/nao/DCM/commands`` (each accepted
+``set``-style command with the DCM time it arrived).
+"""
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from mcap.reader import make_reader
+from mcap.writer import Writer
+
+SENSORS = "/nao/DCM/sensors"
+COMMANDS = "/nao/DCM/commands"
+_FRAME_SCHEMA = {"type": "object", "title": "zenoqi.DCMFrame",
+                 "properties": {"cycle": {"type": "integer"}, "time": {"type": "number"},
+                                "values": {"type": "object"}}}
+_COMMAND_SCHEMA = {"type": "object", "title": "zenoqi.DCMCommand",
+                   "properties": {"time": {"type": "number"}, "command": {"type": "array"}}}
+
+
+class Recorder:
+    """Writes frames and commands as they happen; :meth:`close` finishes the file."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._f = open(self.path, "wb")
+        self._w = Writer(self._f)
+        self._w.start(profile="", library="zenoqi")
+        fs = self._w.register_schema("zenoqi.DCMFrame", "jsonschema", json.dumps(_FRAME_SCHEMA).encode())
+        cs = self._w.register_schema("zenoqi.DCMCommand", "jsonschema", json.dumps(_COMMAND_SCHEMA).encode())
+        self._frames = self._w.register_channel(SENSORS, "json", fs)
+        self._commands = self._w.register_channel(COMMANDS, "json", cs)
+        self.frames = self.commands = 0
+
+    def frame(self, cycle: int, time_s: float, values: dict[str, Any]) -> None:
+        ns = int(round(time_s * 1e9))
+        self._w.add_message(self._frames, log_time=ns, publish_time=ns, sequence=cycle,
+                            data=json.dumps({"cycle": cycle, "time": time_s, "values": values}).encode())
+        self.frames += 1
+
+    def command(self, time_s: float, command: list) -> None:
+        ns = int(round(time_s * 1e9))
+        self._w.add_message(self._commands, log_time=ns, publish_time=ns, sequence=self.commands,
+                            data=json.dumps({"time": time_s, "command": command}).encode())
+        self.commands += 1
+
+    def close(self) -> None:
+        if self._f.closed:
+            return
+        self._w.finish()
+        self._f.close()
+
+
+def read_frames(path: str | Path) -> Iterator[dict[str, Any]]:
+    """The recorded DCM frames in order (``{"cycle", "time", "values"}``)."""
+    with open(path, "rb") as f:
+        for _schema, _channel, msg in make_reader(f).iter_messages(topics=[SENSORS]):
+            yield json.loads(msg.data)
+
+
+def read_commands(path: str | Path) -> list[dict[str, Any]]:
+    with open(path, "rb") as f:
+        return [json.loads(m.data) for _s, _c, m in make_reader(f).iter_messages(topics=[COMMANDS])]
