@@ -1,6 +1,6 @@
 # DCM: the 10 ms device bridge.
 period_ms: 10
-backend: mujoco          # mujoco (simulated NAO) | mock (mirrors commands)
+backend: mujoco          # mujoco (simulated NAO) | mock | replay (MCAP log) | lola (NAO V6): docs/BACKENDS.md
 backend_params:
   posture: Crouch        # where the simulated robot starts, at rest (a NAO at rest crouches)
   stiffness: 1.0         # stiffness after start-up (the simulated gears do not hold a limp crouch)
@@ -9,3 +9,4 @@ backend_params:
 ack_timeout_s: 5.0
 wait_participants_s: 60
 publish_truth: false
+record: null             # a path: record every frame and command to this MCAP file

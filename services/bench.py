@@ -219,6 +219,56 @@ def bench_dcm(seconds: float = 60.0) -> None:
         sup.stop()
 
 
+def bench_set(commands: int = 200) -> None:
+    """Wall clock, ALMemory + DCM (MuJoCo) as processes: from a client's ``set`` to the DCM
+    writing the command to the backend, by the RPC (``DCM.set``) and by the fire-and-forget
+    actuator topic (the path ALMotion uses). Client and DCM stamp CLOCK_MONOTONIC, which all
+    processes of a host share; commands are spaced off the 10 ms grid so they land anywhere
+    in a cycle."""
+    import random
+
+    from shared_memory.client import Session
+    from shared_memory.codec import encode
+
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    tmp = _temp_stack(["ALMemory", "DCM"], "wall")
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(60)
+    s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open(), timeout=10)
+    rng = random.Random(7)
+    try:
+        dcm = s.service("DCM")
+        dcm.getStatus()
+        for path in ("rpc", "topic"):
+            sent: list[float] = []
+            for i in range(commands):
+                cmd = ["HeadYaw/Position/Actuator/Value", "ClearAll", [[0.1 * (i % 5), 0]]]
+                sent.append(time.monotonic())
+                if path == "rpc":
+                    dcm.set(cmd)
+                else:
+                    s.z.put("nao/DCM/actuators", encode(cmd))
+                time.sleep(rng.uniform(0.011, 0.029))
+                if (i + 1) % 50 == 0:
+                    print(f"\r  set via {path}: {i + 1}/{commands}", end="", file=sys.stderr, flush=True)
+            print(file=sys.stderr)
+            time.sleep(0.1)
+            trace = dcm.getCommandTrace(commands)
+            if len(trace) != commands or any(w is None for _k, _a, w in trace):
+                print(f"set via {path}: {len(trace)} of {commands} commands traced; incomplete")
+                continue
+            arrive = [a - t for t, (_k, a, _w) in zip(sent, trace)]
+            write = [w - a for _k, a, w in trace]
+            total = [w - t for t, (_k, _a, w) in zip(sent, trace)]
+            print(f"set via {path}, {commands} commands: client -> DCM {_pct(arrive)}")
+            print(f"    DCM -> backend write (waits for the next 10 ms cycle) {_pct(write)}")
+            print(f"    client -> backend {_pct(total)}")
+    finally:
+        s.close()
+        sup.stop()
+
+
 def bench_scheduler(seconds: float = 10.0) -> None:
     from .runtime.clock import WallClock
     from .runtime.scheduler import Scheduler
@@ -407,12 +457,14 @@ def run(args: argparse.Namespace) -> int:
         bench_pose()
     if what in ("latency", "all"):
         bench_latency()
+    if what in ("set", "all"):
+        bench_set()
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.set_defaults(func=run)

@@ -1,6 +1,6 @@
 """A fake NAO V6 LoLA for the tests: the robot's side of the /tmp/robocup socket.
 
-It is written from the protocol description (docs/LOLA.md), not from zenoqi's encoder, so
+It is written from the protocol description (docs/BACKENDS.md), not from zenoqi's encoder, so
 that a mistake in the backend does not cancel out here: its own joint order, old-spec
 msgpack (raw strings), float32 values, 896-byte frames every 12 ms, fields in B-Human's order
 rather than the table's. It answers as a robot would: joints with stiffness move toward their

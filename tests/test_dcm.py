@@ -139,3 +139,30 @@ def test_bad_actuator_payload_keeps_dcm_up(stack):
     assert "unknown actuator" in v
     assert s.service("DCM").getStatus()["status"] == "ok"
     assert all(c.proc.poll() is None for c in sup.children.values())
+
+
+def test_command_trace_stamps_arrival_and_backend_write(stack):
+    s, _ = stack
+    dcm = s.service("DCM")
+    before = time.monotonic()
+    dcm.set(["HeadYaw/Position/Actuator/Value", "ClearAll", [[0.1, 0]]])
+    dcm.createAlias(["neck", ["HeadYaw/Position/Actuator/Value", "HeadPitch/Position/Actuator/Value"]])
+    dcm.setAlias(["neck", "Merge", "time-separate", 0, [dcm.getTime(100)], [[0.2], [0.1]]])
+    trace = wait_for_trace(dcm, 3)
+    assert [k for k, _a, _w in trace] == ["HeadYaw/Position/Actuator/Value", "HeadYaw/Position/Actuator/Value",
+                                          "HeadPitch/Position/Actuator/Value"]
+    for _k, arrival, written in trace:
+        assert before < arrival <= written < time.monotonic()  # one clock for every process
+    from shared_memory.errors import ZenoqiError
+    with pytest.raises(ZenoqiError, match="count must be an int in 1..1024"):
+        dcm.getCommandTrace(0)
+
+
+def wait_for_trace(dcm, n, timeout=10.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        trace = dcm.getCommandTrace(n)
+        if len(trace) == n and all(w is not None for _k, _a, w in trace):
+            return trace
+        time.sleep(0.02)
+    raise AssertionError(f"trace never complete: {trace}")

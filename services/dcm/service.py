@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections import deque
 from typing import Any, Literal
 
 import zenoh
@@ -77,6 +78,9 @@ class DCM(Service):
         self._decl: list = []
         self.last_frame: dict[str, Any] = {}
         self._last_bytes: bytes | None = None
+        #: [actuator key, arrival, written to the backend] (monotonic s) of the latest commands
+        self.trace: deque[list] = deque(maxlen=1024)
+        self._unwritten: list[list] = []
         self.recorder = None
         if config.record:
             from .recorder import Recorder
@@ -164,8 +168,9 @@ class DCM(Service):
                 cmds = [cmds]
             if not isinstance(cmds, list):
                 raise CommandError("actuator payload must be a set command or a list of them")
-            for c in cmds:
-                self.set(c)
+            with self.ctx.lock:  # the scheduler's step holds it too: no command lands mid-cycle
+                for c in cmds:
+                    self.set(c)
         except Exception as exc:
             msg = f"actuator command rejected: {exc}"
             log.warning(msg)
@@ -194,6 +199,9 @@ class DCM(Service):
     def _apply(self, key: str, update: str, cmds: list[tuple[float, float]]) -> list[str]:
         cmds, notes = self._clamp(key, cmds)
         self.timelines[key].add(update, cmds, self._now_ms)
+        entry = [key[len(PREFIX):], time.monotonic(), None]
+        self.trace.append(entry)
+        self._unwritten.append(entry)
         if self.recorder is not None:
             self.recorder.command(self._now_ms / 1000.0, [key[len(PREFIX):], update, [[v, t] for t, v in cmds]])
         if notes:
@@ -277,6 +285,15 @@ class DCM(Service):
     def getStatus(self) -> dict[str, Any]:
         return {"status": self.status, "backend": self.config.backend, "clamped": self.clamped,
                 "faults": sorted(self.faults), "time_ms": self.getTime(), "backend_stats": self.backend.stats()}
+
+    @rpc
+    def getCommandTrace(self, count: int = 100) -> list[list]:
+        """The latest ``count`` commands as [actuator, arrival, written to the backend], in
+        CLOCK_MONOTONIC seconds (the same clock for every process of a host; written is None
+        until the next cycle). For latency benchmarks."""
+        if not isinstance(count, int) or not 0 < count <= 1024:
+            raise BadArgumentsError(f"getCommandTrace: count must be an int in 1..1024, got {count!r}")
+        return [list(e) for e in list(self.trace)[-count:]]
 
     @rpc
     def injectFault(self, kind: str, params: dict[str, Any] | None = None) -> None:
@@ -365,6 +382,11 @@ class DCM(Service):
             self.backend.write(pos, stiff)
             if self.backend.leds:
                 self.backend.write_leds({k: self.timelines[k].advance(now_ms) for k in self.backend.leds})
+            if self._unwritten:
+                written = time.monotonic()
+                for e in self._unwritten:
+                    e[2] = written
+                self._unwritten.clear()
             if self.backend.owns_time:
                 self.backend.step(self.config.period_ms / 1000.0)
         except Exception as exc:

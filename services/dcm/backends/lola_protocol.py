@@ -31,7 +31,7 @@ TOUCH_ORDER: tuple[str, ...] = (
     "LFoot/Bumper/Left", "LFoot/Bumper/Right", "LHand/Touch/Back", "LHand/Touch/Left", "LHand/Touch/Right",
     "RFoot/Bumper/Left", "RFoot/Bumper/Right", "RHand/Touch/Back", "RHand/Touch/Left", "RHand/Touch/Right",
 )
-#: LoLA's Battery order (nao_lola's enum swaps Status and Current: see docs/LOLA.md)
+#: LoLA's Battery order (nao_lola's enum swaps Status and Current: see docs/BACKENDS.md)
 BATTERY_ORDER: tuple[str, ...] = (K.BATTERY_CHARGE, K.BATTERY_STATUS, K.BATTERY_CURRENT, K.BATTERY_TEMPERATURE)
 
 _FSR_POS = fsr_positions()
