@@ -180,6 +180,15 @@ def cmd_down(args: argparse.Namespace) -> int:
     return 1
 
 
+def cmd_router(args: argparse.Namespace) -> int:
+    from .runtime.router import run
+    try:
+        return run(_stack(args), args.listen)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="zenoqi", description="NAOqi's programming model over Zenoh.")
     p.add_argument("--stack", help="stack config (default configs/stack.yaml)")
@@ -222,6 +231,9 @@ def build_parser() -> argparse.ArgumentParser:
     up.set_defaults(func=cmd_up)
     dn = sub.add_parser("down", help="stop a stack started with 'zenoqi up'")
     dn.set_defaults(func=cmd_down)
+    rt = sub.add_parser("router", help="run a Zenoh router for a stack over several hosts")
+    rt.add_argument("--listen", nargs="*", help="endpoints (default: all interfaces at the stack's router port)")
+    rt.set_defaults(func=cmd_router)
 
     _extend(sub)
     return p

@@ -17,6 +17,9 @@ class ZenohSettings(BaseModel):
     listen: list[str] = Field(default_factory=list)
     connect: list[str] = Field(default_factory=list)
     multicast_scouting: bool = False
+    #: how long opening waits for the connect endpoints: -1 retries for ever (services, which
+    #: start in any order), 0 fails at once (a CLI client); None: -1 for peers, 0 for clients
+    connect_timeout_ms: int | None = None
     #: extra Zenoh configuration merged in as JSON5 paths, e.g. {"transport/link/tls": {...}}
     extra: dict[str, object] = Field(default_factory=dict)
 
@@ -38,7 +41,10 @@ class ZenohSettings(BaseModel):
         if self.connect:
             conf.insert_json5("connect/endpoints", json.dumps(self.connect))
             # keep retrying a peer that is not up yet (the launcher starts them in any order)
-            conf.insert_json5("connect/timeout_ms", json.dumps(-1 if self.mode != "client" else 0))
+            timeout = self.connect_timeout_ms
+            if timeout is None:
+                timeout = -1 if self.mode != "client" else 0
+            conf.insert_json5("connect/timeout_ms", json.dumps(timeout))
         for path, value in self.extra.items():
             conf.insert_json5(path, json.dumps(value))
         return conf

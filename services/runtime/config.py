@@ -44,6 +44,10 @@ class StackConfig(Strict):
     ports: dict[str, int] = Field(default_factory=dict)
     #: extra endpoints every service also connects to (a router on another host, say)
     connect: list[str] = Field(default_factory=list)
+    #: a Zenoh router's endpoint: when set, services and clients are Zenoh clients of it
+    #: (several hosts; all traffic through the router, where access control applies)
+    #: instead of the peer mesh on ``ports``
+    router: str | None = None
     services: dict[str, ServiceEntry] = Field(default_factory=dict)
     zenoh_extra: dict[str, object] = Field(default_factory=dict)
     #: the services the DCM waits for on each tick under the sim clock
@@ -65,17 +69,39 @@ class StackConfig(Strict):
             raise ValueError("two services share one port")
         return v
 
+    @field_validator("router")
+    @classmethod
+    def _router(cls, v: str | None) -> str | None:
+        if v is not None:
+            ZenohSettings(connect=[v])  # the endpoint check, with its message
+        return v
+
     def endpoint(self, service: str) -> str:
         return f"tcp/{self.host}:{self.ports[service]}"
 
     def zenoh_for(self, service: str) -> ZenohSettings:
+        if self.router:  # a service waits for the router, however late it comes up
+            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self.zenoh_extra,
+                                 connect_timeout_ms=-1)
         listen = [self.endpoint(service)] if service in self.ports else []
         connect = [self.endpoint(s) for s in self.ports if s != service] + list(self.connect)
         return ZenohSettings(mode="peer", listen=listen, connect=connect, extra=self.zenoh_extra)
 
     def client_zenoh(self) -> ZenohSettings:
+        if self.router:
+            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self.zenoh_extra)
         connect = [self.endpoint(s) for s in self.ports] + list(self.connect)
         return ZenohSettings(mode="peer", connect=connect, extra=self.zenoh_extra)
+
+    def router_zenoh(self, listen: list[str] | None = None) -> ZenohSettings:
+        """The router's own settings: it listens on ``listen`` (default: every interface, at
+        the port of ``router``)."""
+        if listen is None:
+            if not self.router:
+                raise ValueError("the stack has no 'router' endpoint; give the router --listen endpoints")
+            proto, _, addr = self.router.partition("/")
+            listen = [f"{proto}/0.0.0.0:{addr.rsplit(':', 1)[-1]}"]
+        return ZenohSettings(mode="router", listen=listen, extra=self.zenoh_extra)
 
 
 class ServiceConfig(Strict):
