@@ -189,6 +189,9 @@ def test_dcm_and_almemory_processes_on_the_fake_lola(peer, tmp_path):
         assert "lola backend" in mem.getData("DCM/Status")
         assert wait(lambda: errors) and "lola backend" in errors[0]
         assert dcm.getStatus()["status"].startswith("error")  # up, answering, and saying why
+        from shared_memory.errors import ZenoqiError
+        with pytest.raises(ZenoqiError, match="error state .*command refused"):  # the safe state
+            dcm.set(["HeadPitch/Position/Actuator/Value", "ClearAll", [[0.2, 0]]])
     finally:
         s.close()
         sup.stop()

@@ -197,6 +197,8 @@ class DCM(Service):
         return out, notes
 
     def _apply(self, key: str, update: str, cmds: list[tuple[float, float]]) -> list[str]:
+        if self.status.startswith("error"):  # the safe state: the robot holds, nothing new is taken
+            raise CommandError(f"DCM is in its error state ({self.status}): command refused")
         cmds, notes = self._clamp(key, cmds)
         self.timelines[key].add(update, cmds, self._now_ms)
         entry = [key[len(PREFIX):], time.monotonic(), None]

@@ -92,3 +92,5 @@ class MotionConfig(ServiceConfig):
     posture_speed_fraction: float = Field(default=0.5, gt=0, le=1)
     #: fraction of max speed below which setAngles would take longer than this is refused
     blocking_timeout_s: float = Field(default=60.0, gt=0)
+    #: wall clock: no DCM frame for this long is the safe state (motion stopped and refused)
+    sensor_timeout_ms: float = Field(default=100.0, gt=0, le=10000)

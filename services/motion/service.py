@@ -74,6 +74,9 @@ class ALMotion(Service):
         self.cond: threading.Condition | None = None
         self._decl: list = []
         self.exec_ns: list[int] = []
+        self._frame_wall = 0.0
+        #: why the robot is in the safe state (no sensor frames), or None
+        self.blind: str | None = None
 
     # -- shell hooks ---------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -81,7 +84,7 @@ class ALMotion(Service):
         self.cond = threading.Condition(ctx.lock)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
         ctx.memory_insert({"ALMotion/FallManager/Enabled": self.fall.enabled,
-                           "ALMotion/FallManager/State": self.fall.state})
+                           "ALMotion/FallManager/State": self.fall.state, "ALMotion/SafeState": ""})
 
     def stop(self) -> None:
         for d in self._decl:
@@ -103,8 +106,9 @@ class ALMotion(Service):
 
     def on_frame(self, frame: dict) -> None:
         values = frame.get("values")
-        if isinstance(values, dict):
+        if isinstance(values, dict) and isinstance(frame.get("time"), (int, float)):
             self.frame, self.values = frame, values
+            self._frame_wall = time.monotonic()
 
     # -- the cycle -----------------------------------------------------------------------
     def _angles(self, sensors: bool = True) -> dict[str, float]:
@@ -117,8 +121,34 @@ class ALMotion(Service):
             return None
         return self.pose["pose"]
 
+    def _watch_frames(self) -> bool:
+        """Wall clock: the safe state while DCM frames are missing. True when blind."""
+        gap_ms = (time.monotonic() - self._frame_wall) * 1000.0
+        if gap_ms > self.config.sensor_timeout_ms:
+            if self.blind is None:
+                self.blind = f"no sensor frame from the DCM for {gap_ms:.0f} ms"
+                log.error("safe state: %s; motion stopped", self.blind)
+                self.stopMove()  # hold where the last frame saw the joints; blocking calls end
+                self.ctx.memory_insert({"ALMotion/SafeState": self.blind})
+                self.ctx.raise_event("ALMotion/SensorFramesLost", {"gap_ms": gap_ms})
+                if self.cond is not None:
+                    self.cond.notify_all()
+            return True
+        if self.blind is not None:
+            log.warning("sensor frames are back after the safe state (%s)", self.blind)
+            self.blind = None
+            self.ctx.memory_insert({"ALMotion/SafeState": ""})
+            self.ctx.raise_event("ALMotion/SensorFramesResumed", True)
+        return False
+
+    def _refuse_if_blind(self, what: str) -> None:
+        if self.blind is not None:
+            raise MotionRefused(f"ALMotion.{what}: refused in the safe state: {self.blind}")
+
     def step(self, cycle: int, t: float) -> None:
         if self.frame is None:
+            return
+        if self.stack.clock == "wall" and self._watch_frames():
             return
         t0 = time.perf_counter_ns()
         self.now_ms = float(self.frame["time"]) * 1000.0
@@ -174,6 +204,7 @@ class ALMotion(Service):
         return [n for n in out if n != "RHipYawPitch"] if len(out) > 1 else out
 
     def _check_can_move(self, joints: list[str] | None = None) -> None:
+        self._refuse_if_blind("motion")
         f = self.fall
         if f.state != "Monitoring":
             raise MotionRefused(f"ALMotion: motion refused, the fall manager is in state {f.state} "
@@ -193,6 +224,7 @@ class ALMotion(Service):
         timeout = self.config.blocking_timeout_s
         ok = self.cond.wait_for(lambda: self.now_ms >= end_ms or self._generation != gen, timeout)
         if self._generation != gen:
+            self._refuse_if_blind(what)
             raise MotionRefused(f"ALMotion.{what}: preempted by the fall manager")
         if not ok:
             raise MotionRefused(f"ALMotion.{what}: DCM time did not reach the end of the motion within {timeout:.0f} s")
@@ -238,6 +270,7 @@ class ALMotion(Service):
         for j, s in zip(joints, vals):
             if not 0.0 <= s <= 1.0:
                 raise BadArgumentsError(f"ALMotion.setStiffnesses: stiffness of {j} must be in [0, 1], got {s}")
+        self._refuse_if_blind("setStiffnesses")
         if self.fall.busy:
             raise MotionRefused("ALMotion.setStiffnesses: the fall manager's reflex is running")
         self._send([c for j, s in zip(joints, vals) for c in stiffness_commands([j], float(s), self.now_ms)])
@@ -266,6 +299,7 @@ class ALMotion(Service):
             end = max(end, now + ts[-1] * 1000.0)
         if self.fall.busy:
             raise MotionRefused("ALMotion.stiffnessInterpolation: the fall manager's reflex is running")
+        self._refuse_if_blind("stiffnessInterpolation")
         self._send(cmds)
         self._wait_until(end, "stiffnessInterpolation")
 
