@@ -115,6 +115,10 @@ class Shell:
         try:
             frame = decode(sample.payload.to_bytes(), self.service.config.max_payload_bytes)
             cycle, t = int(frame["cycle"]), float(frame["time"])
+            values = frame["values"]
+            if not isinstance(values, dict) or not all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) for v in values.values()):
+                raise ValueError("'values' must map NAOqi keys to numbers")
         except (CodecError, KeyError, TypeError, ValueError) as exc:
             log.warning("%s: dropped a bad sensor frame: %s", self.service.name, exc)
             return
