@@ -18,6 +18,7 @@ import signal
 import sys
 import threading
 import time
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -62,7 +63,10 @@ def _fmt(v: Any) -> str:
 def _session(args: argparse.Namespace):
     from shared_memory.client import Session
     stack = _stack(args)
-    settings = stack.client_zenoh()
+    password = None
+    if args.password_file:
+        password = Path(args.password_file).read_text().strip()
+    settings = stack.client_zenoh(args.user, password) if args.user else stack.client_zenoh()
     if args.connect:
         settings = settings.model_copy(update={"connect": [args.connect]})
     return Session(settings.open(), namespace=args.namespace or stack.namespace, timeout=args.timeout)
@@ -205,6 +209,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--namespace", help="robot namespace (default from the stack file)")
     p.add_argument("--timeout", type=float, default=5.0, help="seconds to wait for a reply")
     p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.add_argument("--user", help="log in as this user (a stack with security)")
+    p.add_argument("--password-file", help="file holding the password of --user")
     sub = p.add_subparsers(dest="command", required=True)
 
     m = sub.add_parser("memory", help="read and write ALMemory")

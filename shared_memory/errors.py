@@ -48,11 +48,15 @@ class MotionRefused(ZenoqiError):
     """A motion command refused because of the robot's state (fallen, limp, reflex running)."""
 
 
+class AccessDenied(ZenoqiError):
+    """The caller's login (or lack of one) does not allow this call."""
+
+
 _BY_NAME = {
     cls.__name__: cls
     for cls in (
         UnknownServiceError, UnknownMethodError, BadArgumentsError, RemoteException,
-        CallTimeoutError, KeyNotFoundError, BadPayloadError, MotionRefused,
+        CallTimeoutError, KeyNotFoundError, BadPayloadError, MotionRefused, AccessDenied,
     )
 }
 

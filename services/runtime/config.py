@@ -10,9 +10,11 @@ from pathlib import Path
 from typing import Literal, TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, field_validator, model_validator
 
 from shared_memory.zconf import Keys, ZenohSettings
+
+from . import security as sec
 
 REPO_CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 
@@ -52,6 +54,16 @@ class StackConfig(Strict):
     zenoh_extra: dict[str, object] = Field(default_factory=dict)
     #: the services the DCM waits for on each tick under the sim clock
     sim_participants: list[str] = Field(default_factory=list)
+    #: TLS, logins and access control at the router (docs/DEPLOYMENT.md); needs ``router``
+    security: sec.Security | None = None
+    #: the stack file's folder: relative paths in it are relative to this
+    _dir: Path = PrivateAttr(default_factory=Path.cwd)
+
+    @model_validator(mode="after")
+    def _security_needs_router(self) -> "StackConfig":
+        if self.security is not None and not self.router:
+            raise ValueError("security: needs a 'router' endpoint (the rules are enforced there)")
+        return self
 
     @field_validator("namespace")
     @classmethod
@@ -79,17 +91,53 @@ class StackConfig(Strict):
     def endpoint(self, service: str) -> str:
         return f"tcp/{self.host}:{self.ports[service]}"
 
+    def path(self, p: str) -> str:
+        """A path from the stack file, made absolute against the stack file's folder."""
+        return str(Path(p) if Path(p).is_absolute() else (self._dir / p).resolve())
+
+    def _users(self) -> dict[str, str]:
+        try:
+            return sec.read_users(self.path(self.security.users_file))
+        except OSError as exc:
+            raise ConfigError(f"security.users_file: cannot read {self.security.users_file}: {exc.strerror}") from None
+
+    def _secure(self, user: str | None, password: str | None) -> dict[str, object]:
+        extra: dict[str, object] = dict(self.zenoh_extra)
+        if self.security is not None:
+            extra.update(sec.tls_client(self.path(self.security.ca_certificate)))
+            if user is not None:
+                extra.update(sec.login(user, password or ""))
+        return extra
+
     def zenoh_for(self, service: str) -> ZenohSettings:
         if self.router:  # a service waits for the router, however late it comes up
-            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self.zenoh_extra,
-                                 connect_timeout_ms=-1)
+            user = password = None
+            if self.security is not None:
+                user = service.lower()
+                password = self._users().get(user)
+                if password is None:
+                    raise ConfigError(f"security.users_file has no line for {user!r} (service {service})")
+            return ZenohSettings(mode="client", connect=[self.router, *self.connect],
+                                 extra=self._secure(user, password), connect_timeout_ms=-1)
         listen = [self.endpoint(service)] if service in self.ports else []
         connect = [self.endpoint(s) for s in self.ports if s != service] + list(self.connect)
         return ZenohSettings(mode="peer", listen=listen, connect=connect, extra=self.zenoh_extra)
 
-    def client_zenoh(self) -> ZenohSettings:
+    def client_zenoh(self, user: str | None = None, password: str | None = None) -> ZenohSettings:
+        """A client's settings. Under ``security`` it logs in as ``user`` (else $ZENOQI_USER /
+        $ZENOQI_PASSWORD, else ``client_user`` from the users file when this host can read it,
+        else not at all: then only the read-only gateway lets it in)."""
         if self.router:
-            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self.zenoh_extra)
+            if self.security is not None and user is None:
+                user, password = os.environ.get("ZENOQI_USER"), os.environ.get("ZENOQI_PASSWORD")
+                if user is None:
+                    try:
+                        users = sec.read_users(self.path(self.security.users_file))
+                    except (OSError, ValueError):
+                        users = {}
+                    if self.security.client_user in users:
+                        user, password = self.security.client_user, users[self.security.client_user]
+            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self._secure(user, password))
         connect = [self.endpoint(s) for s in self.ports] + list(self.connect)
         return ZenohSettings(mode="peer", connect=connect, extra=self.zenoh_extra)
 
@@ -101,7 +149,35 @@ class StackConfig(Strict):
                 raise ValueError("the stack has no 'router' endpoint; give the router --listen endpoints")
             proto, _, addr = self.router.partition("/")
             listen = [f"{proto}/0.0.0.0:{addr.rsplit(':', 1)[-1]}"]
-        return ZenohSettings(mode="router", listen=listen, extra=self.zenoh_extra)
+        extra: dict[str, object] = dict(self.zenoh_extra)
+        s = self.security
+        if s is not None:
+            if not (s.router_certificate and s.router_private_key):
+                raise ConfigError("security: the router needs router_certificate and router_private_key")
+            extra.update(sec.tls_server(self.path(s.ca_certificate), self.path(s.router_certificate),
+                                        self.path(s.router_private_key)))
+            self._users()  # readable and well formed, or a clear error now
+            extra["transport/auth/usrpwd/dictionary_file"] = self.path(s.users_file)
+            extra["access_control"] = sec.access_control(s, list(self.services), self.namespace)
+        return ZenohSettings(mode="router", listen=listen, extra=extra)
+
+    def gateway_zenoh(self) -> tuple[ZenohSettings, ZenohSettings] | None:
+        """The read-only gateway's two sessions: a router for clients without a login on
+        ``public_listen``, and a client of the main router logged in as ``gateway``."""
+        s = self.security
+        if s is None or not s.public_listen:
+            return None
+        password = self._users().get(sec.GATEWAY_USER)
+        if password is None:
+            raise ConfigError(f"security.public_listen needs a {sec.GATEWAY_USER!r} line in the users file")
+        public_extra: dict[str, object] = {}
+        if s.router_certificate and s.router_private_key:  # a tls/ public endpoint shows the same certificate
+            public_extra = sec.tls_server(self.path(s.ca_certificate), self.path(s.router_certificate),
+                                          self.path(s.router_private_key))
+        public = ZenohSettings(mode="router", listen=list(s.public_listen), extra=public_extra)
+        upstream = ZenohSettings(mode="client", connect=[self.router], extra=self._secure(sec.GATEWAY_USER, password),
+                                 connect_timeout_ms=-1)
+        return public, upstream
 
 
 class ServiceConfig(Strict):
@@ -144,9 +220,12 @@ def load_model(path: str | Path | None, model: type[M]) -> M:
     if not isinstance(raw, dict):
         raise ConfigError(f"{p}: top level must be a mapping, got {type(raw).__name__}")
     try:
-        return model.model_validate(raw)
+        m = model.model_validate(raw)
     except ValidationError as exc:
         raise ConfigError(f"{p}: {_format(exc)}") from None
+    if isinstance(m, StackConfig):
+        m._dir = p.resolve().parent
+    return m
 
 
 def resolve(path: str | None, default_name: str | None) -> Path | None:

@@ -13,23 +13,36 @@ import threading
 
 from shared_memory.zconf import ZenohSettings
 
+from .gateway import Gateway
+
 log = logging.getLogger("zenoqi.router")
 
 
-def serve(settings: ZenohSettings, stop: threading.Event) -> None:
-    """Run a router with ``settings`` until ``stop`` is set."""
-    session = settings.open()
+def serve(settings: ZenohSettings, stop: threading.Event,
+          gateway: tuple[ZenohSettings, ZenohSettings] | None = None, namespace: str = "nao") -> None:
+    """Run a router with ``settings`` (and the read-only gateway) until ``stop`` is set."""
+    sessions = [settings.open()]
+    gw = None
     try:
-        log.warning("router %s listening on %s", session.zid(), ", ".join(settings.listen))
-        print(f"router up: {', '.join(settings.listen)}", flush=True)
+        secured = "access_control" in settings.extra
+        print(f"router up: {', '.join(settings.listen)}{' (TLS, logins, access control)' if secured else ''}",
+              flush=True)
+        if gateway is not None:
+            public, upstream = gateway
+            sessions += [upstream.open(), public.open()]
+            gw = Gateway(sessions[2], sessions[1], namespace)
+            print(f"read-only gateway up: {', '.join(public.listen)}", flush=True)
         stop.wait()
     finally:
-        session.close()
+        if gw is not None:
+            gw.close()
+        for s in reversed(sessions):
+            s.close()
 
 
 def run(stack, listen: list[str] | None) -> int:
     stop = threading.Event()
     signal.signal(signal.SIGINT, lambda *_: stop.set())
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    serve(stack.router_zenoh(listen or None), stop)
+    serve(stack.router_zenoh(listen or None), stop, stack.gateway_zenoh(), stack.namespace)
     return 0

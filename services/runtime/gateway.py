@@ -1,0 +1,91 @@
+"""The read-only gateway: what clients without a login may see of a secured stack.
+
+Two Zenoh sessions and nothing between them but this class: a router that anonymous
+clients connect to (``public``), and a client of the main router logged in as ``gateway``
+(``upstream``), whose access-control rights are read-only. The gateway forwards data one
+way (every publication under the namespace, and the services' liveliness, upstream ->
+public) and answers queries by asking upstream, for the read methods only. Publications
+from anonymous clients go nowhere: there is no path back, whatever the ACL says.
+"""
+from __future__ import annotations
+
+import logging
+from concurrent.futures import ThreadPoolExecutor
+
+import zenoh
+
+from shared_memory.codec import encode
+from shared_memory.errors import AccessDenied
+
+from .security import READ_METHODS
+
+log = logging.getLogger("zenoqi.gateway")
+
+
+def readable(ns: str, key: str) -> bool:
+    """Whether a query on ``key`` only reads: an ALMemory data read or a get* / read method."""
+    if key.startswith(f"{ns}/ALMemory/data/"):
+        return True
+    parts = key.split("/")
+    return len(parts) == 4 and parts[0] == ns and parts[2] == "rpc" and (
+        parts[3].startswith("get") or parts[3] in READ_METHODS)
+
+
+class Gateway:
+    def __init__(self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0) -> None:
+        self.public, self.upstream, self.ns, self.timeout_s = public, upstream, ns, timeout_s
+        self.tokens: dict[str, object] = {}
+        self.forwarded = self.denied = 0
+        self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="gateway")
+        self._decl = [
+            upstream.declare_subscriber(f"{ns}/**", self._forward),
+            upstream.liveliness().declare_subscriber(f"{ns}/alive/**", self._on_token, history=True),
+            public.declare_queryable(f"{ns}/**", lambda q: self._pool.submit(self._answer, q)),
+        ]
+
+    def _forward(self, sample: zenoh.Sample) -> None:
+        if sample.kind == zenoh.SampleKind.PUT:
+            self.public.put(sample.key_expr, sample.payload)
+        else:
+            self.public.delete(sample.key_expr)
+        self.forwarded += 1
+
+    def _on_token(self, sample: zenoh.Sample) -> None:
+        key = str(sample.key_expr)
+        if sample.kind == zenoh.SampleKind.PUT:
+            if key not in self.tokens:
+                self.tokens[key] = self.public.liveliness().declare_token(key)
+        else:
+            tok = self.tokens.pop(key, None)
+            if tok is not None:
+                tok.undeclare()
+
+    def _answer(self, query: zenoh.Query) -> None:
+        key = str(query.key_expr)
+        try:
+            if not readable(self.ns, key):
+                self.denied += 1
+                what = ".".join(key.split("/")[1:4:2]) if "/rpc/" in key else key
+                query.reply_err(encode(AccessDenied(
+                    f"{what}: the read-only gateway only forwards reads; log in to the router to call it").to_wire()))
+                return
+            payload = query.payload.to_bytes() if query.payload is not None else None
+            for r in self.upstream.get(query.selector, payload=payload, timeout=self.timeout_s):
+                if r.ok is not None:
+                    query.reply(r.ok.key_expr, r.ok.payload)
+                else:
+                    query.reply_err(r.err.payload)
+        except Exception as exc:  # a client gone mid-answer must not take the gateway down
+            log.warning("gateway: query on %s failed: %s", key, exc)
+        finally:
+            query.drop()
+
+    def close(self) -> None:
+        for d in self._decl:
+            try:
+                d.undeclare()
+            except Exception:
+                pass
+        for tok in self.tokens.values():
+            tok.undeclare()
+        self._pool.shutdown(wait=False, cancel_futures=True)

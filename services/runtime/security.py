@@ -1,0 +1,116 @@
+"""TLS, logins and access control for a stack behind a Zenoh router.
+
+Everything goes through the router (services and clients are Zenoh clients of it), so the
+router is where the rules hold:
+
+- **TLS** on the router's links: it presents a certificate, services and clients check it
+  against the stack's CA.
+- **Logins** (Zenoh's user/password authentication): one ``user:password`` line per user in
+  ``users_file``, which is also the router's dictionary. A service logs in as its name in
+  lower case (``almotion``); tools on the robot as ``client_user``; remote people with
+  their own line. A session without a valid login is refused by the router.
+- **Access control** (:func:`access_control`, Zenoh's ACL, deny by default): everybody may
+  subscribe and call the read-only methods (``get*``); the services and the operators may
+  publish and call the rest; only the ``actuator_users`` (ALMotion) may publish DCM actuator
+  commands or call the DCM's command methods; only the DCM may publish sensor frames.
+- **A read-only gateway** (``public_listen``, :mod:`.gateway`): in the router process, a
+  second router that accepts clients without a login, fed by a session logged in to the
+  main router as ``gateway``, whose rights are read-only. It forwards data and read calls
+  one way. (Zenoh's logins are all-or-nothing per router, hence two.)
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+#: the DCM's RPC methods that move the robot (the actuator topic's other door)
+DCM_COMMAND_METHODS = ("set", "setAlias", "createAlias", "injectFault")
+#: read-only RPC methods besides get*: open to every login, the gateway included
+READ_METHODS = ("robotIsWakeUp", "getSummary")
+GATEWAY_USER = "gateway"
+
+
+class Security(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    #: the CA certificate that signed the router's (services and clients check it)
+    ca_certificate: str
+    #: the router's certificate and key (read by the router only)
+    router_certificate: str | None = None
+    router_private_key: str | None = None
+    #: ``user:password`` per line: the router's dictionary, and where services find their own
+    users_file: str
+    #: the user tools on the robot log in as (``zenoqi`` CLI, the launcher) when none is given
+    client_user: str = "operator"
+    #: users (besides the services) with the services' rights: publishing, calling anything
+    operators: list[str] = Field(default_factory=lambda: ["operator"])
+    #: the only users who may command the DCM (actuator topic and command methods)
+    actuator_users: list[str] = Field(default_factory=lambda: ["almotion"])
+    #: endpoints of the read-only gateway for clients without a login (none: no gateway)
+    public_listen: list[str] = Field(default_factory=list)
+
+
+def read_users(path: str | Path) -> dict[str, str]:
+    """``user:password`` lines (blank lines and ``#`` comments skipped)."""
+    users: dict[str, str] = {}
+    for n, line in enumerate(Path(path).read_text().splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        user, sep, password = line.partition(":")
+        if not sep or not user or not password:
+            raise ValueError(f"{path}:{n}: expected user:password")
+        users[user] = password
+    return users
+
+
+def login(user: str, password: str) -> dict[str, Any]:
+    return {"transport/auth/usrpwd/user": user, "transport/auth/usrpwd/password": password}
+
+
+def tls_client(ca: str) -> dict[str, Any]:
+    return {"transport/link/tls/root_ca_certificate": ca}
+
+
+def tls_server(ca: str, certificate: str, key: str) -> dict[str, Any]:
+    return {"transport/link/tls/root_ca_certificate": ca,
+            "transport/link/tls/listen_certificate": certificate,
+            "transport/link/tls/listen_private_key": key}
+
+
+def _rule(rid: str, permission: str, messages: list[str], keys: list[str], flows: list[str]) -> dict[str, Any]:
+    return {"id": rid, "permission": permission, "messages": messages, "key_exprs": keys, "flows": flows}
+
+
+def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[str, Any]:
+    """Zenoh's ``access_control`` block for the router (deny wins over allow; default deny)."""
+    service_users = [s.lower() for s in services]
+    writers = sorted(set(service_users) | set(sec.operators) | set(sec.actuator_users))
+    everyone = sorted(set(writers) | {GATEWAY_USER})
+    rules = [
+        # what anyone logged in may receive and ask for: subscriptions, liveliness, replies
+        _rule("observe", "allow", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"],
+              [f"{ns}/**"], ["ingress", "egress"]),
+        _rule("deliver", "allow", ["put", "delete", "query", "reply", "liveliness_token"], [f"{ns}/**"], ["egress"]),
+        _rule("read-rpc", "allow", ["query"],
+              [f"{ns}/*/rpc/get$*", f"{ns}/ALMemory/data/**", *[f"{ns}/*/rpc/{m}" for m in READ_METHODS]],
+              ["ingress"]),
+        # what the services and operators may send
+        _rule("write", "allow", ["put", "delete", "query", "reply", "declare_queryable", "liveliness_token"],
+              [f"{ns}/**"], ["ingress", "egress"]),
+        _rule("no-actuators", "deny", ["put", "delete"], [f"{ns}/DCM/actuators"], ["ingress"]),
+        _rule("no-dcm-commands", "deny", ["query"], [f"{ns}/DCM/rpc/{m}" for m in DCM_COMMAND_METHODS], ["ingress"]),
+        _rule("no-sensors", "deny", ["put", "delete"], [f"{ns}/DCM/sensors"], ["ingress"]),
+    ]
+    subjects = [{"id": f"user:{u}", "usernames": [u]} for u in everyone]
+    ids = lambda users: [f"user:{u}" for u in users]  # noqa: E731
+    policies = [
+        {"id": "everyone observes", "rules": ["observe", "deliver", "read-rpc"], "subjects": ids(everyone)},
+        {"id": "writers write", "rules": ["write"], "subjects": ids(writers)},
+        {"id": "only ALMotion commands the DCM", "rules": ["no-actuators", "no-dcm-commands"],
+         "subjects": ids([u for u in everyone if u not in sec.actuator_users])},
+        {"id": "only the DCM publishes sensors", "rules": ["no-sensors"],
+         "subjects": ids([u for u in everyone if u != "dcm"])},
+    ]
+    return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}

@@ -1,0 +1,164 @@
+"""Security at the router, for real: TLS links, logins and access control. A denied publish
+and an unauthenticated write are refused and the robot does not move."""
+import secrets
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+import certs
+from conftest import free_ports, write_stack
+from services.runtime.config import StackConfig, load_model
+from services.runtime.launcher import Supervisor
+from services.runtime.security import Security, access_control
+from shared_memory.client import Session
+from shared_memory.codec import encode
+from shared_memory.errors import AccessDenied, ZenoqiError
+from shared_memory.zconf import ZenohSettings
+
+WHY = certs.available()
+SERVICES = ["ALMemory", "DCM", "ALRobotPose", "ALMotion"]
+HEAD = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
+HEAD_CMD = "Device/SubDeviceList/HeadYaw/Position/Actuator/Value"
+
+
+def test_access_control_block_lets_only_almotion_command_the_dcm():
+    acl = access_control(Security(ca_certificate="ca.pem", users_file="u"), SERVICES)
+    assert acl["default_permission"] == "deny"
+    pol = {p["id"]: p for p in acl["policies"]}
+    denied = pol["only ALMotion commands the DCM"]["subjects"]
+    assert "user:almotion" not in denied and {"user:dcm", "user:operator", "user:gateway"} <= set(denied)
+    assert "user:gateway" not in pol["writers write"]["subjects"]  # the gateway is read-only
+    assert pol["only the DCM publishes sensors"]["subjects"].count("user:dcm") == 0
+
+
+@pytest.fixture(scope="module")
+def secure(tmp_path_factory):
+    if WHY:
+        pytest.skip(WHY)
+    tmp = tmp_path_factory.mktemp("secure")
+    c = certs.make(tmp / "certs", ["localhost"], ["127.0.0.1"])
+    users = {u: secrets.token_hex(8) for u in ["almemory", "dcm", "alrobotpose", "almotion", "operator", "gateway"]}
+    (tmp / "users.txt").write_text("".join(f"{u}:{p}\n" for u, p in users.items()))
+    main_port, public_port = free_ports(2)
+    stack = write_stack(tmp, SERVICES, clock="wall", overrides={
+        "router": f"tls/127.0.0.1:{main_port}", "ports": {},
+        "security": {"ca_certificate": str(c["ca"]), "router_certificate": str(c["cert"]),
+                     "router_private_key": str(c["key"]), "users_file": "users.txt",
+                     "public_listen": [f"tcp/127.0.0.1:{public_port}"]}},
+        service_configs={"DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}}})
+    log = open(tmp / "router.log", "wb")
+    router = subprocess.Popen([sys.executable, "-m", "services.cli", "--stack", str(stack), "router"],
+                              stdout=log, stderr=subprocess.STDOUT)
+    end = time.monotonic() + 20
+    while "gateway up" not in (tmp / "router.log").read_text() and time.monotonic() < end:
+        time.sleep(0.1)
+    sup = Supervisor(stack, log_dir=tmp / "logs", restart=False)  # logs in as client_user (operator)
+    sup.start(wait_timeout=60)
+    cfg = load_model(stack, StackConfig)
+    yield cfg, users, public_port
+    sup.stop()
+    router.terminate()
+    router.wait(10)
+
+
+def session(cfg, user=None, password=None, **kw):
+    return Session(cfg.client_zenoh(user, password).open() if user else _settings(cfg, **kw).open(), timeout=2)
+
+
+def _settings(cfg, connect=None, login=None):
+    extra = {"transport/link/tls/root_ca_certificate": cfg.path(cfg.security.ca_certificate)}
+    if login:
+        extra.update({"transport/auth/usrpwd/user": login[0], "transport/auth/usrpwd/password": login[1]})
+    return ZenohSettings(mode="client", connect=[connect or cfg.router], extra=extra)
+
+
+def head_after(s, seconds=0.6):
+    time.sleep(seconds)
+    return s.service("ALMemory").getData(HEAD)
+
+
+def test_operator_drives_the_robot_through_almotion(secure):
+    cfg, users, _ = secure
+    with session(cfg, "operator", users["operator"]) as s:
+        assert sorted(s.services()) == sorted(SERVICES)
+        motion = s.service("ALMotion")
+        motion.setStiffnesses("Head", 0.9)
+        hard = "Device/SubDeviceList/HeadYaw/Hardness/Actuator/Value"
+        end = time.monotonic() + 10
+        while s.service("ALMemory").getData(hard) != pytest.approx(0.9) and time.monotonic() < end:
+            time.sleep(0.05)
+        assert s.service("ALMemory").getData(hard) == pytest.approx(0.9)
+        motion.setAngles("HeadYaw", 0.4, 0.3)  # ALMotion publishes to the DCM: allowed
+        end = time.monotonic() + 10
+        while abs(s.service("ALMemory").getData(HEAD) - 0.4) > 0.05 and time.monotonic() < end:
+            time.sleep(0.05)
+        assert abs(s.service("ALMemory").getData(HEAD) - 0.4) < 0.05
+        s.service("ALMemory").insertData("security/written", 1)  # operators may write
+        assert s.service("ALMemory").getData("security/written") == 1
+
+
+def test_publishing_actuator_commands_is_denied_to_all_but_almotion(secure):
+    cfg, users, _ = secure
+    with session(cfg, "operator", users["operator"]) as s:
+        start = s.service("ALMemory").getData(HEAD)
+        traced = len(s.service("DCM").getCommandTrace(1024))
+        for user in ("operator", "alrobotpose"):  # a person, and a service that is not ALMotion
+            with session(cfg, user, users[user]) as other:
+                other.z.put("nao/DCM/actuators", encode([HEAD_CMD[len("Device/SubDeviceList/"):], "ClearAll",
+                                                         [[start - 0.6, 0]]]))
+                with pytest.raises(ZenoqiError):  # the DCM's command RPC is closed to them too
+                    other.service("DCM").set([HEAD_CMD, "ClearAll", [[start - 0.6, 0]]])
+        assert abs(head_after(s) - start) < 0.02  # the robot did not move
+        assert len(s.service("DCM").getCommandTrace(1024)) == traced  # nothing reached the DCM
+
+
+def test_no_login_no_entry_and_a_wrong_password_neither(secure):
+    cfg, users, _ = secure
+    with pytest.raises(Exception, match="Unable to connect"):
+        _settings(cfg).open()
+    with pytest.raises(Exception, match="Unable to connect"):
+        _settings(cfg, login=("operator", "wrong")).open()
+    plain = cfg.router.replace("tls/", "tcp/")  # TLS only: plain TCP to the router's port fails
+    with pytest.raises(Exception, match="Unable to connect"):
+        ZenohSettings(mode="client", connect=[plain]).open()
+
+
+def test_unauthenticated_clients_read_through_the_gateway_but_cannot_write(secure):
+    cfg, users, port = secure
+    z = ZenohSettings(mode="client", connect=[f"tcp/127.0.0.1:{port}"]).open()
+    with Session(z, timeout=2) as anon, session(cfg, "operator", users["operator"]) as op:
+        mem = anon.service("ALMemory")
+        assert sorted(anon.services()) == sorted(SERVICES)
+        start = mem.getData(HEAD)  # reads work
+        assert isinstance(start, float) and anon.service("ALMotion").robotIsWakeUp() in (True, False)
+        with pytest.raises(AccessDenied, match="ALMemory.insertData: the read-only gateway only forwards reads"):
+            mem.insertData("security/anon", 1)
+        with pytest.raises(AccessDenied):
+            anon.service("ALMotion").setAngles("HeadYaw", start - 0.5, 0.3)
+        anon.z.put("nao/DCM/actuators", encode([HEAD_CMD[len("Device/SubDeviceList/"):], "ClearAll",
+                                                [[start - 0.5, 0]]]))
+        anon.z.put("nao/ALMemory/insert", encode({"security/anon": 2}))
+        assert abs(head_after(op) - start) < 0.02  # the robot did not move
+        with pytest.raises(ZenoqiError, match="anon"):
+            op.service("ALMemory").getData("security/anon")  # and nothing was written
+
+
+def test_security_config_errors_are_clear(tmp_path):
+    from services.runtime.config import ConfigError
+    bad = tmp_path / "stack.yaml"
+    bad.write_text(yaml.safe_dump({"security": {"ca_certificate": "ca.pem", "users_file": "u.txt"}}))
+    with pytest.raises(ConfigError, match="security: needs a 'router' endpoint"):
+        load_model(bad, StackConfig)
+    bad.write_text(yaml.safe_dump({"router": "tls/127.0.0.1:7447", "services": {"DCM": {"module": "services.dcm"}},
+                                   "security": {"ca_certificate": "ca.pem", "users_file": "u.txt"}}))
+    cfg = load_model(bad, StackConfig)
+    with pytest.raises(ConfigError, match="users_file: cannot read u.txt"):
+        cfg.zenoh_for("DCM")
+    (tmp_path / "u.txt").write_text("almotion:x\n")
+    with pytest.raises(ConfigError, match="no line for 'dcm'"):
+        cfg.zenoh_for("DCM")
+    with pytest.raises(ConfigError, match="router_certificate and router_private_key"):
+        cfg.router_zenoh()
