@@ -269,6 +269,120 @@ def bench_set(commands: int = 200) -> None:
         sup.stop()
 
 
+def _rss_mb(pid: int | None) -> float:
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    except (OSError, TypeError):
+        pass
+    return float("nan")
+
+
+def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0) -> None:
+    """Wall clock, the four services with the MuJoCo NAO standing, ``clients`` remote clients
+    hammering ALMemory (insert then read back) and one counting every sensor frame. Every
+    ``sample_s``: each service's resident memory and overruns; at the end: frames seen against
+    frames published, inserts lost, growth between the first and the last samples."""
+    import threading
+
+    from shared_memory.client import Session
+
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    names = ["ALMemory", "DCM", "ALRobotPose", "ALMotion"]
+    tmp = _temp_stack(names, "wall", {"DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}}})
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(60)
+    cfg = load_model(tmp / "stack.yaml", StackConfig)
+    stop = threading.Event()
+    counts = {"frames": 0, "calls": 0, "lost": 0, "errors": 0}
+    lock = threading.Lock()
+    frames_seen: list[int] = []
+
+    def on_frame(_k, f):
+        with lock:
+            counts["frames"] += 1
+            frames_seen.append(f["cycle"])
+
+    def hammer(i: int) -> None:
+        with Session(cfg.client_zenoh().open(), timeout=5) as c:
+            mem, n = c.service("ALMemory"), 0
+            while not stop.is_set():
+                key = f"soak/client{i}/k{n % 500}"
+                try:
+                    mem.insertData(key, n)
+                    if mem.getData(key) != n:
+                        with lock:
+                            counts["lost"] += 1
+                    mem.getListData(["Device/SubDeviceList/HeadYaw/Position/Sensor/Value", "robotPose"])
+                except Exception:
+                    with lock:
+                        counts["errors"] += 1
+                n += 1
+                with lock:
+                    counts["calls"] += 3
+                time.sleep(0.002)  # busy remote clients, not a denial of service on 2 cores
+
+    s = Session(cfg.client_zenoh().open(), timeout=10)
+    sub = s.subscribe("nao/DCM/sensors", on_frame)
+    threads = [threading.Thread(target=hammer, args=(i,), daemon=True) for i in range(clients)]
+    for t in threads:
+        t.start()
+    mem = s.service("ALMemory")
+    samples: list[dict] = []
+    t0 = time.monotonic()
+    try:
+        s.service("ALMotion").wakeUp()
+        while True:
+            time.sleep(max(0.0, min(sample_s, minutes * 60 - (time.monotonic() - t0))))
+            left = minutes * 60 - (time.monotonic() - t0)
+            pids = sup.pids()
+            row = {"t": time.monotonic() - t0, **{f"rss:{n}": _rss_mb(pids[n]) for n in names}}
+            for n in names[1:]:
+                row[f"over:{n}"] = mem.getData(f"{n}/CycleStats/Overruns")
+                row[f"count:{n}"] = mem.getData(f"{n}/CycleStats/Count")
+            row["skipped"] = mem.getData("DCM/CycleStats/Skipped")
+            with lock:
+                row.update(counts)
+            samples.append(row)
+            print(f"  soak {row['t'] / 60:5.1f} / {minutes:g} min: rss MB " +
+                  " ".join(f"{n} {row[f'rss:{n}']:.0f}" for n in names) +
+                  f"; overruns {[row[f'over:{n}'] for n in names[1:]]}; calls {row['calls']}, frames {row['frames']}",
+                  file=sys.stderr, flush=True)
+            if left <= 0.5:
+                break
+        stop.set()
+        for t in threads:
+            t.join(10)
+        time.sleep(1.5)  # the last statistics publication
+        published = mem.getData("DCM/CycleStats/Count")
+        skipped = mem.getData("DCM/CycleStats/Skipped")
+    finally:
+        sub.undeclare()
+        s.close()
+        sup.stop()
+    first, last = samples[0], samples[-1]
+    with lock:
+        seen = sorted(set(frames_seen))
+    # a skipped cycle (an overrun's catch-up) has no frame: a gap in the indices, not a loss
+    missing = sum(b - a - 1 for a, b in zip(seen, seen[1:]))
+    half = len(samples) // 2
+    rate = lambda a, b: (b["over:DCM"] - a["over:DCM"]) / max(1e-9, (b["t"] - a["t"]) / 60)  # noqa: E731
+    print(f"soak ({minutes:g} min, wall, 4 services, {clients} clients hammering ALMemory): "
+          f"{last['calls']} client calls, {last['errors']} errors, {last['lost']} inserts read back wrong")
+    print(f"    frames: {len(seen)} seen, {missing} cycle indices missing in between, DCM skipped {skipped} cycles "
+          f"in all ({published} run)")
+    if len(samples) >= 3:
+        print(f"    DCM overruns per minute: first half {rate(samples[0], samples[half]):.1f}, "
+              f"second half {rate(samples[half], samples[-1]):.1f}")
+    for n in names:
+        print(f"    {n}: rss {first[f'rss:{n}']:.1f} -> {last[f'rss:{n}']:.1f} MB "
+              f"({last[f'rss:{n}'] - first[f'rss:{n}']:+.1f} MB after the first {first['t']:.0f} s)"
+              + (f"; overruns {first[f'over:{n}']} -> {last[f'over:{n}']} of {last[f'count:{n}']} cycles"
+                 if n != "ALMemory" else ""))
+
+
 def bench_scheduler(seconds: float = 10.0) -> None:
     from .runtime.clock import WallClock
     from .runtime.scheduler import Scheduler
@@ -459,14 +573,17 @@ def run(args: argparse.Namespace) -> int:
         bench_latency()
     if what in ("set", "all"):
         bench_set()
+    if what == "soak":  # ten minutes: not part of "all"
+        bench_soak(args.minutes)
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "soak", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
+    p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
     p.set_defaults(func=run)
 
 
