@@ -25,9 +25,12 @@ DATA = Path(__file__).resolve().parent / "data"
 TABLE = DATA / "nao_v6_model.yaml"
 MJCF = Path(__file__).resolve().parent / "nao_v6.xml"
 
-#: servo stiffness at Hardness 1 [N*m/rad] and damping [N*m*s/rad] (architecture notes)
+#: servo stiffness at Hardness 1 [N*m/rad] (architecture notes) and damping [N*m*s/rad].
+#: NAO's servos are heavily geared, so friction and reflected rotor inertia damp them well past
+#: critical; 0.3 left a swinging leg ringing (damping ratio ~0.25, ~45% overshoot) and no walk
+#: survived it; 1.5 (ratio ~1.2 on a leg) keeps the push responses of the notes.
 KP = 30.0
-KV = 0.3
+KV = 1.5
 TIMESTEP = 0.002
 #: sole box margins around the FSR and bumper points [m]
 SOLE_MARGIN_X = 0.012

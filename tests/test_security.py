@@ -80,6 +80,18 @@ def head_after(s, seconds=0.6):
     return s.service("ALMemory").getData(HEAD)
 
 
+def head_still(s):
+    """The head angle once it has stopped moving (an earlier test may have just moved it)."""
+    mem, last = s.service("ALMemory"), None
+    for _ in range(50):
+        now = mem.getData(HEAD)
+        if last is not None and abs(now - last) < 0.002:
+            return now
+        last = now
+        time.sleep(0.2)
+    raise AssertionError("the head never came to rest")
+
+
 def test_operator_drives_the_robot_through_almotion(secure):
     cfg, users, _ = secure
     with session(cfg, "operator", users["operator"]) as s:
@@ -103,7 +115,7 @@ def test_operator_drives_the_robot_through_almotion(secure):
 def test_publishing_actuator_commands_is_denied_to_all_but_almotion(secure):
     cfg, users, _ = secure
     with session(cfg, "operator", users["operator"]) as s:
-        start = s.service("ALMemory").getData(HEAD)
+        start = head_still(s)
         traced = len(s.service("DCM").getCommandTrace(1024))
         for user in ("operator", "alrobotpose"):  # a person, and a service that is not ALMotion
             with session(cfg, user, users[user]) as other:
@@ -132,7 +144,7 @@ def test_unauthenticated_clients_read_through_the_gateway_but_cannot_write(secur
     with Session(z, timeout=2) as anon, session(cfg, "operator", users["operator"]) as op:
         mem = anon.service("ALMemory")
         assert sorted(anon.services()) == sorted(SERVICES)
-        start = mem.getData(HEAD)  # reads work
+        start = head_still(anon)  # reads work
         assert isinstance(start, float) and anon.service("ALMotion").robotIsWakeUp() in (True, False)
         with pytest.raises(AccessDenied, match="ALMemory.insertData: the read-only gateway only forwards reads"):
             mem.insertData("security/anon", 1)
