@@ -27,3 +27,18 @@ fall_manager:
   move_ms: 300               # protective movement, then arms, head and pelvis limp
   settle_ms: 200
   rearm_ms: 1000             # a fallen robot seen upright this long is monitored again
+walk:                        # NAOqi's move config names, then the gait's own (docs/WALK.md)
+  MaxStepX: 0.04             # m per step
+  MaxStepY: 0.14             # m, widest foot separation
+  MaxStepTheta: 0.35         # rad per step
+  MaxStepFrequency: 1.0
+  StepHeight: 0.025          # m
+  step_period_s: 0.4         # at MaxStepFrequency 1
+  double_support: 0.25
+  side_step_period_s: 0.5    # sideways and turning: slower, longer double support
+  side_double_support: 0.4
+  preview_s: 1.0             # ZMP preview horizon
+  servo_stiffness: 30.0      # N*m/rad: load compensation for compliant servos; 0 on a real NAO
+  gyro_pitch_gain: 0.1
+  gyro_roll_gain: 0.1
+  imu_heading: true          # sensor odometry heading from AngleZ (false on LoLA: no yaw)

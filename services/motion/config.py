@@ -8,6 +8,7 @@ from pydantic import Field, field_validator, model_validator
 from ..runtime.config import ServiceConfig, Strict
 from .geometry import DEFAULT_SECTORS, validate_sectors
 from .kinematics import default_extremities
+from .walk import MoveConfig
 
 _ALL_TESTED = ["LFoot", "RFoot", "LHand", "RHand", "LFingers", "RFingers", "LElbow", "RElbow",
                "LKnee", "RKnee", "Buttocks"]
@@ -92,5 +93,7 @@ class MotionConfig(ServiceConfig):
     posture_speed_fraction: float = Field(default=0.5, gt=0, le=1)
     #: fraction of max speed below which setAngles would take longer than this is refused
     blocking_timeout_s: float = Field(default=60.0, gt=0)
+    #: the walk (NAOqi's move config names and the gait's own parameters)
+    walk: MoveConfig = Field(default_factory=MoveConfig)
     #: wall clock: no DCM frame for this long is the safe state (motion stopped and refused)
     sensor_timeout_ms: float = Field(default=100.0, gt=0, le=10000)

@@ -27,6 +27,7 @@ from ..runtime.shell import Context, Service
 from .config import MotionConfig
 from .fall import stiffness_commands
 from .pipeline import FallPipeline
+from .walking import Walking
 
 log = logging.getLogger("zenoqi.motion")
 HANDS = ("LHand", "RHand")
@@ -48,7 +49,7 @@ def _as_list(x: Any) -> list:
     return list(x) if isinstance(x, (list, tuple)) else [x]
 
 
-class ALMotion(Service):
+class ALMotion(Walking, Service):
     name = "ALMotion"
     config_model = MotionConfig
     default_config = "motion.yaml"
@@ -74,6 +75,7 @@ class ALMotion(Service):
         self.cond: threading.Condition | None = None
         self._decl: list = []
         self.exec_ns: list[int] = []
+        self._init_walk()
         self._frame_wall = 0.0
         #: why the robot is in the safe state (no sensor frames), or None
         self.blind: str | None = None
@@ -128,7 +130,8 @@ class ALMotion(Service):
             if self.blind is None:
                 self.blind = f"no sensor frame from the DCM for {gap_ms:.0f} ms"
                 log.error("safe state: %s; motion stopped", self.blind)
-                self.stopMove()  # hold where the last frame saw the joints; blocking calls end
+                self.walker.active = False  # no frames, no balance: no walk
+                self._stop_joints()  # hold where the last frame saw the joints; blocking calls end
                 self.ctx.memory_insert({"ALMotion/SafeState": self.blind})
                 self.ctx.raise_event("ALMotion/SensorFramesLost", {"gap_ms": gap_ms})
                 if self.cond is not None:
@@ -155,6 +158,8 @@ class ALMotion(Service):
         was = self.fall.state
         pose = self._pose_for_filter()
         raw = self.pose.get("raw") if pose is not None else None
+        if self.walker.active:  # ALMotion knows the robot is walking on its feet, whatever the
+            pose = "Stand"      # classifier makes of a stride: the pre-filter lets detection run
         out = self.pipeline.step(self.values, self.now_ms, pose, self._angles(sensors=False), raw)
         self.support, self.com_torso = self.pipeline.support, self.pipeline.com
         decide_ns = time.perf_counter_ns() - t0
@@ -163,6 +168,7 @@ class ALMotion(Service):
         if self.fall.state == "Falling" and was != "Falling":
             self._generation += 1  # preempt every motion task
             self.awake = False
+        self._walk_cycle()
         for name, value in out.events.items():
             self.ctx.raise_event(name, value)
         self._publish_keys(decide_ns)
@@ -422,6 +428,8 @@ class ALMotion(Service):
                                 "(sitting, lying) are not implemented yet")
         if not 0.0 < maxSpeedFraction <= 1.0:
             raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {maxSpeedFraction}")
+        if self.walker.active:
+            raise MotionRefused(f"ALMotion.goToPosture({postureName}): the robot is walking; stopMove first")
         self._check_can_move()
         if self.pose is not None and self.pose.get("pose") not in ("Stand", "Crouch"):
             raise MotionRefused(f"ALMotion.goToPosture({postureName}): from pose {self.pose.get('pose')} "
@@ -442,9 +450,8 @@ class ALMotion(Service):
     def getPostureList(self) -> list[str]:
         return list(ON_FEET)
 
-    @rpc
-    def stopMove(self) -> None:
-        """Stop every joint where it is (pending DCM commands dropped)."""
+    def _stop_joints(self) -> None:
+        """Every joint where it is (pending DCM commands dropped); stopMove when not walking."""
         a = self._angles(sensors=True)
         self._send([[K.joint_position_actuator(j)[len(K.DEV) + 1:], "ClearAll", [[a[j], self.now_ms]]]
                     for j in K.BODY_JOINTS if j != "RHipYawPitch"])

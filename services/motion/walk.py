@@ -1,0 +1,340 @@
+r"""The walk: footsteps from a velocity, ZMP preview control, leg IK — pure, clocked from outside.
+
+:class:`WalkEngine` is advanced by its owner (ALMotion's cycle) in steps of ``dt``; each step
+returns the joint angles for the end of that step. Inside:
+
+1. **Footsteps** (:func:`next_footstep`): each step puts the swing foot relative to the
+   support foot, in the support foot's frame, at :math:`(v_x T,\ \pm d + 2 v_y T,\ 2 v_\theta T)`
+   (the lateral and turning terms only on the side the robot moves or turns towards, so the
+   feet never cross), clipped to the move config; stopping puts it beside the support foot.
+2. **ZMP reference**: in each step's double support the ZMP moves from the previous support
+   foot to the new one, then stays there while the other foot swings.
+3. **CoM** by :mod:`.lipm` preview control at the walk's constant CoM height.
+4. **Swing foot**: a 5th-order smoothstep in the plane and :math:`h (1-\cos 2\pi s)/2` in
+   height, landing flat; the torso yaws with the mean of the feet.
+5. **Legs** by :class:`.legik.LegIK`: the torso placed so that the model's CoM (on the
+   previous solution) is the preview CoM, the ankles where the feet are.
+
+Poses are planar ``(x, y, theta)`` in the walk's odometry frame, on the ground.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+from pydantic import BaseModel, ConfigDict, Field
+
+from .compliance import static_torques
+from .legik import LegIK
+from .lipm import PreviewController, preview_gains
+
+
+class MoveConfig(BaseModel):
+    """NAOqi's move config names (getMoveConfig), with NAO-like defaults."""
+
+    model_config = ConfigDict(extra="forbid")
+    MaxStepX: float = Field(default=0.04, gt=0, le=0.08)       # m, forward per step
+    MaxStepY: float = Field(default=0.14, gt=0.09, le=0.2)     # m, foot separation at most
+    MaxStepTheta: float = Field(default=0.35, gt=0, le=0.5)    # rad per step
+    MaxStepFrequency: float = Field(default=1.0, gt=0, le=1.0)  # 1: the shortest step period
+    StepHeight: float = Field(default=0.025, gt=0.005, le=0.04)  # m
+    #: step period at MaxStepFrequency 1 [s] and its double-support share
+    step_period_s: float = Field(default=0.4, ge=0.2, le=1.0)
+    double_support: float = Field(default=0.25, gt=0.05, lt=0.6)
+    #: sideways and turning steps are slower and longer in double support: the weight must be
+    #: wholly on the support foot before the other one moves aside or turns
+    side_step_period_s: float = Field(default=0.5, ge=0.2, le=1.0)
+    side_double_support: float = Field(default=0.4, gt=0.05, lt=0.6)
+    #: preview horizon [s]
+    preview_s: float = Field(default=1.0, ge=0.3, le=2.0)
+    #: the servos' stiffness at Hardness 1 [N*m/rad], to command each joint past its target by
+    #: its static load / stiffness (:mod:`.compliance`); 0 for stiff servos (a real NAO)
+    servo_stiffness: float = Field(default=30.0, ge=0.0)
+    #: gyro balance: ankle pitch / roll offsets per rad/s of torso rotation (damps the sway)
+    gyro_pitch_gain: float = Field(default=0.1, ge=0.0, le=0.5)
+    gyro_roll_gain: float = Field(default=0.1, ge=0.0, le=0.5)
+    #: sensor odometry heading from the inertial yaw (AngleZ); off: through the legs (LoLA)
+    imu_heading: bool = True
+
+    def period(self) -> float:
+        return self.step_period_s / self.MaxStepFrequency
+
+    def timing(self, velocity: np.ndarray) -> tuple[float, float]:
+        """(step period [s], double-support share) for a commanded velocity."""
+        if abs(velocity[1]) > 0.01 or abs(velocity[2]) > 0.05:  # not for small corrections
+            return self.side_step_period_s / self.MaxStepFrequency, self.side_double_support
+        return self.period(), self.double_support
+
+
+def compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Planar pose ``a ⊕ b``: b expressed in a's frame, returned in a's parent frame."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return np.array([a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2]])
+
+
+def relative_pose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a^-1 ⊕ b``: pose b in the frame of a."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    return np.array([c * dx + s * dy, -s * dx + c * dy, _wrap(b[2] - a[2])])
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def next_footstep(support: np.ndarray, swing_side: int, velocity: np.ndarray, cfg: MoveConfig,
+                  separation: float, stop: bool = False) -> np.ndarray:
+    """Where the swing foot (side +1 left, -1 right) lands, from the support foot's pose."""
+    if stop:
+        return compose(support, np.array([0.0, swing_side * separation, 0.0]))
+    T = cfg.timing(velocity)[0]
+    vx, vy, vt = velocity
+    dx = float(np.clip(vx * T, -cfg.MaxStepX * 0.6, cfg.MaxStepX))  # backwards shorter, as NAO
+    extra_y = 2 * vy * T if vy * swing_side > 0 else 0.0
+    dy = swing_side * float(np.clip(separation + abs(extra_y), separation, cfg.MaxStepY))
+    dth = float(np.clip(2 * vt * T, -cfg.MaxStepTheta, cfg.MaxStepTheta)) if vt * swing_side > 0 else 0.0
+    return compose(support, np.array([dx, dy, dth]))
+
+
+@dataclass
+class Step:
+    swing: str          # "LFoot" | "RFoot"
+    support_pose: np.ndarray
+    zmp_from: np.ndarray
+    swing_from: np.ndarray
+    swing_to: np.ndarray
+    t0: float
+    t_ds: float         # end of double support
+    t1: float
+
+
+def _smooth(s: np.ndarray | float):
+    return s * s * s * (10 - 15 * s + 6 * s * s)
+
+
+SIDE = {"LFoot": 1, "RFoot": -1}
+OTHER = {"LFoot": "RFoot", "RFoot": "LFoot"}
+
+
+class WalkEngine:
+    """One walk at a time; :meth:`start` from the current angles, :meth:`advance` per ``dt``."""
+
+    def __init__(self, cfg: MoveConfig | None = None, dt: float = 0.01) -> None:
+        self.cfg = cfg or MoveConfig()
+        self.dt = dt
+        self.ik = LegIK()
+        self.active = False
+        #: the robot's pose in the odometry frame (the feet's midpoint and mean yaw, moved back by
+        #: the torso's offset from it at the start), kept across walks
+        self.odometry = np.zeros(3)
+        self.velocity = np.zeros(3)
+        self.stopping = False
+        self.steps: list[Step] = []
+        self.t = 0.0
+
+    # -- set-up ------------------------------------------------------------------------------
+    def start(self, angles: Mapping[str, float]) -> None:
+        """Begin walking from the posture ``angles`` (both feet flat on the ground)."""
+        ik = self.ik
+        ik.set(angles)
+        ank = ik.ankles()
+        self.fixed = {k: float(v) for k, v in angles.items()}  # arms and head hold
+        # the torso keeps the lean it has over flat feet in the start posture (StandInit: 0.1 rad);
+        # "level" below is the torso frame turned by that lean: x forward along the ground
+        self.tilt = ank["LFoot"].rotation.T
+        level = {f: self.tilt @ ank[f].translation for f in ank}
+        self.ankle_h = self._ankle_height()
+        self.torso_z = self.ankle_h - float(np.mean([p[2] for p in level.values()]))
+        mid = np.mean([p[:2] for p in level.values()], axis=0)
+        self.mid0 = mid.copy()  # the feet's midpoint from the torso: odometry is that point, moved back
+        self.separation = float(level["LFoot"][1] - level["RFoot"][1])
+        self.feet = {f: compose(self.odometry, np.array([*p[:2], 0.0])) for f, p in level.items()}
+        com = self.tilt @ self._model_com()
+        self.com_offset = com[:2].copy()
+        # the balance point on each foot: where the standing CoM is relative to the ankles, so
+        # that standing still asks for no motion at all
+        self.zmp_offset = float(com[0] - mid[0])
+        self.zc = self.torso_z + float(com[2])
+        gains = preview_gains(self.dt, self.zc, int(round(self.cfg.preview_s / self.dt)))
+        com_w = compose(self.odometry, np.array([*com[:2], 0.0]))[:2]
+        self.pc = PreviewController(gains, com_w)
+        self.t = 0.0
+        self.first_t0 = self.cfg.period()
+        self.steps = []
+        self.velocity = np.zeros(3)
+        self.stopping = False
+        self.active = True
+        self.finished_at: float | None = None
+
+    def _ankle_height(self) -> float:
+        from robot_sim import model as nao_model
+        centre, half = nao_model.sole_box(nao_model.load_table(), "L")
+        return float(-(centre[2] - half[2]))
+
+    def _model_com(self) -> np.ndarray:
+        return pin.centerOfMass(self.ik.model, self.ik.data, self.ik.q, False).copy()
+
+    # -- commands ----------------------------------------------------------------------------
+    def set_velocity(self, v: np.ndarray) -> None:
+        """Robot-frame velocity (m/s, m/s, rad/s); zero plans the stop."""
+        v = np.asarray(v, float)
+        if np.allclose(v, self.velocity, atol=1e-4) and self.stopping == (not np.any(v)) and self.steps:
+            return
+        self.velocity = v
+        self.stopping = not np.any(v)
+        # steps not begun yet are planned again with the new command
+        self.steps = [s for s in self.steps if s.t0 <= self.t]
+
+    def stop(self) -> None:
+        self.set_velocity(np.zeros(3))
+
+    # -- planning ----------------------------------------------------------------------------
+    def _plan(self, until: float) -> None:
+        T, ds = self.cfg.timing(self.velocity)
+        while True:
+            last = self.steps[-1] if self.steps else None
+            # the first step waits one period from the start: the preview sees the ZMP leave
+            # the middle coming
+            t0 = last.t1 if last else max(self.t, self.first_t0)
+            if t0 > until:
+                return
+            if last is None:
+                if self.stopping:
+                    return
+                swing = "RFoot" if (self.velocity[1] < 0 or self.velocity[2] < 0) else "LFoot"
+                feet = dict(self.feet)
+                zmp_from = (self._zp(feet["LFoot"]) + self._zp(feet["RFoot"])) / 2
+            else:
+                feet = {last.swing: last.swing_to, OTHER[last.swing]: last.support_pose}
+                swing = OTHER[last.swing]
+                zmp_from = self._zp(last.support_pose)
+                if self.stopping and self._together(feet):
+                    return
+            support = feet[OTHER[swing]]
+            to = next_footstep(support, SIDE[swing], self.velocity, self.cfg, self.separation, self.stopping)
+            self.steps.append(Step(swing, support.copy(), zmp_from, feet[swing].copy(), to, t0, t0 + ds * T, t0 + T))
+
+    def _together(self, feet: dict[str, np.ndarray]) -> bool:
+        rel = relative_pose(feet["RFoot"], feet["LFoot"])
+        return abs(rel[0]) < 1e-6 and abs(rel[1] - self.separation) < 1e-6 and abs(rel[2]) < 1e-6
+
+    def _zp(self, foot: np.ndarray) -> np.ndarray:
+        """The ZMP target on a foot (its balance point), in the odometry frame."""
+        return compose(foot, np.array([self.zmp_offset, 0.0, 0.0]))[:2]
+
+    def _final_zmp(self) -> np.ndarray:
+        if self.steps:
+            s = self.steps[-1]
+            return (self._zp(s.swing_to) + self._zp(s.support_pose)) / 2
+        return (self._zp(self.feet["LFoot"]) + self._zp(self.feet["RFoot"])) / 2
+
+    def _zmp_ref(self, times: np.ndarray) -> np.ndarray:
+        out = np.empty((len(times), 2))
+        out[:] = self._final_zmp()
+        first = self.steps[0].t0 if self.steps else math.inf
+        if self.steps:
+            out[times < first] = self.steps[0].zmp_from
+        for s in self.steps:
+            m = (times >= s.t0) & (times < s.t_ds)
+            if m.any():
+                a = ((times[m] - s.t0) / (s.t_ds - s.t0))[:, None]
+                out[m] = (1 - a) * s.zmp_from + a * self._zp(s.support_pose)
+            m = (times >= s.t_ds) & (times < s.t1)
+            out[m] = self._zp(s.support_pose)
+        if self.steps:  # after the last step: back to the middle of the feet over a double support
+            s = self.steps[-1]
+            ds = s.t_ds - s.t0
+            m = (times >= s.t1) & (times < s.t1 + ds)
+            if m.any():
+                a = ((times[m] - s.t1) / ds)[:, None]
+                out[m] = (1 - a) * self._zp(s.support_pose) + a * self._final_zmp()
+        return out
+
+    # -- the cycle ---------------------------------------------------------------------------
+    def advance(self, gyro: tuple[float, float] | None = None) -> dict[str, float]:
+        """One ``dt``: the joint angles for the end of it. ``gyro`` (rad/s about the torso's
+        x and y, NAOqi's GyroscopeX/Y) feeds the ankle balance."""
+        if not self.active:
+            raise RuntimeError("the walk is not active: call start() first")
+        n = self.pc.horizon
+        self._plan(self.t + n * self.dt)
+        times = self.t + self.dt * np.arange(1, n + 1)
+        com = self.pc.step(self._zmp_ref(times))
+        self.t += self.dt
+        t = self.t
+        # drop finished steps, keeping the feet where they landed
+        while self.steps and self.steps[0].t1 <= t - 1e-9:
+            s = self.steps.pop(0)
+            self.feet[s.swing] = s.swing_to.copy()
+        feet3 = {f: (p, 0.0) for f, p in self.feet.items()}
+        if self.steps and self.steps[0].t0 <= t:
+            s = self.steps[0]
+            if t > s.t_ds:
+                u = min(1.0, (t - s.t_ds) / (s.t1 - s.t_ds))
+                k = _smooth(u)
+                p = (1 - k) * s.swing_from + k * s.swing_to
+                p[2] = s.swing_from[2] + k * _wrap(s.swing_to[2] - s.swing_from[2])
+                feet3[s.swing] = (p, self.cfg.StepHeight * 0.5 * (1 - math.cos(2 * math.pi * u)))
+        yaw = _circular_mean([feet3["LFoot"][0][2], feet3["RFoot"][0][2]])
+        torso_xy = com - _rot(yaw) @ self.com_offset
+        mid = (feet3["LFoot"][0][:2] + feet3["RFoot"][0][:2]) / 2
+        self.odometry = compose(np.array([mid[0], mid[1], yaw]), np.array([-self.mid0[0], -self.mid0[1], 0.0]))
+        M_torso = pin.SE3(pin.utils.rpyToMatrix(0, 0, yaw) @ self.tilt, np.array([torso_xy[0], torso_xy[1], self.torso_z]))
+        targets = {}
+        for f, (p, lift) in feet3.items():
+            M = pin.SE3(pin.utils.rpyToMatrix(0, 0, p[2]), np.array([p[0], p[1], self.ankle_h + lift]))
+            targets[f] = M_torso.actInv(M)
+        legs = self.ik.solve(targets)
+        self.com_offset = (self.tilt @ self._model_com())[:2]
+        if self.cfg.servo_stiffness > 0:
+            legs = self._compensate(legs, M_torso.rotation, feet3)
+        if gyro is not None:
+            gx, gy = gyro
+            for side in "LR":
+                legs[f"{side}AnklePitch"] += self.cfg.gyro_pitch_gain * gy
+                legs[f"{side}AnkleRoll"] += self.cfg.gyro_roll_gain * gx
+        if not self.steps and self.stopping:
+            if self.finished_at is None:
+                self.finished_at = t
+            if t - self.finished_at > self.cfg.preview_s:
+                self.active = False  # the CoM has settled between the feet
+        return {**self.fixed, **legs}
+
+
+    def _compensate(self, legs: dict[str, float], R_torso: np.ndarray, feet3: dict) -> dict[str, float]:
+        """Each leg joint commanded past its target by its static load over the servo stiffness."""
+        ik = self.ik
+        q = ik.q.copy()
+        q[3:7] = pin.Quaternion(R_torso).coeffs()
+        loaded = {f: p for f, (p, lift) in feet3.items() if lift <= 1e-4}
+        zmp = self.pc.zmp()
+        if len(loaded) == 2:  # share by where the ZMP is between the two balance points
+            a, b = self._zp(loaded["LFoot"]), self._zp(loaded["RFoot"])
+            ab = b - a
+            r = float(np.clip(np.dot(zmp - a, ab) / max(np.dot(ab, ab), 1e-9), 0.0, 1.0))
+            shares = {"LFoot": 1.0 - r, "RFoot": r}
+        else:
+            shares = {f: 1.0 for f in loaded}
+        tau = static_torques(ik.model, ik.data, q, {ik.frames[f]: w for f, w in shares.items()})
+        out = dict(legs)
+        for n in legs:
+            if n == "RHipYawPitch":
+                continue
+            t = tau[ik.iv[n] - 6]
+            if n == "LHipYawPitch":  # one motor drives both
+                t += tau[ik.iv["RHipYawPitch"] - 6]
+            out[n] = legs[n] + t / self.cfg.servo_stiffness
+        return out
+
+
+def _rot(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s], [s, c]])
+
+
+def _circular_mean(angles: list[float]) -> float:
+    return math.atan2(sum(math.sin(a) for a in angles), sum(math.cos(a) for a in angles))
