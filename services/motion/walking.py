@@ -25,6 +25,8 @@ log = logging.getLogger("zenoqi.motion.walk")
 #: moveTo is done when the odometry is this close to the target [m], [rad]
 REACHED_M, REACHED_RAD = 0.01, 0.03
 WALK_POSTURE = "StandInit"
+#: after the last step, back to the walk posture over [ms]
+END_MS = 400.0
 
 
 class Walking:
@@ -67,6 +69,11 @@ class Walking:
         self._send([[K.joint_position_actuator(j)[len(K.DEV) + 1:], "ClearAll", [[a1[j], now + 10.0], [a2[j], now + 20.0]]]
                     for j in LEG_UNKNOWNS])
         if not w.active:
+            # the walk ends where it began, in the walk posture, without the load offsets the
+            # last commands carry: the next walk starts from the posture its model assumes
+            init = get_posture(WALK_POSTURE).angles
+            self._send([[K.joint_position_actuator(j)[len(K.DEV) + 1:], "ClearAll",
+                         [[a2[j], now + 20.0], [init[j], now + 20.0 + END_MS]]] for j in LEG_UNKNOWNS])
             self._walk_done()
 
     def _walk_done(self) -> None:
@@ -116,9 +123,9 @@ class Walking:
             raise MotionRefused(f"ALMotion.{what}: the walk starts on the feet, the robot is in {self.pose.get('pose')}")
         init = get_posture(WALK_POSTURE).angles
         cur = self._angles(sensors=False)
-        if max(abs(cur[j] - init[j]) for j in LEG_UNKNOWNS) > 0.05:
+        if max(abs(cur[j] - init[j]) for j in LEG_UNKNOWNS) > 0.01:
             self.goToPosture(WALK_POSTURE, 0.6)  # NAOqi's walk init: the legs bent, as StandInit
-        self.walker.start(self._angles(sensors=False))
+        self.walker.start(init)
         self.odo = LegOdometry(self.odo.pose, self.config.walk.imu_heading)  # re-anchored, same pose
         self._walk_gen = self._generation
         self.ctx.memory_insert({"ALMotion/Walk/Active": True})

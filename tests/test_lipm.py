@@ -1,0 +1,30 @@
+"""ZMP preview control: the CoM follows a ZMP step, and starts before it (the preview)."""
+import numpy as np
+import pytest
+
+from services.motion.lipm import PreviewController, preview_gains
+
+
+def test_com_follows_a_zmp_step_and_anticipates_it():
+    g = preview_gains(0.01, 0.26, 100)
+    pc = PreviewController(g, np.zeros(2))
+    ref = np.zeros((400, 2))
+    ref[150:, 0] = 0.05
+    ref[150:, 1] = -0.03
+    com, zmp = [], []
+    for k in range(300):
+        com.append(pc.step(ref[k:k + 100]))
+        zmp.append(pc.zmp())
+    com, zmp = np.array(com), np.array(zmp)
+    assert 0.002 < com[120, 0] < com[145, 0] < 0.05  # moving before the step: it saw it coming
+    assert abs(com[90, 0]) < 1e-3  # and not long before
+    assert np.allclose(com[-1], [0.05, -0.03], atol=1e-3) and np.allclose(zmp[-1], [0.05, -0.03], atol=1e-3)
+    assert np.abs(zmp[200:, 0] - 0.05).max() < 0.003  # tracks once there
+
+
+def test_preview_gains_validate_and_the_window_is_checked():
+    with pytest.raises(ValueError, match="zc > 0"):
+        preview_gains(0.01, 0.0, 100)
+    pc = PreviewController(preview_gains(0.01, 0.26, 50), np.zeros(2))
+    with pytest.raises(ValueError, match=r"\(50, 2\)"):
+        pc.step(np.zeros((10, 2)))

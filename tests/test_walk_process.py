@@ -1,0 +1,119 @@
+"""The walk through the real processes (sim clock): forward, sideways, turning, stopped on
+request, refused when it must be, preempted by the fall reflex; the virtual-polygon fall
+manager stays silent while the robot walks. Displacements are the simulator's ground truth."""
+import math
+import threading
+
+import numpy as np
+import pytest
+
+from robot_sim.sim import rpy_from_quat
+from shared_memory.errors import BadArgumentsError, MotionRefused
+
+from test_fall_manager_process import Rig
+
+
+class WalkRig(Rig):
+    def __init__(self, tmp):
+        super().__init__(tmp)
+        self.pose_truth = None
+        self.failed: list = []
+        self.mem.subscriber("ALMotion/MoveFailed").signal.connect(self.failed.append)
+        self._truth2 = self.s.subscribe("nao/sim/truth", self._keep)
+
+    def _keep(self, _k, gt):
+        self.pose_truth = (np.array(gt["torso_pos"]), rpy_from_quat(np.array(gt["torso_quat"]))[2])
+
+    def where(self):
+        return self.pose_truth[0].copy(), self.pose_truth[1]
+
+    def walk_to(self, x, y, theta):
+        p0, yaw0 = self.where()
+        ok = self.s.call("ALMotion", "moveTo", x, y, theta, _timeout=180)
+        p1, yaw1 = self.where()
+        c, s = math.cos(-yaw0), math.sin(-yaw0)
+        d = p1 - p0
+        return ok, np.array([c * d[0] - s * d[1], s * d[0] + c * d[1]]), math.remainder(yaw1 - yaw0, 2 * math.pi)
+
+
+@pytest.fixture(scope="module")
+def rig(tmp_path_factory):
+    r = WalkRig(tmp_path_factory.mktemp("walkstack"))
+    r._last_dcm = 0
+    r._frames = r.s.subscribe("nao/DCM/sensors", lambda _k, f: setattr(r, "_last_dcm", f["time"] * 1000.0))
+    r.standing()
+    try:
+        yield r
+    finally:
+        r.close()
+
+
+def no_alarm(rig):
+    assert [e for e in rig.events if e[0] == "ALMotion/RobotIsFalling"] == [], rig.events
+    assert rig.motion.getFallManagerState()["state"] == "Monitoring"
+
+
+def test_walk_one_metre_forward(rig):
+    ok, d, yaw = rig.walk_to(1.0, 0.0, 0.0)
+    assert ok is True
+    assert 0.85 < d[0] < 1.2 and abs(d[1]) < 0.15 and abs(yaw) < 0.25, (d, yaw)
+    assert rig.motion.getRobotPosition(True)[0] == pytest.approx(1.0, abs=0.06)
+    assert rig.pose_truth[0][2] > 0.28  # still up
+    no_alarm(rig)
+
+
+def test_walk_half_a_metre_sideways(rig):
+    ok, d, yaw = rig.walk_to(0.0, 0.5, 0.0)
+    assert ok is True, (rig.failed, rig.events, d, yaw)
+    assert 0.35 < d[1] < 0.65 and abs(d[0]) < 0.15 and abs(yaw) < 0.3, (d, yaw)
+    no_alarm(rig)
+
+
+def test_turn_ninety_degrees(rig):
+    ok, d, yaw = rig.walk_to(0.0, 0.0, math.pi / 2)
+    assert ok is True
+    assert 1.2 < yaw < 1.95 and np.hypot(*d) < 0.15, (d, yaw)
+    no_alarm(rig)
+
+
+def test_stop_on_request_mid_walk_ends_standing(rig):
+    rig.motion.move(0.1, 0.0, 0.0)
+    assert rig.motion.moveIsActive() is True
+    rig.wait(1500)
+    rig.motion.stopMove()
+    rig.motion.waitUntilMoveIsFinished()
+    assert rig.motion.moveIsActive() is False
+    rig.wait(1000)
+    assert rig.pose_truth[0][2] > 0.28 and rig.pose.getPosture() == "Stand"
+    no_alarm(rig)
+
+
+def test_walk_refused_when_it_must_be_and_bad_arguments(rig):
+    with pytest.raises(BadArgumentsError, match=r"in \[-1, 1\]"):
+        rig.motion.moveToward(2.0, 0.0, 0.0)
+    with pytest.raises(BadArgumentsError, match="theta must be in"):
+        rig.motion.moveTo(0.0, 0.0, 4.0)
+    names = [n for n, _ in rig.motion.getMoveConfig("Default")]
+    assert names[:5] == ["MaxStepX", "MaxStepY", "MaxStepTheta", "MaxStepFrequency", "StepHeight"]
+    rig.motion.setStiffnesses("LLeg", 0.0)
+    rig.wait(100)  # the DCM has it
+    with pytest.raises(MotionRefused, match="limp"):
+        rig.motion.move(0.1, 0.0, 0.0)
+    rig.motion.wakeUp()
+
+
+def test_the_fall_reflex_preempts_the_walk(rig):
+    rig.standing()
+    result = {}
+    t = threading.Thread(target=lambda: result.update(ok=rig.s.call("ALMotion", "moveTo", 1.0, 0.0, 0.0, _timeout=120)))
+    t.start()
+    rig.wait_for(lambda: rig.motion.moveIsActive(), 5000, "walking")
+    rig.wait(1200)
+    rig.dcm.injectFault("push", {"direction": 0, "impulse": 8.0})
+    t.join(120)
+    assert result.get("ok") is False  # moveTo says it did not get there
+    assert rig.failed and "fall manager" in rig.failed[0][0]
+    assert any(e[0] == "ALMotion/RobotIsFalling" for e in rig.events)
+    assert rig.motion.moveIsActive() is False
+    with pytest.raises(MotionRefused, match="fall manager"):
+        rig.motion.move(0.1, 0.0, 0.0)
