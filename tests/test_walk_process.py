@@ -112,7 +112,8 @@ def test_the_fall_reflex_preempts_the_walk(rig):
     rig.dcm.injectFault("push", {"direction": 0, "impulse": 8.0})
     t.join(120)
     assert result.get("ok") is False  # moveTo says it did not get there
-    assert rig.failed and "fall manager" in rig.failed[0][0]
+    rig.wait_for(lambda: rig.failed, 2000, "the MoveFailed event")  # events race the RPC reply
+    assert any("fall manager" in f[0] for f in rig.failed), rig.failed
     assert any(e[0] == "ALMotion/RobotIsFalling" for e in rig.events)
     assert rig.motion.moveIsActive() is False
     with pytest.raises(MotionRefused, match="fall manager"):
