@@ -93,7 +93,8 @@ def next_footstep(support: np.ndarray, swing_side: int, velocity: np.ndarray, cf
         return compose(support, np.array([0.0, swing_side * separation, 0.0]))
     T = cfg.timing(velocity)[0]
     vx, vy, vt = velocity
-    dx = float(np.clip(vx * T, -cfg.MaxStepX * 0.6, cfg.MaxStepX))  # backwards shorter, as NAO
+    reach = cfg.MaxStepX * (0.5 if T != cfg.period() else 1.0)  # half steps forward while side-stepping
+    dx = float(np.clip(vx * T, -reach * 0.6, reach))  # backwards shorter, as NAO
     extra_y = 2 * vy * T if vy * swing_side > 0 else 0.0
     dy = swing_side * float(np.clip(separation + abs(extra_y), separation, cfg.MaxStepY))
     dth = float(np.clip(2 * vt * T, -cfg.MaxStepTheta, cfg.MaxStepTheta)) if vt * swing_side > 0 else 0.0

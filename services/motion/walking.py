@@ -44,6 +44,7 @@ class Walking:
         self.max_speed = np.array([c.MaxStepX / T, max(0.0, c.MaxStepY - sep) / (2 * Ts), c.MaxStepTheta / (2 * Ts)])
         self.odo = LegOdometry(np.zeros(3), self.config.walk.imu_heading)
         self._move_target: np.ndarray | None = None
+        self._move_plan: list[np.ndarray] = []
         self._move_ok = True
         self._walk_gen = 0
 
@@ -99,6 +100,9 @@ class Walking:
         """moveTo: a velocity towards the target (by the sensor odometry), then the stop."""
         err = relative_pose(self.odo.pose, self._move_target)
         if np.hypot(err[0], err[1]) < REACHED_M and abs(err[2]) < REACHED_RAD:
+            if self._move_plan:  # on to the next leg of the plan without stopping
+                self._move_target = self._move_plan.pop(0)
+                return
             self._move_target = None
             self.walker.stop()
             return
@@ -165,9 +169,15 @@ class Walking:
         if abs(d[2]) > np.pi:
             raise BadArgumentsError(f"ALMotion.moveTo: theta must be in [-pi, pi], got {d[2]}")
         self._begin_walk("moveTo")
-        self._move_target = compose(self.odo.pose, d)
+        start = self.odo.pose.copy()
+        # translation first, then the turn: side steps and turning steps at once are the walk's
+        # least stable gait, and NAO's own moveTo ends with its orientation anyway
+        legs = [np.array([d[0], d[1], 0.0])] if np.any(d[:2]) and d[2] else []
+        self._move_plan = [compose(start, p) for p in legs] + [compose(start, d)]
+        self._move_target = self._move_plan.pop(0)
         self._move_ok = True
-        self.waitUntilMoveIsFinished()
+        expected = float(np.sum(np.abs(d) / np.maximum(self.max_speed, 1e-6)))
+        self._wait_walk(max(self.config.blocking_timeout_s, 4 * expected + 20.0))
         return self._move_ok
 
     @rpc
@@ -186,7 +196,9 @@ class Walking:
     @rpc
     def waitUntilMoveIsFinished(self) -> None:
         """Blocking until the walk has ended (at once when none runs)."""
-        timeout = self.config.blocking_timeout_s
+        self._wait_walk(self.config.blocking_timeout_s)
+
+    def _wait_walk(self, timeout: float) -> None:
         if not self.cond.wait_for(lambda: not self.walker.active, timeout):
             raise MotionRefused(f"ALMotion.waitUntilMoveIsFinished: still walking after {timeout:.0f} s")
 
