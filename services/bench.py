@@ -656,6 +656,12 @@ def run(args: argparse.Namespace) -> int:
         bench_set()
     if what in ("walk", "all"):
         bench_walk()
+    if what == "falls":  # the evaluation suite (minutes): not part of "all"
+        from .evaluation import bench_falls
+        bench_falls()
+    if what == "timing":
+        from .evaluation import bench_timing
+        bench_timing(args.seconds_per_phase)
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes)
     return 0
@@ -663,10 +669,11 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "soak", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
+    p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
     p.set_defaults(func=run)
 
 

@@ -25,6 +25,8 @@ log = logging.getLogger("zenoqi.motion.walk")
 #: moveTo is done when the odometry is this close to the target [m], [rad]
 REACHED_M, REACHED_RAD = 0.01, 0.03
 WALK_POSTURE = "StandInit"
+#: a torso tilted more than this [rad] ends the walk (the fall manager may be off)
+TILT_ABORT = 0.8
 #: after the last step, back to the walk posture over [ms]
 END_MS = 400.0
 
@@ -60,6 +62,14 @@ class Walking:
             self._walk_done()
             return
         self._measure()
+        tilt = max(abs(float(self.values.get(K.inertial("AngleX"), 0.0))),
+                   abs(float(self.values.get(K.inertial("AngleY"), 0.0))))
+        if tilt > TILT_ABORT:  # down with the fall manager off, or tipped over by hand
+            w.active = False
+            self._move_target, self._move_ok = None, False
+            self.ctx.raise_event("ALMotion/MoveFailed", ["the robot is not upright", f"tilt {tilt:.2f} rad"])
+            self._walk_done()
+            return
         if self._move_target is not None:
             self._steer()
         gyro = (float(self.values.get(K.inertial("GyroscopeX"), 0.0)),

@@ -38,6 +38,11 @@ class RingBuffer:
         return min(self._n, len(self._buf))
 
 
+#: start-jitter histogram: bins of this width [s], the last one for everything beyond
+HIST_BIN_S = 0.00005
+HIST_BINS = 100
+
+
 @dataclass
 class CycleStats:
     period: float
@@ -46,12 +51,20 @@ class CycleStats:
     skipped: int = 0
     jitter: RingBuffer = field(default_factory=RingBuffer)
     exec_time: RingBuffer = field(default_factory=RingBuffer)
+    #: cumulative start-jitter counts since the start (differences between two readings give
+    #: the histogram of the interval between them)
+    jitter_hist: np.ndarray = field(default_factory=lambda: np.zeros(HIST_BINS + 1, dtype=np.int64))
+
+    def add_jitter(self, late: float) -> None:
+        self.jitter.add(late)
+        self.jitter_hist[min(int(late / HIST_BIN_S), HIST_BINS)] += 1
 
     def summary(self) -> dict[str, float | int]:
         """Counts and p50/p99/max of start jitter and execution time, in milliseconds."""
         out: dict[str, float | int] = {
             "Count": self.count, "Overruns": self.overruns, "Skipped": self.skipped,
             "PeriodMs": self.period * 1e3,
+            "JitterHistogram": self.jitter_hist.tolist(), "JitterHistogramBinMs": HIST_BIN_S * 1e3,
         }
         for name, buf in (("Jitter", self.jitter), ("Exec", self.exec_time)):
             v = buf.values()
@@ -107,7 +120,7 @@ class Scheduler:
                 p0 = self._perf()
                 step(k, start)
                 self.stats.exec_time.add(self._perf() - p0)
-                self.stats.jitter.add(max(late, 0.0))
+                self.stats.add_jitter(max(late, 0.0))
                 self.stats.count += 1
                 k += 1
                 end = self.clock.now()

@@ -1,0 +1,389 @@
+"""``zenoqi bench falls``: the fall-management benchmark through the four real processes.
+
+Seeded runs on the simulated NAO under the sim clock, each from StandInit with the robot awake:
+benign ones (no fall may be detected) and falls. ALMotion runs all three detectors on every
+cycle and publishes each one's decision (``ALMotion/FallManager/Detector/<name>``); the
+benchmark reads them off ALMotion's batched inserts, and the simulator's ground truth, which
+only it sees: impact is the first floor contact of a body other than the feet and hands. Per
+run and detector it scores the first detection, its lead on the impact and its direction
+sector; the acting detector's leg-stiffness cut is read on the DCM's actuator topic. Every
+fall is run twice, the fall manager on and off, to compare how hard the head lands.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+DETECTORS = ("virtual", "prior_art", "tilt")
+SECTORS = ("Forward", "Right", "Back", "Left")
+#: bodies whose floor contact is not an impact: the soles and the hands
+SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
+
+
+@dataclass
+class Run:
+    name: str
+    kind: str                      # "benign" | "fall"
+    action: Callable[[Any], None]  # what happens to the robot (given the rig)
+    seconds: float = 3.0
+    push_deg: float | None = None  # expected direction of a push (clockwise positive, x forward)
+    result: dict = field(default_factory=dict)
+
+
+def runs() -> list[Run]:
+    """The suite. Pushes use the simulator's torso impulse; the walks use ALMotion's moveTo."""
+    def push(d, imp):
+        return lambda r: r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+
+    def walk_then_push(v, d, imp):
+        def act(r):
+            r.motion.move(*v)
+            r.wait(1500)
+            r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+        return act
+
+    def posture(name):
+        return lambda r: r.dcm.injectFault("posture", {"name": name})
+
+    def crouch(r):
+        r.motion.goToPosture("Crouch", 0.6)
+        r.wait(500)
+        r.motion.goToPosture("StandInit", 0.6)
+
+    def held(r):
+        r.dcm.injectFault("hold", {"on": True, "lift": 0.03})
+        r.wait(2000)
+        r.dcm.injectFault("hold", {"on": False})
+
+    def partial(r):
+        r.dcm.injectFault("fsr_dropout", {"foot": "LFoot", "point": "FrontLeft"})
+        r.dcm.injectFault("fsr_dropout", {"foot": "LFoot", "point": "FrontRight"})
+
+    def encoder(r):
+        for j in ("LAnklePitch", "RAnklePitch"):
+            r.dcm.injectFault("encoder", {"joint": j, "mode": "jump", "amount": 0.5})
+
+    def walk(x, y, th):
+        return lambda r: r.s.call("ALMotion", "moveTo", x, y, th, _timeout=300)
+
+    out = [
+        Run("stand still", "benign", lambda r: r.wait(3000), 0.5),
+        Run("walk forward 20 steps", "benign", walk(0.8, 0.0, 0.0), 0.5),
+        Run("walk sideways 20 steps", "benign", walk(0.0, 0.4, 0.0), 0.5),
+        Run("turn in place 180 deg", "benign", walk(0.0, 0.0, math.pi), 0.5),
+        Run("crouch and stand", "benign", crouch, 1.0),
+        Run("kneeling (placed)", "benign", posture("Knee"), 2.0),
+        Run("lying on the back (placed)", "benign", posture("LyingBack"), 2.0),
+        Run("held in the air", "benign", held, 1.0),
+        Run("light push, survived", "benign", push(0, 1.5), 3.0),
+        Run("a foot on partial contact", "benign", partial, 2.0),
+    ]
+    for d in (0, 45, 90, 135, 180, -135, -90, -45):
+        for imp in (3.0, 6.0):
+            out.append(Run(f"push {d:+d} deg {imp:g} N*s", "fall", push(d, imp), 3.0, push_deg=d))
+    out.append(Run("push forward while walking", "fall", walk_then_push((0.1, 0, 0), 0, 6.0), 3.0, push_deg=0))
+    out.append(Run("push left while walking", "fall", walk_then_push((0.1, 0, 0), -90, 6.0), 3.0, push_deg=-90))
+    out.append(Run("ankle encoder fault", "fall", encoder, 3.0))
+    return out
+
+
+class Rig:
+    """The four services, a session, and taps on truth, decisions, actuators and events."""
+
+    def __init__(self) -> None:
+        from shared_memory.client import Session
+
+        from .bench import _temp_stack
+        from .runtime.config import StackConfig, load_model
+        from .runtime.launcher import Supervisor
+        tmp = _temp_stack(["ALMemory", "DCM", "ALRobotPose", "ALMotion"], "sim",
+                          {"DCM": {"publish_truth": True, "backend_params": {"posture": "StandInit", "stiffness": 1.0,
+                                                                             "encoder_noise": 0.002, "fsr_noise": 0.02}}})
+        self.sup = Supervisor(tmp / "stack.yaml", restart=False)
+        self.sup.start(60)
+        self.s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open(), timeout=60)
+        self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
+        self.lock = threading.Lock()
+        self.now_ms = 0.0
+        self.recording = False
+        self.clear()
+        self._subs = [
+            self.s.subscribe("nao/DCM/sensors", self._on_frame),
+            self.s.subscribe("nao/sim/truth", self._on_truth),
+            self.s.subscribe("nao/ALMemory/insert", self._on_insert),
+            self.s.subscribe("nao/DCM/actuators", self._on_act),
+        ]
+
+    def clear(self) -> None:
+        with getattr(self, "lock", threading.Lock()):
+            self.first: dict[str, tuple[float, float | None]] = {}
+            self.impact_ms: float | None = None
+            self.cut_ms: float | None = None
+            self.head: list[tuple[float, float]] = []  # (ms, head z)
+            self.head_impact_speed: float | None = None
+            self.torso_z = 1.0
+
+    def _on_frame(self, _k, f) -> None:
+        self.now_ms = f["time"] * 1000.0
+
+    def _on_truth(self, _k, gt) -> None:
+        if not self.recording:
+            return
+        with self.lock:
+            t = self.now_ms  # DCM time, as the decisions (the simulator's own clock includes settling)
+            self.torso_z = gt["torso_pos"][2]
+            self.head.append((t, gt["bodies"]["HeadPitch"][2]))
+            touching = {b for b, f in gt["contacts"].items() if f > 1.0}
+            if self.impact_ms is None and touching - SUPPORT_BODIES:
+                self.impact_ms = t
+            if self.head_impact_speed is None and {"HeadPitch", "HeadYaw"} & touching and len(self.head) > 3:
+                (t0, z0), (t1, z1) = self.head[-4], self.head[-2]
+                self.head_impact_speed = max(0.0, (z0 - z1) / max(1e-3, (t1 - t0) / 1000.0))
+
+    def _on_insert(self, _k, batch) -> None:
+        if not self.recording or not isinstance(batch, dict):
+            return
+        with self.lock:
+            for det in DETECTORS:
+                d = batch.get(f"ALMotion/FallManager/Detector/{det}")
+                if isinstance(d, dict) and d.get("falling") and det not in self.first:
+                    self.first[det] = (self.now_ms, d.get("direction"))
+
+    def _on_act(self, _k, cmds) -> None:
+        if not self.recording or self.cut_ms is not None or not isinstance(cmds, list):
+            return
+        for c in cmds:
+            if isinstance(c, list) and c and c[0] == "LKneePitch/Hardness/Actuator/Value" and c[2][-1][0] == 0.0:
+                self.cut_ms = self.now_ms
+
+    def wait(self, ms: float) -> None:
+        t0 = self.dcm.getTime()
+        while self.dcm.getTime() < t0 + ms:
+            time.sleep(0.01)
+
+    def wait_for(self, cond, ms: float = 10000) -> bool:
+        t0 = self.dcm.getTime()
+        while not cond():
+            if self.dcm.getTime() > t0 + ms:
+                return False
+            time.sleep(0.02)
+        return True
+
+    def reset(self, fall_manager: bool) -> None:
+        self.recording = False
+        self.motion.stopMove()
+        self.wait_for(lambda: not self.motion.moveIsActive(), 5000)
+        self.dcm.injectFault("clear")
+        self.dcm.injectFault("posture", {"name": "StandInit"})
+        self.motion.setFallManagerEnabled(True)
+        self.wait_for(lambda: self.motion.getFallManagerState()["state"] == "Monitoring"
+                      and self.pose.getPosture() == "Stand", 10000)
+        self.motion.wakeUp()
+        self.motion.setFallManagerEnabled(fall_manager)
+        self.wait(300)
+        self.clear()
+        self.recording = True
+
+    def close(self) -> None:
+        for s in self._subs:
+            s.undeclare()
+        self.s.close()
+        self.sup.stop()
+
+
+def sector_of(deg: float | None) -> str | None:
+    if deg is None:
+        return None
+    from .motion.geometry import sector
+    return sector(deg)
+
+
+def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
+    rig.reset(fall_manager)
+    t0 = rig.now_ms
+    try:
+        run.action(rig)
+    except Exception as exc:  # a refused call is part of the result, not the end of the suite
+        print(f"    ({run.name}: {type(exc).__name__}: {exc})", file=sys.stderr)
+    rig.wait(run.seconds * 1000.0)
+    with rig.lock:
+        return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms,
+                "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed}
+
+
+def bench_falls(out_dir: str = "out") -> None:
+    suite = runs()
+    rig = Rig()
+    n = len(suite) + sum(1 for r in suite if r.kind == "fall")
+    i = 0
+    try:
+        for run in suite:
+            i += 1
+            # a fall is scored with the reflex off (the detectors keep running in shadow mode):
+            # the reflex changes how and when the robot lands, which is what it is for
+            run.result = play(rig, run, fall_manager=run.kind != "fall")
+            r = run.result
+            print(f"  [{i}/{n}] {run.name}: {'fell' if r['fell'] else 'stood'}; detected by "
+                  f"{', '.join(sorted(r['first'])) or 'none'}", file=sys.stderr, flush=True)
+            if run.kind == "fall":  # the same fall with the fall manager acting
+                i += 1
+                on = play(rig, run, fall_manager=True)
+                run.result["head_speed_off"], run.result["head_speed"] = r["head_speed"], on["head_speed"]
+                run.result["cut"] = on["cut"] - on["first"]["virtual"][0] if on["cut"] is not None and "virtual" in on["first"] else None
+                print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
+                      f"(off {r['head_speed'] or 0:.2f})", file=sys.stderr, flush=True)
+    finally:
+        rig.close()
+    report(suite, Path(out_dir))
+
+
+def report(suite: list[Run], out: Path) -> None:
+    from .figures import histograms
+    benign = [r for r in suite if r.kind == "benign"]
+    falls = [r for r in suite if r.kind == "fall"]
+    print("false alarms on the benign runs (a detection where no fall happened):")
+    print(f"{'run':32s}" + "".join(f"{d:>11s}" for d in DETECTORS) + "   fell")
+    for r in benign:
+        print(f"{r.name:32s}" + "".join(f"{'ALARM' if d in r.result['first'] else '-':>11s}" for d in DETECTORS)
+              + f"   {'yes' if r.result['fell'] else 'no'}")
+    real = [r for r in falls if r.result["impact"] is not None]
+    print(f"\nfalls (scored with the reflex off, detectors in shadow mode): {len(real)} of {len(falls)} runs hit the floor")
+    print(f"{'detector':10s} {'caught':>8s} {'missed':>7s} {'lead p50':>9s} {'lead p5':>8s} {'>=200ms':>8s} {'sector ok':>10s}")
+    leads: dict[str, list[float]] = {}
+    for det in DETECTORS:
+        ls, right, judged = [], 0, 0
+        for r in real:
+            f = r.result["first"].get(det)
+            if f is None or f[0] > r.result["impact"]:
+                continue
+            ls.append(r.result["impact"] - f[0])
+            if r.push_deg is not None:
+                judged += 1
+                right += sector_of(f[1]) == sector_of(r.push_deg)
+        leads[det] = ls
+        arr = np.array(ls) if ls else np.array([np.nan])
+        p50, p5 = (np.median(arr), np.percentile(arr, 5)) if ls else (np.nan, np.nan)
+        print(f"{det:10s} {len(ls):4d}/{len(real):<3d} {len(real) - len(ls):7d} {p50:7.0f} ms "
+              f"{p5:6.0f} ms {100 * np.mean(arr >= 200) if ls else 0:6.0f} % {right:5d}/{judged:<3d}")
+    print("\ndirection sectors of the acting (virtual) detector, rows: the push, columns: its decision")
+    M = np.zeros((4, 5), int)
+    for r in real:
+        f = r.result["first"].get("virtual")
+        if r.push_deg is None:
+            continue
+        M[SECTORS.index(sector_of(r.push_deg)), SECTORS.index(sector_of(f[1])) if f and f[1] is not None else 4] += 1
+    print(f"{'':10s}" + "".join(f"{s:>9s}" for s in SECTORS) + "   missed")
+    for s, row in zip(SECTORS, M):
+        print(f"{s:10s}" + "".join(f"{x:9d}" for x in row))
+    cuts = [r.result["cut"] for r in real if r.result.get("cut") is not None]
+    if cuts:
+        print(f"\ndetection -> legs limp at the DCM (sim clock, DCM time): p50 {np.median(cuts):.0f} ms, "
+              f"max {np.max(cuts):.0f} ms over {len(cuts)} falls (one ALMotion cycle is 20 ms)")
+    on = [r.result["head_speed"] for r in real if r.result.get("head_speed") is not None]
+    off = [r.result["head_speed_off"] for r in real if r.result.get("head_speed_off") is not None]
+    if on or off:
+        print(f"head speed into the floor (m/s; runs where the head touched): fall manager on "
+              f"{len(on)} runs, median {np.median(on) if on else float('nan'):.2f}; off {len(off)} runs, "
+              f"median {np.median(off) if off else float('nan'):.2f}")
+    p = histograms({d: leads[d] for d in DETECTORS}, out / "bench_falls_lead.png",
+                   "Lead time: impact minus detection, per detector (falls that hit the floor)",
+                   "lead time [ms]", bins=24, xrange=(0, 1200), marks={"200 ms target": 200})
+    print(f"\nfigure: {p}")
+
+
+def _hist_pct(h: np.ndarray, bin_ms: float, q: float) -> float:
+    total = h.sum()
+    if total == 0:
+        return float("nan")
+    return float((np.searchsorted(np.cumsum(h), q * total) + 1) * bin_ms)
+
+
+def bench_timing(seconds: float = 60.0, clients: int = 3, out_dir: str = "out") -> None:
+    """Wall clock, the four services: each cycle's start jitter and overruns over ``seconds``
+    idle, then as long with ``clients`` remote clients hammering ALMemory; then the end-to-end
+    fall latency, ALMemory's latency and throughput, and the simulator's real-time factor."""
+    from shared_memory.client import Session
+
+    from .bench import _temp_stack, bench_latency, bench_memory, bench_sim
+    from .figures import histograms
+    from .runtime.config import StackConfig, load_model
+    from .runtime.launcher import Supervisor
+    names = ["DCM", "ALRobotPose", "ALMotion"]
+    tmp = _temp_stack(["ALMemory", *names], "wall", {"DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}}})
+    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup.start(60)
+    cfg = load_model(tmp / "stack.yaml", StackConfig)
+    s = Session(cfg.client_zenoh().open(), timeout=10)
+    stop = threading.Event()
+
+    def hammer(i: int) -> None:
+        with Session(cfg.client_zenoh().open(), timeout=5) as c:
+            mem, n = c.service("ALMemory"), 0
+            while not stop.is_set():
+                try:
+                    mem.insertData(f"timing/c{i}/{n % 100}", n)
+                    mem.getListData(["Device/SubDeviceList/HeadYaw/Position/Sensor/Value", "robotPose"])
+                except Exception:
+                    pass
+                n += 1
+                time.sleep(0.002)
+
+    def read() -> dict[str, dict]:
+        m = s.service("ALMemory")
+        time.sleep(1.2)  # one more statistics publication
+        return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
+                    ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
+                for n in names}
+
+    def wait(label: str) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            time.sleep(min(10.0, max(0.0, end - time.monotonic())))
+            print(f"  timing, {label}: {seconds - max(0.0, end - time.monotonic()):.0f} / {seconds:.0f} s",
+                  file=sys.stderr, flush=True)
+
+    try:
+        s.service("ALMotion").wakeUp()
+        r0 = read()
+        wait("idle")
+        r1 = read()
+        threads = [threading.Thread(target=hammer, args=(i,), daemon=True) for i in range(clients)]
+        for t in threads:
+            t.start()
+        wait(f"{clients} clients")
+        r2 = read()
+        stop.set()
+        for t in threads:
+            t.join(10)
+    finally:
+        s.close()
+        sup.stop()
+    print(f"cycles (wall clock, {seconds:.0f} s per phase; exec over each service's last 10000 cycles)")
+    print(f"{'service':12s} {'phase':10s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
+          f"{'exec p50':>9s} {'p99':>7s}")
+    panels: dict[str, list[float]] = {}
+    for n in names:
+        for label, a, b in (("idle", r0, r1), (f"{clients} clients", r1, r2)):
+            h = np.array(b[n]["JitterHistogram"]) - np.array(a[n]["JitterHistogram"])
+            w = float(b[n]["JitterHistogramBinMs"])
+            nz = np.nonzero(h)[0]
+            top = (nz[-1] + 1) * w if len(nz) else 0.0
+            over = b[n]["Overruns"] - a[n]["Overruns"]
+            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
+                  f"{_hist_pct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
+                  f"{b[n]['ExecP99Ms']:5.2f} ms")
+            centres = (np.arange(len(h)) + 0.5) * w
+            panels[f"{n}, {label}"] = np.repeat(centres, h).tolist()
+    p = histograms(panels, Path(out_dir) / "bench_timing_jitter.png", "Cycle start jitter per service, idle and loaded",
+                   "start jitter [ms] (last bin: beyond)", bins=50, xrange=(0.0, 5.0), marks={"1 ms target": 1.0})
+    print(f"figure: {p}")
+    bench_latency()
+    bench_memory()
+    bench_sim()

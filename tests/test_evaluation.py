@@ -1,0 +1,38 @@
+"""A fast subset of `zenoqi bench falls` as a regression guard: it asserts the behaviour
+(silent on a benign run, a fall caught before impact in its sector, legs limp), not timings."""
+import pytest
+
+from services import evaluation as ev
+
+
+@pytest.fixture(scope="module")
+def rig():
+    r = ev.Rig()
+    yield r
+    r.close()
+
+
+def test_benign_run_is_silent_and_a_push_is_caught_in_its_sector(rig, tmp_path):
+    suite = {r.name: r for r in ev.runs()}
+    calm, push = suite["light push, survived"], suite["push +0 deg 6 N*s"]
+    calm.result = ev.play(rig, calm)
+    assert not calm.result["fell"] and "virtual" not in calm.result["first"]
+    push.result = ev.play(rig, push, fall_manager=False)  # the natural fall, detectors in shadow mode
+    r = push.result
+    assert r["fell"] and r["impact"] is not None and r["cut"] is None  # no reflex: nothing cut
+    t, direction = r["first"]["virtual"]
+    assert t < r["impact"] and ev.sector_of(direction) == "Forward"
+    on = ev.play(rig, push, fall_manager=True)
+    assert on["cut"] is not None and 0 <= on["cut"] - on["first"]["virtual"][0] <= 40  # within two cycles
+    push.result.update(cut=on["cut"] - on["first"]["virtual"][0], head_speed_off=r["head_speed"], head_speed=on["head_speed"])
+    ev.report([calm, push], tmp_path)
+    assert (tmp_path / "bench_falls_lead.png").stat().st_size > 1000
+
+
+def test_the_suite_covers_what_the_issue_lists():
+    names = [r.name for r in ev.runs()]
+    kinds = {r.kind for r in ev.runs()}
+    assert kinds == {"benign", "fall"}
+    assert sum(n.startswith("push ") and "walking" not in n for n in names) == 16  # 8 directions x 2
+    assert any("walking" in n for n in names) and any("encoder" in n for n in names)
+    assert {"walk forward 20 steps", "walk sideways 20 steps", "turn in place 180 deg", "held in the air"} <= set(names)
