@@ -43,7 +43,7 @@ def histograms(series: dict[str, list[float]], path: str | Path, title: str, xla
     yb = top + panel * max(1, len(series)) - 6
     for v in np.linspace(lo, hi, 6):
         d.line([x(v), yb, x(v), yb + 4], fill="black")
-        d.text((x(v) - 12, yb + 6), f"{v:.3g}", fill="black")
+        d.text((x(v) - 12, yb + 6), f"{v:g}", fill="black")
     d.text((width // 2 - 40, yb + 22), xlabel, fill="black")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

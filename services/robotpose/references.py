@@ -37,7 +37,7 @@ CONTACT_KG = 0.3
 
 #: extra references per posture: the posture set a little off (joints, torso) and settled, so
 #: that the spread a real robot shows (feet touching or not, a limb resting elsewhere) is covered
-VARIANTS = 8
+VARIANTS = 16
 VARIANT_JOINT_SD = 0.05   # rad
 VARIANT_TORSO_SD = 0.03   # rad
 #: a variant whose torso ends farther than this from the nominal attitude left the posture
