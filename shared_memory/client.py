@@ -100,12 +100,89 @@ class Session:
         self.close()
 
 
+class _Task:
+    """A call started by ``proxy.post``: runs in its own thread."""
+
+    def __init__(self, fn: Callable[[], Any]) -> None:
+        self.done = threading.Event()
+        self.value: Any = None
+        self.error: BaseException | None = None
+
+        def run() -> None:
+            try:
+                self.value = fn()
+            except BaseException as exc:  # kept for result()
+                self.error = exc
+            finally:
+                self.done.set()
+        threading.Thread(target=run, daemon=True).start()
+
+
+class _Post:
+    """``proxy.post.method(*args)``: start the call, return a task id at once (NAOqi's post)."""
+
+    def __init__(self, proxy: "ServiceProxy") -> None:
+        self._proxy = proxy
+
+    def __getattr__(self, method: str) -> Callable[..., int]:
+        if method.startswith("_"):
+            raise AttributeError(method)
+        proxy = self._proxy
+
+        def start(*args: Any, **kwargs: Any) -> int:
+            return proxy._start(method, args, kwargs)
+
+        start.__name__ = method
+        return start
+
+
 class ServiceProxy:
-    """Attribute access becomes a remote call: ``proxy.getData("k")``."""
+    """Attribute access becomes a remote call: ``proxy.getData("k")``. As NAOqi's ALProxy:
+    ``proxy.post.moveTo(1, 0, 0)`` starts a call and returns its id at once;
+    ``proxy.wait(id, timeout_ms)`` and ``proxy.isRunning(id)`` follow it, and (zenoqi's own)
+    ``proxy.result(id)`` gives its value or raises its error."""
+
+    #: how long a posted call may run [s] (blocking motion calls take a while)
+    POST_TIMEOUT_S = 600.0
 
     def __init__(self, session: Session, name: str) -> None:
         self._session = session
         self._name = name
+        self._tasks: dict[int, _Task] = {}
+        self._next_id = 1
+
+    @property
+    def post(self) -> _Post:
+        return _Post(self)
+
+    def _start(self, method: str, args: tuple, kwargs: dict) -> int:
+        task_id = self._next_id
+        self._next_id += 1
+        self._tasks[task_id] = _Task(lambda: self._session.call(self._name, method, *args,
+                                                                _timeout=self.POST_TIMEOUT_S, **kwargs))
+        return task_id
+
+    def _task(self, task_id: int) -> _Task:
+        try:
+            return self._tasks[task_id]
+        except KeyError:
+            raise ValueError(f"{self._name}: no posted task {task_id!r}") from None
+
+    def wait(self, task_id: int, timeout_ms: int = 0) -> bool:
+        """True once the posted call has ended; ``timeout_ms`` 0 waits for ever (NAOqi)."""
+        return self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
+
+    def isRunning(self, task_id: int) -> bool:
+        return not self._task(task_id).done.is_set()
+
+    def result(self, task_id: int, timeout_ms: int = 0) -> Any:
+        """The posted call's return value, waiting for it; its remote error is raised here."""
+        t = self._task(task_id)
+        if not self.wait(task_id, timeout_ms):
+            raise CallTimeoutError(f"{self._name}: task {task_id} still running after {timeout_ms} ms")
+        if t.error is not None:
+            raise t.error
+        return t.value
 
     def __getattr__(self, method: str) -> Callable[..., Any]:
         if method.startswith("_"):

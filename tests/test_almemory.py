@@ -142,3 +142,19 @@ def test_persistence_across_restart(tmp_path, stack_factory):
         finally:
             s.close()
             sup.stop()
+
+
+def test_post_wait_isrunning_and_result(almemory):
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    m.insertData("posted", [1, 2])
+    ok = m.post.getData("posted")
+    bad = m.post.getData("never/inserted")
+    assert isinstance(ok, int) and ok != bad
+    assert m.wait(ok, 5000) is True and m.isRunning(ok) is False
+    assert m.result(ok) == [1, 2]
+    from shared_memory.errors import KeyNotFoundError
+    with pytest.raises(KeyNotFoundError, match="never/inserted"):
+        m.result(bad, 5000)
+    with pytest.raises(ValueError, match="no posted task 999"):
+        m.wait(999)
