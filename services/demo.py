@@ -2,7 +2,7 @@
 
 ALMemory, the DCM (MuJoCo backend, sim clock), ALRobotPose and ALMotion come up as four
 processes; a client wakes the robot with ALMotion.wakeUp, reads its posture, support polygon
-and CoM, pushes it; the fall manager detects the fall, cuts the legs and takes the
+and CoM, walks it 30 cm with moveTo, pushes it; the fall manager detects the fall, cuts the legs and takes the
 protective posture; the events are printed and a filmstrip is saved to ``out/``.
 """
 from __future__ import annotations
@@ -54,6 +54,7 @@ def main() -> int:
         return 1
     s = Session(stack.client_zenoh().open(), timeout=10)
     snapshots: list[tuple[float, list[float]]] = []
+    marks: list[int] = []  # snapshot indices where the walk and the push begin
     lock = threading.Lock()
 
     def on_truth(_key, gt):
@@ -82,6 +83,17 @@ def main() -> int:
         print(f"standing: pose {pose.getPosture()}, FSR total {weight:.2f} kg, CoM {com[2]:.3f} m above the "
               f"ground, support polygon {np.ptp(poly[:, 0]) * 100:.0f} x {np.ptp(poly[:, 1]) * 100:.0f} cm, "
               f"fall manager {motion.getFallManagerState()['state']}")
+        with lock:
+            marks.append(len(snapshots))
+        t = dcm.getTime()
+        ok = s.call("ALMotion", "moveTo", 0.3, 0.0, 0.0, _timeout=120)
+        x, y, th = motion.getRobotPosition(True)
+        print(f"ALMotion.moveTo(0.3, 0, 0): {'arrived' if ok else 'stopped'} in {(dcm.getTime() - t) / 1000:.1f} s of DCM "
+              f"time, odometry ({x:.2f} m, {y:.2f} m, {th:.2f} rad); fall manager still "
+              f"{motion.getFallManagerState()['state']} (the virtual polygon keeps the swinging foot)")
+        wait_sim(dcm, dcm.getTime() + 600)
+        with lock:
+            marks.append(len(snapshots))
         t = dcm.getTime()
         dcm.injectFault("push", {"direction": 0.0, "impulse": 3.0})
         print(f"push: 3 N*s forward on the torso at DCM time {t} ms")
@@ -100,11 +112,11 @@ def main() -> int:
         truth.undeclare()
         s.close()
         sup.stop()
-    _pictures(snapshots)
+    _pictures(snapshots, marks)
     return 0
 
 
-def _pictures(snapshots: list[tuple[float, list[float]]]) -> None:
+def _pictures(snapshots: list[tuple[float, list[float]]], marks: list[int]) -> None:
     if not snapshots:
         print("no ground truth received: no picture")
         return
@@ -113,15 +125,19 @@ def _pictures(snapshots: list[tuple[float, list[float]]]) -> None:
     import mujoco
     sim = NaoSim()
     rend = Renderer(sim, width=360, height=300)
-    picks = np.linspace(len(snapshots) // 3, len(snapshots) - 1, 6).round().astype(int)
+    if len(marks) == 2:  # three frames of the walk, then five of the push and the fall
+        picks = np.concatenate([np.linspace(marks[0], marks[1] - 1, 3), np.linspace(marks[1], len(snapshots) - 1, 5)])
+        picks = picks.round().astype(int)
+    else:
+        picks = np.linspace(len(snapshots) // 3, len(snapshots) - 1, 6).round().astype(int)
     frames = []
     for i in picks:
         sim.d.qpos[:] = snapshots[i][1]
         mujoco.mj_forward(sim.m, sim.d)
         frames.append(rend.render(overlays=True))
     rend.close()
-    path = save_png(filmstrip(frames), OUT / "demo_filmstrip.png")
-    print(f"picture: {path} (standing, push, protected fall; green: soles in contact, red: CoM; {snapshots[-1][0]:.1f} s of sim time)")
+    path = save_png(filmstrip(frames, columns=4), OUT / "demo_filmstrip.png")
+    print(f"picture: {path} (walking, push, protected fall; green: soles in contact, red: CoM; {snapshots[-1][0]:.1f} s of sim time)")
 
 
 if __name__ == "__main__":
