@@ -23,7 +23,7 @@ from .walk import WalkEngine, compose, relative_pose
 
 log = logging.getLogger("zenoqi.motion.walk")
 #: moveTo is done when the odometry is this close to the target [m], [rad]
-REACHED_M, REACHED_RAD = 0.01, 0.03
+REACHED_M, REACHED_RAD = 0.03, 0.08
 WALK_POSTURE = "StandInit"
 #: a torso tilted more than this [rad] ends the walk (the fall manager may be off)
 TILT_ABORT = 0.8
