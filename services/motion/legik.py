@@ -2,8 +2,8 @@ r"""Inverse kinematics of NAO's legs with Pinocchio: both ankle frames at once.
 
 NAO's two hip yaw-pitch joints are one motor, so the unknowns are 11 angles (LHipYawPitch
 shared, then roll, pitch, knee, ankle pitch and roll of each leg) for 12 task coordinates
-(the 6D pose of each ankle in the torso frame). Damped least squares on the stacked local
-errors :math:`e = \log_6(M_{target}^{-1} M(q))`:
+(the 6D pose of each ankle in the torso frame). Damped least squares on the stacked, weighted local
+errors :math:`e = W \log_6(M_{target}^{-1} M(q))`:
 
 .. math::
     \delta q = -J^\top (J J^\top + \lambda^2 I)^{-1} e,
@@ -43,6 +43,13 @@ class LegIK:
         # columns of the unknowns in the model's velocity vector; the shared hip adds both sides'
         self._cols = [[self.iv[n]] + ([self.iv["RHipYawPitch"]] if n == "LHipYawPitch" else []) for n in LEG_UNKNOWNS]
         self.residual = 0.0
+        self.iterations = 0
+        #: task weights (position xyz, then rotation about x, y, z of each ankle). NAO's single
+        #: hip yaw-pitch motor cannot yaw both feet the same way, so with a leaning torso a
+        #: sideways shift leaves a small error no solution removes: the solver stops at the
+        #: least-squares best. (Weighting the yaw down to 0.1 helped forward walking and ruined
+        #: sideways walking: the feet turned and slipped.)
+        self.weights = np.ones(12)
 
     def set(self, angles: Mapping[str, float]) -> None:
         """Seed (or reset) the solution with joint angles (the others of the body too)."""
@@ -68,7 +75,8 @@ class LegIK:
         """Leg angles putting each ankle frame (``LFoot``, ``RFoot``) at its torso-frame target."""
         x = self._x()
         lam2 = self.damping ** 2
-        for _ in range(self.max_iter):
+        W = self.weights
+        for self.iterations in range(1, self.max_iter + 1):
             self._put(x)
             pin.forwardKinematics(self.model, self.data, self.q)
             pin.updateFramePlacements(self.model, self.data)
@@ -79,12 +87,15 @@ class LegIK:
                 Jf = pin.computeFrameJacobian(self.model, self.data, self.q, fid, pin.ReferenceFrame.LOCAL)
                 Jl = pin.Jlog6(dM) @ Jf
                 rows.append(np.stack([Jl[:, c].sum(axis=1) for c in self._cols], axis=1))
-            e = np.concatenate(errs)
+            e = np.concatenate(errs) * W
             self.residual = float(np.linalg.norm(e))
             if self.residual < self.tolerance:
                 break
-            J = np.vstack(rows)
-            x = np.clip(x - J.T @ np.linalg.solve(J @ J.T + lam2 * np.eye(12), e), self.lo, self.hi)
+            J = np.vstack(rows) * W[:, None]
+            step = J.T @ np.linalg.solve(J @ J.T + lam2 * np.eye(12), e)
+            x = np.clip(x - step, self.lo, self.hi)
+            if np.linalg.norm(step) < self.tolerance:  # the least-squares best: no exact solution
+                break
         self._put(x)
         out = dict(zip(LEG_UNKNOWNS, x.tolist()))
         out["RHipYawPitch"] = out["LHipYawPitch"]
