@@ -112,6 +112,7 @@ class Rig:
         self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
         self.lock = threading.Lock()
         self.now_ms = 0.0
+        self.run_start = 0.0
         self.recording = False
         self.clear()
         self._subs = [
@@ -151,17 +152,22 @@ class Rig:
         if not self.recording or not isinstance(batch, dict):
             return
         with self.lock:
+            # stamped with the latest frame seen (within a DCM period); the acting detector's
+            # decision also comes with its exact DCM time
+            exact = batch.get("ALMotion/FallManager/DecisionTime")
             for det in DETECTORS:
                 d = batch.get(f"ALMotion/FallManager/Detector/{det}")
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
-                    self.first[det] = (self.now_ms, d.get("direction"))
+                    fresh = isinstance(exact, (int, float)) and exact * 1000.0 >= self.run_start  # not the last fall's
+                    t = exact * 1000.0 if det == "virtual" and fresh else self.now_ms
+                    self.first[det] = (t, d.get("direction"))
 
     def _on_act(self, _k, cmds) -> None:
         if not self.recording or self.cut_ms is not None or not isinstance(cmds, list):
             return
         for c in cmds:
             if isinstance(c, list) and c and c[0] == "LKneePitch/Hardness/Actuator/Value" and c[2][-1][0] == 0.0:
-                self.cut_ms = self.now_ms
+                self.cut_ms = float(c[2][-1][1])  # the command's own DCM time: exact
 
     def wait(self, ms: float) -> None:
         t0 = self.dcm.getTime()
@@ -189,6 +195,7 @@ class Rig:
         self.motion.setFallManagerEnabled(fall_manager)
         self.wait(300)
         self.clear()
+        self.run_start = self.now_ms
         self.recording = True
 
     def close(self) -> None:
