@@ -12,6 +12,17 @@ REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
 
 
+def wait_for(pred, timeout: float = 5.0) -> bool:
+    """Poll ``pred`` every 20 ms until it is true (True) or ``timeout`` s pass (False)."""
+    import time
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if pred():
+            return True
+        time.sleep(0.02)
+    return False
+
+
 def free_ports(n: int) -> list[int]:
     socks, ports = [], []
     for _ in range(n):

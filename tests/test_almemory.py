@@ -5,18 +5,11 @@ import msgpack
 import pytest
 
 from shared_memory.codec import encode
+
+from conftest import wait_for
 from shared_memory.errors import (
     BadArgumentsError, KeyNotFoundError, UnknownMethodError, UnknownServiceError,
 )
-
-
-def wait_for(pred, timeout=5.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if pred():
-            return True
-        time.sleep(0.02)
-    return False
 
 
 def test_naoqi_surface(almemory):

@@ -15,7 +15,7 @@ from services.runtime.launcher import Supervisor
 from shared_memory import keys as K
 from shared_memory.client import Session
 
-from conftest import write_stack
+from conftest import wait_for, write_stack
 import fake_lola
 
 FAKE = Path(__file__).with_name("fake_lola.py")
@@ -89,12 +89,7 @@ def read_stats(path):
 
 
 def wait(pred, timeout=10.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if pred():
-            return True
-        time.sleep(0.02)
-    return False
+    return wait_for(pred, timeout)
 
 
 def test_backend_against_the_fake_lola(peer):

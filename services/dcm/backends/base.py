@@ -8,7 +8,20 @@ stiffness by joint name. A backend that owns time (a simulator) advances in ``st
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import Any
+from typing import Any, TypeVar
+
+from pydantic import BaseModel, ValidationError
+
+P = TypeVar("P", bound=BaseModel)
+
+
+def parse_params(backend: str, model: type[P], params: dict[str, Any]) -> P:
+    """``backend_params`` validated; a ValueError names the backend, the field and the problem."""
+    try:
+        return model.model_validate(params)
+    except ValidationError as exc:
+        e = exc.errors()[0]
+        raise ValueError(f"{backend} backend: {'.'.join(map(str, e['loc']))}: {e['msg']}") from None
 
 
 class BackendError(RuntimeError):

@@ -15,12 +15,12 @@ import threading
 import time
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from shared_memory import keys as K
 
 from . import lola_protocol as P
-from .base import Backend, BackendError
+from .base import Backend, BackendError, parse_params
 
 log = logging.getLogger("DCM.lola")
 
@@ -43,11 +43,7 @@ class LolaBackend(Backend):
     leds = K.LED_KEYS
 
     def configure(self, params: dict[str, Any]) -> None:
-        try:
-            self.params = LolaParams.model_validate(params)
-        except ValidationError as exc:
-            e = exc.errors()[0]
-            raise ValueError(f"lola backend: {'.'.join(map(str, e['loc']))}: {e['msg']}") from None
+        self.params = parse_params("lola", LolaParams, params)
         for name, signs in (("accelerometer_signs", self.params.accelerometer_signs),
                             ("gyroscope_signs", self.params.gyroscope_signs)):
             if any(s not in (1.0, -1.0) for s in signs):

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
-from .base import Backend, BackendError
+from .base import Backend, BackendError, parse_params
 
 
 class MujocoParams(BaseModel):
@@ -22,10 +22,7 @@ class MujocoBackend(Backend):
     owns_time = True
 
     def configure(self, params: dict[str, Any]) -> None:
-        try:
-            self.params = MujocoParams.model_validate(params)
-        except ValidationError as exc:
-            raise ValueError(f"mujoco backend: {exc.errors()[0]['loc']}: {exc.errors()[0]['msg']}") from None
+        self.params = parse_params("mujoco", MujocoParams, params)
         from robot_sim.postures import get
         get(self.params.posture)  # fails now, with the list, on an unknown posture
         self.sim = None

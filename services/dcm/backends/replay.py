@@ -10,10 +10,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict
 
 from ..recorder import read_frames
-from .base import Backend, BackendError
+from .base import Backend, BackendError, parse_params
 
 
 class ReplayParams(BaseModel):
@@ -26,11 +26,7 @@ class ReplayBackend(Backend):
     owns_time = True
 
     def configure(self, params: dict[str, Any]) -> None:
-        try:
-            self.params = ReplayParams.model_validate(params)
-        except ValidationError as exc:
-            e = exc.errors()[0]
-            raise ValueError(f"replay backend: {'.'.join(map(str, e['loc']))}: {e['msg']}") from None
+        self.params = parse_params("replay", ReplayParams, params)
         if not Path(self.params.path).is_file():
             raise ValueError(f"replay backend: no log file at {self.params.path!r}")
         self.frames: list[dict[str, Any]] = []
