@@ -505,8 +505,9 @@ def bench_walk() -> None:
     subs = [s.subscribe("nao/sim/truth", on_truth),
             s.subscribe("nao/DCM/sensors", lambda _k, f: frames.append(f)),
             s.subscribe("nao/ALMemory/event/ALMotion/RobotIsFalling", lambda _k, v: alarms.append(v))]
+    from services.motion.walk import MoveConfig
     motion, cfg = s.service("ALMotion"), FallManagerConfig()
-    period = 0.4
+    period = MoveConfig().period()  # steps counted at the forward period: a rough count sideways
     cases = [("moveTo 1 m forward", (1.0, 0.0, 0.0)), ("moveTo 0.5 m left", (0.0, 0.5, 0.0)),
              ("moveTo 90 deg turn", (0.0, 0.0, math.pi / 2)), ("moveTo 0.5 m right", (0.0, -0.5, 0.0)),
              ("moveTo 1 m, 0.3 m left, 45 deg", (1.0, 0.3, math.pi / 4))]

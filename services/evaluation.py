@@ -123,7 +123,7 @@ class Rig:
         ]
 
     def clear(self) -> None:
-        with getattr(self, "lock", threading.Lock()):
+        with self.lock:
             self.first: dict[str, tuple[float, float | None]] = {}
             self.impact_ms: float | None = None
             self.cut_ms: float | None = None

@@ -102,8 +102,10 @@ def hostile_frame():
 @given(topic=st.sampled_from(TOPICS),
        payload=st.binary(max_size=200) | hostile.map(encode) | hostile_frame().map(encode))
 def test_subscribed_keys_survive_hostile_puts(stack, topic, payload):
-    s, _ = stack
+    s, sup = stack
     s.z.put(topic, payload)
+    dead = [n for n, c in sup.children.items() if c.proc.poll() is not None]
+    assert not dead, f"{dead} exited after a put on {topic}"
 
 
 def test_after_the_fuzzing_everything_still_works(stack):

@@ -17,7 +17,7 @@ from shared_memory import keys as K
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
 from ..runtime.rpc import rpc
-from .legik import LEG_UNKNOWNS, LegIK
+from .legik import LEG_UNKNOWNS
 from .odometry import LegOdometry
 from .walk import WalkEngine, compose, relative_pose
 
@@ -36,7 +36,7 @@ class Walking:
 
     def _init_walk(self) -> None:
         self.walker = WalkEngine(self.config.walk, dt=0.01)
-        ik = LegIK()
+        ik = self.walker.ik  # the engine's, seeded here only to measure the stance
         ik.set(get_posture(WALK_POSTURE).angles)
         a = ik.ankles()
         sep = float(a["LFoot"].translation[1] - a["RFoot"].translation[1])
