@@ -23,11 +23,12 @@ class Posture:
     angles: dict[str, float]  # all 26 body joints but the hands
 
 
-def mirror(left: dict[str, float]) -> dict[str, float]:
-    """Complete a left-side joint map with its right-side mirror (and zeros elsewhere)."""
-    out = {j: 0.0 for j in BODY_JOINTS if j not in ("LHand", "RHand")}
+def both_sides(left: dict[str, float]) -> dict[str, float]:
+    """The joints named, each left one with its right-side mirror unless that is named too."""
+    known = [j for j in BODY_JOINTS if j not in ("LHand", "RHand")]
+    out: dict[str, float] = {}
     for name, v in left.items():
-        if name not in out:
+        if name not in known:
             raise ValueError(f"unknown joint {name!r} in a posture")
         out[name] = float(v)
         if name.startswith("L"):
@@ -35,6 +36,13 @@ def mirror(left: dict[str, float]) -> dict[str, float]:
             sign = -1.0 if name.endswith(_MIRROR_SIGN) else 1.0
             if r not in left:
                 out[r] = sign * float(v)
+    return out
+
+
+def mirror(left: dict[str, float]) -> dict[str, float]:
+    """Complete a left-side joint map with its right-side mirror (and zeros elsewhere)."""
+    out = {j: 0.0 for j in BODY_JOINTS if j not in ("LHand", "RHand")}
+    out.update(both_sides(left))
     return out
 
 

@@ -27,12 +27,15 @@ from ..runtime.shell import Context, Service
 from .config import MotionConfig
 from .fall import stiffness_commands
 from .pipeline import FallPipeline
+from .posture_graph import default_graph, keyframe_trajectory
 from .walking import Walking
 
 log = logging.getLogger("zenoqi.motion")
 HANDS = ("LHand", "RHand")
-#: goToPosture targets that keep the robot on its feet (planned as one joint interpolation)
+#: postures on the feet (the only ones wakeUp and rest may end in)
 ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
+#: ALRobotPose's pose -> a posture of the posture-graph group the robot is in
+POSE_GROUP = {"Stand": "Stand", "Crouch": "Crouch", "Sit": "Sit", "Back": "LyingBack", "Belly": "LyingBelly"}
 FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT = 0, 1, 2
 
 
@@ -403,7 +406,8 @@ class ALMotion(Walking, Service):
     @rpc
     def rest(self) -> None:
         """To the rest posture (Crouch), then every joint limp."""
-        if self.fall.state == "Monitoring":
+        on_feet = self.pose is None or self.pose.get("pose") in ("Stand", "Crouch")
+        if self.fall.state == "Monitoring" and on_feet:  # elsewhere (sitting, lying) it just goes limp
             self.goToPosture(self.config.rest_posture, 0.6)
         if self.fall.busy:
             raise MotionRefused("ALMotion.rest: the fall manager's reflex is running")
@@ -417,38 +421,52 @@ class ALMotion(Walking, Service):
 
     @rpc
     def goToPosture(self, postureName: str, maxSpeedFraction: float) -> bool:
-        """Blocking: to a predefined posture. Postures on the feet are reached by one whole-body
-        interpolation timed by the slowest joint; sitting and lying are not planned yet (refused)."""
-        table = posture_table()
-        if postureName not in table:
+        """Blocking: to a predefined posture, planned from the current one (ALRobotPose's pose)
+        through the posture graph: whole-body interpolations inside a group of postures (timed
+        by the slowest joint), keyframed transitions between groups (SitDown, LieDownBelly,
+        LieBack), run at the speed they were tuned at."""
+        graph = default_graph()
+        if postureName not in graph.group_of:
             raise BadArgumentsError(f"ALMotion.goToPosture: unknown posture {postureName!r}; "
-                                    f"known: {', '.join(ON_FEET)}")
-        if postureName not in ON_FEET:
-            raise MotionRefused(f"ALMotion.goToPosture({postureName}): transitions off the feet "
-                                "(sitting, lying) are not implemented yet")
+                                    f"known: {', '.join(graph.postures)}")
         if not 0.0 < maxSpeedFraction <= 1.0:
             raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {maxSpeedFraction}")
         if self.walker.active:
             raise MotionRefused(f"ALMotion.goToPosture({postureName}): the robot is walking; stopMove first")
         self._check_can_move()
-        if self.pose is not None and self.pose.get("pose") not in ("Stand", "Crouch"):
-            raise MotionRefused(f"ALMotion.goToPosture({postureName}): from pose {self.pose.get('pose')} "
-                                "the robot must get up first (not implemented yet)")
+        pose = self.pose.get("pose") if self.pose is not None else "Stand"
+        if pose not in POSE_GROUP:
+            raise MotionRefused(f"ALMotion.goToPosture({postureName}): no planned transition from pose {pose} "
+                                f"(plans start from {', '.join(POSE_GROUP)})")
+        try:
+            steps = graph.plan(graph.group_of[POSE_GROUP[pose]], postureName)
+        except LookupError as exc:
+            moves = ", ".join(f"{t.name} ({t.source} to {t.target})" for t in graph.transitions)
+            raise MotionRefused(f"ALMotion.goToPosture({postureName}) from pose {pose}: {exc}; "
+                                f"the transitions are {moves}") from None
         joints = [j for j in K.BODY_JOINTS if j not in HANDS and j != "RHipYawPitch"]
         limp = [j for j in joints if float(self.values.get(K.joint_hardness_actuator(j), 0.0)) < 1.0]
         if limp:
             self.stiffnessInterpolation(limp, [1.0], [0.3])
-        target = table[postureName].angles
-        cur = self._angles(sensors=False)
-        frac = maxSpeedFraction * self.config.posture_speed_fraction
-        dur = max(0.5, max(abs(self._clamp(j, target[j]) - cur[j]) / (self.speed[j] * frac) for j in joints))
-        end = self._interpolate(joints, [[target[j]] for j in joints], [[dur]] * len(joints), True, "goToPosture")
-        self._wait_until(end + 2 * self.config.period_ms, "goToPosture")
+        table = posture_table()
+        for step in steps:
+            if step.kind == "keyframes":
+                angles, times = keyframe_trajectory(self._angles(sensors=False), step.transition, joints)
+                what = f"goToPosture({postureName}): {step.transition.name}"
+            else:
+                target = table[step.posture].angles
+                cur = self._angles(sensors=False)
+                frac = maxSpeedFraction * self.config.posture_speed_fraction
+                dur = max(0.5, max(abs(self._clamp(j, target[j]) - cur[j]) / (self.speed[j] * frac) for j in joints))
+                angles, times = [[target[j]] for j in joints], [[dur]] * len(joints)
+                what = f"goToPosture({postureName})"
+            end = self._interpolate(joints, angles, times, True, what)
+            self._wait_until(end + 2 * self.config.period_ms, what)
         return True
 
     @rpc
     def getPostureList(self) -> list[str]:
-        return list(ON_FEET)
+        return default_graph().postures
 
     def _stop_joints(self) -> None:
         """Every joint where it is (pending DCM commands dropped); stopMove when not walking."""

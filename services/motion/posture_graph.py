@@ -1,0 +1,239 @@
+r"""goToPosture's planner: the predefined postures as a graph, plans as lists of steps — pure.
+
+The graph (``transitions.yaml``) has two kinds of edges:
+
+- **interpolation** inside a group of postures (on the feet: Stand, StandInit, StandZero,
+  Crouch; on the buttocks: Sit, SitRelax): one whole-body joint interpolation;
+- **keyframed transitions** between groups (SitDown: Crouch to SitRelax, ...), each a list
+  of timed whole-body targets tuned on the simulated robot.
+
+A plan from the group the robot is in to a target posture is the shortest chain of
+transitions (breadth-first over the groups), each preceded by an interpolation to its start
+posture, then an interpolation to the target. :func:`keyframe_trajectory` turns a transition
+into per-joint angle and time lists for ``angleInterpolation``.
+
+``python -m services.motion.posture_graph --film SitDown`` renders a transition in the
+simulator (a filmstrip PNG), the way the keyframes were tuned.
+"""
+from __future__ import annotations
+
+import argparse
+from collections import deque
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import yaml
+
+from robot_sim.postures import both_sides, postures
+
+PATH = Path(__file__).resolve().parent / "transitions.yaml"
+
+
+@dataclass(frozen=True)
+class Keyframe:
+    duration: float            # s
+    targets: dict[str, float]  # the joints that move in this keyframe (both sides)
+
+
+@dataclass(frozen=True)
+class Transition:
+    name: str
+    source: str
+    target: str
+    keyframes: tuple[Keyframe, ...]
+
+    @property
+    def duration(self) -> float:
+        return sum(k.duration for k in self.keyframes)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a plan: ``kind`` "interpolate" (to ``posture``) or "keyframes" (``transition``)."""
+
+    kind: str
+    posture: str
+    transition: Transition | None = None
+
+
+class PostureGraph:
+    """The postures, their groups and the transitions between them (validated on load)."""
+
+    def __init__(self, groups: list[list[str]], transitions: list[Transition],
+                 limits: dict[str, tuple[float, float]] | None = None) -> None:
+        known = postures()
+        self.group_of: dict[str, int] = {}
+        for i, g in enumerate(groups):
+            for p in g:
+                if p not in known:
+                    raise ValueError(f"posture graph: unknown posture {p!r} in group {g}")
+                if p in self.group_of:
+                    raise ValueError(f"posture graph: posture {p!r} is in two groups")
+                self.group_of[p] = i
+        self.groups = [list(g) for g in groups]
+        self.transitions = list(transitions)
+        for t in self.transitions:
+            for end in (t.source, t.target):
+                if end not in self.group_of:
+                    raise ValueError(f"posture graph: transition {t.name} uses {end!r}, which is in no group")
+            if self.group_of[t.source] == self.group_of[t.target]:
+                raise ValueError(f"posture graph: transition {t.name} stays inside one group")
+            for i, k in enumerate(t.keyframes):
+                if not k.duration > 0:
+                    raise ValueError(f"posture graph: {t.name} keyframe {i} has duration {k.duration}, must be > 0")
+                for j, a in k.targets.items():
+                    if limits is not None and j in limits and not limits[j][0] - 1e-4 <= a <= limits[j][1] + 1e-4:
+                        raise ValueError(f"posture graph: {t.name} keyframe {i}: {j} = {a} is outside "
+                                         f"[{limits[j][0]}, {limits[j][1]}]")
+
+    @property
+    def postures(self) -> list[str]:
+        return [p for g in self.groups for p in g]
+
+    def plan(self, start_group: int, target: str) -> list[Step]:
+        """The steps from anywhere in group ``start_group`` to posture ``target``.
+
+        Raises ``LookupError`` (naming what is missing) when no chain of transitions leads there.
+        """
+        if target not in self.group_of:
+            raise KeyError(target)
+        goal = self.group_of[target]
+        prev: dict[int, Transition | None] = {start_group: None}
+        queue = deque([start_group])
+        while queue and goal not in prev:
+            g = queue.popleft()
+            for t in self.transitions:
+                nxt = self.group_of[t.target]
+                if self.group_of[t.source] == g and nxt not in prev:
+                    prev[nxt] = t
+                    queue.append(nxt)
+        if goal not in prev:
+            raise LookupError(f"no transition leads from {'/'.join(self.groups[start_group])} "
+                              f"to {'/'.join(self.groups[goal])}")
+        chain: list[Transition] = []
+        g = goal
+        while prev[g] is not None:
+            t = prev[g]
+            chain.append(t)
+            g = self.group_of[t.source]
+        steps: list[Step] = []
+        for t in reversed(chain):
+            steps += [Step("interpolate", t.source), Step("keyframes", t.target, t)]
+        if not steps or steps[-1].posture != target:
+            steps.append(Step("interpolate", target))
+        return steps
+
+
+def keyframe_trajectory(start: dict[str, float], transition: Transition,
+                        joints: list[str]) -> tuple[list[list[float]], list[list[float]]]:
+    """Angle and time lists [rad, s] of ``joints`` for ``transition`` from ``start``: every
+    joint gets a point per keyframe (holding its last target where a keyframe does not name it)."""
+    current = {j: start[j] for j in joints}
+    angles: list[list[float]] = [[] for _ in joints]
+    times: list[list[float]] = [[] for _ in joints]
+    t = 0.0
+    for k in transition.keyframes:
+        t += k.duration
+        current.update({j: a for j, a in k.targets.items() if j in current})
+        for i, j in enumerate(joints):
+            angles[i].append(current[j])
+            times[i].append(round(t, 6))
+    return angles, times
+
+
+def _keyframe(name: str, i: int, raw: dict) -> Keyframe:
+    extra = set(raw) - {"t", "joints", "posture"}
+    if extra:
+        raise ValueError(f"posture graph: {name} keyframe {i}: unknown fields {sorted(extra)}")
+    targets: dict[str, float] = {}
+    if "posture" in raw:
+        p = postures().get(raw["posture"])
+        if p is None:
+            raise ValueError(f"posture graph: {name} keyframe {i}: unknown posture {raw['posture']!r}")
+        targets.update(p.angles)
+    try:
+        targets.update(both_sides(raw.get("joints") or {}))
+        return Keyframe(float(raw["t"]), targets)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"posture graph: {name} keyframe {i}: {exc}") from None
+
+
+def load(path: Path = PATH, limits: dict[str, tuple[float, float]] | None = None) -> PostureGraph:
+    raw = yaml.safe_load(Path(path).read_text())
+    transitions = []
+    for t in raw.get("transitions", []):
+        name = t.get("name", "?")
+        kfs = tuple(_keyframe(name, i, k) for i, k in enumerate(t.get("keyframes") or []))
+        if not kfs:
+            raise ValueError(f"posture graph: transition {name} has no keyframes")
+        transitions.append(Transition(name, t["from"], t["to"], kfs))
+    return PostureGraph(raw["interpolate"], transitions, limits)
+
+
+@lru_cache(maxsize=1)
+def default_graph() -> PostureGraph:
+    from robot_sim import model
+    return load(limits={n: (j.lower, j.upper) for n, j in model.joint_map().items()})
+
+
+def run_open_loop(sim, transition: Transition, after: float = 1.0, dt: float = 0.01,
+                  on_step: Callable[[object], None] | None = None) -> None:
+    """Play ``transition`` on a :class:`robot_sim.sim.NaoSim` as the DCM would (targets
+    interpolated linearly between keyframes), then ``after`` seconds more."""
+    joints = list(sim.actuators)
+    angles, times = keyframe_trajectory(sim.joint_angles(), transition, joints)
+    start = sim.joint_angles()
+    for step in range(int(round((transition.duration + after) / dt))):
+        now = (step + 1) * dt
+        sim.set_targets({j: float(np.interp(now, [0.0] + times[i], [start[j]] + angles[i]))
+                         for i, j in enumerate(joints)})
+        sim.step(dt)
+        if on_step is not None:
+            on_step(sim)
+
+
+def film(name: str, out: str, every: float = 0.25) -> Path:
+    """Run one transition open-loop in the simulator from its start posture; save a filmstrip."""
+    import os
+    os.environ.setdefault("MUJOCO_GL", "osmesa")
+    from robot_sim.render import Renderer, filmstrip, save_png
+    from robot_sim.sim import NaoSim
+    g = default_graph()
+    t = next((t for t in g.transitions if t.name == name), None)
+    if t is None:
+        raise SystemExit(f"unknown transition {name!r}; known: {', '.join(x.name for x in g.transitions)}")
+    sim = NaoSim()
+    sim.set_posture(t.source)
+    r = Renderer(sim, 240, 200, azimuth=90, elevation=-5, distance=0.9)
+    frames: list = []
+    stride = int(round(every / 0.01))
+
+    def grab(s) -> None:
+        if round(s.time / 0.01) % stride == 0:
+            frames.append(r.render())
+
+    run_open_loop(sim, t, on_step=grab)
+    r.close()
+    return save_png(filmstrip(frames, columns=8), out)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--film", metavar="TRANSITION", help="render this transition to a PNG filmstrip")
+    ap.add_argument("--out", default=None, help="PNG path (default out/transition_<name>.png)")
+    a = ap.parse_args()
+    g = default_graph()
+    if a.film:
+        print(film(a.film, a.out or f"out/transition_{a.film}.png"))
+        return
+    for i, grp in enumerate(g.groups):
+        print(f"group {i}: {', '.join(grp)}")
+    for t in g.transitions:
+        print(f"{t.name}: {t.source} -> {t.target}, {len(t.keyframes)} keyframes, {t.duration:.1f} s")
+
+
+if __name__ == "__main__":
+    main()

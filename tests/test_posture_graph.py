@@ -1,0 +1,124 @@
+"""goToPosture's planner: plans over the posture groups, keyframe expansion, validation, and
+each keyframed transition played open-loop on the simulated NAO."""
+import numpy as np
+import pytest
+
+from robot_sim.postures import both_sides
+from robot_sim.sim import NaoSim, rpy_from_quat
+from services.motion.posture_graph import (Keyframe, PostureGraph, Transition, default_graph,
+                                           keyframe_trajectory, load, run_open_loop)
+
+G = default_graph()
+FEET, SEAT, BACK, BELLY = (G.group_of[p] for p in ("Stand", "Sit", "LyingBack", "LyingBelly"))
+
+
+def _plan(start, target):
+    return [(s.kind, s.posture, s.transition.name if s.transition else None) for s in G.plan(start, target)]
+
+
+def test_plans_inside_a_group_are_one_interpolation():
+    assert _plan(FEET, "StandZero") == [("interpolate", "StandZero", None)]
+    assert _plan(SEAT, "SitRelax") == [("interpolate", "SitRelax", None)]
+
+
+def test_sitting_down_goes_through_crouch_and_the_sit_down_move():
+    assert _plan(FEET, "SitRelax") == [("interpolate", "Crouch", None), ("keyframes", "SitRelax", "SitDown")]
+    assert _plan(FEET, "Sit") == [("interpolate", "Crouch", None), ("keyframes", "SitRelax", "SitDown"),
+                                  ("interpolate", "Sit", None)]
+
+
+def test_lying_on_the_back_is_reached_by_sitting_first():
+    assert _plan(FEET, "LyingBack") == [("interpolate", "Crouch", None), ("keyframes", "SitRelax", "SitDown"),
+                                        ("interpolate", "Sit", None), ("keyframes", "LyingBack", "LieBack")]
+    assert _plan(FEET, "LyingBelly") == [("interpolate", "Crouch", None), ("keyframes", "LyingBelly", "LieDownBelly")]
+
+
+def test_a_missing_transition_is_named():
+    with pytest.raises(LookupError, match="no transition leads from LyingBack to Stand/StandInit/StandZero/Crouch"):
+        G.plan(BACK, "Stand")
+    with pytest.raises(KeyError):
+        G.plan(FEET, "Handstand")
+
+
+def test_keyframes_hold_the_joints_they_do_not_name_and_times_add_up():
+    t = Transition("T", "Crouch", "Sit", (Keyframe(1.0, {"LKneePitch": 1.0}), Keyframe(0.5, {"HeadYaw": 0.2})))
+    angles, times = keyframe_trajectory({"LKneePitch": 2.0, "HeadYaw": 0.0, "LHipPitch": -0.5}, t,
+                                        ["LKneePitch", "HeadYaw", "LHipPitch"])
+    assert angles == [[1.0, 1.0], [0.0, 0.2], [-0.5, -0.5]]
+    assert times == [[1.0, 1.5]] * 3
+
+
+def test_both_sides_mirrors_the_signed_joints_only():
+    out = both_sides({"LShoulderRoll": 0.3, "LHipPitch": -1.0, "HeadPitch": 0.1})
+    assert out == {"LShoulderRoll": 0.3, "RShoulderRoll": -0.3, "LHipPitch": -1.0, "RHipPitch": -1.0, "HeadPitch": 0.1}
+
+
+@pytest.mark.parametrize("groups,transitions,match", [
+    ([["Stand"], ["Stand"]], [], "posture 'Stand' is in two groups"),
+    ([["Stand", "Headstand"]], [], "unknown posture 'Headstand'"),
+    ([["Stand", "Crouch"]], [Transition("X", "Stand", "Crouch", (Keyframe(1.0, {}),))], "stays inside one group"),
+    ([["Crouch"], ["Sit"]], [Transition("X", "Crouch", "Sit", (Keyframe(0.0, {}),))], "keyframe 0 has duration 0.0"),
+    ([["Crouch"], ["Sit"]], [Transition("X", "Crouch", "Sit", (Keyframe(1.0, {"LKneePitch": 3.0}),))],
+     r"LKneePitch = 3.0 is outside \[-0.09"),
+    ([["Crouch"]], [Transition("X", "Crouch", "Sit", (Keyframe(1.0, {}),))], "uses 'Sit', which is in no group"),
+])
+def test_bad_graphs_are_refused_with_what_is_wrong(groups, transitions, match):
+    limits = {"LKneePitch": (-0.0923279, 2.11255)}
+    with pytest.raises(ValueError, match=match):
+        PostureGraph(groups, transitions, limits)
+
+
+def test_a_bad_keyframe_file_names_the_transition_and_keyframe(tmp_path):
+    p = tmp_path / "t.yaml"
+    p.write_text("interpolate: [[Crouch], [Sit]]\ntransitions:\n"
+                 "  - {name: X, from: Crouch, to: Sit, keyframes: [{t: 1.0, joints: {LTail: 1.0}}]}\n")
+    with pytest.raises(ValueError, match="X keyframe 0: unknown joint 'LTail'"):
+        load(p)
+    p.write_text("interpolate: [[Crouch], [Sit]]\ntransitions:\n"
+                 "  - {name: X, from: Crouch, to: Sit, keyframes: [{t: 1.0, speed: 2}]}\n")
+    with pytest.raises(ValueError, match=r"X keyframe 0: unknown fields \['speed'\]"):
+        load(p)
+
+
+def _play(name):
+    """The transition open-loop from its start posture: the sim, each body's first floor
+    contact [s] and peak floor force [N], the final roll and pitch."""
+    t = next(t for t in G.transitions if t.name == name)
+    sim = NaoSim(seed=3)
+    sim.set_posture(t.source)
+    first: dict[str, float] = {}
+    peak: dict[str, float] = {}
+
+    def watch(s):
+        for body, f in s.floor_contacts().items():
+            if f > 1.0:
+                first.setdefault(body, s.time)
+            peak[body] = max(peak.get(body, 0.0), f)
+
+    run_open_loop(sim, t, after=1.5, on_step=watch)
+    roll, pitch, _ = rpy_from_quat(sim.d.qpos[3:7])
+    return sim, first, peak, roll, pitch
+
+
+def test_sit_down_lands_on_the_buttocks_with_the_forearms_braking_and_the_head_untouched():
+    sim, first, peak, roll, pitch = _play("SitDown")
+    assert "HeadPitch" not in first and "Torso" not in first
+    # the forearms are on the floor no later than the buttocks (the thighs' backs)
+    assert first["LElbowRoll"] <= first["LHipPitch"] and first["RElbowRoll"] <= first["RHipPitch"]
+    placed = NaoSim()
+    placed.set_posture("SitRelax", settle=3.0)  # the posture put down and left to settle
+    assert abs(pitch - rpy_from_quat(placed.d.qpos[3:7])[1]) < 0.1 and abs(roll) < 0.05
+    assert float(np.linalg.norm(sim.d.qvel[:6])) < 0.05  # at rest
+
+
+def test_lying_down_on_the_belly_lets_the_head_graze_the_floor_at_most():
+    sim, first, peak, roll, pitch = _play("LieDownBelly")
+    assert peak.get("HeadPitch", 0.0) < 5.0  # N, a tenth of the robot's weight, as the chest lands
+    assert pitch > 1.3  # face down
+    assert first["LElbowRoll"] < first["Torso"]  # the arms take the chest down
+
+
+def test_lying_back_from_sitting_keeps_the_head_off_the_floor():
+    sim, first, peak, roll, pitch = _play("LieBack")
+    assert "HeadPitch" not in first
+    assert pitch < -1.3  # on the back
