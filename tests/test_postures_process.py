@@ -1,0 +1,70 @@
+"""goToPosture through the four real processes, in the simulator, with the fall manager on.
+
+The robot sits down from standing with its forearms braking (the patent's Fig. 1e), sits up
+straight, lies back, lies on its belly; every move is physically run by the DCM's MuJoCo NAO.
+The virtual-polygon detector (the acting one) must stay silent throughout, while the prior-art
+feet-polygon detector, in shadow mode, does take the sit-down for a fall.
+"""
+import pytest
+
+from services.evaluation import Rig
+from shared_memory.errors import MotionRefused
+
+
+@pytest.fixture(scope="module")
+def rig():
+    r = Rig()
+    try:
+        yield r
+    finally:
+        r.close()
+
+
+def _settled(rig, pose, ms=3000):
+    assert rig.wait_for(lambda: rig.pose.getPosture() == pose, ms), \
+        f"pose {rig.pose.getActualPoseAndTime()} instead of {pose}"
+
+
+def test_every_posture_on_the_feet_is_reached_from_stand_and_back(rig):
+    rig.reset(True)
+    for name, pose in [("StandZero", "Stand"), ("Crouch", "Crouch"), ("Stand", "Stand"), ("StandInit", "Stand")]:
+        assert rig.motion.goToPosture(name, 0.8) is True
+        _settled(rig, pose)
+    assert rig.first == {}  # no detector took any of it for a fall
+    assert rig.motion.getFallManagerState()["state"] == "Monitoring"
+
+
+def test_sitting_down_with_a_hand_brake_is_a_fall_only_for_the_prior_art(rig):
+    rig.reset(True)
+    assert rig.motion.goToPosture("Sit", 0.8) is True
+    _settled(rig, "Sit")
+    assert rig.pose.getPostureFamily() == "Sitting"
+    assert rig.torso_z < 0.2  # on the floor, not on the feet
+    assert "virtual" not in rig.first, f"the virtual polygon took the sit-down for a fall: {rig.first}"
+    assert "prior_art" in rig.first  # the CoM left the feet's polygon: Figs. 1-2's false alarm
+    assert rig.motion.getFallManagerState()["state"] == "Monitoring"
+    # the other sitting posture, then on the back; still no fall for the acting detector
+    rig.motion.goToPosture("SitRelax", 0.8)
+    _settled(rig, "Sit")
+    rig.motion.goToPosture("LyingBack", 0.8)
+    _settled(rig, "Back")
+    assert rig.pose.getPostureFamily() == "LyingBack"
+    assert "virtual" not in rig.first and rig.impact_ms is not None  # it is on the floor, gently
+    assert rig.head_impact_speed is None  # the head never touched
+    # getting up is not planned: a clear refusal, and the robot is left as it is
+    with pytest.raises(MotionRefused, match="no transition leads from LyingBack to Stand/StandInit/StandZero/Crouch"):
+        rig.motion.goToPosture("Stand", 0.8)
+    assert rig.pose.getPosture() == "Back" and rig.motion.getFallManagerState()["state"] == "Monitoring"
+
+
+def test_lying_down_on_the_belly_raises_no_alarm(rig):
+    rig.reset(True)
+    assert rig.motion.goToPosture("LyingBelly", 0.8) is True
+    _settled(rig, "Belly")
+    assert rig.pose.getPostureFamily() == "LyingBelly"
+    assert "virtual" not in rig.first
+    assert rig.motion.getFallManagerState()["state"] == "Monitoring"
+    # rest from the floor: every joint limp, without trying to crouch first
+    rig.motion.rest()
+    assert rig.motion.robotIsWakeUp() is False
+    assert rig.wait_for(lambda: max(rig.motion.getStiffnesses("Body")) == 0.0, 500)
