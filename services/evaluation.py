@@ -52,6 +52,9 @@ def runs() -> list[Run]:
     def posture(name):
         return lambda r: r.dcm.injectFault("posture", {"name": name})
 
+    def go(name):
+        return lambda r: r.motion.goToPosture(name, 0.8)
+
     def crouch(r):
         r.motion.goToPosture("Crouch", 0.6)
         r.wait(500)
@@ -79,8 +82,10 @@ def runs() -> list[Run]:
         Run("walk sideways 20 steps", "benign", walk(0.0, 0.4, 0.0), 0.5),
         Run("turn in place 180 deg", "benign", walk(0.0, 0.0, math.pi), 0.5),
         Run("crouch and stand", "benign", crouch, 1.0),
+        Run("sit down, hand brake (Fig. 1e)", "benign", go("Sit"), 1.0),
         Run("kneeling (placed)", "benign", posture("Knee"), 2.0),
-        Run("lying on the back (placed)", "benign", posture("LyingBack"), 2.0),
+        Run("lie down on the back", "benign", go("LyingBack"), 1.0),
+        Run("lie down on the belly", "benign", go("LyingBelly"), 1.0),
         Run("held in the air", "benign", held, 1.0),
         Run("light push, survived", "benign", push(0, 1.5), 3.0),
         Run("a foot on partial contact", "benign", partial, 2.0),
@@ -256,7 +261,7 @@ def report(suite: list[Run], out: Path) -> None:
     benign = [r for r in suite if r.kind == "benign"]
     falls = [r for r in suite if r.kind == "fall"]
     print("false alarms on the benign runs (a detection where no fall happened):")
-    print(f"{'run':32s}" + "".join(f"{d:>11s}" for d in DETECTORS) + "   fell")
+    print(f"{'run':32s}" + "".join(f"{d:>11s}" for d in DETECTORS) + "   on the floor")
     for r in benign:
         print(f"{r.name:32s}" + "".join(f"{'ALARM' if d in r.result['first'] else '-':>11s}" for d in DETECTORS)
               + f"   {'yes' if r.result['fell'] else 'no'}")

@@ -35,4 +35,5 @@ def test_the_suite_covers_what_the_issue_lists():
     assert kinds == {"benign", "fall"}
     assert sum(n.startswith("push ") and "walking" not in n for n in names) == 16  # 8 directions x 2
     assert any("walking" in n for n in names) and any("encoder" in n for n in names)
-    assert {"walk forward 20 steps", "walk sideways 20 steps", "turn in place 180 deg", "held in the air"} <= set(names)
+    assert {"walk forward 20 steps", "walk sideways 20 steps", "turn in place 180 deg", "held in the air",
+            "sit down, hand brake (Fig. 1e)", "lie down on the back", "lie down on the belly"} <= set(names)
