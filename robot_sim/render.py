@@ -103,3 +103,18 @@ def filmstrip(frames: list[np.ndarray], columns: int | None = None) -> np.ndarra
         r, c = divmod(i, cols)
         out[r * h:(r + 1) * h, c * w:(c + 1) * w] = f
     return out
+
+
+def replay_frames(qposes: list, width: int = 360, height: int = 300, overlays: bool = True) -> list[np.ndarray]:
+    """Pictures of recorded states (the ground truth's ``qpos`` vectors), one per state."""
+    sim = NaoSim()
+    rend = Renderer(sim, width=width, height=height)
+    frames = []
+    try:
+        for q in qposes:
+            sim.d.qpos[:] = q
+            mujoco.mj_forward(sim.m, sim.d)
+            frames.append(rend.render(overlays=overlays))
+    finally:
+        rend.close()
+    return frames

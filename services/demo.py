@@ -120,22 +120,13 @@ def _pictures(snapshots: list[tuple[float, list[float]]], marks: list[int]) -> N
     if not snapshots:
         print("no ground truth received: no picture")
         return
-    from robot_sim.render import Renderer, filmstrip, save_png  # first: it picks the GL backend
-    from robot_sim.sim import NaoSim
-    import mujoco
-    sim = NaoSim()
-    rend = Renderer(sim, width=360, height=300)
+    from robot_sim.render import filmstrip, replay_frames, save_png  # first: it picks the GL backend
     if len(marks) == 2:  # three frames of the walk, then five of the push and the fall
         picks = np.concatenate([np.linspace(marks[0], marks[1] - 1, 3), np.linspace(marks[1], len(snapshots) - 1, 5)])
         picks = picks.round().astype(int)
     else:
         picks = np.linspace(len(snapshots) // 3, len(snapshots) - 1, 6).round().astype(int)
-    frames = []
-    for i in picks:
-        sim.d.qpos[:] = snapshots[i][1]
-        mujoco.mj_forward(sim.m, sim.d)
-        frames.append(rend.render(overlays=True))
-    rend.close()
+    frames = replay_frames([snapshots[i][1] for i in picks])
     path = save_png(filmstrip(frames, columns=4), OUT / "demo_filmstrip.png")
     print(f"picture: {path} (walking, push, protected fall; green: soles in contact, red: CoM; {snapshots[-1][0]:.1f} s of sim time)")
 

@@ -25,6 +25,10 @@ DETECTORS = ("virtual", "prior_art", "tilt")
 SECTORS = ("Forward", "Right", "Back", "Left")
 #: bodies whose floor contact is not an impact: the soles and the hands
 SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
+#: runs whose CoM projection against the two polygons the report draws
+POLYGON_RUNS = ("sit down, hand brake (Fig. 1e)", "a foot on partial contact", "push +0 deg 6 N*s")
+#: the fall whose protected version (fall manager on) the report films
+FILM_RUN = "push +0 deg 6 N*s"
 
 
 @dataclass
@@ -135,6 +139,8 @@ class Rig:
             self.head: list[tuple[float, float]] = []  # (ms, head z)
             self.head_impact_speed: float | None = None
             self.torso_z = 1.0
+            self.trace: list[tuple[float, list, list, list]] = []  # (ms, first, virtual, CoM projection)
+            self.snapshots: list[tuple[float, list[float]]] = []   # (ms, qpos) every 50 ms
 
     def _on_frame(self, _k, f) -> None:
         self.now_ms = f["time"] * 1000.0
@@ -145,6 +151,8 @@ class Rig:
         with self.lock:
             t = self.now_ms  # DCM time, as the decisions (the simulator's own clock includes settling)
             self.torso_z = gt["torso_pos"][2]
+            if not self.snapshots or t - self.snapshots[-1][0] >= 50.0:
+                self.snapshots.append((t, gt["qpos"]))
             self.head.append((t, gt["bodies"]["HeadPitch"][2]))
             touching = {b for b, f in gt["contacts"].items() if f > 1.0}
             if self.impact_ms is None and touching - SUPPORT_BODIES:
@@ -160,6 +168,10 @@ class Rig:
             # stamped with the latest frame seen (within a DCM period); the acting detector's
             # decision also comes with its exact DCM time
             exact = batch.get("ALMotion/FallManager/DecisionTime")
+            if "ALMotion/FallManager/CoMProjection" in batch:
+                self.trace.append((self.now_ms, batch.get("ALMotion/FallManager/FirstPolygon") or [],
+                                   batch.get("ALMotion/FallManager/VirtualPolygon") or [],
+                                   batch["ALMotion/FallManager/CoMProjection"]))
             for det in DETECTORS:
                 d = batch.get(f"ALMotion/FallManager/Detector/{det}")
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
@@ -227,7 +239,8 @@ def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
     rig.wait(run.seconds * 1000.0)
     with rig.lock:
         return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms,
-                "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed}
+                "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed,
+                "trace": list(rig.trace), "snapshots": list(rig.snapshots)}
 
 
 def bench_falls(out_dir: str = "out") -> None:
@@ -248,6 +261,8 @@ def bench_falls(out_dir: str = "out") -> None:
                 i += 1
                 on = play(rig, run, fall_manager=True)
                 run.result["head_speed_off"], run.result["head_speed"] = r["head_speed"], on["head_speed"]
+                if run.name == FILM_RUN:
+                    run.result["protected"] = on
                 run.result["cut"] = on["cut"] - on["first"]["virtual"][0] if on["cut"] is not None and "virtual" in on["first"] else None
                 print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
                       f"(off {r['head_speed'] or 0:.2f})", file=sys.stderr, flush=True)
@@ -308,6 +323,52 @@ def report(suite: list[Run], out: Path) -> None:
                    "Lead time: impact minus detection, per detector (falls that hit the floor)",
                    "lead time [ms]", bins=24, xrange=(0, 1200), marks={"200 ms target": 200})
     print(f"\nfigure: {p}")
+    for f in (polygon_figure(suite, out / "bench_falls_polygons.png"), protected_filmstrip(suite, out / "bench_falls_filmstrip.png")):
+        if f is not None:
+            print(f"figure: {f}")
+
+
+def margins(trace: list[tuple[float, list, list, list]], t0: float) -> dict[str, tuple[list[float], list[float]]]:
+    """Per polygon, the CoM projection's distance inside it [cm] (negative: outside) over time [s]."""
+    from .motion.geometry import signed_distance
+    out: dict[str, tuple[list[float], list[float]]] = {"first polygon (feet in contact)": ([], []),
+                                                       "virtual polygon": ([], [])}
+    for t, first, virtual, com in trace:
+        for name, poly in zip(out, (first, virtual)):
+            if len(poly) >= 3 and len(com) >= 2:
+                out[name][0].append((t - t0) / 1000.0)
+                out[name][1].append(-100.0 * signed_distance(np.asarray(poly, float), np.asarray(com[:2], float)))
+    return out
+
+
+def polygon_figure(suite: list[Run], path: Path) -> Path | None:
+    from .figures import timeseries
+    panels = []
+    for r in suite:
+        if r.name in POLYGON_RUNS and r.result.get("trace"):
+            t0 = r.result["t0"]
+            marks = {f"{d} detects": (r.result["first"][d][0] - t0) / 1000.0 for d in ("virtual", "prior_art")
+                     if d in r.result["first"]}
+            series = margins(r.result["trace"], t0)
+            if r.result.get("impact") is not None and r.kind == "fall":
+                marks["impact"] = end = (r.result["impact"] - t0) / 1000.0
+                series = {k: ([t for t in ts if t <= end + 0.4], ys[:sum(t <= end + 0.4 for t in ts)])
+                          for k, (ts, ys) in series.items()}  # the fall, not the robot lying afterwards
+            panels.append((f"{r.name} ({r.kind}{', reflex off' if r.kind == 'fall' else ''})", series, marks))
+    if not panels:
+        return None
+    return timeseries(panels, path, "CoM projection inside the first and the virtual polygon (below 0: outside)",
+                      "time from the start of the run [s]", "distance inside [cm]")
+
+
+def protected_filmstrip(suite: list[Run], path: Path, frames: int = 8) -> Path | None:
+    run = next((r for r in suite if r.name == FILM_RUN and r.result.get("protected")), None)
+    snaps = run.result["protected"]["snapshots"] if run else []
+    if len(snaps) < frames:
+        return None
+    from robot_sim.render import filmstrip, replay_frames, save_png
+    picks = np.linspace(0, min(len(snaps) - 1, 20), frames).round().astype(int)  # the first second
+    return save_png(filmstrip(replay_frames([snaps[i][1] for i in picks], 300, 250), columns=frames // 2), path)
 
 
 def _hist_pct(h: np.ndarray, bin_ms: float, q: float) -> float:

@@ -49,3 +49,45 @@ def histograms(series: dict[str, list[float]], path: str | Path, title: str, xla
     path.parent.mkdir(parents=True, exist_ok=True)
     img.save(path)
     return path
+
+
+def timeseries(panels: list[tuple[str, dict[str, tuple[list[float], list[float]]], dict[str, float]]],
+               path: str | Path, title: str, xlabel: str, ylabel: str,
+               width: int = 760, panel: int = 170) -> Path:
+    """One panel per ``(name, {series: (xs, ys)}, {mark label: x})``: lines on a shared y range
+    per panel, a dashed zero line, labelled vertical marks (events)."""
+    left, right, top = 60, 20, 36
+    height = top + panel * max(1, len(panels)) + 30
+    img = Image.new("RGB", (width, height), "white")
+    d = ImageDraw.Draw(img)
+    d.text((left, 10), title, fill="black")
+    for i, (name, series, marks) in enumerate(panels):
+        y0, y1 = top + i * panel + 18, top + (i + 1) * panel - 22
+        xs = [x for xv, _ in series.values() for x in xv] or [0.0, 1.0]
+        ys = [y for _, yv in series.values() for y in yv] + [0.0]
+        xlo, xhi = min(xs), max(max(xs), min(xs) + 1e-9)
+        ylo, yhi = min(ys), max(max(ys), min(ys) + 1e-9)
+        px = lambda v: left + (v - xlo) / (xhi - xlo) * (width - left - right)  # noqa: E731
+        py = lambda v: y1 - (v - ylo) / (yhi - ylo) * (y1 - y0)  # noqa: E731
+        d.text((left, y0 - 16), name, fill="black")
+        d.rectangle([left, y0, width - right, y1], outline=(180, 180, 180))
+        for xv in np.linspace(left, width - right, 40)[::2]:
+            d.line([xv, py(0.0), xv + 6, py(0.0)], fill=(120, 120, 120))
+        for k, (label, (xv, yv)) in enumerate(series.items()):
+            c = COLOURS[k % len(COLOURS)]
+            if len(xv) > 1:
+                d.line([(px(a), py(b)) for a, b in zip(xv, yv)], fill=c, width=2)
+            d.text((width - right - 230, y0 + 4 + 12 * k), label, fill=c)
+        for k, (label, xv) in enumerate(sorted(marks.items(), key=lambda m: m[1])):
+            if xlo <= xv <= xhi:
+                d.line([px(xv), y0, px(xv), y1], fill=(200, 0, 0))
+                d.text((px(xv) + 3, y1 - 14 - 12 * k), label, fill=(200, 0, 0))
+        d.text((4, y0), f"{yhi:.3g}", fill="gray")
+        d.text((4, y1 - 10), f"{ylo:.3g}", fill="gray")
+        for v in np.linspace(xlo, xhi, 6):
+            d.text((px(v) - 12, y1 + 4), f"{v:.3g}", fill="black")
+    d.text((width // 2 - 60, height - 16), f"{xlabel}; y: {ylabel}", fill="black")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    img.save(path)
+    return path

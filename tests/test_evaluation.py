@@ -24,9 +24,16 @@ def test_benign_run_is_silent_and_a_push_is_caught_in_its_sector(rig, tmp_path):
     assert t < r["impact"] and ev.sector_of(direction) == "Forward"
     on = ev.play(rig, push, fall_manager=True)
     assert on["cut"] is not None and 0 <= on["cut"] - on["first"]["virtual"][0] <= 40  # within two cycles
-    push.result.update(cut=on["cut"] - on["first"]["virtual"][0], head_speed_off=r["head_speed"], head_speed=on["head_speed"])
+    push.result.update(cut=on["cut"] - on["first"]["virtual"][0], head_speed_off=r["head_speed"],
+                       head_speed=on["head_speed"], protected=on)
+    # the CoM projection leaves the first polygon, then the virtual one, before the impact
+    m = ev.margins(r["trace"], r["t0"])
+    out_first = next(t for t, d in zip(*m["first polygon (feet in contact)"]) if d < 0)
+    out_virtual = next(t for t, d in zip(*m["virtual polygon"]) if d < 0)
+    assert out_first <= out_virtual < (r["impact"] - r["t0"]) / 1000.0
     ev.report([calm, push], tmp_path)
-    assert (tmp_path / "bench_falls_lead.png").stat().st_size > 1000
+    for png in ("bench_falls_lead.png", "bench_falls_polygons.png", "bench_falls_filmstrip.png"):
+        assert (tmp_path / png).stat().st_size > 1000, png
 
 
 def test_the_suite_covers_what_the_issue_lists():
