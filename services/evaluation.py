@@ -26,7 +26,7 @@ SECTORS = ("Forward", "Right", "Back", "Left")
 #: bodies whose floor contact is not an impact: the soles and the hands
 SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
 #: runs whose CoM projection against the two polygons the report draws
-POLYGON_RUNS = ("sit down, hand brake (Fig. 1e)", "a foot on partial contact", "push +0 deg 6 N*s")
+POLYGON_RUNS = ("sit down, hand brake (Fig. 1e)", "walk sideways 20 steps", "push +0 deg 6 N*s")
 #: the fall whose protected version (fall manager on) the report films
 FILM_RUN = "push +0 deg 6 N*s"
 
@@ -255,7 +255,7 @@ def bench_falls(out_dir: str = "out") -> None:
             # the reflex changes how and when the robot lands, which is what it is for
             run.result = play(rig, run, fall_manager=run.kind != "fall")
             r = run.result
-            print(f"  [{i}/{n}] {run.name}: {'fell' if r['fell'] else 'stood'}; detected by "
+            print(f"  [{i}/{n}] {run.name}: {'on the floor' if r['fell'] else 'on its feet'}; detected by "
                   f"{', '.join(sorted(r['first'])) or 'none'}", file=sys.stderr, flush=True)
             if run.kind == "fall":  # the same fall with the fall manager acting
                 i += 1

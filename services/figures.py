@@ -55,7 +55,8 @@ def timeseries(panels: list[tuple[str, dict[str, tuple[list[float], list[float]]
                path: str | Path, title: str, xlabel: str, ylabel: str,
                width: int = 760, panel: int = 170) -> Path:
     """One panel per ``(name, {series: (xs, ys)}, {mark label: x})``: lines on a shared y range
-    per panel, a dashed zero line, labelled vertical marks (events)."""
+    per panel (broken where the samples have a gap), a dashed zero line, labelled vertical
+    marks (events)."""
     left, right, top = 60, 20, 36
     height = top + panel * max(1, len(panels)) + 30
     img = Image.new("RGB", (width, height), "white")
@@ -75,8 +76,17 @@ def timeseries(panels: list[tuple[str, dict[str, tuple[list[float], list[float]]
             d.line([xv, py(0.0), xv + 6, py(0.0)], fill=(120, 120, 120))
         for k, (label, (xv, yv)) in enumerate(series.items()):
             c = COLOURS[k % len(COLOURS)]
-            if len(xv) > 1:
-                d.line([(px(a), py(b)) for a, b in zip(xv, yv)], fill=c, width=2)
+            if len(xv) > 1:  # a gap in the samples (series undefined there) breaks the line
+                gap = 5 * float(np.median(np.diff(xv))) if len(xv) > 2 else np.inf
+                run = [(px(xv[0]), py(yv[0]))]
+                for a0, a, b in zip(xv, xv[1:], yv[1:]):
+                    if a - a0 > gap:
+                        if len(run) > 1:
+                            d.line(run, fill=c, width=2)
+                        run = []
+                    run.append((px(a), py(b)))
+                if len(run) > 1:
+                    d.line(run, fill=c, width=2)
             d.text((width - right - 230, y0 + 4 + 12 * k), label, fill=c)
         for k, (label, xv) in enumerate(sorted(marks.items(), key=lambda m: m[1])):
             if xlo <= xv <= xhi:
