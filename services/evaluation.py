@@ -139,7 +139,8 @@ class Rig:
             self.head: list[tuple[float, float]] = []  # (ms, head z)
             self.head_impact_speed: float | None = None
             self.torso_z = 1.0
-            self.trace: list[tuple[float, list, list, list]] = []  # (ms, first, virtual, CoM projection)
+            #: (ms, first, virtual, CoM projection, whether the posture pre-filter let the virtual detector decide)
+            self.trace: list[tuple[float, list, list, list, bool]] = []
             self.snapshots: list[tuple[float, list[float]]] = []   # (ms, qpos) every 50 ms
 
     def _on_frame(self, _k, f) -> None:
@@ -169,9 +170,11 @@ class Rig:
             # decision also comes with its exact DCM time
             exact = batch.get("ALMotion/FallManager/DecisionTime")
             if "ALMotion/FallManager/CoMProjection" in batch:
+                v = batch.get("ALMotion/FallManager/Detector/virtual")
                 self.trace.append((self.now_ms, batch.get("ALMotion/FallManager/FirstPolygon") or [],
                                    batch.get("ALMotion/FallManager/VirtualPolygon") or [],
-                                   batch["ALMotion/FallManager/CoMProjection"]))
+                                   batch["ALMotion/FallManager/CoMProjection"],
+                                   isinstance(v, dict) and v.get("margin") is not None))
             for det in DETECTORS:
                 d = batch.get(f"ALMotion/FallManager/Detector/{det}")
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
@@ -328,12 +331,12 @@ def report(suite: list[Run], out: Path) -> None:
             print(f"figure: {f}")
 
 
-def margins(trace: list[tuple[float, list, list, list]], t0: float) -> dict[str, tuple[list[float], list[float]]]:
+def margins(trace: list[tuple], t0: float) -> dict[str, tuple[list[float], list[float]]]:
     """Per polygon, the CoM projection's distance inside it [cm] (negative: outside) over time [s]."""
     from .motion.geometry import signed_distance
     out: dict[str, tuple[list[float], list[float]]] = {"first polygon (feet in contact)": ([], []),
                                                        "virtual polygon": ([], [])}
-    for t, first, virtual, com in trace:
+    for t, first, virtual, com, _ in trace:
         for name, poly in zip(out, (first, virtual)):
             if len(poly) >= 3 and len(com) >= 2:
                 out[name][0].append((t - t0) / 1000.0)
@@ -350,6 +353,9 @@ def polygon_figure(suite: list[Run], path: Path) -> Path | None:
             marks = {f"{d} detects": (r.result["first"][d][0] - t0) / 1000.0 for d in ("virtual", "prior_art")
                      if d in r.result["first"]}
             series = margins(r.result["trace"], t0)
+            off = next((t for t, *_, applied in r.result["trace"] if not applied), None)
+            if off is not None:
+                marks["pose pre-filter: detection off"] = (off - t0) / 1000.0
             if r.result.get("impact") is not None and r.kind == "fall":
                 marks["impact"] = end = (r.result["impact"] - t0) / 1000.0
                 series = {k: ([t for t in ts if t <= end + 0.4], ys[:sum(t <= end + 0.4 for t in ts)])
