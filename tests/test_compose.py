@@ -72,9 +72,10 @@ def test_compose_commands_bring_the_stack_up(tmp_path):
                     timeout=10)
         try:
             end = time.monotonic() + 60
-            while len(s.services()) < 4 and time.monotonic() < end:
+            while len(s.services()) < 5 and time.monotonic() < end:
                 time.sleep(0.2)
-            assert sorted(s.services()) == ["ALMemory", "ALMotion", "ALRobotPose", "DCM"]
+            # the four processes, and ALRobotPosture answered by the ALMotion one
+            assert sorted(s.services()) == ["ALMemory", "ALMotion", "ALRobotPose", "ALRobotPosture", "DCM"]
             mem = s.service("ALMemory")
             key = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
             while time.monotonic() < end:

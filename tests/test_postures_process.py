@@ -28,9 +28,13 @@ def _settled(rig, pose, ms=3000):
 
 def test_every_posture_on_the_feet_is_reached_from_stand_and_back(rig):
     rig.reset(True)
+    posture = rig.s.service("ALRobotPosture")  # NAOqi's posture service, answered by ALMotion
+    assert len(posture.getPostureList()) == 8
     for name, pose in [("StandZero", "Stand"), ("Crouch", "Crouch"), ("Stand", "Stand"), ("StandInit", "Stand")]:
-        assert rig.motion.goToPosture(name, 0.8) is True
+        assert posture.goToPosture(name, 0.8) is True
         _settled(rig, pose)
+        assert posture.getPosture() == name
+    assert posture.getPostureFamily() == "Standing"
     assert rig.first == {}  # no detector took any of it for a fall
     assert rig.motion.getFallManagerState()["state"] == "Monitoring"
 
@@ -45,8 +49,11 @@ def test_sitting_down_with_a_hand_brake_is_a_fall_only_for_the_prior_art(rig):
     assert "prior_art" in rig.first  # the CoM left the feet's polygon: Figs. 1-2's false alarm
     assert rig.motion.getFallManagerState()["state"] == "Monitoring"
     # the other sitting posture, then on the back; still no fall for the acting detector
+    posture = rig.s.service("ALRobotPosture")
+    assert posture.getPosture() == "Sit"
     rig.motion.goToPosture("SitRelax", 0.8)
     _settled(rig, "Sit")
+    assert posture.getPosture() == "SitRelax"
     rig.motion.goToPosture("LyingBack", 0.8)
     _settled(rig, "Back")
     assert rig.pose.getPostureFamily() == "LyingBack"

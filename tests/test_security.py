@@ -95,7 +95,7 @@ def head_still(s):
 def test_operator_drives_the_robot_through_almotion(secure):
     cfg, users, _ = secure
     with session(cfg, "operator", users["operator"]) as s:
-        assert sorted(s.services()) == sorted(SERVICES)
+        assert sorted(s.services()) == sorted(SERVICES + ["ALRobotPosture"])  # ALMotion answers for it
         motion = s.service("ALMotion")
         motion.setStiffnesses("Head", 0.9)
         hard = "Device/SubDeviceList/HeadYaw/Hardness/Actuator/Value"
@@ -143,7 +143,7 @@ def test_unauthenticated_clients_read_through_the_gateway_but_cannot_write(secur
     z = ZenohSettings(mode="client", connect=[f"tcp/127.0.0.1:{port}"]).open()
     with Session(z, timeout=2) as anon, session(cfg, "operator", users["operator"]) as op:
         mem = anon.service("ALMemory")
-        assert sorted(anon.services()) == sorted(SERVICES)
+        assert sorted(anon.services()) == sorted(SERVICES + ["ALRobotPosture"])
         start = head_still(anon)  # reads work
         assert isinstance(start, float) and anon.service("ALMotion").robotIsWakeUp() in (True, False)
         with pytest.raises(AccessDenied, match="ALMemory.insertData: the read-only gateway only forwards reads"):

@@ -22,12 +22,13 @@ from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
-from ..runtime.rpc import rpc
+from ..runtime.rpc import RpcServer, rpc, rpc_methods
 from ..runtime.shell import Context, Service
 from .config import MotionConfig
 from .fall import stiffness_commands
 from .pipeline import FallPipeline
 from .posture_graph import default_graph, keyframe_trajectory
+from .posture_service import ALRobotPosture
 from .walking import Walking
 
 log = logging.getLogger("zenoqi.motion")
@@ -88,10 +89,18 @@ class ALMotion(Walking, Service):
         super().start(ctx)
         self.cond = threading.Condition(ctx.lock)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
+        # NAOqi's ALRobotPosture surface, answered here where the planner and the motion are
+        self.posture = ALRobotPosture(self)
+        self._posture_rpc = RpcServer(ctx.z, ctx.keys.rpc(ALRobotPosture.name), ALRobotPosture.name,
+                                      rpc_methods(self.posture), ctx.lock, workers=2,
+                                      max_bytes=self.config.max_payload_bytes)
+        self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.alive(ALRobotPosture.name)))
         ctx.memory_insert({"ALMotion/FallManager/Enabled": self.fall.enabled,
                            "ALMotion/FallManager/State": self.fall.state, "ALMotion/SafeState": ""})
 
     def stop(self) -> None:
+        if getattr(self, "_posture_rpc", None) is not None:
+            self._posture_rpc.close()
         for d in self._decl:
             try:
                 d.undeclare()
