@@ -63,7 +63,9 @@ def test_services_on_two_hosts_a_client_on_a_third_and_a_router_restart(tmp_path
         for host in "ab":
             wait_file(tmp_path / f"up_{host}.log", "up: ", timeout=90)
         zq = Remote(hosts, stack)
-        assert sorted(zq.until(lambda v: len(v) == 4, "services")) == ["ALMemory", "ALMotion", "ALRobotPose", "DCM"]
+        # the four processes, and ALRobotPosture answered by the ALMotion one
+        assert sorted(zq.until(lambda v: len(v) == 5, "services")) == ["ALMemory", "ALMotion", "ALRobotPose",
+                                                                        "ALRobotPosture", "DCM"]
         # a client on host c calls ALMotion on host b, which commands the DCM on host a
         zq("call", "ALMotion", "wakeUp")
         assert zq("call", "ALMotion", "robotIsWakeUp") is True
@@ -81,7 +83,7 @@ def test_services_on_two_hosts_a_client_on_a_third_and_a_router_restart(tmp_path
         rlog2 = tmp_path / "router2.log"
         hosts.popen("r", [*cli, "router"], rlog2)
         wait_file(rlog2, "router up")
-        assert len(zq.until(lambda v: len(v) == 4, "services")) == 4
+        assert len(zq.until(lambda v: len(v) == 5, "services")) == 5
         count = "DCM/CycleStats/Count"
         after = zq.until(lambda v: v.get(count, 0) > before, "memory", "get", count)[count]
         later = zq.until(lambda v: v.get(count, 0) > after, "memory", "get", count)[count]

@@ -103,6 +103,7 @@ def test_lost_sensor_frames_put_almotion_in_its_safe_state_and_back(four):
     with pytest.raises(MotionRefused, match="safe state: no sensor frame from the DCM"):
         motion.setAngles("HeadYaw", 0.3, 0.2)
     until(lambda: mem.getData("ALMotion/SafeState") == "", 5, "frames back")
-    assert lost and lost[0]["gap_ms"] > 100 and back == [True]
+    until(lambda: lost and back, 5, "both events delivered")  # events come asynchronously
+    assert lost[0]["gap_ms"] > 100 and back == [True]
     motion.setAngles("HeadYaw", 0.3, 0.2)  # moves again
     until(lambda: abs(motion.getAngles("HeadYaw", True)[0] - 0.3) < 0.05, 10, "HeadYaw moved")
