@@ -98,9 +98,12 @@ class SimClock(Clock):
             while True:
                 if self._stopped:
                     raise ClockStopped()
-                self._ack_seen()
+                # the tick that reaches the deadline is acknowledged at the next sleep, once
+                # the step has run on it and sent its commands: acknowledging it before would
+                # let the DCM step on without them (a load-dependent one-tick delay)
                 if self._time is not None and self._time + self.EPS >= t:
                     return
+                self._ack_seen()
                 if not self._cond.wait(self._timeout):
                     raise TimeoutError(f"no tick reached t={t:.3f} s (last {self._time})")
 
