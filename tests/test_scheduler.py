@@ -108,3 +108,27 @@ def test_sim_clock_steps_every_other_tick_and_acks_all():
     th.join(2)
     assert ran == [0.0, 0.02, 0.04]
     assert acks[:4] == [0, 1, 2, 3]
+
+
+def test_sim_clock_acks_a_tick_only_after_the_step_that_ran_on_it():
+    """Otherwise the DCM steps on before the step's commands reach it."""
+    import threading
+    acks: list[int] = []
+    clock = SimClock(acks.append, timeout=1.0)
+    sched = Scheduler(0.02, clock)
+    acked_when_run = []
+
+    def step(k, t):
+        acked_when_run.append(round(t / 0.01) in acks)  # was this step's own tick acked already?
+
+    th = threading.Thread(target=sched.run, args=(step,), kwargs={"max_cycles": 3})
+    th.start()
+    for n in range(6):
+        clock.on_tick(n, n * 0.01)
+        for _ in range(200):
+            if acks and acks[-1] >= n or (n == 4 and len(acked_when_run) == 3):
+                break
+            threading.Event().wait(0.005)
+    th.join(2)
+    assert acked_when_run == [False, False, False]
+    assert acks[:4] == [0, 1, 2, 3]  # and each was acked once its step was done
