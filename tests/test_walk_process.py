@@ -48,6 +48,15 @@ def rig(tmp_path_factory):
         r.close()
 
 
+@pytest.fixture(autouse=True)
+def upright(rig):
+    """Each walk starts where the last ended, unless that one left the robot down: then it is
+    put back standing, so that one failure does not fail the tests after it."""
+    if rig.motion.getFallManagerState()["state"] != "Monitoring" or rig.pose_truth[0][2] < 0.25:
+        rig.standing()
+    yield
+
+
 def no_alarm(rig):
     assert [e for e in rig.events if e[0] == "ALMotion/RobotIsFalling"] == [], rig.events
     assert rig.motion.getFallManagerState()["state"] == "Monitoring"
