@@ -88,47 +88,41 @@ def test_ring_buffer_keeps_last():
     assert sorted(rb.values().tolist()) == [2, 3, 4]
 
 
-def test_sim_clock_steps_every_other_tick_and_acks_all():
-    acks = []
+def _lockstep(step, cycles=3, ticks=6):
+    """A 20 ms scheduler on the sim clock, fed 10 ms ticks the way the DCM sends them (tick
+    n + 1 only once tick n is acked, or once the scheduler has run its cycles); the acks."""
+    import threading
+    acks: list[int] = []
     clock = SimClock(acks.append, timeout=1.0)
     sched = Scheduler(0.02, clock)
     ran = []
-    import threading
 
-    th = threading.Thread(target=sched.run, args=(lambda k, t: ran.append(round(t, 3)),),
-                          kwargs={"max_cycles": 3})
+    def counted(k, t):
+        ran.append(t)
+        step(k, t, acks)
+
+    th = threading.Thread(target=sched.run, args=(counted,), kwargs={"max_cycles": cycles})
     th.start()
-    for n in range(6):
+    for n in range(ticks):
         clock.on_tick(n, n * 0.01)
-        # the DCM waits for the ack of tick n before sending n + 1
         for _ in range(200):
-            if acks and acks[-1] >= n or (n == 4 and len(ran) == 3):
+            if acks and acks[-1] >= n or len(ran) == cycles:
                 break
             threading.Event().wait(0.005)
     th.join(2)
+    return acks
+
+
+def test_sim_clock_steps_every_other_tick_and_acks_all():
+    ran = []
+    acks = _lockstep(lambda k, t, acks: ran.append(round(t, 3)))
     assert ran == [0.0, 0.02, 0.04]
     assert acks[:4] == [0, 1, 2, 3]
 
 
 def test_sim_clock_acks_a_tick_only_after_the_step_that_ran_on_it():
     """Otherwise the DCM steps on before the step's commands reach it."""
-    import threading
-    acks: list[int] = []
-    clock = SimClock(acks.append, timeout=1.0)
-    sched = Scheduler(0.02, clock)
     acked_when_run = []
-
-    def step(k, t):
-        acked_when_run.append(round(t / 0.01) in acks)  # was this step's own tick acked already?
-
-    th = threading.Thread(target=sched.run, args=(step,), kwargs={"max_cycles": 3})
-    th.start()
-    for n in range(6):
-        clock.on_tick(n, n * 0.01)
-        for _ in range(200):
-            if acks and acks[-1] >= n or (n == 4 and len(acked_when_run) == 3):
-                break
-            threading.Event().wait(0.005)
-    th.join(2)
-    assert acked_when_run == [False, False, False]
+    acks = _lockstep(lambda k, t, acks: acked_when_run.append(round(t / 0.01) in acks))
+    assert acked_when_run == [False, False, False]  # no step's own tick was acked before it ran
     assert acks[:4] == [0, 1, 2, 3]  # and each was acked once its step was done
