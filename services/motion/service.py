@@ -83,6 +83,7 @@ class ALMotion(Walking, Service):
         self._frame_wall = 0.0
         #: why the robot is in the safe state (no sensor frames), or None
         self.blind: str | None = None
+        self._posture_rpc: RpcServer | None = None  # ALRobotPosture's surface, from start()
 
     # -- shell hooks ---------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -99,7 +100,7 @@ class ALMotion(Walking, Service):
                            "ALMotion/FallManager/State": self.fall.state, "ALMotion/SafeState": ""})
 
     def stop(self) -> None:
-        if getattr(self, "_posture_rpc", None) is not None:
+        if self._posture_rpc is not None:
             self._posture_rpc.close()
         for d in self._decl:
             try:
