@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 from PIL import Image
 
-from services.motion.geometry import convex_hull
+from .description.geometry import convex_hull
 
 from .sim import NaoSim
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from .postures import postures
+from .description.postures import postures
 from .sim import NaoSim
 
 

@@ -14,14 +14,13 @@ import numpy as np
 
 from shared_memory import keys as K
 
-from . import model as nao_model
-from . import motors
-from .postures import Posture, get as get_posture
+from .description import motors
+from .description import table as nao_table
+from .description.mjcf import MJCF
+from .description.postures import Posture, get as get_posture
+from .description.table import HAND_SPEED, HANDS  # the hands are kinematic: no finger physics
 
 G = 9.81
-HANDS = ("LHand", "RHand")
-#: hand open/close speed [fraction per second] (the hands are kinematic: no finger physics)
-HAND_SPEED = 2.0
 
 
 @dataclass
@@ -60,7 +59,7 @@ class NaoSim:
     """One simulated NAO on a floor."""
 
     def __init__(self, seed: int = 0, encoder_noise: float = 0.0, fsr_noise: float = 0.0,
-                 model_path: str | Path = nao_model.MJCF) -> None:
+                 model_path: str | Path = MJCF) -> None:
         if encoder_noise < 0 or fsr_noise < 0:
             raise ValueError("noise levels must be >= 0")
         self.m = mujoco.MjModel.from_xml_path(str(model_path))
@@ -93,7 +92,7 @@ class NaoSim:
         self.torso = m.body("Torso").id
         self.sole_geom = {"LFoot": m.geom("LSole").id, "RFoot": m.geom("RSole").id}
         self.foot_body = {"LFoot": m.body("LAnkleRoll").id, "RFoot": m.body("RAnkleRoll").id}
-        self.fsr_local = nao_model.fsr_positions()
+        self.fsr_local = nao_table.fsr_positions()
         self.floor = m.geom("floor").id
         self._push_force = np.zeros(3)
         self._push_until = -1.0
@@ -346,7 +345,7 @@ class NaoSim:
                 out[K.fsr(foot, p)] = float(v)
             total = float(ld.sum())
             out[K.fsr_total(foot)] = total
-            cop = nao_model.center_of_pressure(ld, self.fsr_local[foot])
+            cop = nao_table.center_of_pressure(ld, self.fsr_local[foot])
             out[K.fsr_cop(foot, "X")] = float(cop[0])
             out[K.fsr_cop(foot, "Y")] = float(cop[1])
         roll, pitch, yaw = rpy_from_quat(d.sensor("torso_quat").data)

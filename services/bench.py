@@ -119,8 +119,8 @@ def bench_latency(pushes: int = 10) -> None:
     the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both)."""
     import threading
 
-    from services.motion.config import FallManagerConfig
-    from services.motion.pipeline import FallPipeline
+    from services.motion.fall_manager.config import FallManagerConfig
+    from services.motion.fall_manager.pipeline import FallPipeline
     from shared_memory.client import Session
 
     from .runtime.config import StackConfig, load_model
@@ -437,9 +437,9 @@ def _fall_run(direction: float, impulse: float, seed: int, pipe, record: list | 
 
 def bench_fall() -> None:
     """Fall-manager cycle cost, and the three detectors side by side on the same pushes."""
-    from services.motion.config import FallManagerConfig
-    from services.motion.geometry import sector
-    from services.motion.pipeline import FallPipeline
+    from services.motion.fall_manager.config import FallManagerConfig
+    from services.motion.fall_manager.sectors import sector
+    from services.motion.fall_manager.pipeline import FallPipeline
     frames: list[dict] = []
     rows = []
     directions = [0, 45, 90, 135, 180, -135, -90, -45]
@@ -483,8 +483,8 @@ def bench_walk() -> None:
     import threading
 
     from robot_sim.sim import rpy_from_quat
-    from services.motion.config import FallManagerConfig
-    from services.motion.pipeline import FallPipeline
+    from services.motion.fall_manager.config import FallManagerConfig
+    from services.motion.fall_manager.pipeline import FallPipeline
     from shared_memory.client import Session
 
     from .runtime.config import StackConfig, load_model
@@ -505,7 +505,7 @@ def bench_walk() -> None:
     subs = [s.subscribe("nao/sim/truth", on_truth),
             s.subscribe("nao/DCM/sensors", lambda _k, f: frames.append(f)),
             s.subscribe("nao/ALMemory/event/ALMotion/RobotIsFalling", lambda _k, v: alarms.append(v))]
-    from services.motion.walk import MoveConfig
+    from services.motion.walk.engine import MoveConfig
     motion, cfg = s.service("ALMotion"), FallManagerConfig()
     period = MoveConfig().period()  # steps counted at the forward period: a rough count sideways
     cases = [("moveTo 1 m forward", (1.0, 0.0, 0.0)), ("moveTo 0.5 m left", (0.0, 0.5, 0.0)),
@@ -578,7 +578,7 @@ def bench_pose(per_posture: int = 40) -> None:
     let settle; samples where the robot ended elsewhere (torso attitude over 0.35 rad from the
     unperturbed settle: it fell or rolled) are counted apart, not labelled.
     """
-    from robot_sim.postures import Posture, get
+    from robot_sim.description.postures import Posture, get
     from robot_sim.sim import NaoSim
     from services.robotpose.references import CLASSES
     from services.robotpose.service import ALRobotPose, RobotPoseConfig

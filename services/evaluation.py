@@ -246,7 +246,7 @@ class Rig:
 def sector_of(deg: float | None) -> str | None:
     if deg is None:
         return None
-    from .motion.geometry import sector
+    from .motion.fall_manager.sectors import sector
     return sector(deg)
 
 
@@ -351,7 +351,7 @@ def report(suite: list[Run], out: Path) -> None:
 
 def margins(trace: list[tuple], t0: float) -> dict[str, tuple[list[float], list[float]]]:
     """Per polygon, the CoM projection's distance inside it [cm] (negative: outside) over time [s]."""
-    from .motion.geometry import signed_distance
+    from robot_sim.description.geometry import signed_distance
     out: dict[str, tuple[list[float], list[float]]] = {"first polygon (feet in contact)": ([], []),
                                                        "virtual polygon": ([], [])}
     for t, first, virtual, com, _ in trace:

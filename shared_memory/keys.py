@@ -144,3 +144,61 @@ BATTERY_STATUS = f"{DEV}/Battery/Status/Sensor/Value"
 ACTUATOR_KEYS: tuple[str, ...] = tuple(
     k for j in MOTOR_JOINTS for k in (joint_position_actuator(j), joint_hardness_actuator(j))
 )
+
+
+# -- DCM commands ---------------------------------------------------------------------------
+#: the DCM's update types for ``set`` (NAOqi's names)
+MERGE, CLEAR_ALL, CLEAR_AFTER, CLEAR_BEFORE = "Merge", "ClearAll", "ClearAfter", "ClearBefore"
+
+
+def device_name(key: str) -> str:
+    """The actuator's name as ``DCM.set`` takes it: the ALMemory key without ``Device/SubDeviceList/``."""
+    return key[len(DEV) + 1:] if key.startswith(DEV + "/") else key
+
+
+def dcm_command(key: str, points: list, update: str = CLEAR_ALL) -> list:
+    """One ``DCM.set`` command: ``[actuator, update, [[value, time_ms], ...]]``."""
+    return [device_name(key), update, [[float(v), float(t)] for v, t in points]]
+
+
+def position_command(joint: str, points: list, update: str = CLEAR_ALL) -> list:
+    return dcm_command(joint_position_actuator(joint), points, update)
+
+
+def hardness_command(joint: str, points: list, update: str = CLEAR_ALL) -> list:
+    return dcm_command(joint_hardness_actuator(joint), points, update)
+
+
+# -- what ALMotion publishes in ALMemory ----------------------------------------------------
+FALL_MANAGER = "ALMotion/FallManager"
+FM_STATE = f"{FALL_MANAGER}/State"
+FM_ENABLED = f"{FALL_MANAGER}/Enabled"
+FM_CYCLE_MS = f"{FALL_MANAGER}/CycleMs"
+FM_FIRST_POLYGON = f"{FALL_MANAGER}/FirstPolygon"
+FM_VIRTUAL_POLYGON = f"{FALL_MANAGER}/VirtualPolygon"
+FM_COM_PROJECTION = f"{FALL_MANAGER}/CoMProjection"
+FM_NEAR_CONTACT = f"{FALL_MANAGER}/NearContact"
+FM_FOOT_TILT = f"{FALL_MANAGER}/FootTilt"
+FM_DIRECTION = f"{FALL_MANAGER}/Direction"
+FM_SECTOR = f"{FALL_MANAGER}/Sector"
+FM_DECISION_TIME = f"{FALL_MANAGER}/DecisionTime"
+
+
+def fm_detector(name: str) -> str:
+    """A detector's decision of the last cycle (``virtual``, ``prior_art``, ``tilt``)."""
+    return f"{FALL_MANAGER}/Detector/{name}"
+
+
+MOTION_SAFE_STATE = "ALMotion/SafeState"
+WALK_ACTIVE = "ALMotion/Walk/Active"
+WALK_ODOMETRY = "ALMotion/Walk/Odometry"
+WALK_SENSOR_ODOMETRY = "ALMotion/Walk/SensorOdometry"
+MOTION_TASKS = "ALMotion/Tasks"
+
+# ALMotion's events (NAOqi's names where NAOqi has them)
+EV_ROBOT_IS_FALLING = "ALMotion/RobotIsFalling"
+EV_ROBOT_HAS_FALLEN = "robotHasFallen"
+EV_ROBOT_IS_WAKE_UP = "robotIsWakeUp"
+EV_MOVE_FAILED = "ALMotion/MoveFailed"
+EV_SENSOR_FRAMES_LOST = "ALMotion/SensorFramesLost"
+EV_SENSOR_FRAMES_RESUMED = "ALMotion/SensorFramesResumed"

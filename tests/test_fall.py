@@ -3,12 +3,12 @@ import numpy as np
 import pytest
 
 from robot_sim.sim import NaoSim
-from services.motion.config import FallManagerConfig
-from services.motion.fall import (LEG_JOINTS, FallManager, FootContact, Observation, PriorArtDetector,
+from services.motion.fall_manager.config import FallManagerConfig
+from services.motion.fall_manager.detectors import (LEG_JOINTS, FallManager, FootContact, Observation, PriorArtDetector,
                                   TiltDetector, UPPER_JOINTS, VirtualPolygonDetector)
-from services.motion.kinematics import Kinematics, relative
-from services.motion.pipeline import FallPipeline
-from services.motion.support import Support
+from services.motion.fall_manager.kinematics import Kinematics, relative
+from services.motion.fall_manager.pipeline import FallPipeline
+from services.motion.fall_manager.support import Support
 from shared_memory import keys as K
 
 SQ = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]], float)

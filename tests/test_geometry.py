@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from services.motion.geometry import (DEFAULT_SECTORS, clockwise_angle, closest_point, contains, convex_hull,
-                                      exit_direction, locate, sector, signed_distance, validate_sectors)
+from robot_sim.description.geometry import (clockwise_angle, closest_point, contains, convex_hull, exit_direction,
+                                            locate, signed_distance)
 
 SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
 
@@ -40,23 +40,6 @@ def test_exit_direction_is_the_edge_crossed():
     assert exit_direction(SQUARE, [0.5, -0.5]) == pytest.approx(90.0)
     assert exit_direction(SQUARE, [0.5, 1.5]) == pytest.approx(-90.0)
     assert exit_direction(SQUARE, [-0.5, 0.5]) == pytest.approx(180.0)
-
-
-@pytest.mark.parametrize("angle,name", [
-    (0, "Forward"), (-60, "Forward"), (59.999, "Forward"), (60, "Right"), (119.9, "Right"),
-    (120, "Back"), (180, "Back"), (-180, "Back"), (-120.001, "Back"), (-120, "Left"), (-60.001, "Left"),
-    (300, "Forward"), (-300, "Right"),
-])
-def test_every_sector_boundary(angle, name):
-    assert sector(angle) == name
-
-
-def test_sector_configs_are_validated():
-    validate_sectors(DEFAULT_SECTORS)
-    with pytest.raises(ValueError, match="in none"):
-        validate_sectors({"Forward": (-60, 60), "Right": (60, 120), "Back": (130, -120), "Left": (-120, -60)})
-    with pytest.raises(ValueError, match="each direction once"):
-        validate_sectors({"Forward": (-90, 90), "Right": (60, 120), "Back": (120, -120), "Left": (-120, -90)})
 
 
 def test_locate_is_distance_and_direction_in_one_pass():

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from services.motion.lipm import PreviewController, preview_gains
+from services.motion.walk.lipm import PreviewController, preview_gains
 
 
 def test_com_follows_a_zmp_step_and_anticipates_it():

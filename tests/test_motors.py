@@ -3,15 +3,15 @@ simulated servos held to it."""
 import numpy as np
 import pytest
 
-from robot_sim import model
-from robot_sim.motors import joint_motor, torque_bounds
+from robot_sim.description import table
+from robot_sim.description.motors import joint_motor, torque_bounds
 from robot_sim.sim import NaoSim
 
 
 def test_no_load_speeds_are_the_model_velocity_limits():
     # the motor/gearbox table was written from the V3.x pages; the V6 model's velocity limits
     # agreeing joint by joint is what says the V6 kept them
-    for j in model.joints():
+    for j in table.joints():
         assert joint_motor(j.name).no_load_speed == pytest.approx(j.velocity, rel=0.005), j.name
 
 
@@ -23,7 +23,7 @@ def test_stall_torques_are_aldebarans_joint_figures():
     assert joint_motor("LShoulderPitch").stall_torque == pytest.approx(2.27, rel=0.002)
     assert joint_motor("HeadPitch").stall_torque == pytest.approx(2.61, rel=0.003)
     # the model's effort (NAOqi's getLimits maxTorque) is below stall everywhere
-    for j in model.joints():
+    for j in table.joints():
         assert j.effort < joint_motor(j.name).stall_torque, j.name
 
 

@@ -3,9 +3,9 @@ each keyframed transition played open-loop on the simulated NAO."""
 import numpy as np
 import pytest
 
-from robot_sim.postures import both_sides
+from robot_sim.description.postures import both_sides
 from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.posture_graph import (Keyframe, PostureGraph, Transition, default_graph,
+from services.motion.postures.graph import (Keyframe, PostureGraph, Transition, default_graph,
                                            keyframe_trajectory, load, run_open_loop)
 
 G = default_graph()

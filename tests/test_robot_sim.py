@@ -4,21 +4,22 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from robot_sim import model, scenarios
-from robot_sim.postures import postures
+from robot_sim import scenarios
+from robot_sim.description import mjcf, table
+from robot_sim.description.postures import postures
 from robot_sim.sim import NaoSim, rpy_from_quat
 from shared_memory import keys as K
 
-SHARED = model.Path(__file__).resolve().parents[2] / "shared" / "data" / "nao_v6_model.yaml"
+SHARED = table.Path(__file__).resolve().parents[2] / "shared" / "data" / "nao_v6_model.yaml"
 
 
 def test_generated_mjcf_is_up_to_date():
-    assert model.MJCF.read_text() == model.generate_mjcf(), "run: python -m robot_sim.model"
+    assert mjcf.MJCF.read_text() == mjcf.generate_mjcf(), "run: python -m robot_sim.description.mjcf"
 
 
 @pytest.mark.skipif(not SHARED.exists(), reason="shared/ not beside the checkout")
 def test_table_copy_matches_shared():
-    assert model.TABLE.read_text() == SHARED.read_text()
+    assert table.TABLE.read_text() == SHARED.read_text()
 
 
 def test_mass_and_joints():
@@ -39,7 +40,7 @@ def test_standing_height():
 
 def test_mujoco_and_pinocchio_agree_on_frames_and_com():
     s = NaoSim()
-    pm = pin.buildModelFromMJCF(str(model.MJCF))
+    pm = pin.buildModelFromMJCF(str(mjcf.MJCF))
     pd = pm.createData()
     rng = np.random.default_rng(3)
     sites = [s.m.site(i).name for i in range(s.m.nsite)]

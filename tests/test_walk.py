@@ -4,9 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from robot_sim.postures import get
+from robot_sim.description.postures import get
 from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.walk import MoveConfig, WalkEngine, compose, next_footstep, relative_pose
+from services.motion.walk.engine import MoveConfig, WalkEngine, compose, next_footstep, relative_pose
 from shared_memory import keys as K
 
 

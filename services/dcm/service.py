@@ -15,6 +15,7 @@ from typing import Any, Literal
 import zenoh
 from pydantic import Field
 
+from robot_sim.description.table import joint_limits as description_limits
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import BadArgumentsError
@@ -49,10 +50,7 @@ class DCMConfig(ServiceConfig):
 
 
 def joint_limits() -> dict[str, tuple[float, float]]:
-    from robot_sim.model import joint_map
-    limits = {n: (j.lower, j.upper) for n, j in joint_map().items()}
-    limits["LHand"] = limits["RHand"] = (0.0, 1.0)
-    return limits
+    return {n: (lo, hi) for n, (lo, hi, _v, _t) in description_limits().items()}
 
 
 class DCM(Service):

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from services.motion.support import imu_vertical
+from services.motion.fall_manager.support import imu_vertical
 from shared_memory import keys as K
 
 JOINTS: tuple[str, ...] = tuple(j for j in K.BODY_JOINTS if j not in ("LHand", "RHand", "RHipYawPitch"))

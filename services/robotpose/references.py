@@ -1,7 +1,7 @@
 """Build the reference posture file from the simulated robot at rest in each posture.
 
 ``python -m services.robotpose.references`` rewrites ``configs/robot_pose_references.yaml``:
-for each posture of ``robot_sim/data/postures.yaml`` the robot is put down, left to settle,
+for each posture of ``robot_sim/description/data/postures.yaml`` the robot is put down, left to settle,
 checked to be at rest, and its joint angles, foot contacts and inertial angles recorded.
 """
 from __future__ import annotations
@@ -13,19 +13,21 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from robot_sim.description.postures import POSES
 from shared_memory import keys as K
 
 from ..runtime.config import config_dir
 from .classifier import JOINTS
 
-#: posture of the simulator -> (the patent's Fig. 9 class, NAOqi pose)
-CLASSES: dict[str, tuple[str, str]] = {
-    "StandInit": ("standing", "Stand"), "Stand": ("standing", "Stand"), "StandZero": ("standing", "Stand"),
-    "Crouch": ("crouching", "Crouch"), "Frog": ("frog", "Frog"), "Knee": ("kneeling", "Knee"),
-    "Sit": ("sitting arms in front", "Sit"), "SitRelax": ("sitting arms behind", "Sit"),
-    "LyingBack": ("lying on the back", "Back"), "LyingBelly": ("lying on the belly", "Belly"),
-    "LyingLeft": ("lying on the side", "Left"), "LyingRight": ("lying on the side", "Right"),
+#: the patent's Fig. 9 class of each posture of the simulator
+FIG9: dict[str, str] = {
+    "StandInit": "standing", "Stand": "standing", "StandZero": "standing", "Crouch": "crouching", "Frog": "frog",
+    "Knee": "kneeling", "Sit": "sitting arms in front", "SitRelax": "sitting arms behind",
+    "LyingBack": "lying on the back", "LyingBelly": "lying on the belly", "LyingLeft": "lying on the side",
+    "LyingRight": "lying on the side",
 }
+#: posture of the simulator -> (the patent's Fig. 9 class, NAOqi pose)
+CLASSES: dict[str, tuple[str, str]] = {name: (FIG9[name], pose) for name, pose in POSES.items()}
 #: NAOqi families of the poses
 FAMILIES: dict[str, str] = {"Stand": "Standing", "Crouch": "Crouching", "Frog": "Sitting", "Knee": "Kneeling",
                             "Sit": "Sitting", "Back": "LyingBack", "Belly": "LyingBelly", "Left": "LyingLeft",
@@ -49,7 +51,7 @@ def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], floa
            label: str | None = None) -> dict:
     """One reference entry, from the simulator at rest in posture ``name`` (optionally set off by
     ``offsets`` = (joint offsets, torso roll offset, torso pitch offset))."""
-    from robot_sim.postures import Posture, get
+    from robot_sim.description.postures import Posture, get
     from robot_sim.sim import NaoSim
     sim = NaoSim()
     p = get(name)
@@ -75,7 +77,7 @@ def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], floa
 
 def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VARIANTS) -> list[dict]:
     """Up to ``count`` perturbed settles of ``name`` that stayed in the posture (a few tries each)."""
-    from robot_sim.postures import get
+    from robot_sim.description.postures import get
     out = []
     joints = list(get(name).angles)
     for attempt in range(3 * count):

@@ -16,7 +16,7 @@ from pydantic import Field, model_validator
 
 from shared_memory import keys as K
 
-from ..motion.fall import FootContact
+from ..motion.fall_manager.detectors import FootContact
 from ..runtime.config import ConfigError, ServiceConfig, Strict
 from ..runtime.rpc import rpc
 from ..runtime.shell import Context, Service

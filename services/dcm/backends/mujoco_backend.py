@@ -23,7 +23,7 @@ class MujocoBackend(Backend):
 
     def configure(self, params: dict[str, Any]) -> None:
         self.params = parse_params("mujoco", MujocoParams, params)
-        from robot_sim.postures import get
+        from robot_sim.description.postures import get
         get(self.params.posture)  # fails now, with the list, on an unknown posture
         self.sim = None
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .geometry import convex_hull
+from robot_sim.description.geometry import convex_hull
 
 FEET = ("LFoot", "RFoot")
 

@@ -27,6 +27,8 @@ import numpy as np
 import pinocchio as pin
 from pydantic import BaseModel, ConfigDict, Field
 
+from robot_sim.description.table import load_table, sole_box
+
 from .compliance import static_torques
 from .legik import LegIK
 from .lipm import PreviewController, preview_gains
@@ -172,8 +174,7 @@ class WalkEngine:
         self.finished_at: float | None = None
 
     def _ankle_height(self) -> float:
-        from robot_sim import model as nao_model
-        centre, half = nao_model.sole_box(nao_model.load_table(), "L")
+        centre, half = sole_box(load_table(), "L")
         return float(-(centre[2] - half[2]))
 
     def _model_com(self) -> np.ndarray:

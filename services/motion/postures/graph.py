@@ -12,7 +12,7 @@ transitions (breadth-first over the groups), each preceded by an interpolation t
 posture, then an interpolation to the target. :func:`keyframe_trajectory` turns a transition
 into per-joint angle and time lists for ``angleInterpolation``.
 
-``python -m services.motion.posture_graph --film SitDown`` renders a transition in the
+``python -m services.motion.postures.graph --film SitDown`` renders a transition in the
 simulator (a filmstrip PNG), the way the keyframes were tuned.
 """
 from __future__ import annotations
@@ -27,7 +27,8 @@ from typing import Callable
 import numpy as np
 import yaml
 
-from robot_sim.postures import both_sides, postures
+from robot_sim.description.postures import both_sides, postures
+from robot_sim.description.table import joint_map
 
 PATH = Path(__file__).resolve().parent / "transitions.yaml"
 
@@ -175,8 +176,7 @@ def load(path: Path = PATH, limits: dict[str, tuple[float, float]] | None = None
 
 @lru_cache(maxsize=1)
 def default_graph() -> PostureGraph:
-    from robot_sim import model
-    return load(limits={n: (j.lower, j.upper) for n, j in model.joint_map().items()})
+    return load(limits={n: (j.lower, j.upper) for n, j in joint_map().items()})
 
 
 def run_open_loop(sim, transition: Transition, after: float = 1.0, dt: float = 0.01,

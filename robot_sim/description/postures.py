@@ -75,3 +75,16 @@ def get(name: str) -> Posture:
     if name not in ps:
         raise ValueError(f"unknown posture {name!r}; known: {', '.join(ps)}")
     return ps[name]
+
+
+#: the pose ALRobotPose calls each posture (NAOqi's robotPose names): several postures share one
+POSES: dict[str, str] = {
+    "StandInit": "Stand", "Stand": "Stand", "StandZero": "Stand", "Crouch": "Crouch", "Frog": "Frog",
+    "Knee": "Knee", "Sit": "Sit", "SitRelax": "Sit", "LyingBack": "Back", "LyingBelly": "Belly",
+    "LyingLeft": "Left", "LyingRight": "Right",
+}
+
+
+def of_pose(pose: str | None) -> tuple[str, ...]:
+    """The postures ALRobotPose calls ``pose``, in the table's order (none for Unknown)."""
+    return tuple(n for n, p in POSES.items() if p == pose)

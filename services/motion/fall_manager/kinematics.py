@@ -1,6 +1,6 @@
 """Forward geometric model of the NAO with Pinocchio, on measured joint angles.
 
-The model is read from the same MJCF the simulator runs (``robot_sim/nao_v6.xml``), so the
+The model is read from the same MJCF the simulator runs (``robot_sim/description/nao_v6.xml``), so the
 two agree by construction. The free-flyer root is kept at the identity: every position is in
 the **torso frame** (x forward, y left, z up along the trunk). The patent's transforms
 between effectors, ``4H1 = 0H4^-1 x 0H1``, come from :func:`relative`.
@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from robot_sim import model as nao_model
+from robot_sim.description.kinematic_model import pinocchio_model
+from robot_sim.description.table import load_table, sole_box
 from shared_memory import keys as K
 
 
@@ -37,7 +38,7 @@ class Extremity:
 
 
 def _sole_corners(foot: str) -> tuple[tuple[float, float, float], ...]:
-    centre, half = nao_model.sole_box(nao_model.load_table(), foot)
+    centre, half = sole_box(load_table(), foot)
     z = centre[2] - half[2]
     return tuple((centre[0] + sx * half[0], centre[1] + sy * half[1], z)
                  for sx in (1, -1) for sy in (1, -1))
@@ -74,9 +75,8 @@ def relative(H_a: np.ndarray, H_b: np.ndarray) -> np.ndarray:
 class Kinematics:
     """Pinocchio FK and CoM of the NAO, torso frame, from a dict of joint angles."""
 
-    def __init__(self, extremities: Mapping[str, Extremity] | None = None,
-                 mjcf: str | None = None) -> None:
-        self.model = pin.buildModelFromMJCF(str(mjcf or nao_model.MJCF))
+    def __init__(self, extremities: Mapping[str, Extremity] | None = None) -> None:
+        self.model = pinocchio_model()
         self.data = self.model.createData()
         self.q = pin.neutral(self.model)  # root at the identity: torso frame = world
         self.joint_q = {}

@@ -3,7 +3,7 @@
 # `interpolate`: groups of postures reached from each other by one whole-body joint
 # interpolation (timed by the slowest joint at the requested speed); every posture is in one.
 # `transitions`: keyframed moves from one posture to another, tuned on the simulated NAO
-# (`python -m services.motion.posture_graph --film NAME` renders one). Joints are given for
+# (`python -m services.motion.postures.graph --film NAME` renders one). Joints are given for
 # the left side (and the head); the right side mirrors them. A keyframe holds the joints it
 # does not name; `posture: X` sends every joint to posture X. `t` is the keyframe's duration
 # [s]: these moves are run at the speed they were tuned at, whatever the requested speed.

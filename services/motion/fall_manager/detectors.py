@@ -21,9 +21,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robot_sim.description.geometry import clockwise_angle, locate
 from shared_memory import keys as K
 
-from .geometry import DEFAULT_SECTORS, clockwise_angle, locate, sector
+from .. import commands as dcm
+from .sectors import DEFAULT_SECTORS, sector
 from .support import Support
 
 #: leg joints whose stiffness is cut at once (the pelvis, HipYawPitch, is not a leg joint here)
@@ -168,21 +170,6 @@ class TiltDetector(Detector):
         return Decision(tilt > self.threshold, clockwise_angle(lean), tilt - self.threshold)
 
 
-def stiffness_commands(joints: Sequence[str], value: float, t_ms: float) -> list[list]:
-    """DCM ``set`` commands: these joints' hardness to ``value`` at ``t_ms``, pending ones dropped."""
-    return [[K.joint_hardness_actuator(j)[len(K.DEV) + 1:], "ClearAll", [[value, t_ms]]] for j in joints]
-
-
-def position_commands(targets: Mapping[str, float], t0_ms: float, t1_ms: float,
-                      current: Mapping[str, float]) -> list[list]:
-    """Move each joint from its current angle at ``t0_ms`` to its target at ``t1_ms``."""
-    out = []
-    for j, v in targets.items():
-        key = K.joint_position_actuator(j)[len(K.DEV) + 1:]
-        out.append([key, "ClearAll", [[float(current.get(j, v)), t0_ms], [float(v), t1_ms]]])
-    return out
-
-
 @dataclass
 class FallEvent:
     """What the fall manager wants said this cycle."""
@@ -240,18 +227,18 @@ class FallManager:
                 self.state, self._phase = "Falling", 1
                 self.fall_time_ms, self.fall_direction = now, d.direction
                 self.fall_sector = sector(d.direction if d.direction is not None else 0.0, self.sectors)
-                out.commands += stiffness_commands(LEG_JOINTS, 0.0, now)
+                out.commands += dcm.stiffness(LEG_JOINTS, 0.0, now)
                 targets = self.reflexes[self.fall_sector]
-                out.commands += stiffness_commands(list(targets), 1.0, now)
-                out.commands += position_commands(targets, now, now + self.move_ms, current)
-                out.events["ALMotion/RobotIsFalling"] = {"direction": d.direction, "sector": self.fall_sector,
+                out.commands += dcm.stiffness(list(targets), 1.0, now)
+                out.commands += dcm.ramp(targets, now, now + self.move_ms, current)
+                out.events[K.EV_ROBOT_IS_FALLING] = {"direction": d.direction, "sector": self.fall_sector,
                                                          "detector": self.acting, "time": now / 1000.0}
         elif self.state == "Falling":
             t = now - self.fall_time_ms
             if self._phase == 1 and t >= self.move_ms:
                 self._phase = 2
-                out.commands += stiffness_commands(UPPER_JOINTS + PELVIS, 0.0, now)
+                out.commands += dcm.stiffness(UPPER_JOINTS + PELVIS, 0.0, now)
             if self._phase == 2 and t >= self.move_ms + self.settle_ms:
                 self.state = "Fallen"
-                out.events["robotHasFallen"] = {"sector": self.fall_sector, "time": now / 1000.0}
+                out.events[K.EV_ROBOT_HAS_FALLEN] = {"sector": self.fall_sector, "time": now / 1000.0}
         return out

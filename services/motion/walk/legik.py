@@ -17,7 +17,8 @@ from collections.abc import Mapping
 import numpy as np
 import pinocchio as pin
 
-from robot_sim import model as nao_model
+from robot_sim.description.kinematic_model import pinocchio_model
+from robot_sim.description.table import joint_map
 
 LEG_UNKNOWNS: tuple[str, ...] = (
     "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
@@ -29,7 +30,7 @@ class LegIK:
     def __init__(self, damping: float = 1e-3, tolerance: float = 1e-5, max_iter: int = 20) -> None:
         if damping <= 0 or tolerance <= 0 or max_iter < 1:
             raise ValueError("LegIK needs damping > 0, tolerance > 0 and max_iter >= 1")
-        self.model = pin.buildModelFromMJCF(str(nao_model.MJCF))
+        self.model = pinocchio_model()
         self.data = self.model.createData()
         self.q = pin.neutral(self.model)
         self.damping, self.tolerance, self.max_iter = damping, tolerance, max_iter
@@ -37,7 +38,7 @@ class LegIK:
         self.iq = {n: self.model.joints[j].idx_q for n, j in jid.items()}
         self.iv = {n: self.model.joints[j].idx_v for n, j in jid.items()}
         self.frames = {f: self.model.getFrameId(f"{f[0]}AnkleRoll", pin.FrameType.BODY) for f in ("LFoot", "RFoot")}
-        table = nao_model.joint_map()
+        table = joint_map()
         self.lo = np.array([table["LHipYawPitch" if n == "RHipYawPitch" else n].lower for n in LEG_UNKNOWNS])
         self.hi = np.array([table["LHipYawPitch" if n == "RHipYawPitch" else n].upper for n in LEG_UNKNOWNS])
         # columns of the unknowns in the model's velocity vector; the shared hip adds both sides'

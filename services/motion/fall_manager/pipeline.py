@@ -13,7 +13,7 @@ import numpy as np
 from shared_memory import keys as K
 
 from .config import FallManagerConfig
-from .fall import (DEFAULT_REFLEXES, FallEvent, FallManager, FootContact, Observation, PriorArtDetector,
+from .detectors import (DEFAULT_REFLEXES, FallEvent, FallManager, FootContact, Observation, PriorArtDetector,
                    TiltDetector, VirtualPolygonDetector)
 from .kinematics import Kinematics
 from .support import FEET, Support, analyse, imu_vertical, projection_axis

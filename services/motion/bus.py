@@ -1,0 +1,94 @@
+"""What ALMotion's parts may do to the world, and read of it: the one interface between the
+parts (joints, postures, walk) and the shell that owns the I/O.
+
+The shell builds one :class:`MotionBus` and hands it to every part; a part never touches the
+Zenoh session, the lock or another part's attributes.
+"""
+from __future__ import annotations
+
+import threading
+from typing import Any, Callable
+
+from shared_memory import keys as K
+from shared_memory.errors import MotionRefused
+
+from .snapshot import Snapshot
+from .tasks import DONE, Task, TaskArbiter
+
+
+class MotionBus:
+    def __init__(self, send: Callable[[list], None], insert: Callable[[dict], None],
+                 event: Callable[[str, Any], None], cond: threading.Condition, timeout_s: float,
+                 period_ms: float) -> None:
+        self.send_raw, self.insert, self.event = send, insert, event
+        self.cond = cond
+        self.timeout_s = timeout_s
+        self.period_ms = period_ms
+        self.snapshot = Snapshot()
+        self.tasks = TaskArbiter()
+        #: set by the shell: why the robot is in the safe state (None when not), and the
+        #: fall manager's state
+        self.blind: Callable[[], str | None] = lambda: None
+        self.fall_state: Callable[[], str] = lambda: "Monitoring"
+
+    # -- what may move now ------------------------------------------------------------------
+    def refuse_if_blind(self, what: str) -> None:
+        if (why := self.blind()) is not None:
+            raise MotionRefused(f"ALMotion.{what}: refused in the safe state: {why}")
+
+    def refuse_if_reflex(self, what: str) -> None:
+        if self.fall_state() == "Falling":
+            raise MotionRefused(f"ALMotion.{what}: the fall manager's reflex is running")
+
+    def check_can_move(self, what: str, joints: list[str] | None = None) -> None:
+        """A motion needs frames, a fall manager watching (not falling, not fallen) and stiff joints."""
+        self.refuse_if_blind(what)
+        state = self.fall_state()
+        if state != "Monitoring":
+            raise MotionRefused(f"ALMotion.{what}: motion refused, the fall manager is in state {state}; "
+                                "put the robot back on its feet first")
+        limp = self.snapshot.limp(joints or [])
+        if limp:
+            raise MotionRefused(f"ALMotion.{what}: joints {', '.join(limp[:6])}{'...' if len(limp) > 6 else ''} are limp "
+                                "(stiffness 0): call wakeUp or setStiffnesses first")
+
+    # -- commands and tasks -------------------------------------------------------------------
+    def send(self, cmds: list) -> None:
+        if cmds:
+            self.send_raw(cmds)
+
+    def publish_tasks(self) -> None:
+        self.insert({K.MOTION_TASKS: self.tasks.rows()})
+
+    def start(self, name: str, wanted, end_ms: float | None = None, exclusive: bool = False) -> Task:
+        """A new task (see :class:`TaskArbiter`); the joints of tasks it replaced not taken over
+        by it are held where they are, so no half-ended motion plays on."""
+        task, replaced = self.tasks.start(name, wanted, self.snapshot.time_ms, end_ms, exclusive)
+        left = {j for t in replaced for j, kind in t.resources if kind == "Position"} - set(task.joints)
+        if left:
+            self.hold(sorted(left))
+        self.publish_tasks()
+        return task
+
+    def end(self, task: Task, reason: str = DONE) -> None:
+        self.tasks.end(task, reason)
+        self.publish_tasks()
+        self.cond.notify_all()
+
+    def hold(self, joints: list[str]) -> None:
+        """These joints stay where the frame sees them (pending commands dropped)."""
+        a = self.snapshot.angles(sensors=True)
+        self.send([K.position_command(j, [[a[j], self.snapshot.time_ms]]) for j in joints if j != "RHipYawPitch"])
+
+    def wait(self, task: Task, until_ms: float, what: str) -> None:
+        """Block until DCM time reaches ``until_ms`` with ``task`` not ended by another, else
+        raise :class:`MotionRefused` with the reason it was ended or the time-out."""
+        timeout = self.timeout_s
+        ok = self.cond.wait_for(lambda: self.snapshot.time_ms >= until_ms or task.ended not in (None, DONE), timeout)
+        if task.ended not in (None, DONE):
+            raise MotionRefused(f"ALMotion.{what}: {task.ended}")
+        if not ok:
+            raise MotionRefused(f"ALMotion.{what}: DCM time did not reach the end of the motion within {timeout:.0f} s")
+
+    def wait_for(self, predicate: Callable[[], bool], timeout_s: float | None = None) -> bool:
+        return self.cond.wait_for(predicate, self.timeout_s if timeout_s is None else timeout_s)

@@ -1,0 +1,85 @@
+"""The fall manager's configuration (``fall_manager:`` in ``configs/motion.yaml``)."""
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, field_validator, model_validator
+
+from shared_memory.keys import BODY_JOINTS
+
+from ...runtime.config import Strict
+from .kinematics import default_extremities
+from .sectors import DEFAULT_SECTORS, validate_sectors
+
+_ALL_TESTED = ["LFoot", "RFoot", "LHand", "RHand", "LFingers", "RFingers", "LElbow", "RElbow",
+               "LKnee", "RKnee", "Buttocks"]
+
+
+class FallManagerConfig(Strict):
+    enabled: bool = True
+    #: which detector acts; the others run in shadow mode and publish their decisions
+    acting: Literal["virtual", "prior_art", "tilt"] = "virtual"
+    #: near-contact height [m]: an extremity lower than this joins the virtual polygon
+    h0: float = Field(default=0.045, gt=0, le=0.3)
+    contact_on_kg: float = Field(default=0.3, ge=0)
+    contact_off_kg: float = Field(default=0.15, ge=0)
+    #: with no foot in contact, the feet that lost contact this recently still make the support
+    #: [ms]: a robot knocked off its feet unloads both of them for a few cycles while it tips
+    contact_memory_ms: float = Field(default=150.0, ge=0, le=1000)
+    #: claim 7: use the inertial vertical when it and the sole normal differ by more than this [rad]
+    imu_correction: bool = True
+    tilt_tolerance: float = Field(default=0.05, ge=0, le=1.0)
+    #: CoM this far outside the polygon [m] counts as falling
+    margin_m: float = Field(default=0.0, ge=-0.05, le=0.2)
+    confirm_cycles: int = Field(default=1, ge=1, le=50)
+    #: baseline: inertial tilt threshold [rad]
+    tilt_threshold: float = Field(default=0.6, gt=0, lt=1.5)
+    #: the posture pre-filter: poses (ALRobotPose) in which detection runs
+    detection_poses: list[str] = Field(default_factory=lambda: ["Stand", "Crouch"])
+    #: with no pose from ALRobotPose for this long, detect anyway (fail towards protection)
+    pose_timeout_s: float = Field(default=1.0, gt=0)
+    #: extremities tested for near contact, per pose ("default" for the others)
+    extremities: dict[str, list[str]] = Field(default_factory=lambda: {"default": list(_ALL_TESTED)})
+    sectors: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_SECTORS))
+    #: protective postures per sector (joint -> rad); missing sectors use the built-in ones
+    reflexes: dict[str, dict[str, float]] = Field(default_factory=dict)
+    #: a fallen robot seen upright (raw pose in detection_poses) this long re-arms [ms]
+    rearm_ms: float = Field(default=1000.0, ge=0, le=60000)
+    move_ms: float = Field(default=300.0, gt=0, le=5000)
+    settle_ms: float = Field(default=200.0, ge=0, le=5000)
+
+    @field_validator("sectors")
+    @classmethod
+    def _sectors(cls, v):
+        validate_sectors(v)
+        return v
+
+    @field_validator("extremities")
+    @classmethod
+    def _extremities(cls, v):
+        known = default_extremities()
+        if "default" not in v:
+            raise ValueError("extremities needs a 'default' entry")
+        for pose, names in v.items():
+            for n in names:
+                if n not in known:
+                    raise ValueError(f"extremities.{pose}: unknown extremity {n!r}; known: {', '.join(sorted(known))}")
+        return v
+
+    @field_validator("reflexes")
+    @classmethod
+    def _reflexes(cls, v):
+        for sec, targets in v.items():
+            for j in targets:
+                if j not in BODY_JOINTS:
+                    raise ValueError(f"reflexes.{sec}: unknown joint {j!r}")
+        return v
+
+    @model_validator(mode="after")
+    def _contacts(self):
+        if self.contact_off_kg > self.contact_on_kg:
+            raise ValueError("contact_off_kg must be <= contact_on_kg")
+        missing = set(self.sectors) - set(self.reflexes) - {"Forward", "Back", "Left", "Right"}
+        if missing:
+            raise ValueError(f"no protective posture (reflexes) for sector(s) {sorted(missing)}")
+        return self

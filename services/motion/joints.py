@@ -1,0 +1,132 @@
+"""ALMotion's joint and stiffness control: NAOqi's setAngles family as motion tasks.
+
+Each method checks its arguments (:mod:`.commands`), books its joints with the task arbiter
+(:mod:`.tasks`), sends the DCM commands and, when blocking, waits on its task. The
+``*_under`` methods play a motion inside a task someone else holds (a posture move stiffening
+its joints), without booking again.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+from shared_memory import keys as K
+from shared_memory.errors import BadArgumentsError
+
+from . import commands as dcm
+from .bus import MotionBus
+from .tasks import POSITION, STIFFNESS, Task, resources
+
+HANDS = ("LHand", "RHand")
+
+
+def names(x: Any) -> list[str]:
+    """Joint or chain names as ALMotion takes them ("Body", "LArm", a joint or a list); the
+    slaved RHipYawPitch is left out of a chain."""
+    try:
+        out = K.expand(x)
+    except ValueError as exc:
+        raise BadArgumentsError(str(exc)) from None
+    return [n for n in out if n != "RHipYawPitch"] if len(out) > 1 else out
+
+
+class JointControl:
+    def __init__(self, bus: MotionBus, limits: dcm.JointLimits) -> None:
+        self.bus, self.limits = bus, limits
+
+    # -- stiffness ------------------------------------------------------------------------
+    def set_stiffnesses(self, joint_names: Any, stiffnesses: Any) -> None:
+        joints = names(joint_names)
+        vals = dcm.finite(dcm.as_list(stiffnesses), "setStiffnesses", "stiffnesses")
+        if len(vals) == 1:
+            vals = vals * len(joints)
+        if len(vals) != len(joints):
+            raise BadArgumentsError(f"ALMotion.setStiffnesses: {len(joints)} joints but {len(vals)} stiffnesses")
+        for j, s in zip(joints, vals):
+            if not 0.0 <= s <= 1.0:
+                raise BadArgumentsError(f"ALMotion.setStiffnesses: stiffness of {j} must be in [0, 1], got {s}")
+        self.bus.refuse_if_blind("setStiffnesses")
+        self.bus.refuse_if_reflex("setStiffnesses")
+        now = self.bus.snapshot.time_ms
+        self.bus.start("setStiffnesses", resources(joints, STIFFNESS), end_ms=now)
+        self.bus.send([c for j, s in zip(joints, vals) for c in dcm.stiffness([j], s, now)])
+
+    def get_stiffnesses(self, joint_names: Any) -> list[float]:
+        return [self.bus.snapshot.stiffness(j) for j in names(joint_names)]
+
+    def stiffness_interpolation(self, joint_names: Any, stiffness_lists: Any, time_lists: Any) -> None:
+        joints = names(joint_names)
+        sl, tl = dcm.as_list(stiffness_lists), dcm.as_list(time_lists)
+        if not isinstance(sl[0], list):
+            sl, tl = [sl] * len(joints), [tl] * len(joints)
+        self.bus.refuse_if_reflex("stiffnessInterpolation")
+        self.bus.refuse_if_blind("stiffnessInterpolation")
+        task = self.bus.start("stiffnessInterpolation", resources(joints, STIFFNESS))
+        self.stiffness_under(task, joints, sl, tl, "stiffnessInterpolation")
+        self.bus.end(task)
+
+    def stiffness_under(self, task: Task, joints: list[str], stiffness_lists: list, time_lists: list, what: str) -> None:
+        snap = self.bus.snapshot
+        cmds, end = dcm.stiffness_interpolation(joints, stiffness_lists, time_lists,
+                                                {j: snap.stiffness(j) for j in joints}, snap.time_ms)
+        task.end_ms = None  # its caller ends it
+        self.bus.send(cmds)
+        self.bus.wait(task, end, what)
+
+    # -- joints ----------------------------------------------------------------------------
+    def set_angles(self, joint_names: Any, angles: Any, fraction: float, absolute: bool, what: str,
+                   wait: bool = False) -> None:
+        """setAngles / changeAngles (non-blocking) and angleInterpolationWithSpeed (``wait``)."""
+        joints = names(joint_names)
+        vals = dcm.finite(dcm.as_list(angles), what, "angles")
+        if len(vals) != len(joints):
+            raise BadArgumentsError(f"ALMotion.{what}: {len(joints)} joints but {len(vals)} angles")
+        fraction = dcm.finite([fraction], what, "fractionMaxSpeed")[0]
+        if not 0.0 < fraction <= 1.0:
+            raise BadArgumentsError(f"ALMotion.{what}: fractionMaxSpeed must be in (0, 1], got {fraction}")
+        self.bus.check_can_move(what, joints)
+        cur = self.bus.snapshot.angles(sensors=False)
+        targets = vals if absolute else [cur[j] + a for j, a in zip(joints, vals)]
+        al, tl = dcm.at_speed(self.limits, joints, targets, fraction, cur, self.bus.period_ms / 1000.0)
+        self.interpolate(joints, al, tl, True, what, wait=wait)
+
+    def angle_interpolation(self, joint_names: Any, angle_lists: Any, time_lists: Any, absolute: bool) -> None:
+        joints = names(joint_names)
+        al, tl = dcm.as_list(angle_lists), dcm.as_list(time_lists)
+        if len(joints) == 1 and not isinstance(al[0], list):
+            al, tl = [al], [tl]
+        self.bus.check_can_move("angleInterpolation", joints)
+        self.interpolate(joints, al, tl, absolute, "angleInterpolation", wait=True)
+
+    def interpolate(self, joints: list[str], angle_lists: list, time_lists: list, absolute: bool, what: str,
+                    wait: bool) -> None:
+        snap = self.bus.snapshot
+        cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, absolute,
+                                      snap.angles(sensors=False), snap.time_ms, what)
+        task = self.bus.start(what, resources(joints, POSITION), end_ms=end)
+        self.bus.send(cmds)
+        if wait:
+            self.bus.wait(task, end + self.bus.period_ms, what)
+
+    def play_under(self, task: Task, joints: list[str], angle_lists: list, time_lists: list, what: str) -> float:
+        """Send an interpolation inside ``task`` and wait for it; returns its end [DCM ms]."""
+        snap = self.bus.snapshot
+        cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, True,
+                                      snap.angles(sensors=False), snap.time_ms, what)
+        self.bus.send(cmds)
+        self.bus.wait(task, end + 2 * self.bus.period_ms, what)
+        return end
+
+    def get_angles(self, joint_names: Any, use_sensors: bool) -> list[float]:
+        a = self.bus.snapshot.angles(sensors=bool(use_sensors))
+        return [a[j] for j in names(joint_names)]
+
+    def limits_of(self, joint_names: Any) -> list[list[float]]:
+        """Per joint: [min angle, max angle, max velocity, max torque] as in NAOqi."""
+        lim = self.limits
+        return [[*lim.range[j if j != "RHipYawPitch" else "LHipYawPitch"], lim.speed[j], lim.torque[j]]
+                for j in names(joint_names)]
+
+    def hand(self, hand: str, value: float) -> None:
+        if hand not in HANDS:
+            raise BadArgumentsError(f"ALMotion: hand must be 'LHand' or 'RHand', got {hand!r}")
+        self.set_angles(hand, value, 1.0, True, "openHand" if value else "closeHand", wait=True)

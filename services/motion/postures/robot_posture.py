@@ -1,0 +1,64 @@
+"""ALRobotPosture: NAOqi's posture service, answered by the ALMotion process.
+
+NAOqi code asks ``ALRobotPosture`` for goToPosture, getPosture, getPostureFamily... Here the
+planner and the motion are ALMotion's and the classifier is ALRobotPose's, so this facade, a
+second RPC surface of the ALMotion process under ALRobotPosture's name, is given the parts it
+forwards to: ``session.service("ALRobotPosture").goToPosture("Sit", 0.5)`` works unchanged.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+from robot_sim.description.postures import of_pose, postures as posture_table
+
+from ...runtime.rpc import rpc
+from ..snapshot import Snapshot
+from .graph import default_graph
+
+UNKNOWN = "Unknown"
+
+
+def closest_posture(pose: str | None, angles: Mapping[str, float], predefined: list[str] | None = None) -> str:
+    """The predefined posture (of goToPosture's graph) the robot is in: among those of its pose,
+    the nearest to ``angles`` (sum of squared joint differences); Unknown for a pose with none."""
+    known = predefined if predefined is not None else default_graph().postures
+    names = [n for n in of_pose(pose) if n in known]
+    if not names:
+        return UNKNOWN
+    table = posture_table()
+    return min(names, key=lambda n: sum((table[n].angles[j] - angles.get(j, 0.0)) ** 2 for j in table[n].angles))
+
+
+class ALRobotPosture:
+    name = "ALRobotPosture"
+
+    def __init__(self, snapshot: Callable[[], Snapshot], go: Callable[[str, float], bool],
+                 stop: Callable[[], None], posture_names: list[str]) -> None:
+        self._snapshot, self._go, self._stop = snapshot, go, stop
+        self._names = posture_names
+
+    @rpc
+    def goToPosture(self, postureName: str, maxSpeedFraction: float) -> bool:
+        """Blocking: ALMotion's planned move to a predefined posture."""
+        return self._go(postureName, maxSpeedFraction)
+
+    @rpc
+    def getPosture(self) -> str:
+        snap = self._snapshot()
+        return closest_posture(snap.pose, snap.angles(sensors=True), self._names)
+
+    @rpc
+    def getPostureFamily(self) -> str:
+        return str(self._snapshot().family or UNKNOWN)
+
+    @rpc
+    def getPostureList(self) -> list[str]:
+        return list(self._names)
+
+    @rpc
+    def getPostureFamilyList(self) -> list[str]:
+        return sorted({p.family for n, p in posture_table().items() if n in self._names}) + [UNKNOWN]
+
+    @rpc
+    def stopMove(self) -> None:
+        self._stop()

@@ -1,0 +1,99 @@
+"""goToPosture: a plan of the posture graph (``graph.py``) played as one exclusive motion task.
+
+The task owns the whole body from the first step to the last: a joint command that would
+interfere is refused (``tasks.py``), and the fall manager's reflex or ``stopMove`` ends the
+task, which ends the move. A keyframed step is open-loop: when ALRobotPose does not see the
+robot in the planned posture's group within 2 s of its end, the move stops there and says so
+(False), as NAOqi's goToPosture does.
+"""
+from __future__ import annotations
+
+import logging
+
+from robot_sim.description.postures import POSES, of_pose, postures as posture_table
+from shared_memory import keys as K
+from shared_memory.errors import BadArgumentsError, MotionRefused
+
+from ..bus import MotionBus
+from ..joints import JointControl
+from ..tasks import POSITION, STIFFNESS, Task, resources
+from .graph import PostureGraph, default_graph, keyframe_trajectory
+
+log = logging.getLogger("zenoqi.motion.postures")
+#: the joints a posture move commands (the hands and the slaved RHipYawPitch are not)
+POSTURE_JOINTS = [j for j in K.BODY_JOINTS if j not in ("LHand", "RHand", "RHipYawPitch")]
+
+
+class PostureRunner:
+    def __init__(self, bus: MotionBus, joints: JointControl, speed_fraction: float,
+                 graph: PostureGraph | None = None) -> None:
+        self.bus, self.joints = bus, joints
+        self.speed_fraction = speed_fraction
+        self.graph = graph or default_graph()
+
+    @property
+    def names(self) -> list[str]:
+        return self.graph.postures
+
+    def go(self, posture: str, speed: float, walking: bool = False) -> bool:
+        """Blocking: to ``posture`` from where ALRobotPose sees the robot; see the module."""
+        g = self.graph
+        what = f"goToPosture({posture})"
+        if posture not in g.group_of:
+            raise BadArgumentsError(f"ALMotion.goToPosture: unknown posture {posture!r}; known: {', '.join(g.postures)}")
+        if not 0.0 < speed <= 1.0:
+            raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {speed}")
+        if walking:
+            raise MotionRefused(f"ALMotion.{what}: the robot is walking; stopMove first")
+        self.bus.check_can_move(what)
+        pose = self.bus.snapshot.pose or "Stand"
+        start = [p for p in of_pose(pose) if p in g.group_of]
+        if not start:
+            starts = sorted({POSES[p] for p in g.group_of if p in POSES})
+            raise MotionRefused(f"ALMotion.{what}: no planned transition from pose {pose} "
+                                f"(plans start from {', '.join(starts)})")
+        try:
+            steps = g.plan(g.group_of[start[0]], posture)
+        except LookupError as exc:
+            moves = ", ".join(f"{t.name} ({t.source} to {t.target})" for t in g.transitions)
+            raise MotionRefused(f"ALMotion.{what} from pose {pose}: {exc}; the transitions are {moves}") from None
+        task = self.bus.start(what, resources(POSTURE_JOINTS, POSITION, STIFFNESS), exclusive=True)
+        try:
+            return self._play(task, posture, steps, speed)
+        finally:
+            self.bus.end(task)
+
+    def _play(self, task: Task, posture: str, steps: list, speed: float) -> bool:
+        joints, lim = POSTURE_JOINTS, self.joints.limits
+        limp = [j for j in joints if self.bus.snapshot.stiffness(j) < 1.0]
+        if limp:
+            self.joints.stiffness_under(task, limp, [[1.0]] * len(limp), [[0.3]] * len(limp), f"goToPosture({posture})")
+        table = posture_table()
+        for step in steps:
+            cur = self.bus.snapshot.angles(sensors=False)
+            if step.kind == "keyframes":
+                angles, times = keyframe_trajectory(cur, step.transition, joints)
+                what = f"goToPosture({posture}): {step.transition.name}"
+            else:
+                target = table[step.posture].angles
+                frac = speed * self.speed_fraction
+                dur = max(0.5, max(lim.duration(j, cur[j], lim.clamp(j, target[j]), frac) for j in joints))
+                angles, times = [[target[j]] for j in joints], [[dur]] * len(joints)
+                what = f"goToPosture({posture})"
+            end = self.joints.play_under(task, joints, angles, times, what)
+            if step.kind == "keyframes" and not self._landed(step.posture, end):
+                log.warning("goToPosture(%s): %s ended in pose %s, not %s", posture, step.transition.name,
+                            self.bus.snapshot.raw_pose, step.posture)
+                return False
+        return True
+
+    def _landed(self, posture: str, end_ms: float) -> bool:
+        """Whether ALRobotPose's raw pose is that of a posture in ``posture``'s group within 2 s of ``end_ms``."""
+        g = self.graph
+        poses = {POSES[p] for p in g.groups[g.group_of[posture]]}
+
+        def there() -> bool:
+            return self.bus.snapshot.raw_pose in poses
+
+        self.bus.wait_for(lambda: there() or self.bus.snapshot.time_ms > end_ms + 2000.0)
+        return there()

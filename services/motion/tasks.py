@@ -1,0 +1,114 @@
+"""Who moves which joint: ALMotion's motion tasks and their joint claims (pure).
+
+As in NAOqi, every motion request becomes a *task* that books the resources it commands: a
+joint's position, its stiffness, or both. As in ros2_control's command-interface claims, one
+resource has one owner at a time:
+
+- an *exclusive* task (the walk, a posture move) owns its joints' position and stiffness; a
+  new task that needs any of them is **refused**, naming the owner (stop it first:
+  ``stopMove`` or ``killTask``), because cutting a walk or a get-up short would drop the robot;
+- any other task (an interpolation, ``setAngles``) is **replaced**: the new one ends it and
+  takes the joints over (NAOqi's reactive joint control: the newest target wins);
+- the fall manager's reflex, the safe state and ``killAll`` end every task at once.
+
+A blocking caller waits on its task: it ends ``done`` when its motion has played, or with the
+reason it was ended (``Task.ended``), which the caller turns into its error.
+"""
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from shared_memory.errors import MotionRefused
+
+POSITION, STIFFNESS = "Position", "Stiffness"
+DONE = "done"
+
+
+@dataclass
+class Task:
+    """One motion task: what it is, what it owns and, once over, why it ended."""
+
+    id: int
+    name: str
+    resources: frozenset[tuple[str, str]]   # (joint, POSITION | STIFFNESS)
+    exclusive: bool
+    start_ms: float
+    end_ms: float | None = None              # None: runs until ended (a walk)
+    ended: str | None = None
+
+    @property
+    def joints(self) -> list[str]:
+        return sorted({j for j, _ in self.resources})
+
+    @property
+    def running(self) -> bool:
+        return self.ended is None
+
+    def row(self) -> list:
+        """NAOqi's getTaskList entry: [name, motion id, resources, start time s]."""
+        return [self.name, self.id, [f"{j}/{r}" for j, r in sorted(self.resources)], self.start_ms / 1000.0]
+
+
+def resources(joints: Iterable[str], *kinds: str) -> frozenset[tuple[str, str]]:
+    return frozenset((j, k) for j in joints for k in (kinds or (POSITION,)))
+
+
+@dataclass
+class TaskArbiter:
+    """The running tasks and their claims. Not thread-safe: the shell calls it under its lock."""
+
+    tasks: dict[int, Task] = field(default_factory=dict)
+    _ids: itertools.count = field(default_factory=lambda: itertools.count(1))
+
+    def owner(self, resource: tuple[str, str]) -> Task | None:
+        for t in self.tasks.values():
+            if resource in t.resources:
+                return t
+        return None
+
+    def conflicts(self, wanted: frozenset[tuple[str, str]], exclusive: bool = False) -> list[Task]:
+        """Running tasks that hold any of ``wanted`` (an exclusive task: any of its joints)."""
+        joints = {j for j, _ in wanted}
+        return [t for t in self.tasks.values()
+                if (wanted & t.resources) or ((exclusive or t.exclusive) and joints & {j for j, _ in t.resources})]
+
+    def check(self, name: str, wanted: frozenset[tuple[str, str]], exclusive: bool = False) -> None:
+        """Raise :class:`MotionRefused` when an exclusive task holds what ``name`` needs."""
+        for t in self.conflicts(wanted, exclusive):
+            if t.exclusive:
+                shared = sorted({j for j, _ in wanted} & set(t.joints))
+                raise MotionRefused(f"ALMotion.{name}: {', '.join(shared[:4])}{'...' if len(shared) > 4 else ''} "
+                                    f"in use by task {t.id} ({t.name}); stopMove or killTask({t.id}) first")
+
+    def start(self, name: str, wanted: frozenset[tuple[str, str]], now_ms: float, end_ms: float | None = None,
+              exclusive: bool = False) -> tuple[Task, list[Task]]:
+        """Book ``wanted`` for a new task: refused when an exclusive task holds any of it,
+        else the tasks holding it are ended. Returns the task and the tasks it replaced."""
+        self.check(name, wanted, exclusive)
+        task = Task(next(self._ids), name, wanted, exclusive, now_ms, end_ms)
+        replaced = self.conflicts(wanted, exclusive)
+        for t in replaced:
+            self.end(t, f"replaced by task {task.id} ({name})")
+        self.tasks[task.id] = task
+        return task, replaced
+
+    def end(self, task: Task, reason: str = DONE) -> None:
+        if task.ended is None:
+            task.ended = reason
+        self.tasks.pop(task.id, None)
+
+    def kill_all(self, reason: str) -> list[Task]:
+        killed = list(self.tasks.values())
+        for t in killed:
+            self.end(t, reason)
+        return killed
+
+    def expire(self, now_ms: float) -> None:
+        """End the timed tasks whose motion has played."""
+        for t in [t for t in self.tasks.values() if t.end_ms is not None and now_ms >= t.end_ms]:
+            self.end(t)
+
+    def rows(self) -> list[list]:
+        return [t.row() for t in sorted(self.tasks.values(), key=lambda t: t.id)]

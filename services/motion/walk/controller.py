@@ -1,0 +1,220 @@
+"""ALMotion's walk as a part: NAOqi's move, moveToward, moveTo, stopMove, moveIsActive,
+waitUntilMoveIsFinished, getRobotPosition, getMoveConfig on :class:`.engine.WalkEngine`.
+
+Inputs, each cycle: the snapshot (gyro, FSRs, inertial angles) and the measured kinematics
+(the ankles, for the sensor odometry). Outputs: one timed DCM command per leg joint with the
+engine's two new 10 ms points, the walk keys and ``ALMotion/MoveFailed``. A walk is one
+exclusive motion task on the legs: a leg command while it runs is refused, and the fall
+manager's reflex (or the safe state) ends the task, which ends the walk.
+"""
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from robot_sim.description.postures import get as get_posture
+from shared_memory import keys as K
+from shared_memory.errors import BadArgumentsError, MotionRefused
+
+from ..bus import MotionBus
+from ..tasks import POSITION, STIFFNESS, Task, resources
+from .engine import MoveConfig, WalkEngine, compose, relative_pose
+from .legik import LEG_UNKNOWNS
+from .odometry import LegOdometry
+
+log = logging.getLogger("zenoqi.motion.walk")
+#: moveTo is done when the odometry is this close to the target [m], [rad]
+REACHED_M, REACHED_RAD = 0.03, 0.08
+WALK_POSTURE = "StandInit"
+#: a torso tilted more than this [rad] ends the walk (the fall manager may be off)
+TILT_ABORT = 0.8
+#: after the last step, back to the walk posture over [ms]
+END_MS = 400.0
+#: what a walk owns: both legs, positions and stiffness (RHipYawPitch follows LHipYawPitch)
+WALK_RESOURCES = resources((*LEG_UNKNOWNS, "RHipYawPitch"), POSITION, STIFFNESS)
+
+
+class WalkController:
+    def __init__(self, bus: MotionBus, config: MoveConfig, ankles: Callable[[], dict],
+                 go_to_posture: Callable[[str, float], bool], timeout_s: float) -> None:
+        """``ankles()``: the measured ankle placements of the cycle's frame (the fall
+        manager's kinematics); ``go_to_posture``: the posture runner, for the walk's start."""
+        self.bus, self.config = bus, config
+        self._ankles, self._go_to_posture = ankles, go_to_posture
+        self.timeout_s = timeout_s
+        self.walker = WalkEngine(config, dt=0.01)
+        ik = self.walker.ik  # the engine's, seeded here only to measure the stance
+        ik.set(get_posture(WALK_POSTURE).angles)
+        a = ik.ankles()
+        sep = float(a["LFoot"].translation[1] - a["RFoot"].translation[1])
+        c = config
+        T, Ts = c.period(), c.side_step_period_s / c.MaxStepFrequency
+        #: the fastest the footstep rules can go: forward, sideways, turning
+        self.max_speed = np.array([c.MaxStepX / T, max(0.0, c.MaxStepY - sep) / (2 * Ts), c.MaxStepTheta / (2 * Ts)])
+        self.odo = LegOdometry(np.zeros(3), c.imu_heading)
+        self.task: Task | None = None
+        self._target: np.ndarray | None = None
+        self._plan: list[np.ndarray] = []
+        self._ok = True
+
+    @property
+    def active(self) -> bool:
+        return bool(self.walker.active)
+
+    # -- the cycle ----------------------------------------------------------------------------
+    def cycle(self) -> None:
+        w, snap = self.walker, self.bus.snapshot
+        if not w.active:
+            return
+        if self.task is None or not self.task.running:  # the reflex, the safe state or killTask
+            reason = self.task.ended if self.task is not None else "no walk task"
+            self._fail(reason, self.bus.fall_state())
+            return
+        self._measure()
+        tilt = snap.tilt()
+        if tilt > TILT_ABORT:  # down with the fall manager off, or tipped over by hand
+            self._fail("the robot is not upright", f"tilt {tilt:.2f} rad")
+            return
+        if self._target is not None:
+            self._steer()
+        gyro = (snap.value(K.inertial("GyroscopeX")), snap.value(K.inertial("GyroscopeY")))
+        a1 = w.advance(gyro)
+        a2 = w.advance(gyro) if w.active else a1
+        now = snap.time_ms
+        self.bus.send([K.position_command(j, [[a1[j], now + 10.0], [a2[j], now + 20.0]]) for j in LEG_UNKNOWNS])
+        if not w.active:
+            # the walk ends where it began, in the walk posture, without the load offsets the
+            # last commands carry: the next walk starts from the posture its model assumes
+            init = get_posture(WALK_POSTURE).angles
+            self.bus.send([K.position_command(j, [[a2[j], now + 20.0], [init[j], now + 20.0 + END_MS]])
+                           for j in LEG_UNKNOWNS])
+            self._done()
+
+    def _fail(self, why: str, detail: Any) -> None:
+        self.walker.active = False
+        self._target, self._ok = None, False
+        self.bus.event(K.EV_MOVE_FAILED, [why, detail])
+        self._done(why)
+
+    def _done(self, reason: str = "done") -> None:
+        if self.task is not None and self.task.running:
+            self.bus.end(self.task, reason)
+        self.bus.insert({K.WALK_ACTIVE: False, K.WALK_ODOMETRY: self.walker.odometry.tolist(),
+                         K.WALK_SENSOR_ODOMETRY: self.odo.pose.tolist()})
+        self.bus.cond.notify_all()
+
+    def _measure(self) -> None:
+        """The sensor odometry, on the angles the fall pipeline has just measured."""
+        w, snap = self.walker, self.bus.snapshot
+        step = w.steps[0] if w.steps and w.steps[0].t0 <= w.t and w.t > w.steps[0].t_ds else None
+        if step is not None:
+            support = "RFoot" if step.swing == "LFoot" else "LFoot"
+        else:  # double support: the foot that carries more
+            support = max(("LFoot", "RFoot"), key=lambda f: snap.value(K.fsr_total(f)))
+        self.odo.update(self._ankles(), snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")),
+                        snap.value(K.inertial("AngleZ")), support)
+
+    def _steer(self) -> None:
+        """moveTo: a velocity towards the target (by the sensor odometry), then the stop."""
+        err = relative_pose(self.odo.pose, self._target)
+        if np.hypot(err[0], err[1]) < REACHED_M and abs(err[2]) < REACHED_RAD:
+            if self._plan:  # on to the next leg of the plan without stopping
+                self._target = self._plan.pop(0)
+                return
+            self._target = None
+            self.walker.stop()
+            return
+        # small side and heading errors wait for the end (the last steps correct them): steering
+        # on every wobble of the measured heading would make the walk weave
+        far = np.hypot(err[0], err[1]) > 0.1
+        if far:
+            err = err * np.array([1.0, 0.0 if abs(err[1]) < 0.05 else 1.0, 0.0 if abs(err[2]) < 0.15 else 1.0])
+        T = self.config.timing(err)[0]
+        v = np.clip(err / (2 * T), -self.max_speed, self.max_speed)  # about two steps to close the gap
+        floor = 0.3 * self.max_speed  # not ever smaller steps: the stop's last step closes the gap
+        v = np.where((np.abs(v) < floor) & (np.abs(err) > [REACHED_M, REACHED_M, REACHED_RAD]),
+                     np.sign(v) * floor, v)
+        self.walker.set_velocity(v)
+
+    # -- starting and commanding ---------------------------------------------------------------
+    def _begin(self, what: str) -> None:
+        self.bus.check_can_move(what, list(LEG_UNKNOWNS))
+        if self.walker.active:
+            return
+        pose = self.bus.snapshot.pose
+        if pose is not None and pose not in ("Stand", "Crouch"):
+            raise MotionRefused(f"ALMotion.{what}: the walk starts on the feet, the robot is in {pose}")
+        self.bus.tasks.check(what, WALK_RESOURCES, exclusive=True)
+        init = get_posture(WALK_POSTURE).angles
+        cur = self.bus.snapshot.angles(sensors=False)
+        if max(abs(cur[j] - init[j]) for j in LEG_UNKNOWNS) > 0.01:
+            self._go_to_posture(WALK_POSTURE, 0.6)  # NAOqi's walk init: the legs bent, as StandInit
+        self.task = self.bus.start(what, WALK_RESOURCES, exclusive=True)
+        self.walker.start(init)
+        self.odo = LegOdometry(self.odo.pose, self.config.imu_heading)  # re-anchored, same pose
+        self.bus.insert({K.WALK_ACTIVE: True})
+
+    @staticmethod
+    def _velocity(x: float, y: float, theta: float, what: str) -> np.ndarray:
+        v = np.array([x, y, theta], float)
+        if not np.all(np.isfinite(v)):
+            raise BadArgumentsError(f"ALMotion.{what}: velocities must be finite numbers, got {v.tolist()}")
+        return v
+
+    def move(self, x: float, y: float, theta: float) -> None:
+        v = np.clip(self._velocity(x, y, theta, "move"), -self.max_speed, self.max_speed)
+        if not np.any(v):
+            if self.walker.active:
+                self.walker.stop()
+            return
+        self._begin("move")
+        self._target = None
+        self.walker.set_velocity(v)
+
+    def move_toward(self, x: float, y: float, theta: float) -> None:
+        v = self._velocity(x, y, theta, "moveToward")
+        if np.any(np.abs(v) > 1.0):
+            raise BadArgumentsError(f"ALMotion.moveToward: normalised velocities must be in [-1, 1], got {v.tolist()}")
+        self.move(*(v * self.max_speed).tolist())
+
+    def move_to(self, x: float, y: float, theta: float) -> bool:
+        d = self._velocity(x, y, theta, "moveTo")
+        if abs(d[2]) > np.pi:
+            raise BadArgumentsError(f"ALMotion.moveTo: theta must be in [-pi, pi], got {d[2]}")
+        self._begin("moveTo")
+        start = self.odo.pose.copy()
+        # translation first, then the turn: side steps and turning steps at once are the walk's
+        # least stable gait, and NAO's own moveTo ends with its orientation anyway
+        legs = [np.array([d[0], d[1], 0.0])] if np.any(d[:2]) and d[2] else []
+        self._plan = [compose(start, p) for p in legs] + [compose(start, d)]
+        self._target = self._plan.pop(0)
+        self._ok = True
+        expected = float(np.sum(np.abs(d) / np.maximum(self.max_speed, 1e-6)))
+        self.wait(max(self.timeout_s, 4 * expected + 20.0))
+        return self._ok
+
+    def stop(self) -> bool:
+        """Stop the walk in double support; False when no walk runs."""
+        if not self.walker.active:
+            return False
+        self._target, self._ok = None, False
+        self.walker.stop()
+        return True
+
+    def wait(self, timeout: float) -> None:
+        if not self.bus.wait_for(lambda: not self.walker.active, timeout):
+            raise MotionRefused(f"ALMotion.waitUntilMoveIsFinished: still walking after {timeout:.0f} s")
+
+    def position(self, use_sensors: bool) -> list[float]:
+        return (self.odo.pose if use_sensors else self.walker.odometry).tolist()
+
+    def move_config(self, config: str) -> list[list[Any]]:
+        if config not in ("Default", "Max", "Min"):
+            raise BadArgumentsError(f"ALMotion.getMoveConfig: config must be Default, Max or Min, got {config!r}")
+        c = self.config
+        return [["MaxStepX", c.MaxStepX], ["MaxStepY", c.MaxStepY], ["MaxStepTheta", c.MaxStepTheta],
+                ["MaxStepFrequency", c.MaxStepFrequency], ["StepHeight", c.StepHeight],
+                ["TorsoWx", 0.0], ["TorsoWy", 0.0]]
