@@ -18,6 +18,7 @@ import yaml
 
 from shared_memory import keys as K
 from shared_memory.client import Session
+from shared_memory.zconf import Keys
 
 from .runtime.config import StackConfig, config_dir, load_model
 from .runtime.launcher import Supervisor
@@ -62,7 +63,7 @@ def main() -> int:
             if not snapshots or gt["time"] - snapshots[-1][0] >= 0.1:
                 snapshots.append((gt["time"], gt["qpos"]))
 
-    truth = s.subscribe(f"{stack.namespace}/sim/truth", on_truth)
+    truth = s.subscribe(Keys(stack.namespace).truth(), on_truth)
     try:
         print("services alive:", ", ".join(s.services()))
         mem, dcm = s.service("ALMemory"), s.service("DCM")

@@ -90,6 +90,10 @@ class Keys:
         """ALRobotPose's classification, every cycle (ALMotion's posture pre-filter reads it)."""
         return f"{self.ns}/ALRobotPose/state"
 
+    def truth(self) -> str:
+        """The simulator's ground truth, published by the DCM when asked (evaluation only)."""
+        return f"{self.ns}/sim/truth"
+
     def tick_done(self, service: str = "*") -> str:
         return f"{self.ns}/clock/done/{service}"
 

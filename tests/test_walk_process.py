@@ -97,6 +97,32 @@ def test_stop_on_request_mid_walk_ends_standing(rig):
     no_alarm(rig)
 
 
+def test_the_walk_owns_the_legs_a_leg_command_is_refused_and_killTask_ends_it(rig):
+    """Joint claims: a leg setAngles or setStiffnesses while walking is refused, naming the walk's
+    task; the arms stay free; getTaskList shows the walk and killTask stops it standing."""
+    rig.motion.move(0.1, 0.0, 0.0)
+    rig.wait(600)
+    walk = [t for t in rig.motion.getTaskList() if t[0] == "move"]
+    assert len(walk) == 1 and "LKneePitch/Position" in walk[0][2] and "LKneePitch/Stiffness" in walk[0][2]
+    knee = rig.motion.getAngles("LKneePitch", False)[0]
+    with pytest.raises(MotionRefused, match=rf"LKneePitch in use by task {walk[0][1]} \(move\); stopMove or killTask"):
+        rig.motion.setAngles("LKneePitch", knee + 0.4, 0.5)
+    with pytest.raises(MotionRefused, match="in use by task"):
+        rig.motion.setStiffnesses("RLeg", 0.0)
+    rig.motion.setAngles("HeadYaw", 0.3, 0.2)  # not the walk's
+    rig.wait(400)
+    assert rig.motion.moveIsActive() is True
+    assert rig.motion.getStiffnesses("RKneePitch")[0] == 1.0  # nothing reached the legs
+    assert rig.motion.killTask(walk[0][1]) is True
+    rig.motion.waitUntilMoveIsFinished()
+    assert rig.motion.killTask(walk[0][1]) is False  # gone
+    assert [t for t in rig.motion.getTaskList() if t[0] == "move"] == []
+    rig.wait(1000)
+    assert rig.pose_truth[0][2] > 0.28 and rig.pose.getPosture() == "Stand"
+    rig.motion.setAngles("HeadYaw", 0.0, 0.2)
+    no_alarm(rig)
+
+
 def test_walk_refused_when_it_must_be_and_bad_arguments(rig):
     with pytest.raises(BadArgumentsError, match=r"in \[-1, 1\]"):
         rig.motion.moveToward(2.0, 0.0, 0.0)

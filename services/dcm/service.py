@@ -372,7 +372,7 @@ class DCM(Service):
             if self.config.publish_truth:
                 gt = self.backend.ground_truth()
                 if gt is not None:
-                    self.ctx.z.put(f"{self.ctx.keys.ns}/sim/truth", encode({"cycle": cycle, **gt}))
+                    self.ctx.z.put(self.ctx.keys.truth(), encode({"cycle": cycle, **gt}))
             if self._lockstep is not None:
                 self._lockstep.published(cycle if publish else self._lockstep.expected)
             pos, stiff = {}, {}

@@ -15,11 +15,20 @@ import math
 import sys
 import threading
 import time
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+
+from robot_sim.description.geometry import signed_distance
+from robot_sim.description.postures import POSES
+from services.motion.fall_manager.sectors import sector
+from shared_memory import keys as K
+
+from .figures import histograms, timeseries
+from .rig import FOUR, stack
 
 DETECTORS = ("virtual", "prior_art", "tilt")
 SECTORS = ("Forward", "Right", "Back", "Left")
@@ -29,6 +38,8 @@ SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
 POLYGON_RUNS = ("sit down, hand brake (Fig. 1e)", "walk sideways 20 steps", "push +0 deg 6 N*s")
 #: the fall whose protected version (fall manager on) the report films
 FILM_RUN = "push +0 deg 6 N*s"
+#: the leg stiffness cut, as the DCM receives it
+CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 
 
 @dataclass
@@ -62,8 +73,7 @@ def runs() -> list[Run]:
     def down_and_up(name):
         def act(r):
             r.motion.goToPosture(name, 0.8)
-            family = {"LyingBack": "Back", "LyingBelly": "Belly"}[name]
-            r.wait_for(lambda: r.pose.getPosture() == family, 3000)
+            r.wait_for(lambda: r.pose.getPosture() == POSES[name], 3000)
             r.motion.goToPosture("Stand", 0.8)
         return act
 
@@ -117,17 +127,12 @@ class Rig:
     """The four services, a session, and taps on truth, decisions, actuators and events."""
 
     def __init__(self) -> None:
-        from shared_memory.client import Session
-
-        from .bench import _temp_stack
-        from .runtime.config import StackConfig, load_model
-        from .runtime.launcher import Supervisor
-        tmp = _temp_stack(["ALMemory", "DCM", "ALRobotPose", "ALMotion"], "sim",
-                          {"DCM": {"publish_truth": True, "backend_params": {"posture": "StandInit", "stiffness": 1.0,
-                                                                             "encoder_noise": 0.002, "fsr_noise": 0.02}}})
-        self.sup = Supervisor(tmp / "stack.yaml", restart=False)
-        self.sup.start(60)
-        self.s = Session(load_model(tmp / "stack.yaml", StackConfig).client_zenoh().open(), timeout=60)
+        self._exit = ExitStack()
+        self.stack = self._exit.enter_context(stack(
+            FOUR, "sim", {"DCM": {"publish_truth": True, "backend_params": {"posture": "StandInit", "stiffness": 1.0,
+                                                                           "encoder_noise": 0.002, "fsr_noise": 0.02}}},
+            timeout=60))
+        self.s, keys = self.stack.session, self.stack.keys
         self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
         self.lock = threading.Lock()
         self.now_ms = 0.0
@@ -135,10 +140,10 @@ class Rig:
         self.recording = False
         self.clear()
         self._subs = [
-            self.s.subscribe("nao/DCM/sensors", self._on_frame),
-            self.s.subscribe("nao/sim/truth", self._on_truth),
-            self.s.subscribe("nao/ALMemory/insert", self._on_insert),
-            self.s.subscribe("nao/DCM/actuators", self._on_act),
+            self.s.subscribe(keys.sensors(), self._on_frame),
+            self.s.subscribe(keys.truth(), self._on_truth),
+            self.s.subscribe(keys.insert(), self._on_insert),
+            self.s.subscribe(keys.actuators(), self._on_act),
         ]
 
     def clear(self) -> None:
@@ -178,15 +183,15 @@ class Rig:
         with self.lock:
             # stamped with the latest frame seen (within a DCM period); the acting detector's
             # decision also comes with its exact DCM time
-            exact = batch.get("ALMotion/FallManager/DecisionTime")
-            if "ALMotion/FallManager/CoMProjection" in batch:
-                v = batch.get("ALMotion/FallManager/Detector/virtual")
-                self.trace.append((self.now_ms, batch.get("ALMotion/FallManager/FirstPolygon") or [],
-                                   batch.get("ALMotion/FallManager/VirtualPolygon") or [],
-                                   batch["ALMotion/FallManager/CoMProjection"],
+            exact = batch.get(K.FM_DECISION_TIME)
+            if K.FM_COM_PROJECTION in batch:
+                v = batch.get(K.fm_detector("virtual"))
+                self.trace.append((self.now_ms, batch.get(K.FM_FIRST_POLYGON) or [],
+                                   batch.get(K.FM_VIRTUAL_POLYGON) or [],
+                                   batch[K.FM_COM_PROJECTION],
                                    isinstance(v, dict) and v.get("margin") is not None))
             for det in DETECTORS:
-                d = batch.get(f"ALMotion/FallManager/Detector/{det}")
+                d = batch.get(K.fm_detector(det))
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
                     fresh = isinstance(exact, (int, float)) and exact * 1000.0 >= self.run_start  # not the last fall's
                     t = exact * 1000.0 if det == "virtual" and fresh else self.now_ms
@@ -196,7 +201,7 @@ class Rig:
         if not self.recording or self.cut_ms is not None or not isinstance(cmds, list):
             return
         for c in cmds:
-            if isinstance(c, list) and c and c[0] == "LKneePitch/Hardness/Actuator/Value" and c[2][-1][0] == 0.0:
+            if isinstance(c, list) and c and c[0] == CUT_KEY and c[2][-1][0] == 0.0:
                 self.cut_ms = float(c[2][-1][1])  # the command's own DCM time: exact
 
     def wait(self, ms: float) -> None:
@@ -239,15 +244,11 @@ class Rig:
     def close(self) -> None:
         for s in self._subs:
             s.undeclare()
-        self.s.close()
-        self.sup.stop()
+        self._exit.close()
 
 
 def sector_of(deg: float | None) -> str | None:
-    if deg is None:
-        return None
-    from .motion.fall_manager.sectors import sector
-    return sector(deg)
+    return None if deg is None else sector(deg)
 
 
 def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
@@ -293,7 +294,6 @@ def bench_falls(out_dir: str = "out") -> None:
 
 
 def report(suite: list[Run], out: Path) -> None:
-    from .figures import histograms
     benign = [r for r in suite if r.kind == "benign"]
     falls = [r for r in suite if r.kind == "fall"]
     print("false alarms on the benign runs (a detection where no fall happened):")
@@ -351,7 +351,6 @@ def report(suite: list[Run], out: Path) -> None:
 
 def margins(trace: list[tuple], t0: float) -> dict[str, tuple[list[float], list[float]]]:
     """Per polygon, the CoM projection's distance inside it [cm] (negative: outside) over time [s]."""
-    from robot_sim.description.geometry import signed_distance
     out: dict[str, tuple[list[float], list[float]]] = {"first polygon (feet in contact)": ([], []),
                                                        "virtual polygon": ([], [])}
     for t, first, virtual, com, _ in trace:
@@ -363,7 +362,6 @@ def margins(trace: list[tuple], t0: float) -> dict[str, tuple[list[float], list[
 
 
 def polygon_figure(suite: list[Run], path: Path) -> Path | None:
-    from .figures import timeseries
     panels = []
     for r in suite:
         if r.name in POLYGON_RUNS and r.result.get("trace"):
@@ -393,94 +391,3 @@ def protected_filmstrip(suite: list[Run], path: Path, frames: int = 8) -> Path |
     from robot_sim.render import filmstrip, replay_frames, save_png
     picks = np.linspace(0, min(len(snaps) - 1, 20), frames).round().astype(int)  # the first second
     return save_png(filmstrip(replay_frames([snaps[i][1] for i in picks], 300, 250), columns=frames // 2), path)
-
-
-def _hist_pct(h: np.ndarray, bin_ms: float, q: float) -> float:
-    total = h.sum()
-    if total == 0:
-        return float("nan")
-    return float((np.searchsorted(np.cumsum(h), q * total) + 1) * bin_ms)
-
-
-def bench_timing(seconds: float = 60.0, clients: int = 3, out_dir: str = "out") -> None:
-    """Wall clock, the four services: each cycle's start jitter and overruns over ``seconds``
-    idle, then as long with ``clients`` remote clients hammering ALMemory; then the end-to-end
-    fall latency, ALMemory's latency and throughput, and the simulator's real-time factor."""
-    from shared_memory.client import Session
-
-    from .bench import _temp_stack, bench_latency, bench_memory, bench_sim
-    from .figures import histograms
-    from .runtime.config import StackConfig, load_model
-    from .runtime.launcher import Supervisor
-    names = ["DCM", "ALRobotPose", "ALMotion"]
-    tmp = _temp_stack(["ALMemory", *names], "wall", {"DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}}})
-    sup = Supervisor(tmp / "stack.yaml", restart=False)
-    sup.start(60)
-    cfg = load_model(tmp / "stack.yaml", StackConfig)
-    s = Session(cfg.client_zenoh().open(), timeout=10)
-    stop = threading.Event()
-
-    def hammer(i: int) -> None:
-        with Session(cfg.client_zenoh().open(), timeout=5) as c:
-            mem, n = c.service("ALMemory"), 0
-            while not stop.is_set():
-                try:
-                    mem.insertData(f"timing/c{i}/{n % 100}", n)
-                    mem.getListData(["Device/SubDeviceList/HeadYaw/Position/Sensor/Value", "robotPose"])
-                except Exception:
-                    pass
-                n += 1
-                time.sleep(0.002)
-
-    def read() -> dict[str, dict]:
-        m = s.service("ALMemory")
-        time.sleep(1.2)  # one more statistics publication
-        return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
-                    ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
-                for n in names}
-
-    def wait(label: str) -> None:
-        end = time.monotonic() + seconds
-        while time.monotonic() < end:
-            time.sleep(min(10.0, max(0.0, end - time.monotonic())))
-            print(f"  timing, {label}: {seconds - max(0.0, end - time.monotonic()):.0f} / {seconds:.0f} s",
-                  file=sys.stderr, flush=True)
-
-    try:
-        s.service("ALMotion").wakeUp()
-        r0 = read()
-        wait("idle")
-        r1 = read()
-        threads = [threading.Thread(target=hammer, args=(i,), daemon=True) for i in range(clients)]
-        for t in threads:
-            t.start()
-        wait(f"{clients} clients")
-        r2 = read()
-        stop.set()
-        for t in threads:
-            t.join(10)
-    finally:
-        s.close()
-        sup.stop()
-    print(f"cycles (wall clock, {seconds:.0f} s per phase; exec over each service's last 10000 cycles)")
-    print(f"{'service':12s} {'phase':10s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
-          f"{'exec p50':>9s} {'p99':>7s}")
-    panels: dict[str, list[float]] = {}
-    for n in names:
-        for label, a, b in (("idle", r0, r1), (f"{clients} clients", r1, r2)):
-            h = np.array(b[n]["JitterHistogram"]) - np.array(a[n]["JitterHistogram"])
-            w = float(b[n]["JitterHistogramBinMs"])
-            nz = np.nonzero(h)[0]
-            top = (nz[-1] + 1) * w if len(nz) else 0.0
-            over = b[n]["Overruns"] - a[n]["Overruns"]
-            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
-                  f"{_hist_pct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
-                  f"{b[n]['ExecP99Ms']:5.2f} ms")
-            centres = (np.arange(len(h)) + 0.5) * w
-            panels[f"{n}, {label}"] = np.repeat(centres, h).tolist()
-    p = histograms(panels, Path(out_dir) / "bench_timing_jitter.png", "Cycle start jitter per service, idle and loaded",
-                   "start jitter [ms] (last bin: beyond)", bins=50, xrange=(0.0, 5.0), marks={"1 ms target": 1.0})
-    print(f"figure: {p}")
-    bench_latency()
-    bench_memory()
-    bench_sim()

@@ -1,0 +1,88 @@
+"""``zenoqi bench``: benchmarks that print their figures (never timed tests).
+
+    zenoqi bench memory     remote getData latency, insertData throughput, getListData(100)
+    zenoqi bench scheduler  start jitter of the wall-clock scheduler at 10 ms and 20 ms
+    zenoqi bench sim        simulator steps per second and real-time factor
+    zenoqi bench dcm        DCM cycle jitter and overruns, wall clock, MuJoCo backend
+    zenoqi bench fall       fall-manager cycle cost; virtual polygon vs prior art vs tilt on 24 pushes
+    zenoqi bench pose       ALRobotPose confusion matrix over perturbed postures, cost per cycle
+    zenoqi bench latency    wall clock: fall condition in a DCM frame -> leg stiffness cut at the DCM
+    zenoqi bench set        client ``set`` -> the DCM's write to the backend, by RPC and by topic
+    zenoqi bench walk       walks through the processes: speed, odometry, detectors
+    zenoqi bench all        all of the above
+    zenoqi bench falls      the evaluation suite (minutes; not in all)
+    zenoqi bench timing     every service's cycle idle and loaded (not in all)
+    zenoqi bench soak       ten minutes under three clients (not in all)
+
+One module per benchmark; ``rig`` is what they share (a temporary stack of real processes as
+a context manager, loading clients, printing), ``figures`` draws the pictures.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import sys
+
+
+
+def run(args: argparse.Namespace) -> int:
+    # imported here: the CLI registers this command on every call, and a benchmark loads only
+    # when one runs
+    from .dcm import bench_dcm, bench_set
+    from .fall import bench_fall
+    from .latency import bench_latency
+    from .memory import bench_memory
+    from .pose import bench_pose
+    from .scheduler import bench_scheduler
+    from .sim import bench_sim
+    from .soak import bench_soak
+    from .walk import bench_walk
+    print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, "
+          f"Python {platform.python_version()}, {os.cpu_count()} cores")
+    what = args.what
+    if what in ("memory", "all"):
+        bench_memory()
+    if what in ("scheduler", "all"):
+        bench_scheduler(args.seconds)
+    if what in ("sim", "all"):
+        bench_sim()
+    if what in ("dcm", "all"):
+        bench_dcm(args.dcm_seconds)
+    if what in ("fall", "all"):
+        bench_fall()
+    if what in ("pose", "all"):
+        bench_pose()
+    if what in ("latency", "all"):
+        bench_latency()
+    if what in ("set", "all"):
+        bench_set()
+    if what in ("walk", "all"):
+        bench_walk()
+    if what == "falls":  # the evaluation suite (minutes): not part of "all"
+        from .falls import bench_falls
+        bench_falls()
+    if what == "timing":
+        from .timing import bench_timing
+        bench_timing(args.seconds_per_phase)
+    if what == "soak":  # ten minutes: not part of "all"
+        bench_soak(args.minutes)
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmarks that print figures")
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "all"])
+    p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
+    p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
+    p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
+    p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
+    p.set_defaults(func=run)
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(prog="python -m services.bench")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    register(sub)
+    return run(p.parse_args(["bench", *sys.argv[1:]]))
+

@@ -1,0 +1,83 @@
+"""``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> leg stiffness cut at the DCM."""
+from __future__ import annotations
+
+import threading
+import time
+
+from services.motion.fall_manager.config import FallManagerConfig
+from services.motion.fall_manager.pipeline import FallPipeline
+from shared_memory import keys as K
+
+from .rig import FOUR, Stack, pct, stack
+
+#: the leg stiffness cut, as the DCM receives it
+CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
+
+
+def bench_latency(pushes: int = 10) -> None:
+    """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
+    the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both)."""
+    with stack(FOUR, "wall") as st:
+        lat = _measure(st, pushes)
+    if lat:
+        print(f"fall latency (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness cut "
+              f"on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
+
+
+def _measure(st: Stack, pushes: int) -> list[float]:
+    s = st.session
+    lock = threading.Lock()
+    frames: list[tuple[float, dict]] = []   # (arrival, frame)
+    cuts: list[float] = []                  # arrival of a LKneePitch hardness-0 command
+    recording = threading.Event()
+
+    def on_frame(_k, f):
+        if recording.is_set():
+            with lock:
+                frames.append((time.perf_counter(), f))
+
+    def on_act(_k, cmds):
+        t = time.perf_counter()
+        if isinstance(cmds, list) and any(isinstance(c, list) and c and c[0] == CUT_KEY
+                                          and c[2][-1][0] == 0.0 for c in cmds):
+            with lock:
+                cuts.append(t)
+
+    subs = [s.subscribe(st.keys.sensors(), on_frame), s.subscribe(st.keys.actuators(), on_act)]
+    lat: list[float] = []
+    try:
+        motion, dcm, pose = s.service("ALMotion"), s.service("DCM"), s.service("ALRobotPose")
+        for i in range(pushes):
+            dcm.injectFault("posture", {"name": "StandInit"})
+            end = time.monotonic() + 10
+            while (motion.getFallManagerState()["state"] != "Monitoring" or pose.getPosture() != "Stand") \
+                    and time.monotonic() < end:
+                time.sleep(0.05)
+            motion.wakeUp()
+            time.sleep(0.5)
+            with lock:
+                frames.clear()
+                cuts.clear()
+            recording.set()
+            dcm.injectFault("push", {"direction": [0, 180, 90, -90][i % 4], "impulse": 3.0 if i % 4 < 2 else 6.0})
+            time.sleep(2.0)
+            recording.clear()
+            with lock:
+                fr, cut = list(frames), list(cuts)
+            # the first frame in which the acting detector's condition holds, on every 10 ms frame
+            pipe = FallPipeline(FallManagerConfig())
+            first = None
+            for arrival, f in fr:
+                obs = pipe.observe(f["values"], f["time"] * 1000.0, "Stand")
+                if pipe.manager.detectors["virtual"].raw(obs).falling:
+                    first = arrival
+                    break
+            if first is not None and cut:
+                lat.append(cut[0] - first)
+                print(f"  [{i + 1}/{pushes}] {1e3 * lat[-1]:.1f} ms", flush=True)
+            else:
+                print(f"  [{i + 1}/{pushes}] no fall condition or no cut seen", flush=True)
+    finally:
+        for sub in subs:
+            sub.undeclare()
+    return lat

@@ -1,0 +1,47 @@
+"""``zenoqi bench memory``: remote getData latency, insertData throughput, batched inserts, getListData(100)."""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from shared_memory.codec import encode
+
+from .rig import pct, stack
+
+
+def bench_memory(n: int = 2000) -> None:
+    with stack(["ALMemory"], "wall") as st:
+        s = st.session
+        m = s.service("ALMemory")
+        m.insertData("bench/key", 1.0)
+        for _ in range(100):
+            m.getData("bench/key")
+        lat = []
+        for _ in range(n):
+            t = time.perf_counter()
+            m.getData("bench/key")
+            lat.append(time.perf_counter() - t)
+        print(f"memory: remote getData over loopback, {n} calls: {pct(lat)}")
+        lat = []
+        for i in range(n):
+            t = time.perf_counter()
+            m.insertData(f"bench/k{i % 100}", float(i))
+            lat.append(time.perf_counter() - t)
+        print(f"memory: remote insertData (RPC, one at a time): {1 / np.median(lat):.0f} calls/s")
+        batch = 1000
+        t = time.perf_counter()
+        for i in range(50):
+            s.z.put(st.keys.insert(), encode({f"bench/b{j}": float(i) for j in range(batch)}))
+        m.getData("bench/key")  # the puts are in order before this reply
+        while m.getData("bench/b999") != 49.0:
+            time.sleep(0.001)
+        el = time.perf_counter() - t
+        print(f"memory: batched inserts (put of 1000 keys, as the DCM frame path): {50 * batch / el:.0f} keys/s")
+        keys = [f"bench/k{i}" for i in range(100)]
+        lat = []
+        for _ in range(500):
+            t = time.perf_counter()
+            m.getListData(keys)
+            lat.append(time.perf_counter() - t)
+        print(f"memory: getListData of 100 keys: {pct(lat)}")

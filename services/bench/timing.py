@@ -1,0 +1,75 @@
+"""``zenoqi bench timing``: every service's cycle idle and loaded, with a jitter histogram; then latency, memory, sim."""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .figures import histograms
+from .latency import bench_latency
+from .memory import bench_memory
+from .rig import FOUR, STANDING, Hammer, Stack, progress, stack
+from .sim import bench_sim
+
+
+def _hist_pct(h: np.ndarray, bin_ms: float, q: float) -> float:
+    total = h.sum()
+    if total == 0:
+        return float("nan")
+    return float((np.searchsorted(np.cumsum(h), q * total) + 1) * bin_ms)
+
+
+def bench_timing(seconds: float = 60.0, clients: int = 3, out_dir: str = "out") -> None:
+    """Wall clock, the four services: each cycle's start jitter and overruns over ``seconds``
+    idle, then as long with ``clients`` remote clients hammering ALMemory; then the end-to-end
+    fall latency, ALMemory's latency and throughput, and the simulator's real-time factor."""
+    names = FOUR[1:]
+    with stack(FOUR, "wall", STANDING, timeout=10) as st:
+        r0, r1, r2 = _phases(st, names, seconds, clients)
+    _report(names, r0, r1, r2, seconds, clients, out_dir)
+    bench_latency()
+    bench_memory()
+    bench_sim()
+
+
+def _phases(st: Stack, names: list[str], seconds: float, clients: int) -> tuple[dict, dict, dict]:
+    s = st.session
+
+    def read() -> dict[str, dict]:
+        m = s.service("ALMemory")
+        time.sleep(1.2)  # one more statistics publication
+        return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
+                    ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
+                for n in names}
+
+    s.service("ALMotion").wakeUp()
+    r0 = read()
+    progress("timing, idle", seconds)
+    r1 = read()
+    with Hammer(st, clients, "timing"):
+        progress(f"timing, {clients} clients", seconds)
+        r2 = read()
+    return r0, r1, r2
+
+
+def _report(names: list[str], r0: dict, r1: dict, r2: dict, seconds: float, clients: int, out_dir: str) -> None:
+    print(f"cycles (wall clock, {seconds:.0f} s per phase; exec over each service's last 10000 cycles)")
+    print(f"{'service':12s} {'phase':10s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
+          f"{'exec p50':>9s} {'p99':>7s}")
+    panels: dict[str, list[float]] = {}
+    for n in names:
+        for label, a, b in (("idle", r0, r1), (f"{clients} clients", r1, r2)):
+            h = np.array(b[n]["JitterHistogram"]) - np.array(a[n]["JitterHistogram"])
+            w = float(b[n]["JitterHistogramBinMs"])
+            nz = np.nonzero(h)[0]
+            top = (nz[-1] + 1) * w if len(nz) else 0.0
+            over = b[n]["Overruns"] - a[n]["Overruns"]
+            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_histpct(h, w, 0.5):8.2f} ms "
+                  f"{_histpct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
+                  f"{b[n]['ExecP99Ms']:5.2f} ms")
+            centres = (np.arange(len(h)) + 0.5) * w
+            panels[f"{n}, {label}"] = np.repeat(centres, h).tolist()
+    p = histograms(panels, Path(out_dir) / "bench_timing_jitter.png", "Cycle start jitter per service, idle and loaded",
+                   "start jitter [ms] (last bin: beyond)", bins=50, xrange=(0.0, 5.0), marks={"1 ms target": 1.0})
+    print(f"figure: {p}")

@@ -1,0 +1,95 @@
+"""The layout holds: the robot description imports nothing of the simulator or the services,
+the simulator no service, the controllers and the LoLA backend no simulator, and no module
+imports itself back through others (no import circles)."""
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("services", "robot_sim", "shared_memory")
+
+
+def _module(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _imports(path: Path, top_level_only: bool) -> set[str]:
+    """Modules ``path`` imports (relative imports resolved); ``top_level_only``: what runs at import."""
+    tree = ast.parse(path.read_text())
+    mod = _module(path)
+    package = mod if path.name == "__init__.py" else mod.rpartition(".")[0]
+    nodes = tree.body if top_level_only else list(ast.walk(tree))
+    out = set()
+    for n in nodes:
+        if isinstance(n, ast.Import):
+            out |= {a.name for a in n.names}
+        elif isinstance(n, ast.ImportFrom):
+            base = n.module or ""
+            if n.level:
+                anchor = package.split(".")[: len(package.split(".")) - n.level + 1]
+                base = ".".join(anchor + ([n.module] if n.module else []))
+            out.add(base)
+            out |= {f"{base}.{a.name}" for a in n.names}  # `from pkg import module`
+    return out
+
+
+def _files(*roots: str) -> list[Path]:
+    return [p for r in roots for p in sorted((ROOT / r).rglob("*.py"))]
+
+
+def _known() -> set[str]:
+    return {_module(p) for p in _files(*PACKAGES)}
+
+
+def _violations(files: list[Path], forbidden: tuple[str, ...], allowed: tuple[str, ...] = (), top: bool = False):
+    return [(_module(p), m) for p in files for m in _imports(p, top)
+            if m.startswith(forbidden) and not m.startswith(allowed)]
+
+
+def test_the_description_imports_nothing_of_the_simulator_or_the_services():
+    files = _files("robot_sim/description")
+    assert files and not _violations(files, ("services", "robot_sim"), ("robot_sim.description",))
+
+
+def test_the_simulator_imports_no_service():
+    assert not _violations(_files("robot_sim"), ("services",))
+
+
+def test_controllers_and_the_lola_backend_load_no_simulator():
+    files = [p for p in _files("services/motion") if "keyframe_search" not in p.name and "searches" not in p.parts]
+    files += [ROOT / "services/dcm/backends/lola.py", ROOT / "services/dcm/backends/lola_protocol.py"]
+    # at import time nothing of the simulator; the posture graph's filming tool and the keyframe
+    # search with its specs (offline tools that play moves on the simulator) import it inside their functions
+    assert not _violations(files, ("robot_sim", "mujoco"), ("robot_sim.description",), top=True)
+    code = ("import sys, services.motion.service, services.dcm.backends.lola; "
+            "print(sorted(m for m in sys.modules if m.startswith(('robot_sim.sim', 'robot_sim.render', 'mujoco'))))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
+
+
+def test_no_import_circles():
+    # every import counts, those inside functions and TYPE_CHECKING blocks too: a circle there
+    # is still two modules that cannot be read or moved apart
+    known = _known()
+    # a module's own parent packages are initialised before it: an import of them is no circle
+    graph = {m: {n for n in _imports(p, False) if n in known and n != m and not m.startswith(n + ".")}
+             for p in _files(*PACKAGES) for m in [_module(p)]}
+    state: dict[str, int] = {}
+
+    def visit(m: str, path: list[str]) -> None:
+        state[m] = 1
+        for n in graph.get(m, ()):
+            if state.get(n) == 1:
+                pytest.fail("import circle: " + " -> ".join(path[path.index(n):] + [n]) if n in path else n)
+            if n not in state:
+                visit(n, path + [n])
+        state[m] = 2
+
+    for m in graph:
+        if m not in state:
+            visit(m, [m])
