@@ -69,8 +69,8 @@ def main() -> int:
         mem, dcm = s.service("ALMemory"), s.service("DCM")
         motion, pose = s.service("ALMotion"), s.service("ALRobotPose")
         events = []
-        for ev in ("robotIsWakeUp", "robotPoseChanged", "PostureFamilyChanged", "ALMotion/RobotIsFalling",
-                   "robotHasFallen", "DCM/BackendError"):
+        for ev in (K.EV_ROBOT_IS_WAKE_UP, "robotPoseChanged", "PostureFamilyChanged", K.EV_ROBOT_IS_FALLING,
+                   K.EV_ROBOT_HAS_FALLEN, "DCM/BackendError"):
             mem.subscriber(ev).signal.connect(lambda v, ev=ev: events.append((dcm.getTime(), ev, v)))
         wait_sim(dcm, 500)
         print(f"ALRobotPose: {pose.getActualPoseAndTime()[0]} ({pose.getPostureFamily()})")

@@ -18,7 +18,9 @@ from __future__ import annotations
 import bisect
 from dataclasses import dataclass, field
 
-UPDATE_TYPES = ("Merge", "ClearAll", "ClearAfter", "ClearBefore")
+from shared_memory import keys as K
+
+UPDATE_TYPES = (K.MERGE, K.CLEAR_ALL, K.CLEAR_AFTER, K.CLEAR_BEFORE)
 #: NAOqi's limit of pending commands per actuator
 MAX_PENDING = 512
 
@@ -40,17 +42,17 @@ class Timeline:
             raise CommandError(f"unknown update type {update!r}; expected one of {', '.join(UPDATE_TYPES)}")
         new = sorted(commands)
         if not new:
-            if update == "ClearAll":
+            if update == K.CLEAR_ALL:
                 self.pending.clear()
             return
         # interpolation starts from the value being sent now, not from a command long past
         if self.time < now:
             self.value, self.time = self.value_at(now), now
-        if update == "ClearAll":
+        if update == K.CLEAR_ALL:
             kept: list[tuple[float, float]] = []
-        elif update == "ClearAfter":
+        elif update == K.CLEAR_AFTER:
             kept = [c for c in self.pending if c[0] <= new[0][0]]
-        elif update == "ClearBefore":
+        elif update == K.CLEAR_BEFORE:
             kept = [c for c in self.pending if c[0] >= new[-1][0]]
         else:
             kept = list(self.pending)
