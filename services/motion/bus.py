@@ -24,7 +24,11 @@ class MotionBus:
         self.cond = cond
         self.timeout_s = timeout_s
         self.period_ms = period_ms
+        #: the last cycle's snapshot: what a motion plans on (angles and time of one frame)
         self.snapshot = Snapshot()
+        #: set by the shell: the latest frame and ALRobotPose's latest pose, for decisions about
+        #: where the robot is now (a plan's start posture), which must not lag a cycle behind
+        self.latest: Callable[[], Snapshot] = lambda: self.snapshot
         self.tasks = TaskArbiter()
         #: set by the shell: why the robot is in the safe state (None when not), and the
         #: fall manager's state

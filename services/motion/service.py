@@ -82,7 +82,7 @@ class ALMotion(Service):
         actuators = ctx.keys.actuators()
         self.bus = bus = MotionBus(lambda cmds: ctx.publish(actuators, cmds), ctx.memory_insert, ctx.raise_event,
                                    threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms)
-        bus.blind, bus.fall_state = (lambda: self.blind), (lambda: self.fall.state)
+        bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: self.fall.state), self._latest
         self.joints = JointControl(bus, dcm.JointLimits())
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
         kin = self.pipeline.kin
@@ -90,7 +90,7 @@ class ALMotion(Service):
                                    self.goToPosture, cfg.blocking_timeout_s)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
         # NAOqi's ALRobotPosture surface, answered here where the planner and the motion are
-        self.posture = ALRobotPosture(lambda: bus.snapshot, self.goToPosture, self.stopMove, self.postures.names)
+        self.posture = ALRobotPosture(self._latest, self.goToPosture, self.stopMove, self.postures.names)
         self._posture_rpc = RpcServer(ctx.z, ctx.keys.rpc(ALRobotPosture.name), ALRobotPosture.name,
                                       rpc_methods(self.posture), ctx.lock, workers=2,
                                       max_bytes=cfg.max_payload_bytes)
@@ -125,10 +125,14 @@ class ALMotion(Service):
             self._frame_wall = time.monotonic()
 
     # -- the cycle -----------------------------------------------------------------------
-    def _take_snapshot(self) -> Snapshot:
+    def _latest(self) -> Snapshot:
+        """The latest frame and pose as they are now (what a query about the present reads)."""
         fresh = self._pose is not None and time.monotonic() - self._pose_wall <= self.config.fall_manager.pose_timeout_s
-        snap = Snapshot(self.values, float(self.frame["time"]) * 1000.0, self._pose, fresh)
-        self.bus.snapshot = snap
+        t = float(self.frame["time"]) * 1000.0 if self.frame is not None else 0.0
+        return Snapshot(self.values, t, self._pose, fresh)
+
+    def _take_snapshot(self) -> Snapshot:
+        self.bus.snapshot = snap = self._latest()
         return snap
 
     def _watch_frames(self) -> bool:
@@ -289,7 +293,7 @@ class ALMotion(Service):
     @rpc
     def rest(self) -> None:
         """To the rest posture (Crouch), then every joint limp; returns once the frames say limp."""
-        if self.fall.state == "Monitoring" and self.snap.pose in (None, "Stand", "Crouch"):
+        if self.fall.state == "Monitoring" and self._latest().pose in (None, "Stand", "Crouch"):
             self.goToPosture(self.config.rest_posture, 0.6)  # sitting or lying, it just goes limp
         self.bus.refuse_if_reflex("rest")
         body = names("Body")

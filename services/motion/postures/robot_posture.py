@@ -4,6 +4,7 @@ NAOqi code asks ``ALRobotPosture`` for goToPosture, getPosture, getPostureFamily
 planner and the motion are ALMotion's and the classifier is ALRobotPose's, so this facade, a
 second RPC surface of the ALMotion process under ALRobotPosture's name, is given the parts it
 forwards to: ``session.service("ALRobotPosture").goToPosture("Sit", 0.5)`` works unchanged.
+Its queries read the latest frame and pose (``snapshot`` gives them), not the last cycle's.
 """
 from __future__ import annotations
 

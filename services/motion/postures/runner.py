@@ -46,7 +46,7 @@ class PostureRunner:
         if walking:
             raise MotionRefused(f"ALMotion.{what}: the robot is walking; stopMove first")
         self.bus.check_can_move(what)
-        pose = self.bus.snapshot.pose or "Stand"
+        pose = self.bus.latest().pose or "Stand"
         start = [p for p in of_pose(pose) if p in g.group_of]
         if not start:
             starts = sorted({POSES[p] for p in g.group_of if p in POSES})
@@ -83,7 +83,7 @@ class PostureRunner:
             end = self.joints.play_under(task, joints, angles, times, what)
             if step.kind == "keyframes" and not self._landed(step.posture, end):
                 log.warning("goToPosture(%s): %s ended in pose %s, not %s", posture, step.transition.name,
-                            self.bus.snapshot.raw_pose, step.posture)
+                            self.bus.latest().raw_pose, step.posture)
                 return False
         return True
 
@@ -93,7 +93,7 @@ class PostureRunner:
         poses = {POSES[p] for p in g.groups[g.group_of[posture]]}
 
         def there() -> bool:
-            return self.bus.snapshot.raw_pose in poses
+            return self.bus.latest().raw_pose in poses
 
         self.bus.wait_for(lambda: there() or self.bus.snapshot.time_ms > end_ms + 2000.0)
         return there()

@@ -144,7 +144,7 @@ class WalkController:
         self.bus.check_can_move(what, list(LEG_UNKNOWNS))
         if self.walker.active:
             return
-        pose = self.bus.snapshot.pose
+        pose = self.bus.latest().pose
         if pose is not None and pose not in ("Stand", "Crouch"):
             raise MotionRefused(f"ALMotion.{what}: the walk starts on the feet, the robot is in {pose}")
         self.bus.tasks.check(what, WALK_RESOURCES, exclusive=True)
