@@ -13,7 +13,7 @@ from shared_memory import keys as K
 from shared_memory.errors import MotionRefused
 
 from .snapshot import Snapshot
-from .tasks import DONE, Task, TaskArbiter
+from .tasks import DONE, POSITION, Task, TaskArbiter
 
 
 class MotionBus:
@@ -68,7 +68,7 @@ class MotionBus:
         """A new task (see :class:`TaskArbiter`); the joints of tasks it replaced not taken over
         by it are held where they are, so no half-ended motion plays on."""
         task, replaced = self.tasks.start(name, wanted, self.snapshot.time_ms, end_ms, exclusive)
-        left = {j for t in replaced for j, kind in t.resources if kind == "Position"} - set(task.joints)
+        left = {j for t in replaced for j, kind in t.resources if kind == POSITION} - set(task.joints)
         if left:
             self.hold(sorted(left))
         self.publish_tasks()

@@ -68,7 +68,6 @@ class JointControl:
         snap = self.bus.snapshot
         cmds, end = dcm.stiffness_interpolation(joints, stiffness_lists, time_lists,
                                                 {j: snap.stiffness(j) for j in joints}, snap.time_ms)
-        task.end_ms = None  # its caller ends it
         self.bus.send(cmds)
         self.bus.wait(task, end, what)
 
