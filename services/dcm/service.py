@@ -159,8 +159,13 @@ class DCM(Service):
         self._lockstep.on_ack(str(sample.key_expr).rsplit("/", 1)[-1], cycle)
 
     def _on_actuators(self, sample: zenoh.Sample) -> None:
-        """Fire-and-forget commands: one ``set`` command or a list of them."""
+        """Fire-and-forget commands: one ``set`` command or a list of them, on the concrete
+        actuator key only (a put on a wider key such as ``nao/*/actuators`` escapes rules that
+        name the concrete one, so it is refused)."""
         try:
+            if str(sample.key_expr) != self.ctx.keys.actuators():
+                raise CommandError(f"refused a put on {str(sample.key_expr)!r}: commands come on "
+                                   f"{self.ctx.keys.actuators()!r} only, without wildcards")
             cmds = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
             if isinstance(cmds, list) and cmds and isinstance(cmds[0], str):
                 cmds = [cmds]

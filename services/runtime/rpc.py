@@ -17,7 +17,7 @@ from pydantic import ValidationError, validate_call
 
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import (
-    BadArgumentsError, BadPayloadError, RemoteException, UnknownMethodError, ZenoqiError,
+    AccessDenied, BadArgumentsError, BadPayloadError, RemoteException, UnknownMethodError, ZenoqiError,
 )
 
 log = logging.getLogger(__name__)
@@ -112,6 +112,8 @@ class RpcServer:
         self._lock = lock
         self._max = max_bytes
         self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"{service}-rpc")
+        #: the concrete keys a call may come on: ``<ns>/<Service>/rpc/<method>``
+        self._prefix = key_expr[:-1] if key_expr.endswith("/*") else key_expr + "/"
         self._queryable = session.declare_queryable(key_expr, self._on_query)
 
     def _on_query(self, query: zenoh.Query) -> None:
@@ -120,10 +122,22 @@ class RpcServer:
         except RuntimeError:
             pass  # shutting down
 
+    def method_of(self, key_expr: str) -> str:
+        """The method a query's key names; a key that is not one concrete method key of this
+        service (a wildcard such as ``nao/*/rpc/set`` or ``**``, another prefix) is refused:
+        access rules name concrete keys, so a wider query must never reach a method."""
+        method = key_expr[len(self._prefix):] if key_expr.startswith(self._prefix) else ""
+        if not method or "/" in method or any(c in key_expr for c in "*$?#"):
+            raise AccessDenied(f"{self.service}: refused a query on {key_expr!r}: a call must name one method "
+                               f"on its concrete key ({self._prefix}<method>), without wildcards")
+        return method
+
     def _answer(self, query: zenoh.Query) -> None:
-        method = str(query.key_expr).rsplit("/", 1)[-1]
+        key = str(query.key_expr)
+        method = key.rsplit("/", 1)[-1]
         payload = query.payload.to_bytes() if query.payload is not None else None
         try:
+            method = self.method_of(key)
             result = dispatch(self.service, self.methods, method, payload, self._max, self._lock)
             body = encode({"ok": result})
         except ZenoqiError as exc:
