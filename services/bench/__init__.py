@@ -61,10 +61,10 @@ def run(args: argparse.Namespace) -> int:
         bench_walk()
     if what == "falls":  # the evaluation suite (minutes): not part of "all"
         from .falls import bench_falls
-        bench_falls()
+        bench_falls(args.figures)
     if what == "timing":
         from .timing import bench_timing
-        bench_timing(args.seconds_per_phase)
+        bench_timing(args.seconds_per_phase, out_dir=args.figures)
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes)
     return 0
@@ -77,6 +77,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
     p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
+    p.add_argument("--figures", default="out", help="where falls and timing draw their pictures "
+                   "(docs/img: the ones docs/BENCHMARKS.md shows)")
     p.set_defaults(func=run)
 
 

@@ -65,8 +65,8 @@ def _report(names: list[str], r0: dict, r1: dict, r2: dict, seconds: float, clie
             nz = np.nonzero(h)[0]
             top = (nz[-1] + 1) * w if len(nz) else 0.0
             over = b[n]["Overruns"] - a[n]["Overruns"]
-            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_histpct(h, w, 0.5):8.2f} ms "
-                  f"{_histpct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
+            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
+                  f"{_hist_pct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
                   f"{b[n]['ExecP99Ms']:5.2f} ms")
             centres = (np.arange(len(h)) + 0.5) * w
             panels[f"{n}, {label}"] = np.repeat(centres, h).tolist()
