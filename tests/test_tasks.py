@@ -40,9 +40,8 @@ def test_timed_tasks_expire_done_and_kill_all_says_why():
     a = TaskArbiter()
     t1, _ = a.start("setAngles", resources(["HeadYaw"]), 0.0, 100.0)
     t2, _ = a.start("moveTo", resources(LEGS), 0.0, exclusive=True)
-    a.expire(99.0)
-    assert t1.running
-    a.expire(100.0)
+    assert a.expire(99.0) == [] and t1.running
+    assert a.expire(100.0) == [t1]
     assert t1.ended == DONE and a.rows()[0][:2] == ["moveTo", t2.id]
     assert a.kill_all("preempted by the fall manager") == [t2]
     assert t2.ended == "preempted by the fall manager" and a.rows() == []

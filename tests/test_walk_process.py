@@ -104,6 +104,7 @@ def test_the_walk_owns_the_legs_a_leg_command_is_refused_and_killTask_ends_it(ri
     rig.wait(600)
     walk = [t for t in rig.motion.getTaskList() if t[0] == "move"]
     assert len(walk) == 1 and "LKneePitch/Position" in walk[0][2] and "LKneePitch/Stiffness" in walk[0][2]
+    rig.wait_for(lambda: [t[1] for t in rig.mem.getData("ALMotion/Tasks")] == [walk[0][1]], 1000, "ALMotion/Tasks")
     knee = rig.motion.getAngles("LKneePitch", False)[0]
     with pytest.raises(MotionRefused, match=rf"LKneePitch in use by task {walk[0][1]} \(move\); stopMove or killTask"):
         rig.motion.setAngles("LKneePitch", knee + 0.4, 0.5)
@@ -117,6 +118,7 @@ def test_the_walk_owns_the_legs_a_leg_command_is_refused_and_killTask_ends_it(ri
     rig.motion.waitUntilMoveIsFinished()
     assert rig.motion.killTask(walk[0][1]) is False  # gone
     assert [t for t in rig.motion.getTaskList() if t[0] == "move"] == []
+    rig.wait_for(lambda: not [t for t in rig.mem.getData("ALMotion/Tasks") if t[0] == "move"], 1000, "ALMotion/Tasks")
     rig.wait(1000)
     assert rig.pose_truth[0][2] > 0.28 and rig.pose.getPosture() == "Stand"
     rig.motion.setAngles("HeadYaw", 0.0, 0.2)

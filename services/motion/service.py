@@ -169,11 +169,12 @@ class ALMotion(Service):
                                  snap.raw_pose if snap.pose_fresh else None)
         decide_ns = time.perf_counter_ns() - t0
         self.bus.send(out.commands)
+        ended = self.bus.tasks.expire(snap.time_ms)
         if self.fall.state == "Falling" and was != "Falling":
-            if self.bus.tasks.kill_all(PREEMPTED):  # the reflex owns the joints now
-                self.bus.publish_tasks()
+            ended += self.bus.tasks.kill_all(PREEMPTED)  # the reflex owns the joints now
             self.awake = False
-        self.bus.tasks.expire(snap.time_ms)
+        if ended:
+            self.bus.publish_tasks()
         self.walk.cycle()
         for name, value in out.events.items():
             self.ctx.raise_event(name, value)

@@ -105,10 +105,12 @@ class TaskArbiter:
             self.end(t, reason)
         return killed
 
-    def expire(self, now_ms: float) -> None:
-        """End the timed tasks whose motion has played."""
-        for t in [t for t in self.tasks.values() if t.end_ms is not None and now_ms >= t.end_ms]:
+    def expire(self, now_ms: float) -> list[Task]:
+        """End the timed tasks whose motion has played; returns them."""
+        done = [t for t in self.tasks.values() if t.end_ms is not None and now_ms >= t.end_ms]
+        for t in done:
             self.end(t)
+        return done
 
     def rows(self) -> list[list]:
         return [t.row() for t in sorted(self.tasks.values(), key=lambda t: t.id)]
