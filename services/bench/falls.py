@@ -287,7 +287,7 @@ def bench_falls(out_dir: str = "out") -> None:
                     run.result["protected"] = on
                 run.result["cut"] = on["cut"] - on["first"]["virtual"][0] if on["cut"] is not None and "virtual" in on["first"] else None
                 print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
-                      f"(off {r['head_speed'] or 0:.2f})", file=sys.stderr, flush=True)
+                      f"(off {r['head_speed_off'] or 0:.2f})", file=sys.stderr, flush=True)
     finally:
         rig.close()
     report(suite, Path(out_dir))
