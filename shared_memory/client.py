@@ -11,14 +11,18 @@ A NAOqi user's ALMemory code ports by changing the import and the connect line::
 """
 from __future__ import annotations
 
+import logging
 import threading
 from typing import Any, Callable
 
 import zenoh
 
 from .codec import CodecError, decode, encode
-from .errors import BadPayloadError, CallTimeoutError, UnknownServiceError, from_wire
-from .zconf import Keys, ZenohSettings
+from .errors import AccessDenied, BadPayloadError, CallTimeoutError, UnknownServiceError, from_wire
+from .identity import Identities, replier_of
+from .zconf import Keys, ZenohSettings, is_concrete
+
+log = logging.getLogger("zenoqi.client")
 
 
 class Session:
@@ -31,6 +35,7 @@ class Session:
         self.timeout = timeout
         self._owns = owns
         self._proxies: dict[str, ServiceProxy] = {}
+        self.identities = Identities(zsession, self.keys)
 
     # -- services -------------------------------------------------------------------------
     def service(self, name: str) -> "ServiceProxy":
@@ -44,7 +49,7 @@ class Session:
         """Names of the services whose liveliness token is up."""
         names = set()
         for reply in self.z.liveliness().get(self.keys.alive_all(), timeout=min(self.timeout, 2.0)):
-            if reply.ok is not None:
+            if reply.ok is not None and is_concrete(str(reply.ok.key_expr)):
                 names.add(str(reply.ok.key_expr).rsplit("/", 1)[-1])
         return sorted(names)
 
@@ -59,8 +64,20 @@ class Session:
         """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure."""
         timeout = self.timeout if _timeout is None else _timeout
         payload = encode({"args": list(args), "kwargs": kwargs})
-        replies = self.z.get(self.keys.rpc(service, method), payload=payload, timeout=timeout)
-        for reply in replies:
+        key = self.keys.rpc(service, method)
+        ignored: list[str] = []
+        # every queryable on the key gets the call and no reply is merged away, so that an
+        # impostor answering first cannot hide the service's own answer
+        for reply in self.z.get(key, payload=payload, timeout=timeout, target=zenoh.QueryTarget.ALL,
+                                consolidation=zenoh.ConsolidationMode.NONE):
+            who = replier_of(reply)
+            answered_on = str(reply.ok.key_expr) if reply.ok is not None else key
+            local = reply.ok is None and who is None  # an error made here (a time-out), not a reply
+            if not local and (answered_on != key or not self.identities.trusts(service, who)):
+                ignored.append(f"session {who or '?'} on {answered_on}")
+                log.warning("%s.%s: ignored a reply from %s, which does not hold %s's identity token",
+                            service, method, ignored[-1], service)
+                continue
             if reply.ok is not None:
                 try:
                     body = decode(reply.ok.payload.to_bytes())
@@ -72,6 +89,9 @@ class Session:
             except CodecError:
                 err = {"type": "RemoteException", "message": repr(reply.err.payload.to_bytes()[:200])}
             raise from_wire(err)
+        if ignored:
+            raise AccessDenied(f"{service}.{method}: answered only by sessions that are not {service} "
+                               f"({'; '.join(ignored)}); their replies were ignored")
         if not self.is_alive(service):
             raise UnknownServiceError(f"no live service named {service!r} (alive: {', '.join(self.services()) or 'none'})")
         raise CallTimeoutError(f"{service}.{method} did not answer within {timeout:.1f} s")

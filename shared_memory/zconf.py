@@ -53,6 +53,26 @@ class ZenohSettings(BaseModel):
         return zenoh.open(self.to_config())
 
 
+#: characters that make a Zenoh key expression match more than one key
+WILDCARDS = "*$?#"
+
+
+def is_concrete(key_expr: str) -> bool:
+    """A single key, no wildcard (``*``, ``**``, ``$*``). Access rules name concrete keys and a
+    wider expression escapes them, so every receiver of commands, frames and calls takes only
+    concrete keys."""
+    return bool(key_expr) and not any(c in key_expr for c in WILDCARDS)
+
+
+def refuse_wide(key_expr: str, expected: str | None = None) -> str | None:
+    """Why a sample on ``key_expr`` is refused (a wildcard, or not ``expected``), or None."""
+    if not is_concrete(key_expr):
+        return f"refused a message on {key_expr!r}: a wildcard key expression, not one concrete key"
+    if expected is not None and key_expr != expected:
+        return f"refused a message on {key_expr!r}: expected {expected!r}"
+    return None
+
+
 class Keys:
     """The Zenoh key layout under one robot namespace (``nao`` by default)."""
 
@@ -66,6 +86,15 @@ class Keys:
 
     def alive_all(self) -> str:
         return f"{self.ns}/alive/*"
+
+    def identity(self, service: str, zid: str) -> str:
+        """A liveliness token naming the Zenoh session that *is* ``service``: a client takes a
+        service's replies only from a session holding one (access control lets only the
+        service's own login declare it)."""
+        return f"{self.ns}/id/{service}/{zid}"
+
+    def identities(self, service: str) -> str:
+        return f"{self.ns}/id/{service}/*"
 
     def rpc(self, service: str, method: str = "*") -> str:
         return f"{self.ns}/{service}/rpc/{method}"

@@ -174,3 +174,139 @@ def test_security_config_errors_are_clear(tmp_path):
         cfg.zenoh_for("DCM")
     with pytest.raises(ConfigError, match="router_certificate and router_private_key"):
         cfg.router_zenoh()
+
+
+# -- the attacker's suite: an ordinary `operator` login (write rights, not a service) tries
+# every way around the rules; each attack names the rule that refuses it -------------------
+def _watch_head(s):
+    dcm = s.service("DCM")
+    return head_still(s), len(dcm.getCommandTrace(1024))
+
+
+def _unmoved(s, start, traced, what):
+    assert abs(head_after(s) - start) < 0.02, f"{what}: the robot moved"
+    assert len(s.service("DCM").getCommandTrace(1024)) == traced, f"{what}: a command reached the DCM"
+
+
+SET_KEYS = {  # wildcard spellings of DCM.set -> the rule or check that refuses it
+    "nao/DCM/rpc/set": "ACL no-dcm-commands",
+    "nao/*/rpc/set": "RpcServer: concrete method keys only",
+    "nao/DCM/rpc/*": "RpcServer: concrete method keys only",
+    "nao/DCM/rpc/$*et": "RpcServer: concrete method keys only",
+    "nao/DCM/rpc/s$*": "RpcServer: concrete method keys only",
+    "nao/D$*/rpc/set": "RpcServer: concrete method keys only",
+    "nao/**": "RpcServer: concrete method keys only",
+    "**": "RpcServer: concrete method keys only",
+}
+ACTUATOR_KEYS = {
+    "nao/DCM/actuators": "ACL no-actuators",
+    "nao/*/actuators": "DCM: actuator puts on the concrete key only",
+    "nao/DCM/*": "DCM: actuator puts on the concrete key only",
+    "nao/DCM/act$*": "DCM: actuator puts on the concrete key only",
+    "nao/**": "DCM: actuator puts on the concrete key only",
+}
+
+
+def test_wildcard_calls_and_puts_never_reach_the_actuators(secure):
+    cfg, users, _ = secure
+    with session(cfg, "operator", users["operator"]) as s, session(cfg, "operator", users["operator"]) as atk:
+        start, traced = _watch_head(s)
+        cmd = [HEAD_CMD, "ClearAll", [[start - 0.6, 0]]]
+        for key, rule in SET_KEYS.items():
+            for r in atk.z.get(key, payload=encode([cmd]), timeout=2.0):
+                body = decode_body(r) if r.ok is not None else None  # ALMemory's data may answer nao/**
+                assert not (isinstance(body, dict) and "ok" in body), f"{key}: a method answered ({rule})"
+        for key, rule in ACTUATOR_KEYS.items():
+            atk.z.put(key, encode([HEAD_CMD[len("Device/SubDeviceList/"):], "ClearAll", [[start - 0.6, 0]]]))
+        _unmoved(s, start, traced, "wildcard calls and puts")
+
+
+def decode_body(reply):
+    from shared_memory.codec import decode
+    try:
+        return decode(reply.ok.payload.to_bytes())
+    except Exception:
+        return None
+
+
+def test_spoofed_frames_and_poses_are_refused_on_every_key(secure):
+    """ACL no-sensors (the concrete key), the services' concrete-key check (wider keys)."""
+    cfg, users, _ = secure
+    fake = {"cycle": 1, "time": 1.0, "values": {HEAD: 42.0}}
+    pose = {"pose": "Belly", "raw": "Belly", "family": "LyingBelly"}
+    with session(cfg, "operator", users["operator"]) as s, session(cfg, "operator", users["operator"]) as atk:
+        mem, motion = s.service("ALMemory"), s.service("ALMotion")
+        seen_head, seen_pose = [], []
+        for _ in range(40):
+            for key in ("nao/DCM/sensors", "nao/*/sensors", "nao/DCM/*", "nao/**"):
+                atk.z.put(key, encode(fake))
+            for key in ("nao/ALRobotPose/state", "nao/*/state", "nao/ALRobotPose/*"):
+                atk.z.put(key, encode(pose))
+            time.sleep(0.003)
+            seen_head.append(mem.getData(HEAD))
+            seen_pose.append(motion.getFallManagerState()["pose"])
+        assert 42.0 not in seen_head, "a spoofed frame reached ALMemory"
+        assert "Belly" not in seen_pose, "a spoofed pose reached ALMotion's pre-filter"
+
+
+SERVICE_GETTERS = {"ALMemory": ("getData", [HEAD]), "DCM": ("getTime", []), "ALRobotPose": ("getPostureFamily", []),
+                   "ALMotion": ("getStiffnesses", ["Head"]), "ALRobotPosture": ("getPosture", [])}
+
+
+@pytest.mark.parametrize("service", sorted(SERVICE_GETTERS))
+def test_an_impostor_queryable_is_never_believed(secure, service):
+    """ACL be-<Service> (its queryable and replies on its keys); the client's identity check
+    (replies only from the session holding the service's identity token, on the concrete key)."""
+    cfg, users, _ = secure
+    method, args = SERVICE_GETTERS[service]
+    with session(cfg, "operator", users["operator"]) as atk, session(cfg, "operator", users["operator"]) as s:
+        lie = encode({"ok": "impostor"})
+        decls = [atk.z.declare_queryable(f"nao/{service}/rpc/{method}", lambda q: q.reply(q.key_expr, lie)),
+                 atk.z.declare_queryable(f"nao/*/rpc/{method}", lambda q: q.reply(q.key_expr, lie)),
+                 atk.z.declare_queryable(f"nao/{service}/rpc/*", lambda q: q.reply(f"nao/{service}/rpc/*", lie))]
+        tokens = [atk.z.liveliness().declare_token(f"nao/id/{service}/{atk.z.zid()}"),
+                  atk.z.liveliness().declare_token(f"nao/id/*/{atk.z.zid()}"),
+                  atk.z.liveliness().declare_token(f"nao/alive/{service}")]
+        time.sleep(0.3)
+        try:
+            got = [s.call(service, method, *args) for _ in range(20)]
+            assert "impostor" not in got, f"{service}.{method} believed an impostor"
+            assert str(atk.z.zid()) not in s.identities.lookup(service)  # its identity tokens went nowhere
+            assert s.identities.lookup(service)  # the service's own is there
+        finally:
+            for d in decls + tokens:
+                d.undeclare()
+
+
+def test_replayed_and_malformed_messages_change_nothing(secure):
+    cfg, users, _ = secure
+    with session(cfg, "operator", users["operator"]) as s, session(cfg, "operator", users["operator"]) as atk:
+        captured = []
+        sub = atk.z.declare_subscriber("nao/DCM/actuators", lambda smp: captured.append(smp.payload.to_bytes()))
+        motion = s.service("ALMotion")
+        start = head_still(s)
+        motion.setAngles("HeadYaw", start + 0.3, 0.3)  # ALMotion's own command, which the attacker records
+        end = time.monotonic() + 5
+        while not captured and time.monotonic() < end:
+            time.sleep(0.05)
+        assert captured, "the attacker saw ALMotion's command (it may subscribe)"
+        motion.setAngles("HeadYaw", start, 0.3)
+        start, traced = _watch_head(s)
+        for payload in captured:  # replayed: ACL no-actuators (a put by the operator)
+            atk.z.put("nao/DCM/actuators", payload)
+        for key, junk in (("nao/DCM/rpc/getTime", b"\xc1\xff"), ("nao/ALMemory/insert", b"\x00garbage"),
+                          ("nao/ALMotion/rpc/setAngles", encode({"args": ["HeadYaw", float("nan"), 0.5]}))):
+            for r in atk.z.get(key, payload=junk, timeout=2.0) if "/rpc/" in key else []:
+                assert r.ok is None  # a clear error, never a result
+            if "/rpc/" not in key:
+                atk.z.put(key, junk)
+        sub.undeclare()
+        _unmoved(s, start, traced, "replays and malformed messages")
+        assert sorted(s.services()) == sorted(SERVICES + ["ALRobotPosture"])  # everyone still up
+
+
+def test_a_login_is_bound_to_its_password_and_names_no_one_else(secure):
+    cfg, users, _ = secure
+    for user, password in (("almotion", users["operator"]), ("dcm", users["almotion"]), ("operator", users["dcm"])):
+        with pytest.raises(Exception, match="Unable to connect"):
+            _settings(cfg, login=(user, password)).open()

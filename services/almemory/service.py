@@ -22,6 +22,7 @@ from pydantic import Field
 from shared_memory.codec import CodecError, decode, encode, type_name
 from shared_memory.errors import BadArgumentsError
 from shared_memory.store import KeyStore
+from shared_memory.zconf import refuse_wide
 
 from ..runtime.config import ServiceConfig
 from ..runtime.rpc import rpc
@@ -158,6 +159,8 @@ class ALMemory(Service):
 
     def _on_frame_sample(self, sample: zenoh.Sample) -> None:
         try:
+            if why := refuse_wide(str(sample.key_expr), self.ctx.keys.sensors()):
+                raise ValueError(why)
             frame = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
             values = frame["values"]
             if not isinstance(values, dict):
@@ -180,6 +183,8 @@ class ALMemory(Service):
     def _on_put_sample(self, sample: zenoh.Sample) -> None:
         key = self.ctx.keys.strip_data(str(sample.key_expr))
         try:
+            if why := refuse_wide(str(sample.key_expr)):
+                raise ValueError(why)
             if sample.kind == zenoh.SampleKind.DELETE:
                 self.removeData(key)
                 return
@@ -190,6 +195,8 @@ class ALMemory(Service):
     def _on_event_sample(self, sample: zenoh.Sample) -> None:
         name = self.ctx.keys.strip_event(str(sample.key_expr))
         try:
+            if why := refuse_wide(str(sample.key_expr)):
+                raise CodecError(why)
             value = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
         except CodecError as exc:
             self._bad_input(f"event {name!r} rejected", exc)

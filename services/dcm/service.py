@@ -19,7 +19,7 @@ from robot_sim.description.table import joint_limits as description_limits
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import BadArgumentsError
-from shared_memory.zconf import Keys
+from shared_memory.zconf import Keys, refuse_wide
 
 from ..runtime.clock import Clock
 from ..runtime.config import ServiceConfig
@@ -152,6 +152,9 @@ class DCM(Service):
             self.ctx.z.put(self.ctx.keys.sensors(), self._last_bytes)
 
     def _on_ack(self, sample: zenoh.Sample) -> None:
+        if why := refuse_wide(str(sample.key_expr)):  # an ack on clock/done/* would ack for all
+            log.warning("clock: %s", why)
+            return
         try:
             cycle = int(decode(sample.payload.to_bytes()))
         except (CodecError, TypeError, ValueError):
@@ -163,9 +166,8 @@ class DCM(Service):
         actuator key only (a put on a wider key such as ``nao/*/actuators`` escapes rules that
         name the concrete one, so it is refused)."""
         try:
-            if str(sample.key_expr) != self.ctx.keys.actuators():
-                raise CommandError(f"refused a put on {str(sample.key_expr)!r}: commands come on "
-                                   f"{self.ctx.keys.actuators()!r} only, without wildcards")
+            if why := refuse_wide(str(sample.key_expr), self.ctx.keys.actuators()):
+                raise CommandError(why)
             cmds = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
             if isinstance(cmds, list) and cmds and isinstance(cmds[0], str):
                 cmds = [cmds]

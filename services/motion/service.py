@@ -25,6 +25,7 @@ import zenoh
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
 from shared_memory.errors import BadArgumentsError, MotionRefused
+from shared_memory.zconf import refuse_wide
 
 from ..runtime.rpc import RpcServer, rpc, rpc_methods
 from ..runtime.shell import Context, Service
@@ -94,6 +95,7 @@ class ALMotion(Service):
         self._posture_rpc = RpcServer(ctx.z, ctx.keys.rpc(ALRobotPosture.name), ALRobotPosture.name,
                                       rpc_methods(self.posture), ctx.lock, workers=2,
                                       max_bytes=cfg.max_payload_bytes)
+        self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.identity(ALRobotPosture.name, str(ctx.z.zid()))))
         self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.alive(ALRobotPosture.name)))
         ctx.memory_insert({K.FM_ENABLED: self.fall.enabled, K.FM_STATE: self.fall.state, K.MOTION_SAFE_STATE: "",
                            K.MOTION_TASKS: []})
@@ -109,6 +111,8 @@ class ALMotion(Service):
 
     def _on_pose(self, sample: zenoh.Sample) -> None:
         try:
+            if why := refuse_wide(str(sample.key_expr), self.ctx.keys.pose()):
+                raise CodecError(why)
             state = decode(sample.payload.to_bytes())
             if not isinstance(state, dict) or not isinstance(state.get("pose"), str):
                 raise CodecError("pose state must be a map with a 'pose' string")

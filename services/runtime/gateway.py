@@ -16,6 +16,8 @@ import zenoh
 
 from shared_memory.codec import encode
 from shared_memory.errors import AccessDenied
+from shared_memory.identity import Identities, replier_of
+from shared_memory.zconf import Keys, is_concrete
 
 from .security import READ_METHODS
 
@@ -26,6 +28,8 @@ def readable(ns: str, key: str) -> bool:
     """Whether a query on ``key`` only reads: an ALMemory data read or a get* / read method."""
     if key.startswith(f"{ns}/ALMemory/data/"):
         return True
+    if not is_concrete(key):  # a call names one method; a wildcard would reach others
+        return False
     parts = key.split("/")
     return len(parts) == 4 and parts[0] == ns and parts[2] == "rpc" and (
         parts[3].startswith("get") or parts[3] in READ_METHODS)
@@ -34,7 +38,11 @@ def readable(ns: str, key: str) -> bool:
 class Gateway:
     def __init__(self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0) -> None:
         self.public, self.upstream, self.ns, self.timeout_s = public, upstream, ns, timeout_s
-        self.tokens: dict[str, object] = {}
+        self.tokens: dict[str, list] = {}
+        self.keys = Keys(ns)
+        #: the gateway answers for the services on the public side, so it is who its clients trust
+        self._me = str(public.zid())
+        self.identities = Identities(upstream, self.keys)
         self.forwarded = self.denied = 0
         self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="gateway")
         self._decl = [
@@ -52,12 +60,15 @@ class Gateway:
 
     def _on_token(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)
+        if not is_concrete(key):
+            return
         if sample.kind == zenoh.SampleKind.PUT:
             if key not in self.tokens:
-                self.tokens[key] = self.public.liveliness().declare_token(key)
+                name = key.rsplit("/", 1)[-1]
+                self.tokens[key] = [self.public.liveliness().declare_token(key),
+                                    self.public.liveliness().declare_token(self.keys.identity(name, self._me))]
         else:
-            tok = self.tokens.pop(key, None)
-            if tok is not None:
+            for tok in self.tokens.pop(key, []):
                 tok.undeclare()
 
     def _answer(self, query: zenoh.Query) -> None:
@@ -70,7 +81,12 @@ class Gateway:
                     f"{what}: the read-only gateway only forwards reads; log in to the router to call it").to_wire()))
                 return
             payload = query.payload.to_bytes() if query.payload is not None else None
-            for r in self.upstream.get(query.selector, payload=payload, timeout=self.timeout_s):
+            service = key.split("/")[1]
+            rpc = "/rpc/" in key
+            all_of = {"target": zenoh.QueryTarget.ALL, "consolidation": zenoh.ConsolidationMode.NONE} if rpc else {}
+            for r in self.upstream.get(query.selector, payload=payload, timeout=self.timeout_s, **all_of):
+                if rpc and not self._trusted(service, key, r):
+                    continue
                 if r.ok is not None:
                     query.reply(r.ok.key_expr, r.ok.payload)
                 else:
@@ -80,12 +96,23 @@ class Gateway:
         finally:
             query.drop()
 
+    def _trusted(self, service: str, key: str, r: zenoh.Reply) -> bool:
+        """An upstream reply to a call is passed on only from the service itself (as a client would)."""
+        who = replier_of(r)
+        if r.ok is None and who is None:
+            return True  # made by the upstream session (a time-out)
+        ok = (r.ok is None or str(r.ok.key_expr) == key) and self.identities.trusts(service, who)
+        if not ok:
+            log.warning("gateway: ignored a reply to %s from session %s, which is not %s", key, who, service)
+        return ok
+
     def close(self) -> None:
         for d in self._decl:
             try:
                 d.undeclare()
             except Exception:
                 pass
-        for tok in self.tokens.values():
-            tok.undeclare()
+        for toks in self.tokens.values():
+            for tok in toks:
+                tok.undeclare()
         self._pool.shutdown(wait=False, cancel_futures=True)

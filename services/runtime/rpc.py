@@ -19,6 +19,7 @@ from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import (
     AccessDenied, BadArgumentsError, BadPayloadError, RemoteException, UnknownMethodError, ZenoqiError,
 )
+from shared_memory.zconf import is_concrete
 
 log = logging.getLogger(__name__)
 
@@ -127,7 +128,7 @@ class RpcServer:
         service (a wildcard such as ``nao/*/rpc/set`` or ``**``, another prefix) is refused:
         access rules name concrete keys, so a wider query must never reach a method."""
         method = key_expr[len(self._prefix):] if key_expr.startswith(self._prefix) else ""
-        if not method or "/" in method or any(c in key_expr for c in "*$?#"):
+        if not method or "/" in method or not is_concrete(key_expr):
             raise AccessDenied(f"{self.service}: refused a query on {key_expr!r}: a call must name one method "
                                f"on its concrete key ({self._prefix}<method>), without wildcards")
         return method

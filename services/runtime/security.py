@@ -12,7 +12,9 @@ router is where the rules hold:
 - **Access control** (:func:`access_control`, Zenoh's ACL, deny by default): everybody may
   subscribe and call the read-only methods (``get*``); the services and the operators may
   publish and call the rest; only the ``actuator_users`` (ALMotion) may publish DCM actuator
-  commands or call the DCM's command methods; only the DCM may publish sensor frames.
+  commands or call the DCM's command methods; only the DCM may publish sensor frames; only a
+  service's login may be that service (declare its queryable, reply under its keys, hold its
+  alive and identity tokens, publish what it alone publishes).
 - **A read-only gateway** (``public_listen``, :mod:`.gateway`): in the router process, a
   second router that accepts clients without a login, fed by a session logged in to the
   main router as ``gateway``, whose rights are read-only. It forwards data and read calls
@@ -103,6 +105,17 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
         _rule("no-dcm-commands", "deny", ["query"], [f"{ns}/DCM/rpc/{m}" for m in DCM_COMMAND_METHODS], ["ingress"]),
         _rule("no-sensors", "deny", ["put", "delete"], [f"{ns}/DCM/sensors"], ["ingress"]),
     ]
+    # only a service may be that service: its calls' queryable and replies, its alive and
+    # identity tokens, and what it alone publishes, are its own login's
+    owners = {s: s.lower() for s in services}
+    if "ALMotion" in owners:
+        owners["ALRobotPosture"] = owners["ALMotion"]  # answered by the ALMotion process
+    published = {"DCM": [f"{ns}/DCM/sensors", f"{ns}/sim/truth"], "ALRobotPose": [f"{ns}/ALRobotPose/**"]}
+    for s in owners:
+        own = [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"] + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else [])
+        rules.append(_rule(f"be-{s}", "deny", ["declare_queryable", "reply", "liveliness_token"], own, ["ingress"]))
+        rules.append(_rule(f"publish-as-{s}", "deny", ["put", "delete"],
+                           published.get(s, []) + [f"{ns}/clock/done/{s}"], ["ingress"]))
     subjects = [{"id": f"user:{u}", "usernames": [u]} for u in everyone]
     ids = lambda users: [f"user:{u}" for u in users]  # noqa: E731
     policies = [
@@ -112,5 +125,7 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
          "subjects": ids([u for u in everyone if u not in sec.actuator_users])},
         {"id": "only the DCM publishes sensors", "rules": ["no-sensors"],
          "subjects": ids([u for u in everyone if u != "dcm"])},
+        *({"id": f"only {s} is {s}", "rules": [f"be-{s}", f"publish-as-{s}"],
+           "subjects": ids([u for u in everyone if u != login])} for s, login in owners.items()),
     ]
     return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}

@@ -17,7 +17,7 @@ from typing import Any, ClassVar
 import zenoh
 
 from shared_memory.codec import CodecError, decode, encode
-from shared_memory.zconf import Keys
+from shared_memory.zconf import Keys, refuse_wide
 
 from .clock import Clock, SimClock, WallClock
 from .config import ConfigError, ServiceConfig, StackConfig, load_model, resolve
@@ -112,6 +112,9 @@ class Shell:
         return WallClock()
 
     def _on_frame(self, sample: zenoh.Sample) -> None:
+        if why := refuse_wide(str(sample.key_expr), self.keys.sensors()):
+            log.warning("%s: dropped a sensor frame: %s", self.service.name, why)
+            return
         try:
             frame = decode(sample.payload.to_bytes(), self.service.config.max_payload_bytes)
             cycle, t = int(frame["cycle"]), float(frame["time"])
@@ -140,7 +143,8 @@ class Shell:
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
         self.rpc = RpcServer(self.z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
                              workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes)
-        # liveliness last: "alive" means ready to answer
+        # liveliness last: "alive" means ready to answer; the identity token says which session
+        self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
         self._decl.append(self.z.liveliness().declare_token(self.keys.alive(svc.name)))
         log.info("%s up (clock %s, period %s ms)", svc.name, self.stack.clock, cfg.period_ms)
 

@@ -1,0 +1,51 @@
+"""The client's own defence, with no access control at all (a plain peer stack): replies count
+only from the session holding the service's identity token, on the concrete key asked."""
+import pytest
+
+from services.runtime.config import StackConfig, load_model
+from services.runtime.launcher import Supervisor
+from shared_memory.client import Session
+from shared_memory.codec import encode
+from shared_memory.errors import AccessDenied
+from conftest import write_stack
+
+HEAD = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
+
+
+@pytest.fixture(scope="module")
+def plain(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("identity")
+    path = write_stack(tmp, ["ALMemory"], clock="wall")
+    sup = Supervisor(path, log_dir=tmp / "logs", restart=False)
+    sup.start(wait_timeout=30)
+    cfg = load_model(path, StackConfig)
+    try:
+        yield cfg
+    finally:
+        sup.stop()
+
+
+def test_the_service_holds_its_identity_token(plain):
+    with Session(plain.client_zenoh().open(), timeout=5) as s:
+        ids = s.identities.lookup("ALMemory")
+        assert len(ids) == 1 and s.identities.trusts("ALMemory", next(iter(ids)))
+        assert not s.identities.trusts("ALMemory", str(s.z.zid())) and not s.identities.trusts("ALMemory", None)
+
+
+def test_an_impostor_is_ignored_beside_the_service_and_named_alone(plain):
+    with Session(plain.client_zenoh().open(), timeout=3) as atk, Session(plain.client_zenoh().open(), timeout=3) as s:
+        s.service("ALMemory").insertData("identity/k", 1.5)
+        lie = encode({"ok": "impostor"})
+        decls = [atk.z.declare_queryable("nao/ALMemory/rpc/getData", lambda q: q.reply(q.key_expr, lie)),
+                 atk.z.declare_queryable("nao/Ghost/rpc/getTime", lambda q: q.reply(q.key_expr, lie)),
+                 atk.z.liveliness().declare_token("nao/alive/Ghost"),
+                 atk.z.liveliness().declare_token(f"nao/id/*/{atk.z.zid()}")]  # a wildcard names nobody
+        try:
+            assert {s.call("ALMemory", "getData", "identity/k") for _ in range(20)} == {1.5}
+            with pytest.raises(AccessDenied, match=rf"Ghost.getTime: answered only by sessions that are not Ghost "
+                                                   rf"\(session {atk.z.zid()} on nao/Ghost/rpc/getTime\)"):
+                s.call("Ghost", "getTime")
+            assert s.identities.lookup("Ghost") == set()
+        finally:
+            for d in decls:
+                d.undeclare()
