@@ -55,7 +55,7 @@ class Session:
 
     def is_alive(self, name: str) -> bool:
         for reply in self.z.liveliness().get(self.keys.alive(name), timeout=min(self.timeout, 2.0)):
-            if reply.ok is not None:
+            if reply.ok is not None and str(reply.ok.key_expr) == self.keys.alive(name):  # not a wildcard token
                 return True
         return False
 

@@ -1,5 +1,7 @@
 """The client's own defence, with no access control at all (a plain peer stack): replies count
 only from the session holding the service's identity token, on the concrete key asked."""
+import time
+
 import pytest
 
 from services.runtime.config import StackConfig, load_model
@@ -46,6 +48,12 @@ def test_an_impostor_is_ignored_beside_the_service_and_named_alone(plain):
                                                    rf"\(session {atk.z.zid()} on nao/Ghost/rpc/getTime\)"):
                 s.call("Ghost", "getTime")
             assert s.identities.lookup("Ghost") == set()
+            wild = atk.z.liveliness().declare_token("nao/alive/*")  # "every service is alive"
+            decls.append(wild)
+            time.sleep(0.3)
+            raw = [str(r.ok.key_expr) for r in s.z.liveliness().get("nao/alive/Nobody", timeout=2.0) if r.ok is not None]
+            assert raw == ["nao/alive/*"]  # Zenoh does match it...
+            assert not s.is_alive("Nobody") and "*" not in s.services()  # ...the client does not take it
         finally:
             for d in decls:
                 d.undeclare()
