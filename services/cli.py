@@ -202,15 +202,35 @@ def cmd_compose(args: argparse.Namespace) -> int:
     return 0
 
 
+def _common(p: argparse.ArgumentParser, suppress: bool = False) -> None:
+    """The options every command takes; ``suppress``: no defaults (a subcommand's copy, so
+    that an option given after the subcommand wins and one not given leaves the main one)."""
+    d = (lambda v: argparse.SUPPRESS) if suppress else (lambda v: v)
+    p.add_argument("--stack", default=d(None), help="stack config (default configs/stack.yaml)")
+    p.add_argument("--connect", default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
+    p.add_argument("--namespace", default=d(None), help="robot namespace (default from the stack file)")
+    p.add_argument("--timeout", type=float, default=d(5.0), help="seconds to wait for a reply")
+    p.add_argument("--json", action="store_true", default=d(False), help="machine-readable output")
+    p.add_argument("--user", default=d(None), help="log in as this user (a stack with security)")
+    p.add_argument("--password-file", default=d(None), help="file holding the password of --user")
+
+
+def _common_everywhere(p: argparse.ArgumentParser) -> None:
+    """Give every subcommand (nested ones too) the common options, as git and qicli users
+    expect: ``zenoqi call --json DCM getTime`` as well as ``zenoqi --json call DCM getTime``."""
+    for action in p._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in set(action.choices.values()):
+                try:
+                    _common(child, suppress=True)
+                except argparse.ArgumentError:
+                    pass  # a command with an option of that name of its own keeps it
+                _common_everywhere(child)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="zenoqi", description="NAOqi's programming model over Zenoh.")
-    p.add_argument("--stack", help="stack config (default configs/stack.yaml)")
-    p.add_argument("--connect", help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
-    p.add_argument("--namespace", help="robot namespace (default from the stack file)")
-    p.add_argument("--timeout", type=float, default=5.0, help="seconds to wait for a reply")
-    p.add_argument("--json", action="store_true", help="machine-readable output")
-    p.add_argument("--user", help="log in as this user (a stack with security)")
-    p.add_argument("--password-file", help="file holding the password of --user")
+    _common(p)
     sub = p.add_subparsers(dest="command", required=True)
 
     m = sub.add_parser("memory", help="read and write ALMemory")
@@ -254,6 +274,7 @@ def build_parser() -> argparse.ArgumentParser:
     cp.set_defaults(func=cmd_compose)
 
     _extend(sub)
+    _common_everywhere(p)
     return p
 
 

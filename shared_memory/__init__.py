@@ -1,4 +1,5 @@
 """The ALMemory data model and client: key store, NAOqi names, codec, Zenoh helpers."""
+from . import motion
 from .client import Session, connect
 from .errors import (
     BadArgumentsError, BadPayloadError, CallTimeoutError, KeyNotFoundError, RemoteException,
@@ -6,7 +7,7 @@ from .errors import (
 )
 
 __all__ = [
-    "connect", "Session", "ZenoqiError", "UnknownServiceError", "UnknownMethodError",
+    "connect", "Session", "motion", "ZenoqiError", "UnknownServiceError", "UnknownMethodError",
     "BadArgumentsError", "RemoteException", "CallTimeoutError", "KeyNotFoundError",
     "BadPayloadError",
 ]

@@ -11,8 +11,11 @@ A NAOqi user's ALMemory code ports by changing the import and the connect line::
 """
 from __future__ import annotations
 
+import atexit
 import logging
 import threading
+import time
+import weakref
 from typing import Any, Callable
 
 import zenoh
@@ -23,6 +26,28 @@ from .identity import Identities, replier_of
 from .zconf import Keys, ZenohSettings, is_concrete
 
 log = logging.getLogger("zenoqi.client")
+#: the error reply Zenoh makes itself when a query's time is up
+ZENOH_TIMEOUT = b"Timeout"
+#: sessions still open: closed at interpreter exit, so that a script that subscribed ends (a
+#: NAOqi script never closes its session). zenoh-python runs each Python callback in a thread
+#: of its own, not a daemon, that ends only when its subscriber is undeclared; Python joins
+#: such threads *before* atexit handlers, so the closing is hooked in before that join, as
+#: concurrent.futures does.
+_OPEN: "weakref.WeakSet[Session]" = weakref.WeakSet()
+
+
+def _close_all() -> None:
+    for s in list(_OPEN):
+        try:
+            s.close()
+        except Exception:
+            pass
+
+
+try:
+    threading._register_atexit(_close_all)  # type: ignore[attr-defined]
+except (AttributeError, RuntimeError):  # not CPython >= 3.9, or already shutting down
+    atexit.register(_close_all)
 
 
 class Session:
@@ -36,6 +61,8 @@ class Session:
         self._owns = owns
         self._proxies: dict[str, ServiceProxy] = {}
         self.identities = Identities(zsession, self.keys)
+        self._closed = False
+        _OPEN.add(self)
 
     # -- services -------------------------------------------------------------------------
     def service(self, name: str) -> "ServiceProxy":
@@ -61,19 +88,45 @@ class Session:
 
     def call(self, service: str, method: str, *args: Any, _timeout: float | None = None,
              **kwargs: Any) -> Any:
-        """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure."""
+        """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure.
+
+        A service not reachable yet (just started, or this session still learning the routes)
+        is waited for, up to the call's timeout; a time-out error says how long was waited."""
         timeout = self.timeout if _timeout is None else _timeout
         payload = encode({"args": list(args), "kwargs": kwargs})
         key = self.keys.rpc(service, method)
+        t0 = time.monotonic()
+        while True:
+            left = max(0.01, timeout - (time.monotonic() - t0))
+            sent = time.monotonic()
+            answered, value = self._ask(service, method, key, payload, left)
+            if answered:
+                return value
+            waited = time.monotonic() - t0
+            # Zenoh ends a query at once when no queryable matches: nobody heard it, so wait
+            # for the service and ask again while the call's time lasts
+            if time.monotonic() - sent < 0.9 * left and waited < timeout:
+                time.sleep(min(0.02, max(0.0, timeout - waited)))
+                continue
+            if not self.is_alive(service):
+                raise UnknownServiceError(f"no live service named {service!r} after waiting {waited:.1f} s "
+                                          f"(alive: {', '.join(self.services()) or 'none'})")
+            raise CallTimeoutError(f"{service}.{method} did not answer within {waited:.1f} s")
+
+    def _ask(self, service: str, method: str, key: str, payload: bytes, timeout: float) -> tuple[bool, Any]:
+        """One query: (True, value) on a trusted reply; raises its error; (False, None) when none came."""
         ignored: list[str] = []
         # every queryable on the key gets the call and no reply is merged away, so that an
         # impostor answering first cannot hide the service's own answer
         for reply in self.z.get(key, payload=payload, timeout=timeout, target=zenoh.QueryTarget.ALL,
                                 consolidation=zenoh.ConsolidationMode.NONE):
             who = replier_of(reply)
+            if reply.ok is None and reply.err.payload.to_bytes() == ZENOH_TIMEOUT:
+                # Zenoh's own time-out (the services' errors are msgpack maps): not the service's error
+                raise CallTimeoutError(f"{service}.{method}: the service is there but did not answer within "
+                                       f"{timeout:.1f} s")
             answered_on = str(reply.ok.key_expr) if reply.ok is not None else key
-            local = reply.ok is None and who is None  # an error made here (a time-out), not a reply
-            if not local and (answered_on != key or not self.identities.trusts(service, who)):
+            if answered_on != key or not self.identities.trusts(service, who):
                 ignored.append(f"session {who or '?'} on {answered_on}")
                 log.warning("%s.%s: ignored a reply from %s, which does not hold %s's identity token",
                             service, method, ignored[-1], service)
@@ -83,7 +136,7 @@ class Session:
                     body = decode(reply.ok.payload.to_bytes())
                 except CodecError as exc:
                     raise BadPayloadError(f"{service}.{method}: bad reply: {exc}") from None
-                return body.get("ok") if isinstance(body, dict) else body
+                return True, body.get("ok") if isinstance(body, dict) else body
             try:
                 err = decode(reply.err.payload.to_bytes())
             except CodecError:
@@ -92,9 +145,7 @@ class Session:
         if ignored:
             raise AccessDenied(f"{service}.{method}: answered only by sessions that are not {service} "
                                f"({'; '.join(ignored)}); their replies were ignored")
-        if not self.is_alive(service):
-            raise UnknownServiceError(f"no live service named {service!r} (alive: {', '.join(self.services()) or 'none'})")
-        raise CallTimeoutError(f"{service}.{method} did not answer within {timeout:.1f} s")
+        return False, None
 
     # -- plain pub/sub ----------------------------------------------------------------------
     def subscribe(self, key_expr: str, callback: Callable[[str, Any], None]) -> zenoh.Subscriber:
@@ -108,6 +159,10 @@ class Session:
         return self.z.declare_subscriber(key_expr, on_sample)
 
     def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        _OPEN.discard(self)
         for p in self._proxies.values():
             p._close()
         if self._owns:

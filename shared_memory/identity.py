@@ -12,6 +12,7 @@ trusted answered).
 from __future__ import annotations
 
 import threading
+import time
 
 import zenoh
 
@@ -46,10 +47,18 @@ class Identities:
             self._known[service] = found
         return found
 
-    def trusts(self, service: str, zid: str | None) -> bool:
+    def trusts(self, service: str, zid: str | None, grace_s: float = 0.5) -> bool:
+        """Whether ``zid`` holds ``service``'s identity token; an unknown session is looked up
+        again for ``grace_s`` (a token can reach this session a moment after a reply does)."""
         if zid is None:
             return False
         with self._lock:
             if zid in self._known.get(service, ()):
                 return True
-        return zid in self.lookup(service)
+        end = time.monotonic() + grace_s
+        while True:
+            if zid in self.lookup(service):
+                return True
+            if time.monotonic() >= end:
+                return False
+            time.sleep(0.05)

@@ -27,6 +27,17 @@ def test_call_and_services(almemory):
     assert json.loads(r.stdout) == ["ALMemory"]
 
 
+def test_options_go_before_or_after_the_subcommand(almemory):
+    stack, _, _ = almemory
+    assert cli("call", "ALMemory", "insertData", "opts/x", "7", stack=stack).returncode == 0
+    for args in (["--json", "call", "ALMemory", "getData", "opts/x"], ["call", "--json", "ALMemory", "getData", "opts/x"],
+                 ["call", "ALMemory", "getData", "opts/x", "--json", "--timeout", "3"]):
+        r = cli(*args, stack=stack)
+        assert r.returncode == 0 and json.loads(r.stdout) == 7, (args, r.stderr)
+    r = cli("memory", "get", "opts/x", "--json", stack=stack)  # a nested subcommand too
+    assert json.loads(r.stdout) == {"opts/x": 7}
+
+
 def test_errors_are_readable(almemory):
     stack, _, _ = almemory
     r = cli("memory", "get", "no/such/key", stack=stack)

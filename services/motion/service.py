@@ -25,6 +25,7 @@ import zenoh
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
 from shared_memory.errors import BadArgumentsError, MotionRefused
+from shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
 from shared_memory.zconf import refuse_wide
 
 from ..runtime.rpc import RpcServer, rpc, rpc_methods
@@ -43,7 +44,6 @@ from .walk.controller import WalkController
 log = logging.getLogger("zenoqi.motion")
 #: postures on the feet (the only ones wakeUp and rest may end in)
 ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
-FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT = 0, 1, 2
 PREEMPTED = "preempted by the fall manager"
 
 

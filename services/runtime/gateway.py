@@ -99,8 +99,8 @@ class Gateway:
     def _trusted(self, service: str, key: str, r: zenoh.Reply) -> bool:
         """An upstream reply to a call is passed on only from the service itself (as a client would)."""
         who = replier_of(r)
-        if r.ok is None and who is None:
-            return True  # made by the upstream session (a time-out)
+        if r.ok is None and r.err.payload.to_bytes() == b"Timeout":
+            return True  # made by Zenoh (a time-out), passed on as such
         ok = (r.ok is None or str(r.ok.key_expr) == key) and self.identities.trusts(service, who)
         if not ok:
             log.warning("gateway: ignored a reply to %s from session %s, which is not %s", key, who, service)

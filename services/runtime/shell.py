@@ -141,10 +141,11 @@ class Shell:
             svc.start(Context(self.z, self.keys, svc.name, self.lock))
         if svc.wants_frames or isinstance(self.clock, SimClock):
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
+        # the identity token before the queryable: a reply must never come before its proof
+        self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
         self.rpc = RpcServer(self.z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
                              workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes)
-        # liveliness last: "alive" means ready to answer; the identity token says which session
-        self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
+        # liveliness last: "alive" means ready to answer
         self._decl.append(self.z.liveliness().declare_token(self.keys.alive(svc.name)))
         log.info("%s up (clock %s, period %s ms)", svc.name, self.stack.clock, cfg.period_ms)
 

@@ -1,0 +1,19 @@
+"""NAOqi SDK's ``motion`` constants, importable next to ``connect``::
+
+    from shared_memory import connect, motion
+    session.service("ALMotion").getPosition("Head", motion.FRAME_TORSO, True)
+"""
+#: spaces (frames) of ALMotion's Cartesian methods
+FRAME_TORSO = 0
+FRAME_WORLD = 1
+FRAME_ROBOT = 2
+#: the axes a Cartesian command controls (bit mask)
+AXIS_MASK_X = 1
+AXIS_MASK_Y = 2
+AXIS_MASK_Z = 4
+AXIS_MASK_WX = 8
+AXIS_MASK_WY = 16
+AXIS_MASK_WZ = 32
+AXIS_MASK_VEL = AXIS_MASK_X | AXIS_MASK_Y | AXIS_MASK_Z
+AXIS_MASK_ROT = AXIS_MASK_WX | AXIS_MASK_WY | AXIS_MASK_WZ
+AXIS_MASK_ALL = AXIS_MASK_VEL | AXIS_MASK_ROT
