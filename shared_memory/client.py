@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import atexit
 import logging
+import queue
 import threading
 import time
 import weakref
@@ -93,7 +94,8 @@ class Session:
         A service not reachable yet (just started, or this session still learning the routes)
         is waited for, up to the call's timeout; a time-out error says how long was waited."""
         timeout = self.timeout if _timeout is None else _timeout
-        payload = encode({"args": list(args), "kwargs": kwargs})
+        # the deadline lets the service drop the call unrun if it waited in a queue past our time
+        payload = encode({"args": list(args), "kwargs": kwargs, "deadline": time.time() + timeout})
         key = self.keys.rpc(service, method)
         t0 = time.monotonic()
         while True:
@@ -175,8 +177,37 @@ class Session:
         self.close()
 
 
+class _PostPool:
+    """Where posted calls run: at most ``workers`` daemon threads, started as needed (a
+    script ending with a posted call in flight still ends, as a NAOqi script does)."""
+
+    def __init__(self, workers: int = 16) -> None:
+        self._q: queue.SimpleQueue = queue.SimpleQueue()
+        self._max, self._threads, self._idle = workers, 0, 0
+        self._lock = threading.Lock()
+
+    def submit(self, fn: Callable[[], None]) -> None:
+        with self._lock:
+            self._q.put(fn)
+            if self._idle == 0 and self._threads < self._max:
+                self._threads += 1
+                threading.Thread(target=self._work, daemon=True, name="zenoqi-post").start()
+
+    def _work(self) -> None:
+        while True:
+            with self._lock:
+                self._idle += 1
+            fn = self._q.get()
+            with self._lock:
+                self._idle -= 1
+            fn()
+
+
+_POOL = _PostPool()
+
+
 class _Task:
-    """A call started by ``proxy.post``: runs in its own thread."""
+    """A call started by ``proxy.post``: runs on the posted calls' pool."""
 
     def __init__(self, fn: Callable[[], Any]) -> None:
         self.done = threading.Event()
@@ -190,7 +221,7 @@ class _Task:
                 self.error = exc
             finally:
                 self.done.set()
-        threading.Thread(target=run, daemon=True).start()
+        _POOL.submit(run)
 
 
 class _Post:
@@ -230,12 +261,21 @@ class ServiceProxy:
     def post(self) -> _Post:
         return _Post(self)
 
+    #: finished posted calls kept for wait/result; older ones are pruned
+    KEEP_DONE = 256
+
     def _start(self, method: str, args: tuple, kwargs: dict) -> int:
         task_id = self._next_id
         self._next_id += 1
+        self._prune()
         self._tasks[task_id] = _Task(lambda: self._session.call(self._name, method, *args,
                                                                 _timeout=self.POST_TIMEOUT_S, **kwargs))
         return task_id
+
+    def _prune(self) -> None:
+        done = [i for i, t in list(self._tasks.items()) if t.done.is_set()]
+        for i in done[: max(0, len(done) - self.KEEP_DONE)]:
+            self._tasks.pop(i, None)
 
     def _task(self, task_id: int) -> _Task:
         try:
@@ -245,7 +285,9 @@ class ServiceProxy:
 
     def wait(self, task_id: int, timeout_ms: int = 0) -> bool:
         """True once the posted call has ended; ``timeout_ms`` 0 waits for ever (NAOqi)."""
-        return self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
+        ended = self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
+        self._prune()
+        return ended
 
     def isRunning(self, task_id: int) -> bool:
         return not self._task(task_id).done.is_set()

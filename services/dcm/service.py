@@ -55,6 +55,7 @@ def joint_limits() -> dict[str, tuple[float, float]]:
 
 class DCM(Service):
     name = "DCM"
+    urgent_methods = ("set",)
     config_model = DCMConfig
     default_config = "dcm.yaml"
 

@@ -52,6 +52,7 @@ class ALMotion(Service):
     config_model = MotionConfig
     default_config = "motion.yaml"
     wants_frames = True
+    urgent_methods = ("stopMove", "killAll", "killMove", "killTask", "rest", "setFallManagerEnabled")
 
     def __init__(self, config: MotionConfig, stack, config_dir=None) -> None:
         super().__init__(config, stack, config_dir)
@@ -94,7 +95,7 @@ class ALMotion(Service):
         self.posture = ALRobotPosture(self._latest, self.goToPosture, self.stopMove, self.postures.names)
         self._posture_rpc = RpcServer(ctx.z, ctx.keys.rpc(ALRobotPosture.name), ALRobotPosture.name,
                                       rpc_methods(self.posture), ctx.lock, workers=2,
-                                      max_bytes=cfg.max_payload_bytes)
+                                      max_bytes=cfg.max_payload_bytes, urgent=("stopMove",))
         self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.identity(ALRobotPosture.name, str(ctx.z.zid()))))
         self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.alive(ALRobotPosture.name)))
         ctx.memory_insert({K.FM_ENABLED: self.fall.enabled, K.FM_STATE: self.fall.state, K.MOTION_SAFE_STATE: "",
@@ -284,6 +285,21 @@ class ALMotion(Service):
         self.bus.end(task, f"killed by killTask({motionTaskID})")
         self.bus.hold([j for j in task.joints])
         return True
+
+    @rpc
+    def killAll(self) -> None:
+        """End every task: the walk stops in double support, the other joints stay where they are."""
+        self.walk.stop()
+        walk = self.walk.task
+        for t in list(self.bus.tasks.tasks.values()):
+            if t is not walk:
+                self.bus.end(t, "killed by killAll")
+                self.bus.hold(t.joints)
+
+    @rpc
+    def killMove(self) -> None:
+        """NAOqi's emergency stop of the walk (here the same stop in double support as stopMove)."""
+        self.walk.stop()
 
     # -- wake up, rest, postures -----------------------------------------------------------------
     @rpc

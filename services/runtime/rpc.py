@@ -1,6 +1,7 @@
 """RPC over Zenoh queryables: ``<ns>/<Service>/rpc/<method>``.
 
-Request payload: msgpack ``{"args": [...], "kwargs": {...}}`` (a bare list is taken as args).
+Request payload: msgpack ``{"args": [...], "kwargs": {...}, "deadline": epoch s}`` (a bare list is
+taken as args; the deadline, optional, is when the caller gives up).
 Reply: ``{"ok": result}``, or an error reply ``{"type": ..., "message": ...}``. Arguments are
 validated against the method's type hints (pydantic ``validate_call``) before it runs.
 """
@@ -9,6 +10,8 @@ from __future__ import annotations
 import inspect
 import logging
 import threading
+import time
+from collections.abc import Iterable
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Callable
 
@@ -17,7 +20,8 @@ from pydantic import ValidationError, validate_call
 
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import (
-    AccessDenied, BadArgumentsError, BadPayloadError, RemoteException, UnknownMethodError, ZenoqiError,
+    AccessDenied, BadArgumentsError, BadPayloadError, CallTimeoutError, RemoteException, UnknownMethodError,
+    ZenoqiError,
 )
 from shared_memory.zconf import is_concrete
 
@@ -69,9 +73,14 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
             raise BadPayloadError(f"{service}.{method}: {exc}") from None
         if isinstance(req, list):
             args = req
-        elif isinstance(req, dict) and set(req) <= {"args", "kwargs"}:
+        elif isinstance(req, dict) and set(req) <= {"args", "kwargs", "deadline"}:
             args = req.get("args", [])
             kwargs = req.get("kwargs", {})
+            deadline = req.get("deadline")
+            if isinstance(deadline, (int, float)) and not isinstance(deadline, bool) and time.time() > deadline:
+                # the caller has given up: running it now would move the robot for nobody
+                raise CallTimeoutError(f"{service}.{method}: dropped unrun, its caller's time was up "
+                                       f"{time.time() - deadline:.2f} s before it could start")
             if not isinstance(args, list) or not isinstance(kwargs, dict):
                 raise BadPayloadError(f"{service}.{method}: 'args' must be a list and 'kwargs' a map")
             if not all(isinstance(k, str) for k in kwargs):
@@ -102,13 +111,18 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
 class RpcServer:
     """Answers the queryable of one service with a small thread pool.
 
-    The pool keeps a slow (blocking) method from holding Zenoh's own threads.
+    The pool keeps a slow (blocking) method from holding Zenoh's own threads. ``urgent``
+    methods (stop and safety calls) have a lane of their own, so that blocking calls filling
+    the pool never delay them; a call whose caller's deadline has passed is dropped unrun.
     """
 
     def __init__(self, session: zenoh.Session, key_expr: str, service: str,
                  methods: dict[str, Callable], lock: threading.RLock | None = None,
-                 workers: int = 4, max_bytes: int = 4 * 1024 * 1024) -> None:
+                 workers: int = 4, max_bytes: int = 4 * 1024 * 1024, urgent: Iterable[str] = ()) -> None:
         self.service = service
+        self._urgent = frozenset(urgent) & set(methods)
+        self._urgent_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix=f"{service}-urgent") \
+            if self._urgent else None
         self.methods = methods
         self._lock = lock
         self._max = max_bytes
@@ -118,8 +132,9 @@ class RpcServer:
         self._queryable = session.declare_queryable(key_expr, self._on_query)
 
     def _on_query(self, query: zenoh.Query) -> None:
+        urgent = str(query.key_expr).rsplit("/", 1)[-1] in self._urgent
         try:
-            self._pool.submit(self._answer, query)
+            (self._urgent_pool if urgent else self._pool).submit(self._answer, query)
         except RuntimeError:
             pass  # shutting down
 
@@ -154,4 +169,6 @@ class RpcServer:
 
     def close(self) -> None:
         self._queryable.undeclare()
-        self._pool.shutdown(wait=False, cancel_futures=True)
+        for pool in (self._pool, self._urgent_pool):
+            if pool is not None:
+                pool.shutdown(wait=False, cancel_futures=True)

@@ -58,6 +58,8 @@ class Service:
     default_config: ClassVar[str | None] = None
     #: subscribe to the DCM sensor frame (always done under the sim clock, for the ticks)
     wants_frames: ClassVar[bool] = False
+    #: stop and safety methods: answered in a lane of their own, never behind blocking calls
+    urgent_methods: ClassVar[tuple[str, ...]] = ()
 
     def __init__(self, config: ServiceConfig, stack: StackConfig, config_dir: Path | None = None) -> None:
         self.config = config
@@ -144,7 +146,7 @@ class Shell:
         # the identity token before the queryable: a reply must never come before its proof
         self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
         self.rpc = RpcServer(self.z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
-                             workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes)
+                             workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes, urgent=svc.urgent_methods)
         # liveliness last: "alive" means ready to answer
         self._decl.append(self.z.liveliness().declare_token(self.keys.alive(svc.name)))
         log.info("%s up (clock %s, period %s ms)", svc.name, self.stack.clock, cfg.period_ms)
