@@ -121,8 +121,9 @@ def test_push_is_caught_before_impact_in_its_sector_and_legs_go_limp(rig, direct
     assert max(legs[1:6] + legs[7:]) == 0.0  # every leg joint but the pelvis
     cut = [c for batch in rig.actuator_cmds for c in batch if "/Hardness/" in c[0] and c[0].startswith("LKneePitch")]
     assert cut and cut[0][2][-1][0] == 0.0
+    rig.motion.setAngles("HeadYaw", 0.3, 0.1)  # as NAOqi: a joint command after a fall is taken (limp: no move)
     with pytest.raises(MotionRefused, match="fall manager"):
-        rig.motion.setAngles("HeadYaw", 0.3, 0.1)
+        rig.motion.move(0.1, 0.0, 0.0)  # walking while fallen is not
 
 
 def test_held_robot_and_lost_foot_contact_raise_no_alarm(rig):

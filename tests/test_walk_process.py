@@ -139,6 +139,22 @@ def test_walk_refused_when_it_must_be_and_bad_arguments(rig):
     rig.motion.wakeUp()
 
 
+def test_naoqi_idioms_on_limp_joints_are_accepted(rig):
+    """As NAOqi: setAngles on a limp joint is taken (it just does not move), and the common
+    ``setStiffnesses`` then ``setAngles`` at once works although no frame shows the new
+    stiffness yet."""
+    rig.motion.setStiffnesses("Head", 0.0)
+    rig.wait(100)
+    rig.motion.setAngles("HeadPitch", 0.1, 0.1)  # limp: accepted
+    rig.motion.setStiffnesses("Head", 1.0)
+    rig.motion.setAngles("HeadYaw", 0.5, 0.3)  # right after: accepted
+    rig.wait_for(lambda: abs(rig.motion.getAngles("HeadYaw", True)[0] - 0.5) < 0.05, 4000, "the head turned")
+    with pytest.raises(BadArgumentsError, match="must be finite numbers"):
+        rig.motion.setAngles("HeadYaw", float("nan"), 0.3)
+    rig.motion.setAngles("Head", [0.0, 0.0], 0.3)
+    rig.wait(1000)
+
+
 def test_the_fall_reflex_preempts_the_walk(rig):
     rig.standing()
     result = {}

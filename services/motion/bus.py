@@ -44,6 +44,12 @@ class MotionBus:
         if self.fall_state() == "Falling":
             raise MotionRefused(f"ALMotion.{what}: the fall manager's reflex is running")
 
+    def check_joint_command(self, what: str) -> None:
+        """NAOqi's rule for joint commands: accepted on limp joints (they just do not move) and
+        after a fall; refused without frames and while the reflex runs (it owns the joints)."""
+        self.refuse_if_blind(what)
+        self.refuse_if_reflex(what)
+
     def check_can_move(self, what: str, joints: list[str] | None = None) -> None:
         """A motion needs frames, a fall manager watching (not falling, not fallen) and stiff joints."""
         self.refuse_if_blind(what)

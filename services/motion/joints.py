@@ -82,7 +82,7 @@ class JointControl:
         fraction = dcm.finite([fraction], what, "fractionMaxSpeed")[0]
         if not 0.0 < fraction <= 1.0:
             raise BadArgumentsError(f"ALMotion.{what}: fractionMaxSpeed must be in (0, 1], got {fraction}")
-        self.bus.check_can_move(what, joints)
+        self.bus.check_joint_command(what)
         cur = self.bus.snapshot.angles(sensors=False)
         targets = vals if absolute else [cur[j] + a for j, a in zip(joints, vals)]
         al, tl = dcm.at_speed(self.limits, joints, targets, fraction, cur, self.bus.period_ms / 1000.0)
@@ -93,7 +93,7 @@ class JointControl:
         al, tl = dcm.as_list(angle_lists), dcm.as_list(time_lists)
         if len(joints) == 1 and not isinstance(al[0], list):
             al, tl = [al], [tl]
-        self.bus.check_can_move("angleInterpolation", joints)
+        self.bus.check_joint_command("angleInterpolation")
         self.interpolate(joints, al, tl, absolute, "angleInterpolation", wait=True)
 
     def interpolate(self, joints: list[str], angle_lists: list, time_lists: list, absolute: bool, what: str,
