@@ -139,6 +139,35 @@ def test_walk_refused_when_it_must_be_and_bad_arguments(rig):
     rig.motion.wakeUp()
 
 
+def test_naoqi_walk_and_resource_queries(rig):
+    m = rig.motion
+    m.moveInit()
+    assert m.getRobotVelocity() == [0.0, 0.0, 0.0] and m.getFootSteps()[2] == []
+    m.move(0.05, 0.0, 0.0)
+    rig.wait(800)
+    v = m.getRobotVelocity()
+    assert v[0] == pytest.approx(0.05) and v[1:] == [0.0, 0.0]
+    legs, now, planned, _ = m.getFootSteps()
+    assert legs == ["LLeg", "RLeg"] and len(now) == 2 and planned and {p[0] for p in planned} <= {"LLeg", "RLeg"}
+    assert m.getNextRobotPosition()[0] > m.getRobotPosition(False)[0]  # ahead of where it is
+    assert m.areResourcesAvailable(["LLeg"]) is False and m.areResourcesAvailable(["Head"]) is True
+    m.killTasksUsingResources(["LLeg"])
+    m.waitUntilMoveIsFinished()
+    assert m.moveIsActive() is False and m.areResourcesAvailable(["LLeg"]) is True
+    assert m.getJointNames("LArm") == ["LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw", "LHand"]
+    assert {"InertialSensor/AngleX", "LFoot/FSR/FrontLeft", "HeadYaw/Position"} <= set(m.getSensorNames())
+    names, values = m.getRobotConfig()
+    assert dict(zip(names, values))["Body Version"] == "V6"
+    assert m.getMoveArmsEnabled("Arms") is False and m.getPushRecoveryEnabled() is False
+    m.setMoveArmsEnabled(False, False)  # what the walk does: accepted
+    with pytest.raises(BadArgumentsError, match="not supported: zenoqi's walk does not swing the arms"):
+        m.setMoveArmsEnabled(True, True)
+    with pytest.raises(BadArgumentsError, match="not supported"):
+        m.setExternalCollisionProtectionEnabled("All", True)
+    rig.wait(800)
+    no_alarm(rig)
+
+
 def test_naoqi_idioms_on_limp_joints_are_accepted(rig):
     """As NAOqi: setAngles on a limp joint is taken (it just does not move), and the common
     ``setStiffnesses`` then ``setAngles`` at once works although no frame shows the new

@@ -39,7 +39,7 @@ from .postures.robot_posture import ALRobotPosture
 from .postures.runner import PostureRunner
 from .snapshot import Snapshot
 from .tasks import POSITION, STIFFNESS, resources
-from .walk.controller import WalkController
+from .walk.controller import WALK_POSTURE, WalkController
 
 log = logging.getLogger("zenoqi.motion")
 #: postures on the feet (the only ones wakeUp and rest may end in)
@@ -52,7 +52,8 @@ class ALMotion(Service):
     config_model = MotionConfig
     default_config = "motion.yaml"
     wants_frames = True
-    urgent_methods = ("stopMove", "killAll", "killMove", "killTask", "rest", "setFallManagerEnabled")
+    urgent_methods = ("stopMove", "killAll", "killMove", "killTask", "killTasksUsingResources", "rest",
+                      "setFallManagerEnabled")
 
     def __init__(self, config: MotionConfig, stack, config_dir=None) -> None:
         super().__init__(config, stack, config_dir)
@@ -268,6 +269,42 @@ class ALMotion(Service):
     def closeHand(self, handName: str) -> None:
         self.joints.hand(handName, 0.0)
 
+    @rpc
+    def getJointNames(self, name: str) -> list[str]:
+        return names(name)
+
+    @rpc
+    def getSensorNames(self) -> list[str]:
+        """The robot's sensors as the DCM reports them (device and value, e.g. LFoot/FSR/FrontLeft)."""
+        pre, post = K.DEV + "/", "/Sensor/Value"
+        return sorted(k[len(pre):-len(post)] for k in self.values if k.startswith(pre) and k.endswith(post))
+
+    @rpc
+    def getRobotConfig(self) -> list[list]:
+        """NAOqi's [[names], [values]] of the robot's configuration."""
+        return [["Model Type", "Robot Type", "Body Version", "Head Version", "Legs", "Arms", "Hands"],
+                ["naoH25", "Nao", "V6", "V6", "Legs", "Arms", "Hands"]]
+
+    @rpc
+    def setPushRecoveryEnabled(self, enable: bool) -> None:
+        if enable:
+            raise BadArgumentsError("ALMotion.setPushRecoveryEnabled: not supported: zenoqi's walk has no push "
+                                    "recovery yet (the fall manager protects a robot that cannot recover)")
+
+    @rpc
+    def getPushRecoveryEnabled(self) -> bool:
+        return False
+
+    @rpc
+    def setExternalCollisionProtectionEnabled(self, name: str, enable: bool) -> None:
+        if enable:
+            raise BadArgumentsError("ALMotion.setExternalCollisionProtectionEnabled: not supported: the NAO has "
+                                    "no obstacle sensing zenoqi models for it (no sonar avoidance)")
+
+    @rpc
+    def getExternalCollisionProtectionEnabled(self, name: str) -> bool:
+        return False
+
     # -- tasks ------------------------------------------------------------------------------
     @rpc
     def getTaskList(self) -> list[list]:
@@ -285,6 +322,19 @@ class ALMotion(Service):
         self.bus.end(task, f"killed by killTask({motionTaskID})")
         self.bus.hold([j for j in task.joints])
         return True
+
+    @rpc
+    def areResourcesAvailable(self, resourceNames: list[str]) -> bool:
+        """Whether no task holds any of these joints (names or chains)."""
+        joints = set(names(resourceNames))
+        return not any(joints & set(t.joints) for t in self.bus.tasks.tasks.values())
+
+    @rpc
+    def killTasksUsingResources(self, resourceNames: list[str]) -> None:
+        joints = set(names(resourceNames))
+        for t in list(self.bus.tasks.tasks.values()):
+            if joints & set(t.joints):
+                self.killTask(t.id)
 
     @rpc
     def killAll(self) -> None:
@@ -384,6 +434,35 @@ class ALMotion(Service):
         """The robot's [x, y, theta] in the odometry frame: the commanded feet (useSensors
         false), or the measured legs and the inertial heading (true)."""
         return self.walk.position(useSensors)
+
+    @rpc
+    def getRobotVelocity(self) -> list[float]:
+        return self.walk.velocity()
+
+    @rpc
+    def getNextRobotPosition(self) -> list[float]:
+        """Where the robot will be when the walk ends (odometry frame)."""
+        return self.walk.next_position()
+
+    @rpc
+    def getFootSteps(self) -> list:
+        return self.walk.foot_steps()
+
+    @rpc
+    def moveInit(self) -> None:
+        """NAOqi: the walk's initial posture (StandInit), blocking."""
+        self.goToPosture(WALK_POSTURE, 0.6)
+
+    @rpc
+    def setMoveArmsEnabled(self, leftArmEnable: bool, rightArmEnable: bool) -> None:
+        if leftArmEnable or rightArmEnable:
+            raise BadArgumentsError("ALMotion.setMoveArmsEnabled: not supported: zenoqi's walk does not swing "
+                                    "the arms (they hold still; setMoveArmsEnabled(False, False) is what it does)")
+
+    @rpc
+    def getMoveArmsEnabled(self, chainName: str = "Arms") -> bool:
+        names(chainName)
+        return False  # the walk never moves the arms
 
     @rpc
     def getMoveConfig(self, config: str = "Default") -> list[list[Any]]:

@@ -208,6 +208,37 @@ class WalkController:
         if not self.bus.wait_for(lambda: not self.walker.active, timeout):
             raise MotionRefused(f"ALMotion.waitUntilMoveIsFinished: still walking after {timeout:.0f} s")
 
+    def velocity(self) -> list[float]:
+        """The commanded walk velocity [m/s, m/s, rad/s] (zeros when not walking)."""
+        return self.walker.velocity.tolist() if self.walker.active else [0.0, 0.0, 0.0]
+
+    def next_position(self) -> list[float]:
+        """Where the walk will end: moveTo's final target, or, walking by velocity, the
+        midpoint of the last planned footsteps; where the robot is when not walking."""
+        w = self.walker
+        if not w.active:
+            return w.odometry.tolist()
+        if self._target is not None:
+            return (self._plan[-1] if self._plan else self._target).tolist()
+        feet = {f: p.copy() for f, p in w.feet.items()}
+        for s in w.steps:
+            feet[s.swing] = s.swing_to
+        mid = (feet["LFoot"] + feet["RFoot"]) / 2.0
+        mid[2] = float(np.arctan2(np.sin(feet["LFoot"][2]) + np.sin(feet["RFoot"][2]),
+                                  np.cos(feet["LFoot"][2]) + np.cos(feet["RFoot"][2])))
+        return mid.tolist()
+
+    def foot_steps(self) -> list:
+        """NAOqi's getFootSteps: [leg names, their [x, y, theta] now, the planned steps as
+        [leg, [x, y, theta], end time s], and (none here) the steps still open to change]."""
+        w = self.walker
+        legs = {"LFoot": "LLeg", "RFoot": "RLeg"}
+        if not w.active:
+            return [["LLeg", "RLeg"], [], [], []]
+        now = [w.feet["LFoot"].tolist(), w.feet["RFoot"].tolist()]
+        planned = [[legs[s.swing], s.swing_to.tolist(), float(s.t1)] for s in w.steps if s.t1 > w.t]
+        return [["LLeg", "RLeg"], now, planned, []]
+
     def position(self, use_sensors: bool) -> list[float]:
         return (self.odo.pose if use_sensors else self.walker.odometry).tolist()
 
