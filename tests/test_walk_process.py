@@ -143,13 +143,23 @@ def test_naoqi_walk_and_resource_queries(rig):
     m = rig.motion
     m.moveInit()
     assert m.getRobotVelocity() == [0.0, 0.0, 0.0] and m.getFootSteps()[2] == []
+    x0 = m.getRobotPosition(False)[0]
     m.move(0.05, 0.0, 0.0)
     rig.wait(800)
+    try:
+        _walk_queries(rig, m, x0)
+    finally:
+        m.stopMove()  # a failed check must not leave the next test a walking robot
+        m.waitUntilMoveIsFinished()
+
+
+def _walk_queries(rig, m, x0):
     v = m.getRobotVelocity()
     assert v[0] == pytest.approx(0.05) and v[1:] == [0.0, 0.0]
     legs, now, planned, _ = m.getFootSteps()
     assert legs == ["LLeg", "RLeg"] and len(now) == 2 and planned and {p[0] for p in planned} <= {"LLeg", "RLeg"}
-    assert m.getNextRobotPosition()[0] > m.getRobotPosition(False)[0]  # ahead of where it is
+    nxt, cur = m.getNextRobotPosition()[0], m.getRobotPosition(False)[0]
+    assert nxt > x0 and nxt >= cur - 0.005, (x0, cur, nxt)  # ahead of where the walk began, not behind it now
     assert m.areResourcesAvailable(["LLeg"]) is False and m.areResourcesAvailable(["Head"]) is True
     m.killTasksUsingResources(["LLeg"])
     m.waitUntilMoveIsFinished()

@@ -226,7 +226,8 @@ class WalkController:
         mid = (feet["LFoot"] + feet["RFoot"]) / 2.0
         mid[2] = float(np.arctan2(np.sin(feet["LFoot"][2]) + np.sin(feet["RFoot"][2]),
                                   np.cos(feet["LFoot"][2]) + np.cos(feet["RFoot"][2])))
-        return mid.tolist()
+        # the odometry's own convention: the feet's midpoint moved back by the torso's offset
+        return compose(mid, np.array([-w.mid0[0], -w.mid0[1], 0.0])).tolist()
 
     def foot_steps(self) -> list:
         """NAOqi's getFootSteps: [leg names, their [x, y, theta] now, the planned steps as
