@@ -1,6 +1,7 @@
 """Shared fixtures: a stack file on free loopback ports, and services as real processes."""
 from __future__ import annotations
 
+import contextlib
 import socket
 import sys
 from pathlib import Path
@@ -95,3 +96,17 @@ def cli(*args: str, stack: Path, timeout: float = 30.0):
     import subprocess
     return subprocess.run([sys.executable, "-m", "services.cli", "--stack", str(stack), *args],
                           capture_output=True, text=True, timeout=timeout)
+
+
+@contextlib.contextmanager
+def running_stack(tmp_path: Path, services: list[str], clock: str = "wall", **kw):
+    """``services`` as real processes on a fresh stack file; yields (stack config, supervisor)."""
+    from services.runtime.config import StackConfig, load_model
+    from services.runtime.launcher import Supervisor
+    path = write_stack(tmp_path, services, clock=clock, **kw)
+    sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
+    sup.start(wait_timeout=60)
+    try:
+        yield load_model(path, StackConfig), sup
+    finally:
+        sup.stop()

@@ -10,28 +10,19 @@ from pathlib import Path
 
 import pytest
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
 from shared_memory import connect
 from shared_memory.codec import encode
 from shared_memory.errors import CallTimeoutError, UnknownServiceError
 from shared_memory.zconf import Keys
-from conftest import write_stack
+from conftest import running_stack
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def stack(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("client")
-    path = write_stack(tmp, ["ALMemory", "DCM"], clock="wall")
-    sup = Supervisor(path, log_dir=tmp / "logs", restart=False)
-    sup.start(wait_timeout=60)
-    cfg = load_model(path, StackConfig)
-    try:
+    with running_stack(tmp_path_factory.mktemp("client"), ["ALMemory", "DCM"]) as (cfg, _):
         yield f"tcp/127.0.0.1:{cfg.ports['ALMemory']}"
-    finally:
-        sup.stop()
 
 
 def test_fifty_fresh_sessions_each_call_right_after_connect(stack):

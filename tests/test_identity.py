@@ -4,27 +4,18 @@ import time
 
 import pytest
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
 from shared_memory.client import Session
 from shared_memory.codec import encode
 from shared_memory.errors import AccessDenied
-from conftest import write_stack
+from conftest import running_stack
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
 
 
 @pytest.fixture(scope="module")
 def plain(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("identity")
-    path = write_stack(tmp, ["ALMemory"], clock="wall")
-    sup = Supervisor(path, log_dir=tmp / "logs", restart=False)
-    sup.start(wait_timeout=30)
-    cfg = load_model(path, StackConfig)
-    try:
+    with running_stack(tmp_path_factory.mktemp("identity"), ["ALMemory"]) as (cfg, _):
         yield cfg
-    finally:
-        sup.stop()
 
 
 def test_the_service_holds_its_identity_token(plain):

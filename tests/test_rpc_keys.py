@@ -5,28 +5,19 @@ import time
 
 import pytest
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
 from shared_memory.client import Session
 from shared_memory.codec import decode, encode
 from shared_memory.errors import AccessDenied, KeyNotFoundError
-from conftest import write_stack
+from conftest import running_stack
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Actuator/Value"
 
 
 @pytest.fixture(scope="module")
 def dcm_stack(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("rpckeys")
-    path = write_stack(tmp, ["ALMemory", "DCM"], clock="wall")
-    sup = Supervisor(path, log_dir=tmp / "logs", restart=False)
-    sup.start(wait_timeout=60)
-    s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=10.0)
-    try:
-        yield s
-    finally:
-        s.close()
-        sup.stop()
+    with running_stack(tmp_path_factory.mktemp("rpckeys"), ["ALMemory", "DCM"]) as (cfg, _):
+        with Session(cfg.client_zenoh().open(), timeout=10.0) as s:
+            yield s
 
 
 def _replies(s: Session, key: str, payload) -> list:

@@ -53,13 +53,19 @@ def busy():
         server_z.close()
 
 
-def test_stop_gets_through_four_blocking_calls(busy):
-    svc, client = busy
+def _fill(client, seconds: float) -> list[threading.Thread]:
+    """Four blocking calls in flight: every worker of the pool held."""
     client.call("Busy", "setAngles", "warm-up")
-    threads = [threading.Thread(target=client.call, args=("Busy", "moveTo", 2.0)) for _ in range(4)]
+    threads = [threading.Thread(target=client.call, args=("Busy", "moveTo", seconds)) for _ in range(4)]
     for t in threads:
         t.start()
     time.sleep(0.3)
+    return threads
+
+
+def test_stop_gets_through_four_blocking_calls(busy):
+    svc, client = busy
+    threads = _fill(client, 2.0)
     assert sum(1 for n, _ in svc.ran if n == "moveTo") == 4  # every worker is held
     t0 = time.monotonic()
     assert client.call("Busy", "stopMove", _timeout=1.0) == "stopped"
@@ -70,11 +76,7 @@ def test_stop_gets_through_four_blocking_calls(busy):
 
 def test_a_call_whose_caller_gave_up_is_dropped_unrun(busy):
     svc, client = busy
-    client.call("Busy", "setAngles", "warm-up")
-    threads = [threading.Thread(target=client.call, args=("Busy", "moveTo", 1.5)) for _ in range(4)]
-    for t in threads:
-        t.start()
-    time.sleep(0.2)
+    threads = _fill(client, 1.5)
     with pytest.raises(CallTimeoutError, match="within 0.5 s"):
         client.call("Busy", "setAngles", "late", _timeout=0.5)  # queued behind the four
     for t in threads:
