@@ -143,23 +143,24 @@ def test_naoqi_walk_and_resource_queries(rig):
     m = rig.motion
     m.moveInit()
     assert m.getRobotVelocity() == [0.0, 0.0, 0.0] and m.getFootSteps()[2] == []
-    x0 = m.getRobotPosition(False)[0]
-    m.move(0.05, 0.0, 0.0)
+    x0 = m.getRobotPosition(True)
+    task = m.post.moveTo(0.3, 0.0, 0.0)
+    rig.wait_for(lambda: m.moveIsActive(), 5000, "walking")
     rig.wait(800)
     try:
         _walk_queries(rig, m, x0)
     finally:
         m.stopMove()  # a failed check must not leave the next test a walking robot
         m.waitUntilMoveIsFinished()
+        m.wait(task, 10000)
 
 
 def _walk_queries(rig, m, x0):
-    v = m.getRobotVelocity()
-    assert v[0] == pytest.approx(0.05) and v[1:] == [0.0, 0.0]
+    assert m.getRobotVelocity()[0] > 0.0  # moveTo steers forward
     legs, now, planned, _ = m.getFootSteps()
     assert legs == ["LLeg", "RLeg"] and len(now) == 2 and planned and {p[0] for p in planned} <= {"LLeg", "RLeg"}
-    nxt, cur = m.getNextRobotPosition()[0], m.getRobotPosition(False)[0]
-    assert nxt > x0 and nxt >= cur - 0.005, (x0, cur, nxt)  # ahead of where the walk began, not behind it now
+    end = [x0[0] + 0.3 * math.cos(x0[2]), x0[1] + 0.3 * math.sin(x0[2])]  # 0.3 m ahead of where it began
+    assert m.getNextRobotPosition()[:2] == pytest.approx(end, abs=0.02)
     assert m.areResourcesAvailable(["LLeg"]) is False and m.areResourcesAvailable(["Head"]) is True
     m.killTasksUsingResources(["LLeg"])
     m.waitUntilMoveIsFinished()
