@@ -22,7 +22,8 @@ from typing import Any, Callable
 import zenoh
 
 from .codec import CodecError, decode, encode
-from .errors import AccessDenied, BadPayloadError, CallTimeoutError, UnknownServiceError, from_wire
+from .errors import (AccessDenied, BadPayloadError, CallTimeoutError, ServiceLostError, UnknownServiceError,
+                     from_wire)
 from .identity import Identities, replier_of
 from .zconf import Keys, ZenohSettings, is_concrete
 
@@ -62,6 +63,12 @@ class Session:
         self._owns = owns
         self._proxies: dict[str, ServiceProxy] = {}
         self.identities = Identities(zsession, self.keys)
+        #: per service: [alive now, times it went away], from its liveliness token; what tells a
+        #: call that went unanswered because its service died from one nobody heard yet
+        self._presence: dict[str, list] = {}
+        self._presence_cond = threading.Condition()
+        self._presence_sub = zsession.liveliness().declare_subscriber(self.keys.alive_all(), self._on_alive,
+                                                                      history=True)
         self._closed = False
         _OPEN.add(self)
 
@@ -87,6 +94,26 @@ class Session:
                 return True
         return False
 
+    def _on_alive(self, sample: zenoh.Sample) -> None:
+        key = str(sample.key_expr)
+        if not is_concrete(key):
+            return
+        with self._presence_cond:
+            p = self._presence.setdefault(key.rsplit("/", 1)[-1], [False, 0])
+            if sample.kind == zenoh.SampleKind.PUT:
+                p[0] = True
+            else:
+                p[0], p[1] = False, p[1] + 1
+            self._presence_cond.notify_all()
+
+    def _went_away(self, service: str, before: list, grace: float) -> bool:
+        """Did ``service``, alive with ``before[1]`` departures when a call was sent, go away
+        since? Its token's removal may trail the query's end a little: waited up to ``grace``."""
+        if not before[0]:
+            return False  # not known alive when sent: nobody heard the call
+        with self._presence_cond:
+            return self._presence_cond.wait_for(lambda: self._presence[service][1] != before[1], grace)
+
     def call(self, service: str, method: str, *args: Any, _timeout: float | None = None,
              **kwargs: Any) -> Any:
         """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure.
@@ -101,10 +128,17 @@ class Session:
         while True:
             left = max(0.01, timeout - (time.monotonic() - t0))
             sent = time.monotonic()
+            with self._presence_cond:
+                before = list(self._presence.get(service, [False, 0]))
             answered, value = self._ask(service, method, key, payload, left)
             if answered:
                 return value
             waited = time.monotonic() - t0
+            # a call its service heard and then died in is not sent again (a moveTo would walk
+            # the restarted robot): the caller is told, and decides
+            if self._went_away(service, before, min(0.2, max(0.0, timeout - waited))):
+                raise ServiceLostError(f"{service}.{method}: {service} went away during the call, after "
+                                       f"{time.monotonic() - sent:.1f} s; not sent again (it may have run in part)")
             # Zenoh ends a query at once when no queryable matches: nobody heard it, so wait
             # for the service and ask again while the call's time lasts
             if time.monotonic() - sent < 0.9 * left and waited < timeout:
@@ -167,6 +201,10 @@ class Session:
         _OPEN.discard(self)
         for p in self._proxies.values():
             p._close()
+        try:
+            self._presence_sub.undeclare()
+        except Exception:
+            pass
         if self._owns:
             self.z.close()
 

@@ -33,6 +33,11 @@ class CallTimeoutError(ZenoqiError):
     """The service is alive but did not answer in time."""
 
 
+class ServiceLostError(ZenoqiError):
+    """The service went away (died, restarted, its session cut) while the call was in it:
+    the call may have run in part, so it is not sent again."""
+
+
 class KeyNotFoundError(ZenoqiError, KeyError):
     """An ALMemory key that does not exist."""
 
@@ -56,7 +61,7 @@ _BY_NAME = {
     cls.__name__: cls
     for cls in (
         UnknownServiceError, UnknownMethodError, BadArgumentsError, RemoteException,
-        CallTimeoutError, KeyNotFoundError, BadPayloadError, MotionRefused, AccessDenied,
+        CallTimeoutError, ServiceLostError, KeyNotFoundError, BadPayloadError, MotionRefused, AccessDenied,
     )
 }
 
