@@ -167,3 +167,31 @@ def wait_for_trace(dcm, n, timeout=10.0):
             return trace
         time.sleep(0.02)
     raise AssertionError(f"trace never complete: {trace}")
+
+
+def test_a_posture_placement_settles_over_the_dcm_cycles_not_inside_the_call(stack):
+    s, _ = stack
+    dcm, frames = s.service("DCM"), []
+    sub = s.subscribe("nao/DCM/sensors", lambda _k, f: frames.append(f["time"]))
+    try:
+        assert wait_for_frames(frames)
+        start = frames[-1]
+        dcm.injectFault("posture", {"name": "StandInit", "settle": 1.0})
+        during = [t for t in frames if t > start]
+        # the call returned once a second of DCM time had passed, every 10 ms cycle published
+        assert during[-1] - start >= 0.99 and len(during) >= 95
+        assert all(b - a < 0.0101 for a, b in zip(during, during[1:]))
+        mem = s.service("ALMemory")
+        knee = mem.getData(K.joint_position_sensor("LKneePitch"))
+        assert abs(knee - 0.7) < 0.15  # StandInit's knees, held
+        with pytest.raises(BadArgumentsError, match="settle must be in"):
+            dcm.injectFault("posture", {"name": "StandInit", "settle": 60})
+    finally:
+        sub.undeclare()
+
+
+def wait_for_frames(frames, timeout=20.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end and not frames:
+        time.sleep(0.02)
+    return bool(frames)

@@ -106,3 +106,9 @@ def locate(polygon: np.ndarray, point: np.ndarray) -> tuple[float, float]:
     if inside or dist < 1e-12:
         v = p - poly.mean(axis=0)
     return (-dist if inside else dist), clockwise_angle(v)
+
+
+def trunk_tilt(angle_x: float, angle_y: float) -> float:
+    """The trunk's tilt from vertical [rad] from the inertial unit's roll and pitch:
+    ``acos(cos(AngleX) cos(AngleY))``, the angle between the trunk's axis and the world's."""
+    return float(np.arccos(np.clip(np.cos(angle_x) * np.cos(angle_y), -1.0, 1.0)))

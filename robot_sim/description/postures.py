@@ -95,3 +95,12 @@ def of_pose(pose: str | None) -> tuple[str, ...]:
 #: legs, where a real NAO's forearms would come to lie on its thighs)
 LIMP_ARMS: dict[str, float] = both_sides({"LShoulderPitch": 1.5, "LShoulderRoll": 0.25, "LElbowYaw": -1.2,
                                           "LElbowRoll": -0.1, "LWristYaw": 0.0})
+
+
+def lying_pose(angle_x: float, angle_y: float) -> str | None:
+    """``Back`` or ``Belly`` for a trunk lying that way by the inertial unit alone (pitch
+    beyond 0.5 rad, back when negative), None otherwise: a get-up's start when the pose
+    classifier, thrown by where the limbs came to rest, says Unknown."""
+    if abs(angle_y) < 0.5 or (abs(angle_x) < 1.0 and abs(angle_y) < 1.0):
+        return None
+    return "Back" if angle_y < 0 else "Belly"

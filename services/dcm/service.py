@@ -7,6 +7,7 @@ participating services have acknowledged the last one.
 """
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
 from collections import deque
@@ -15,25 +16,33 @@ from typing import Any, Literal
 import zenoh
 from pydantic import Field
 
+from robot_sim.description.geometry import trunk_tilt
+from robot_sim.description.postures import get as posture
 from robot_sim.description.table import joint_limits as description_limits
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import BadArgumentsError
-from shared_memory.zconf import Keys, refuse_wide
+from shared_memory.zconf import Keys, is_concrete, refuse_wide
 
 from ..runtime.clock import Clock
 from ..runtime.config import ServiceConfig
 from ..runtime.lockstep import LockstepClock
-from ..runtime.rpc import rpc
+from ..runtime.rpc import rpc, rpc_unlocked
 from ..runtime.shell import Context, Service
 from . import backends
 from .commands import CommandError, Timeline, parse_commands
+from .watchdog import LOST, Watchdog, WatchdogConfig
 
 log = logging.getLogger("zenoqi.dcm")
 PREFIX = K.DEV + "/"
 STATUS = "DCM/Status"
 ERROR_EVENT = "DCM/BackendError"
 RECOVERED_EVENT = "DCM/BackendRecovered"
+COMMANDER = "DCM/Commander"
+COMMANDER_LOST = "DCM/CommanderLost"
+COMMANDER_RETURNED = "DCM/CommanderReturned"
+#: the joints the watchdog softens or cuts when the commander is gone (NAOqi's leg chains)
+LEG_MOTORS = tuple(j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"])
 
 
 class DCMConfig(ServiceConfig):
@@ -48,6 +57,8 @@ class DCMConfig(ServiceConfig):
     publish_truth: bool = False
     #: record every frame and command to this MCAP file (None: no recording)
     record: str | None = None
+    #: what the joints do when their commander (ALMotion) is gone: services/dcm/watchdog.py
+    watchdog: WatchdogConfig = Field(default_factory=WatchdogConfig)
 
 
 def joint_limits() -> dict[str, tuple[float, float]]:
@@ -81,6 +92,9 @@ class DCM(Service):
         #: [actuator key, arrival, written to the backend] (monotonic s) of the latest commands
         self.trace: deque[list] = deque(maxlen=1024)
         self._unwritten: list[list] = []
+        self.watchdog = Watchdog(config.watchdog)
+        self._commander_alive = False
+        self._commander_change_ms = 0.0  # DCM time the last liveliness change was seen
         self.recorder = None
         if config.record:
             from .recorder import Recorder
@@ -100,6 +114,7 @@ class DCM(Service):
         self._sync_timelines()
         z, k = ctx.z, ctx.keys
         self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
+        self._decl.append(z.liveliness().declare_subscriber(k.alive_all(), self._on_alive, history=True))
         if self._lockstep is not None:
             self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
             self._wait_participants()
@@ -162,6 +177,19 @@ class DCM(Service):
         except (CodecError, TypeError, ValueError):
             return
         self._lockstep.on_ack(str(sample.key_expr).rsplit("/", 1)[-1], cycle)
+
+    def _on_alive(self, sample: zenoh.Sample) -> None:
+        """Who is up: the watchdog's commander, and the sim participants the lockstep waits for
+        (a dead one is not waited for: time goes on without it, and the watchdog acts)."""
+        key = str(sample.key_expr)
+        if not is_concrete(key):
+            return
+        name, alive = key.rsplit("/", 1)[-1], sample.kind == zenoh.SampleKind.PUT
+        if name == self.config.watchdog.commander:
+            self._commander_alive = alive
+            self._commander_change_ms = self._now_ms
+        if self._lockstep is not None:
+            self._lockstep.set_alive(name, alive)
 
     def _on_actuators(self, sample: zenoh.Sample) -> None:
         """Fire-and-forget commands: one ``set`` command or a list of them, on the concrete
@@ -304,16 +332,28 @@ class DCM(Service):
             raise BadArgumentsError(f"getCommandTrace: count must be an int in 1..1024, got {count!r}")
         return [list(e) for e in list(self.trace)[-count:]]
 
-    @rpc
+    @rpc_unlocked
     def injectFault(self, kind: str, params: dict[str, Any] | None = None) -> None:
         """Faults and scenario events for tests and benchmarks.
 
         DCM-level: ``fsr_dropout`` {foot, point?}, ``inertial_spike`` {sensor, value, cycles},
         ``drop_frames`` {count}, ``late_frame`` {ms}, ``clear``; anything else goes to the
         backend (mujoco: ``push`` {direction, impulse}, ``encoder`` {joint, mode, amount},
-        ``hold`` {on}, ``posture`` {name}).
+        ``hold`` {on}, ``posture`` {name, settle s}). A posture placement returns once the
+        robot has settled, over the DCM's own cycles (the cycle never waits for this call).
         """
         params = params or {}
+        with self.ctx.lock if self.ctx is not None else contextlib.nullcontext():
+            settle = self._inject(kind, params)
+        if settle > 0:
+            until = self._now_ms + settle * 1000.0
+            deadline = time.monotonic() + 30.0 + 10.0 * settle  # DCM time stands still when it is paused
+            while self._now_ms < until:
+                if time.monotonic() > deadline:
+                    raise RuntimeError(f"injectFault({kind}): DCM time did not pass {settle} s to settle")
+                time.sleep(0.005)
+
+    def _inject(self, kind: str, params: dict[str, Any]) -> float:
         if kind == "clear":
             self.faults.clear()
         elif kind == "fsr_dropout":
@@ -337,9 +377,13 @@ class DCM(Service):
                 raise BadArgumentsError("late_frame: ms must be in [0, 1000]")
             self.faults["late_frame"] = ms
         else:
-            self.backend.inject(kind, params)
+            if kind == "posture" and not 0.0 <= float(params.get("settle", 1.0)) <= 10.0:
+                raise BadArgumentsError(f"posture: settle must be in [0, 10] s, got {params.get('settle')!r}")
+            settle = self.backend.inject(kind, params) or 0.0
             if kind == "posture":  # the robot was put somewhere else: hold it there
                 self._sync_timelines()
+            return settle
+        return 0.0
 
     # -- the cycle -----------------------------------------------------------------------
     def _faulted(self, values: dict[str, Any]) -> bool:
@@ -385,6 +429,7 @@ class DCM(Service):
                     self.ctx.publish(self.ctx.keys.truth(), {"cycle": cycle, **gt})
             if self._lockstep is not None:
                 self._lockstep.published(cycle if publish else self._lockstep.expected)
+            self._guard(values, now_ms)
             pos, stiff = {}, {}
             for j in K.MOTOR_JOINTS:
                 pos[j] = self.timelines[K.joint_position_actuator(j)].advance(now_ms)
@@ -403,6 +448,47 @@ class DCM(Service):
             log.exception("backend failed")
             self._set_status(f"error: {exc}")
 
+    def _guard(self, values: dict[str, Any], now_ms: float) -> None:
+        """The watchdog's turn, before this cycle's values are computed: an order takes effect
+        in the very cycle it is given."""
+        tilt = trunk_tilt(float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0)))
+        legs = max(self.timelines[K.joint_hardness_actuator(j)].value_at(now_ms) for j in LEG_MOTORS)
+        order = self.watchdog.update(now_ms, self._commander_alive, tilt, legs)
+        if order is None:
+            return
+        wd, name = self.config.watchdog, self.config.watchdog.commander
+        if order == "lost":
+            action = wd.action if self.watchdog.state == LOST else "none (the legs are limp)"
+            log.error("commander %s lost with the legs at stiffness %.2f: %s", name, legs, action)
+            if self.watchdog.state == LOST:
+                self._safe_action(values, now_ms)
+            self.ctx.raise_event(COMMANDER_LOST, {"commander": name, "action": action, "time": now_ms / 1000.0,
+                                                  "noticed": self._commander_change_ms / 1000.0})
+        elif order == "limp":
+            log.error("commander %s lost and the trunk tilts %.2f rad: legs limp", name, tilt)
+            for j in LEG_MOTORS:
+                self.timelines[K.joint_hardness_actuator(j)].add(K.CLEAR_ALL, [(now_ms, 0.0)], now_ms)
+        else:
+            log.warning("commander %s is back: the joints are its own again", name)
+            self.ctx.raise_event(COMMANDER_RETURNED, {"commander": name, "time": now_ms / 1000.0})
+        self.ctx.memory_insert({COMMANDER: self.watchdog.state})
+
+    def _safe_action(self, values: dict[str, Any], now_ms: float) -> None:
+        """Every joint's pending commands dropped; ``hold``: where the robot is; ``crouch``: a
+        slow move to Crouch from there, the legs softened."""
+        wd = self.config.watchdog
+        target: dict[str, float] = {}
+        if wd.action == "crouch":
+            target = posture("Crouch").angles
+        end = now_ms + wd.move_s * 1000.0
+        for j in K.MOTOR_JOINTS:
+            here = float(values.get(K.joint_position_sensor(j), self.timelines[K.joint_position_actuator(j)].value))
+            cmds = [(now_ms, here)] + ([(end, target[j])] if j in target else [])
+            self.timelines[K.joint_position_actuator(j)].add(K.CLEAR_ALL, cmds, now_ms)
+            if j in LEG_MOTORS:
+                stiff = self.timelines[K.joint_hardness_actuator(j)]
+                stiff.add(K.CLEAR_ALL, [(now_ms + 100.0, min(wd.leg_stiffness, stiff.value_at(now_ms)))], now_ms)
+
     def _try_recover(self) -> None:
         """In the error state, each cycle asks the backend for a frame again: when it has one
         (LoLA's frames are back after a gap), the actuators hold where the robot is now (what
@@ -420,7 +506,7 @@ class DCM(Service):
 
     def on_stats(self, stats) -> None:
         super().on_stats(stats)
-        extra: dict[str, Any] = {STATUS: self.status, "DCM/Clamped": self.clamped}
+        extra: dict[str, Any] = {STATUS: self.status, "DCM/Clamped": self.clamped, COMMANDER: self.watchdog.state}
         if self._lockstep is not None:
             extra["DCM/LockstepTimeouts"] = self._lockstep.timeouts
             extra["DCM/LockstepResends"] = self._lockstep.resends

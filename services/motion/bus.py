@@ -50,11 +50,12 @@ class MotionBus:
         self.refuse_if_blind(what)
         self.refuse_if_reflex(what)
 
-    def check_can_move(self, what: str, joints: list[str] | None = None) -> None:
-        """A motion needs frames, a fall manager watching (not falling, not fallen) and stiff joints."""
+    def check_can_move(self, what: str, joints: list[str] | None = None, get_up: bool = False) -> None:
+        """A motion needs frames, a fall manager watching (not falling, not fallen: ``get_up``,
+        goToPosture's, is the one move made from Fallen, as NAOqi's) and stiff joints."""
         self.refuse_if_blind(what)
         state = self.fall_state()
-        if state != "Monitoring":
+        if state != "Monitoring" and not (get_up and state == "Fallen"):
             raise MotionRefused(f"ALMotion.{what}: motion refused, the fall manager is in state {state}; "
                                 "put the robot back on its feet first")
         limp = self.snapshot.limp(joints or [])

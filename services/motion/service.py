@@ -22,6 +22,7 @@ from typing import Any
 
 import zenoh
 
+from robot_sim.description.geometry import trunk_tilt
 from robot_sim.description.postures import LIMP_ARMS
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
@@ -36,6 +37,7 @@ from .bus import MotionBus
 from .cartesian.control import CartesianControl
 from .config import MotionConfig
 from .fall_manager.pipeline import FallPipeline
+from .fall_manager.start import judge_start
 from .idle import BREATH, POSTURE, IdleControl
 from .joints import JointControl, names
 from .postures.robot_posture import ALRobotPosture
@@ -82,6 +84,9 @@ class ALMotion(Service):
         self.bus: MotionBus | None = None
         self._decl: list = []
         self._posture_rpc: RpcServer | None = None  # ALRobotPosture's surface, from start()
+        #: DCM time of the first frame until the fall manager has judged how it finds the robot
+        self._judging_since: float | None = None
+        self._judged = False
 
     @property
     def snap(self) -> Snapshot:
@@ -115,8 +120,29 @@ class ALMotion(Service):
                                       max_bytes=cfg.max_payload_bytes, urgent=("stopMove",))
         self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.identity(ALRobotPosture.name, str(ctx.z.zid()))))
         self._decl.append(ctx.z.liveliness().declare_token(ctx.keys.alive(ALRobotPosture.name)))
+        left = self._left_running()
         ctx.memory_insert({K.FM_ENABLED: self.fall.enabled, K.FM_STATE: self.fall.state, K.MOTION_SAFE_STATE: "",
-                           K.MOTION_TASKS: []})
+                           K.MOTION_TASKS: [], K.WALK_ACTIVE: False})
+        if left:  # a previous ALMotion died in a motion: its callers and listeners are told it ended
+            log.warning("a previous ALMotion ended during %s: reported as failed", ", ".join(left))
+            self._event(K.EV_MOVE_FAILED, [f"ALMotion restarted during {', '.join(left)}", "Restarted"])
+
+    def _left_running(self) -> list[str]:
+        """What a previous ALMotion left running, as its keys in ALMemory say (the walk, tasks);
+        empty when ALMemory does not answer within half a second (it may be down too)."""
+        found: dict[str, Any] = {}
+        for key in (K.WALK_ACTIVE, K.MOTION_TASKS):
+            try:
+                for reply in self.ctx.z.get(self.ctx.keys.data(key), timeout=0.5):
+                    if reply.ok is not None:
+                        found[key] = decode(reply.ok.payload.to_bytes())
+            except (CodecError, zenoh.ZError):
+                continue
+        tasks = found.get(K.MOTION_TASKS)
+        left = [str(row[0]) for row in tasks if isinstance(row, list) and row] if isinstance(tasks, list) else []
+        if not left and found.get(K.WALK_ACTIVE) is True:
+            left = ["the walk"]
+        return left
 
     def stop(self) -> None:
         if self._posture_rpc is not None:
@@ -183,6 +209,8 @@ class ALMotion(Service):
             return
         t0 = time.perf_counter_ns()
         snap = self._take_snapshot()
+        if not self._judged and not self._judge_start(snap):
+            return
         was = self.fall.state
         pose = snap.pose if snap.pose_fresh else None
         if self.walk.active:  # ALMotion knows the robot is walking on its feet, whatever the
@@ -207,6 +235,27 @@ class ALMotion(Service):
         if len(self.exec_ns) > 2000:
             del self.exec_ns[:1000]
         self.bus.cond.notify_all()
+
+    def _judge_start(self, snap: Snapshot) -> bool:
+        """The first cycles: is the robot on its feet or on the floor (fall_manager/start.py)?
+        False while a pose is awaited (nothing is commanded before the robot is known)."""
+        if self._judging_since is None:
+            self._judging_since = snap.time_ms
+        tilt = trunk_tilt(snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")))
+        verdict = judge_start(snap.raw_pose if snap.pose_fresh else None, tilt, snap.time_ms - self._judging_since,
+                              self.config.fall_manager.pose_timeout_s * 1000.0)
+        if verdict is None:
+            return False
+        self._judged = True
+        # a restarted ALMotion finds the robot stiff or not: robotIsWakeUp says what is so
+        self.awake = verdict == "Monitoring" and min(snap.stiffness(j) for j in names("Body")) >= 0.5
+        if verdict == "Fallen":
+            log.warning("found the robot on the floor (pose %s, trunk tilt %.2f rad): Fallen", snap.raw_pose, tilt)
+            out = self.fall.found_fallen(snap.time_ms)
+            self.bus.send(out.commands)
+            for name, value in out.events.items():
+                self._event(name, value)
+        return True
 
     def _event(self, name: str, value: Any) -> None:
         """Raise an event, and tell a person of it when it is one to tell (setEnableNotifications)."""

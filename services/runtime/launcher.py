@@ -134,6 +134,28 @@ class Supervisor:
                         child.next_start = 0.0
                         self._spawn(child)
 
+    def kill(self, name: str, sig: int = signal.SIGKILL) -> int:
+        """Send ``sig`` to one service (a chaos test's kill); its pid. With ``restart`` on, the
+        watcher brings it back as after any crash."""
+        with self._lock:
+            proc = self.children[name].proc
+            if proc is None or proc.poll() is not None:
+                raise RuntimeError(f"{name} is not running")
+            proc.send_signal(sig)
+            return proc.pid
+
+    def respawn(self, name: str) -> None:
+        """Start a service that is down again, now (without ``restart``, nothing else does)."""
+        with self._lock:
+            child = self.children[name]
+            if child.proc is not None and child.proc.poll() is None:
+                raise RuntimeError(f"{name} is running (pid {child.proc.pid})")
+            if child.proc is not None:
+                child.proc.wait()
+            child.restarts += 1
+            child.next_start = 0.0
+            self._spawn(child)
+
     def pids(self) -> dict[str, int | None]:
         with self._lock:
             return {n: (c.proc.pid if c.proc else None) for n, c in self.children.items()}

@@ -25,6 +25,8 @@ class LockstepClock(Clock):
         self.ack_timeout = ack_timeout
         self.expected = -1
         self.acks = {p: -1 for p in participants}
+        #: participants whose liveliness token is gone: not waited for until they are back
+        self.gone: set[str] = set()
         self.timeouts = 0
         self._cond = threading.Condition()
         self._stopped = False
@@ -42,8 +44,23 @@ class LockstepClock(Clock):
                 self.acks[service] = cycle
                 self._cond.notify_all()
 
+    def set_alive(self, service: str, alive: bool) -> None:
+        """A participant that died is not waited for (time goes on without it: the DCM's
+        watchdog needs time to act); one that comes back is waited for from its next ack on.
+        Every participant counts as alive until told otherwise, so that the first ticks wait
+        for every one of them (determinism)."""
+        if service not in self.acks:
+            return
+        with self._cond:
+            if alive:
+                self.gone.discard(service)
+            else:
+                self.gone.add(service)
+                log.warning("sim participant %s is gone: time goes on without it", service)
+            self._cond.notify_all()
+
     def waiting_for(self) -> list[str]:
-        return [p for p, c in self.acks.items() if c < self.expected]
+        return [p for p, c in self.acks.items() if c < self.expected and p not in self.gone]
 
     def sleep_until(self, t: float) -> None:
         with self._cond:

@@ -64,7 +64,9 @@ class Backend(ABC):
         """Disconnect; the backend may be activated again."""
 
     # optional hooks for fault injection and scenarios
-    def inject(self, kind: str, params: dict[str, Any]) -> None:
+    def inject(self, kind: str, params: dict[str, Any]) -> float:
+        """Apply a fault or scenario event; the seconds of robot time it needs to come to rest
+        (the DCM's cycles run them: the call waits for them, the cycle does not)."""
         raise ValueError(f"backend {type(self).__name__} does not support fault {kind!r}")
 
     def ground_truth(self) -> dict[str, Any] | None:

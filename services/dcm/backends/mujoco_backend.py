@@ -53,7 +53,7 @@ class MujocoBackend(Backend):
         if not all(abs(x) < 1e3 for x in self.sim.d.qpos[:3]):
             raise BackendError("simulator diverged (torso position not finite)")
 
-    def inject(self, kind: str, params: dict[str, Any]) -> None:
+    def inject(self, kind: str, params: dict[str, Any]) -> float:
         s = self.sim
         if kind == "push":
             s.push(float(params["direction"]), float(params["impulse"]), float(params.get("duration", 0.05)))
@@ -62,9 +62,12 @@ class MujocoBackend(Backend):
         elif kind == "hold":
             s.hold(bool(params.get("on", True)), float(params.get("lift", 0.0)))
         elif kind == "posture":
-            s.set_posture(str(params["name"]), settle=float(params.get("settle", 1.0)))
+            # placed here, settled by the DCM's own cycles (holding the posture), not in this call
+            s.set_posture(str(params["name"]), settle=0.0)
+            return float(params.get("settle", 1.0))
         else:
             raise ValueError(f"mujoco backend: unknown fault or scenario {kind!r} (push, encoder, hold, posture)")
+        return 0.0
 
     def ground_truth(self) -> dict[str, Any]:
         return self.sim.ground_truth()

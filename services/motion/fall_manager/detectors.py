@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from robot_sim.description.geometry import clockwise_angle, locate
+from robot_sim.description.geometry import clockwise_angle, locate, trunk_tilt
 from shared_memory import keys as K
 
 from .. import commands as dcm
@@ -222,7 +222,7 @@ class TiltDetector(Detector):
 
     def raw(self, obs: Observation) -> Decision:
         lean = np.array([np.sin(obs.angle_y), -np.sin(obs.angle_x)])
-        tilt = float(np.arccos(np.clip(np.cos(obs.angle_x) * np.cos(obs.angle_y), -1, 1)))
+        tilt = trunk_tilt(obs.angle_x, obs.angle_y)
         return Decision(tilt > self.threshold, clockwise_angle(lean), tilt - self.threshold)
 
 
@@ -262,6 +262,15 @@ class FallManager:
         self.fall_direction: float | None = None
         self.fall_sector: str | None = None
         self._phase = 0
+
+    def found_fallen(self, now_ms: float) -> FallEvent:
+        """A robot found on the floor (at start): ``Fallen`` with everything limp, said once."""
+        self.state, self._phase = "Fallen", 0
+        self.fall_time_ms, self.fall_direction, self.fall_sector = now_ms, None, None
+        out = FallEvent()
+        out.commands += dcm.stiffness(LEG_JOINTS + UPPER_JOINTS + PELVIS, 0.0, now_ms)
+        out.events[K.EV_ROBOT_HAS_FALLEN] = {"sector": None, "time": now_ms / 1000.0, "found": "at start"}
+        return out
 
     def rearm(self) -> None:
         self.state, self._phase = "Monitoring", 0

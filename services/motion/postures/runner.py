@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import logging
 
-from robot_sim.description.postures import POSES, of_pose, postures as posture_table
+from robot_sim.description.postures import POSES, lying_pose, of_pose, postures as posture_table
 from shared_memory import keys as K
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
@@ -52,8 +52,8 @@ class PostureRunner:
             raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {speed}")
         if walking:
             raise MotionRefused(f"ALMotion.{what}: the robot is walking; stopMove first")
-        self.bus.check_can_move(what)
-        pose = self.bus.latest().pose or "Stand"
+        self.bus.check_can_move(what, get_up=True)  # after a fall, getting up is what is asked
+        pose = self._start_pose(self.bus.latest().pose or "Stand")
         start = [p for p in of_pose(pose) if p in g.group_of]
         if not start:
             starts = sorted({POSES[p] for p in g.group_of if p in POSES})
@@ -61,9 +61,9 @@ class PostureRunner:
                                 f"(plans start from {', '.join(starts)})")
         for attempt in range(1, self.max_tries + 1):
             if attempt > 1:
-                pose = self.bus.latest().raw_pose or pose
+                pose = self._start_pose(self.bus.latest().raw_pose or pose)
                 start = [p for p in of_pose(pose) if p in g.group_of]
-                if not start or self.bus.fall_state() != "Monitoring":
+                if not start or self.bus.fall_state() == "Falling":
                     return False
                 log.warning("goToPosture(%s): try %d of %d, from pose %s", posture, attempt, self.max_tries, pose)
             try:
@@ -78,6 +78,18 @@ class PostureRunner:
             finally:
                 self.bus.end(task)
         return False
+
+    def _start_pose(self, pose: str) -> str:
+        """``pose``, or for a robot on the floor in a pose no plan starts from (Unknown, a side),
+        the lying pose its trunk says (the get-up from there rolls it into place)."""
+        if any(p in self.graph.group_of for p in of_pose(pose)):
+            return pose
+        snap = self.bus.latest()
+        lying = lying_pose(snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")))
+        if lying is not None:
+            log.warning("goToPosture: pose %s, the trunk lies as in %s: planned from there", pose, lying)
+            return lying
+        return pose
 
     def set_max_tries(self, n: int) -> None:
         if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 10:

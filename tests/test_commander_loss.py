@@ -1,0 +1,140 @@
+"""ALMotion dies mid-motion (SIGKILL), through the four real processes on the sim clock: the
+DCM's watchdog takes the joints within two cycles and says so, a client blocked in moveTo is
+told at once, and a restarted ALMotion reports the state the robot is really in."""
+import threading
+import time
+
+import pytest
+
+from robot_sim.description.geometry import trunk_tilt
+from services.runtime.config import StackConfig, load_model
+from services.runtime.launcher import Supervisor
+from shared_memory import keys as K
+from shared_memory.client import Session
+from shared_memory.errors import ServiceLostError
+
+from conftest import wait_for, write_stack
+
+LEGS = [j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"]]
+
+
+class Watch:
+    """The four processes (no restart by the launcher: the test respawns), a session, and what
+    the robot said: sensor frames and events."""
+
+    def __init__(self, tmp_path, dcm: dict | None = None) -> None:
+        path = write_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim", service_configs={
+            "DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}, **(dcm or {})}})
+        self.sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
+        self.sup.start(wait_timeout=60)
+        self.s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=15)
+        self.frames: list[dict] = []
+        self.events: list[tuple[str, object]] = []
+        self.subs = [self.s.subscribe("nao/DCM/sensors", lambda _k, f: self.frames.append(f)),
+                     self.s.subscribe("nao/ALMemory/event/**",
+                                      lambda k, v: self.events.append((k.split("/event/", 1)[1], v)))]
+        self.motion, self.dcm, self.memory = self.s.service("ALMotion"), self.s.service("DCM"), self.s.service("ALMemory")
+
+    def close(self) -> None:
+        self.s.close()
+        self.sup.stop()
+
+    def now(self) -> float:
+        return self.frames[-1]["time"] if self.frames else 0.0
+
+    def sim_sleep(self, seconds: float) -> None:
+        end = self.now() + seconds
+        assert wait_for(lambda: self.now() >= end, 60), "sim time stands still"
+
+    def event(self, name: str, timeout: float = 20.0):
+        assert wait_for(lambda: any(e == name for e, _ in self.events), timeout), \
+            f"no {name}; events: {[e for e, _ in self.events]}"
+        return [v for e, v in self.events if e == name]
+
+    def frame_at(self, t: float) -> dict:
+        return next(f["values"] for f in self.frames if f["time"] >= t - 1e-6)
+
+    def respawn_motion(self) -> None:
+        self.sup.respawn("ALMotion")
+        self.sup.wait_alive(["ALMotion"], 60)
+
+
+@pytest.fixture
+def watch(tmp_path):
+    made = []
+
+    def make(**kw):
+        made.append(Watch(tmp_path, **kw))
+        return made[-1]
+    yield make
+    for w in made:
+        w.close()
+
+
+def test_almotion_killed_mid_walk_the_dcm_crouches_the_robot_and_the_caller_is_told(watch):
+    w = watch()
+    w.motion.wakeUp()
+    result: dict = {}
+
+    def walk():
+        try:
+            result["value"] = w.motion.moveTo(1.0, 0.0, 0.0)
+        except Exception as exc:  # noqa: BLE001 - what the caller gets is the point
+            result["error"], result["at"] = exc, time.monotonic()
+    caller = threading.Thread(target=walk)
+    caller.start()
+    w.sim_sleep(3.0)
+    assert w.memory.getData(K.WALK_ACTIVE) is True
+    killed = time.monotonic()
+    w.sup.kill("ALMotion")
+    caller.join(10)
+    assert isinstance(result.get("error"), ServiceLostError), result
+    assert "went away during the call" in str(result["error"]) and result["at"] - killed < 2.0
+
+    lost = w.event("DCM/CommanderLost")[0]
+    assert lost["commander"] == "ALMotion" and lost["action"] == "crouch"
+    assert lost["time"] - lost["noticed"] <= 0.02 + 1e-9  # the safe action within two 10 ms cycles
+    w.sim_sleep(3.0)
+    assert w.memory.getData("DCM/Commander") == "lost"
+    soft = w.frame_at(lost["time"] + 0.2)
+    assert max(soft[K.joint_hardness_actuator(j)] for j in LEGS) == pytest.approx(0.6)
+    late = w.frames[-1]["values"]
+    knee = late[K.joint_position_sensor("LKneePitch")]
+    assert knee > 1.5, "not crouched"  # Crouch bends the knees to ~2.1 rad; the walk's are ~0.9
+    tilt = trunk_tilt(late[K.inertial("AngleX")], late[K.inertial("AngleY")])
+    assert tilt < 0.3, f"the robot did not stay up (trunk tilt {tilt:.2f} rad)"
+
+    w.respawn_motion()
+    w.event("DCM/CommanderReturned")
+    failed = w.event("ALMotion/MoveFailed")
+    assert any(v[0] == "ALMotion restarted during moveTo" for v in failed), failed
+    assert wait_for(lambda: w.memory.getData(K.FM_STATE) == "Monitoring", 10)
+    assert w.memory.getData(K.WALK_ACTIVE) is False
+    assert "robotHasFallen" not in [e for e, _ in w.events]
+    assert w.motion.goToPosture("Stand", 0.8) is True
+
+
+def test_almotion_restarted_on_a_fallen_robot_says_fallen_and_gets_it_up(watch):
+    w = watch(dcm={"watchdog": {"action": "hold"}})
+    w.motion.wakeUp()
+    w.sup.kill("ALMotion")
+    lost = w.event("DCM/CommanderLost")[0]
+    assert lost["action"] == "hold"
+    w.dcm.injectFault("push", {"direction": 180, "impulse": 6.0})  # nobody catches this one...
+    assert wait_for(lambda: w.memory.getData("DCM/Commander") == "limp", 20)  # ...but the DCM
+    w.sim_sleep(2.0)
+    limp = next(f for f in w.frames if f["time"] > lost["time"]
+                and max(f["values"][K.joint_hardness_actuator(j)] for j in LEGS) == 0.0)
+    tilt_at_cut = trunk_tilt(limp["values"][K.inertial("AngleX")], limp["values"][K.inertial("AngleY")])
+    assert 0.5 < tilt_at_cut < 0.9, "the legs went limp before the robot reached the floor"
+    lying = w.frames[-1]["values"]
+    assert trunk_tilt(lying[K.inertial("AngleX")], lying[K.inertial("AngleY")]) > 1.2  # on its back
+
+    w.respawn_motion()
+    fallen = w.event("robotHasFallen")
+    assert len(fallen) == 1 and fallen[0]["found"] == "at start"
+    assert w.memory.getData(K.FM_STATE) == "Fallen"
+    assert w.motion.robotIsWakeUp() is False
+    assert w.motion.goToPosture("Stand", 0.8) is True
+    assert wait_for(lambda: w.memory.getData(K.FM_STATE) == "Monitoring", 20)
+    assert len(w.event("robotHasFallen")) == 1  # said once
