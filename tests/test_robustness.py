@@ -47,6 +47,36 @@ def test_sigkilled_almemory_is_restarted_with_its_data(tmp_path, stack_factory):
         sup.stop()
 
 
+@pytest.mark.parametrize("journal", [True, False])
+def test_a_kill_inside_the_snapshot_period_loses_no_acknowledged_write(tmp_path, stack_factory, journal):
+    db = tmp_path / "mem.msgpack"
+    path = stack_factory(["ALMemory"], service_configs={"ALMemory": {
+        "persist_path": str(db), "persist_every_s": 60.0, "journal": journal}})
+    sup = Supervisor(path, log_dir=tmp_path / "logs")
+    sup.start(wait_timeout=30)
+    s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=5)
+    try:
+        m = s.service("ALMemory")
+        for i in range(300):
+            m.insertData(f"calib/k{i}", i)  # each returned: acknowledged
+        m.insertListData([["calib/pair", [1, 2]], ["calib/k0", "again"]])
+        m.removeData("calib/k1")
+        m.raiseEvent("calib/done", 300)
+        pid = sup.kill("ALMemory")  # well inside the 60 s snapshot period
+        until(lambda: sup.pids()["ALMemory"] not in (None, pid), 20, "a restart")
+        sup.wait_alive(["ALMemory"], 30)
+        keys = m.getDataList("calib/")
+        if not journal:  # what the journal is for: the snapshot alone had none of them
+            assert keys == []
+            return
+        assert len(keys) == 301 and "calib/k1" not in keys  # 299 inserted and kept, the pair, the event
+        assert m.getData("calib/k0") == "again" and m.getData("calib/k299") == 299
+        assert m.getData("calib/pair") == [1, 2] and m.getData("calib/done") == 300
+    finally:
+        s.close()
+        sup.stop()
+
+
 @pytest.fixture
 def four(tmp_path, stack_factory):
     def make(clock, motion=None):

@@ -27,6 +27,7 @@ from shared_memory.zconf import refuse_wide
 from ..runtime.config import ServiceConfig
 from ..runtime.rpc import rpc
 from ..runtime.shell import Context, Service
+from . import journal as wal
 
 log = logging.getLogger("zenoqi.almemory")
 
@@ -41,6 +42,10 @@ class ALMemoryConfig(ServiceConfig):
     #: where the store is persisted (None: not persisted)
     persist_path: str | None = None
     persist_every_s: float = Field(default=5.0, gt=0)
+    #: with persist_path: journal every acknowledged write (journal.py), so a kill loses none
+    journal: bool = True
+    #: and fsync each journal write (survives a power cut too; slower)
+    journal_fsync: bool = False
 
 
 class ALMemory(Service):
@@ -57,6 +62,7 @@ class ALMemory(Service):
         self._decl: list = []
         self._persist_timer: threading.Timer | None = None
         self._stopping = False
+        self.journal: wal.Journal | None = None
 
     # -- shell hooks ---------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -86,28 +92,48 @@ class ALMemory(Service):
             except Exception:
                 pass
         self._save()
+        if self.journal is not None:
+            self.journal.close()
 
     # -- persistence ---------------------------------------------------------------------
     def _load(self) -> None:
         path = self.config.persist_path
-        if not path or not Path(path).exists():
+        if not path:
             return
-        try:
+        if Path(path).exists():
+            try:
+                with self.store.lock:
+                    self.store.restore(decode(Path(path).read_bytes(), 1 << 30))
+                log.info("restored %d keys from %s", len(self.store), path)
+            except (CodecError, ValueError, OSError, TypeError, IndexError) as exc:
+                log.error("could not restore %s: %s (starting empty)", path, exc)
+        if self.config.journal:
+            jpath = path + ".journal"
+            records, torn = wal.read(jpath)
             with self.store.lock:
-                self.store.restore(decode(Path(path).read_bytes(), 1 << 30))
-            log.info("restored %d keys from %s", len(self.store), path)
-        except (CodecError, ValueError, OSError, TypeError, IndexError) as exc:
-            log.error("could not restore %s: %s (starting empty)", path, exc)
+                applied = wal.replay(self.store, records)
+            if records or torn:
+                log.info("replayed %d journal records from %s%s", applied, jpath,
+                         f" ({torn} bytes of a write cut short by the end left out)" if torn else "")
+            self.journal = wal.Journal(jpath, fsync=self.config.journal_fsync)
+            self._save()  # compacted at once: the journal starts empty
 
     def _save(self) -> None:
         path = self.config.persist_path
         if not path:
             return
-        with self.store.lock:
+        with self.store.lock:  # no write lands between the snapshot and the journal's truncation
             blob = encode(self.store.snapshot())
-        tmp = Path(path + ".tmp")
-        tmp.write_bytes(blob)
-        tmp.replace(path)  # atomic: a crash never leaves a half-written file
+            tmp = Path(path + ".tmp")
+            tmp.write_bytes(blob)
+            tmp.replace(path)  # atomic: a crash never leaves a half-written file
+            if self.journal is not None:
+                self.journal.truncate()
+
+    def _log(self, *record: Any) -> None:
+        """Journal an acknowledged write (the caller holds the store's lock)."""
+        if self.journal is not None:
+            self.journal.append(*record)
 
     def _schedule_persist(self) -> None:
         if not self.config.persist_path or self._stopping:
@@ -136,14 +162,18 @@ class ALMemory(Service):
                 self._keyexprs[key] = None
         return self._keyexprs[key]
 
-    def _write(self, pairs: list[tuple[str, Any]], ts: float | None = None) -> None:
-        """Insert pairs atomically, then tell subscribers (KeyAdded, forwarded changes)."""
+    def _write(self, pairs: list[tuple[str, Any]], ts: float | None = None, journal: bool = False) -> None:
+        """Insert pairs atomically, then tell subscribers (KeyAdded, forwarded changes);
+        ``journal``: an acknowledged write (an RPC's), journaled before it returns."""
         with self.store.lock:
             if len(self.store) + len(pairs) > self.config.max_keys:
                 new = sum(1 for k, _ in pairs if k not in self.store)
                 if len(self.store) + new > self.config.max_keys:
                     raise BadArgumentsError(f"ALMemory is full ({self.config.max_keys} keys)")
+            ts = self.store.clock() if ts is None else ts
             added = self.store.insert_many(pairs, ts)
+            if journal:
+                self._log("i", [[k, v] for k, v in pairs], ts)
             watched = [(k, v) for k, v in pairs if self._subscribers[k]] if self._subscribers else []
             for k in added:
                 self.store.raise_event(KEY_ADDED, k)
@@ -243,7 +273,7 @@ class ALMemory(Service):
 
     @rpc
     def insertData(self, key: str, value: Any) -> None:
-        self._write([(key, value)])
+        self._write([(key, value)], journal=True)
 
     @rpc
     def insertListData(self, list: list[list[Any]]) -> None:
@@ -253,12 +283,13 @@ class ALMemory(Service):
             if len(item) != 2 or not isinstance(item[0], str):
                 raise BadArgumentsError(f"insertListData: item {i} must be [key, value], got {item!r:.80}")
             pairs.append((item[0], item[1]))
-        self._write(pairs)
+        self._write(pairs, journal=True)
 
     @rpc
     def removeData(self, key: str) -> None:
         with self.store.lock:
             self.store.remove(key)
+            self._log("r", key)
             self.store.raise_event(KEY_REMOVED, key)
         self._keyexprs.pop(key, None)
         self._publish_event(KEY_REMOVED, key)
@@ -267,6 +298,7 @@ class ALMemory(Service):
     def declareEvent(self, name: str) -> None:
         with self.store.lock:
             new = self.store.declare_event(name)
+            self._log("d", name)
             if new:
                 self.store.raise_event(KEY_ADDED, name)
         if new:
@@ -277,6 +309,7 @@ class ALMemory(Service):
         """Forget an event (NAOqi: its subscribers stop hearing of it)."""
         with self.store.lock:
             self.store.remove_event(name)
+            self._log("x", name)
             self._subscribers.pop(name, None)
             self._descriptions.pop(name, None)
             self.store.raise_event(KEY_REMOVED, name)
@@ -290,6 +323,7 @@ class ALMemory(Service):
     def raiseEvent(self, name: str, value: Any) -> None:
         with self.store.lock:
             self.store.raise_event(name, value)
+            self._log("e", name, value)
         self._publish_event(name, value)
 
     @rpc

@@ -1,8 +1,10 @@
 """``zenoqi bench memory``: remote getData latency, insertData throughput, batched inserts, getListData(100),
-the fast access mirror's read time."""
+the fast access mirror's read time, and what persistence's journal costs a write."""
 from __future__ import annotations
 
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -64,3 +66,33 @@ def bench_memory(n: int = 2000) -> None:
         m2.wait(ids[-1], 60000)
         el = time.perf_counter() - t
         print(f"memory: posted insertData (NAOqi's post, pipelined), 20000 from one client: {20000 / el:.0f} inserts/s")
+        bench_journal(n)
+
+
+def bench_journal(n: int = 2000) -> None:
+    """insertData one at a time and posted, with persistence and its journal off, on, and
+    fsynced: one stack each, in one run (ratios are what to read on a shared machine)."""
+    modes = {"snapshot only": {"journal": False}, "journal": {"journal": True},
+             "journal + fsync": {"journal": True, "journal_fsync": True}}
+    rows = []
+    for label, extra in modes.items():
+        db = Path(tempfile.mkdtemp()) / "mem.msgpack"
+        cfg = {"ALMemory": {"persist_path": str(db), "persist_every_s": 5.0, **extra}}
+        with stack(["ALMemory"], "wall", cfg) as st:
+            m = st.session.service("ALMemory")
+            for i in range(100):
+                m.insertData(f"bench/w{i}", 0.0)
+            lat = []
+            for i in range(n):
+                t = time.perf_counter()
+                m.insertData(f"bench/k{i % 100}", float(i))
+                lat.append(time.perf_counter() - t)
+            t = time.perf_counter()
+            ids = [m.post.insertData(f"bench/p{i % 500}", float(i)) for i in range(10000)]
+            m.wait(ids[-1], 60000)
+            posted = 10000 / (time.perf_counter() - t)
+            rows.append((label, float(np.median(lat)), posted))
+    base = rows[0]
+    for label, med, posted in rows:
+        print(f"memory: insertData with persistence ({label}), {n} calls: p50 {med * 1e3:.3f} ms "
+              f"({med / base[1]:.2f}x), posted {posted:.0f} inserts/s ({posted / base[2]:.2f}x)")
