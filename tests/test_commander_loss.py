@@ -138,3 +138,30 @@ def test_almotion_restarted_on_a_fallen_robot_says_fallen_and_gets_it_up(watch):
     assert w.motion.goToPosture("Stand", 0.8) is True
     assert wait_for(lambda: w.memory.getData(K.FM_STATE) == "Monitoring", 20)
     assert len(w.event("robotHasFallen")) == 1  # said once
+
+
+def test_the_dcm_killed_mid_walk_ends_the_walk_and_its_time_goes_on_after_the_restart(watch):
+    w = watch()
+    w.motion.wakeUp()
+    result: dict = {}
+    caller = threading.Thread(target=lambda: result.update(value=w.motion.moveTo(1.0, 0.0, 0.0)))
+    caller.start()
+    w.sim_sleep(2.0)
+    before = w.frames[-1]
+    w.sup.kill("DCM")
+    caller.join(10)  # under the sim clock DCM time stands still: only the DCM's liveliness can end it
+    assert result == {"value": False}
+    failed = w.event("ALMotion/MoveFailed")
+    assert failed[-1][0] == "safe state: the DCM is gone"
+    assert w.event("ALMotion/SensorFramesLost")[-1]["why"] == "the DCM is gone"
+    seen = len(w.frames)
+    w.sup.respawn("DCM")
+    w.sup.wait_alive(["DCM"], 60)
+    w.event("ALMotion/SensorFramesResumed")
+    assert wait_for(lambda: len(w.frames) > seen + 50, 30)
+    after = w.frames[seen:]
+    # DCM time and cycles never go back: they go on from the last frame ALMemory saw
+    assert after[0]["time"] > before["time"] and after[0]["cycle"] > before["cycle"]
+    assert all(b["cycle"] > a["cycle"] for a, b in zip(after, after[1:]))
+    assert w.dcm.getTime(0) / 1000.0 >= after[0]["time"]
+    assert w.motion.goToPosture("Stand", 0.8) is True  # the restarted simulator stands it up again

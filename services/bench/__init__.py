@@ -13,6 +13,7 @@
     zenoqi bench falls      the evaluation suite (minutes; not in all)
     zenoqi bench timing     every service's cycle idle and loaded (not in all)
     zenoqi bench soak       ten minutes under three clients (not in all)
+    zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
 
 One module per benchmark; ``rig`` is what they share (a temporary stack of real processes as
 a context manager, loading clients, printing), ``figures`` draws the pictures.
@@ -67,16 +68,23 @@ def run(args: argparse.Namespace) -> int:
         bench_timing(args.seconds_per_phase, out_dir=args.figures)
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes)
+    if what == "chaos":  # minutes: not part of "all"
+        from .chaos import bench_chaos
+        bench_chaos(args.kills, args.seed, tuple(args.victims.split(",")), args.watchdog == "on")
     return 0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
     p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
+    p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
+    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments")
+    p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
+    p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
     p.add_argument("--figures", default="out", help="where falls and timing draw their pictures "
                    "(docs/img: the ones docs/BENCHMARKS.md shows)")
     p.set_defaults(func=run)

@@ -85,11 +85,12 @@ class Stack:
 
 @contextmanager
 def stack(services: list[str], clock: str, configs: dict[str, dict] | None = None,
-          timeout: float = 30.0, start_timeout: float = 60.0) -> Iterator[Stack]:
+          timeout: float = 30.0, start_timeout: float = 60.0, restart: bool = False) -> Iterator[Stack]:
     """Start ``services`` as processes (see :func:`temp_stack`), yield them with a session,
-    and stop everything on the way out, whatever happened."""
+    and stop everything on the way out, whatever happened; ``restart``: the launcher brings
+    back a service that dies (the chaos bench's kills)."""
     tmp = temp_stack(services, clock, configs)
-    sup = Supervisor(tmp / "stack.yaml", restart=False)
+    sup = Supervisor(tmp / "stack.yaml", restart=restart, log_dir=tmp / "logs")
     sup.start(start_timeout)
     try:
         cfg = load_model(tmp / "stack.yaml", StackConfig)

@@ -85,6 +85,9 @@ class DCM(Service):
         self.faults: dict[str, Any] = {}
         self._t0_wall = time.monotonic()
         self._now_ms = 0.0
+        #: where a restarted DCM's clock goes on from (the last frame ALMemory saw): DCM time
+        #: and cycles never go back, which every service's timing relies on
+        self._base_cycle, self._base_ms = 0, 0.0
         self._lockstep: LockstepClock | None = None
         self._decl: list = []
         self.last_frame: dict[str, Any] = {}
@@ -110,6 +113,7 @@ class DCM(Service):
     # -- lifecycle -----------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
         super().start(ctx)
+        self._resume_clock()
         self.backend.activate()
         self._sync_timelines()
         z, k = ctx.z, ctx.keys
@@ -128,6 +132,22 @@ class DCM(Service):
             self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(now.get(K.joint_hardness_actuator(j), 0.0)), self._now_ms)
         for k in self.backend.leds:
             self.timelines[k] = Timeline(float(now.get(k, 0.0)), self._now_ms)
+
+    def _resume_clock(self) -> None:
+        """After a restart, DCM time goes on past the last frame ALMemory holds (none: from 0)."""
+        last: dict[str, Any] = {}
+        for key in ("DCM/Cycle", "DCM/Time"):
+            try:
+                for reply in self.ctx.z.get(self.ctx.keys.data(key), timeout=0.5):
+                    if reply.ok is not None:
+                        last[key] = decode(reply.ok.payload.to_bytes())
+            except (CodecError, zenoh.ZError):
+                pass
+        cycle, t = last.get("DCM/Cycle"), last.get("DCM/Time")
+        if isinstance(cycle, int) and isinstance(t, (int, float)) and cycle >= 0 and t >= 0:
+            self._base_cycle, self._base_ms = cycle + 1, t * 1000.0 + self.config.period_ms
+            self._now_ms = self._base_ms
+            log.info("DCM time goes on from %.3f s, cycle %d (the last frame before this start)", t, cycle)
 
     def _wait_participants(self) -> None:
         names = set(self.stack.sim_participants)
@@ -321,7 +341,8 @@ class DCM(Service):
     @rpc
     def getStatus(self) -> dict[str, Any]:
         return {"status": self.status, "backend": self.config.backend, "clamped": self.clamped,
-                "faults": sorted(self.faults), "time_ms": self.getTime(), "backend_stats": self.backend.stats()}
+                "faults": sorted(self.faults), "time_ms": self.getTime(), "backend_stats": self.backend.stats(),
+                "commander": self.watchdog.state}
 
     @rpc
     def getCommandTrace(self, count: int = 100) -> list[list]:
@@ -408,7 +429,8 @@ class DCM(Service):
         return True
 
     def step(self, cycle: int, t: float) -> None:
-        now_ms = t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0
+        now_ms = self._base_ms + (t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0)
+        cycle += self._base_cycle
         self._now_ms = now_ms
         if self.status.startswith("error"):
             self._try_recover()

@@ -112,6 +112,7 @@ class ALMotion(Service):
         self.idle = IdleControl(bus, self.joints.limits, lambda: self.fall.state == "Monitoring" and self.blind is None
                                 and not self.walk.active)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
+        self._decl.append(ctx.z.liveliness().declare_subscriber(ctx.keys.alive("DCM"), self._on_alive))
         # NAOqi's ALRobotPosture surface, answered here where the planner and the motion are
         self.posture = ALRobotPosture(self._latest, self.goToPosture, self.stopMove, self.postures.names,
                                       self.postures.apply, self.postures.set_max_tries)
@@ -187,26 +188,46 @@ class ALMotion(Service):
         """Wall clock: the safe state while DCM frames are missing. True when blind."""
         gap_ms = (time.monotonic() - self._frame_wall) * 1000.0
         if gap_ms > self.config.sensor_timeout_ms:
-            if self.blind is None:
-                self.blind = f"no sensor frame from the DCM for {gap_ms:.0f} ms"
-                log.error("safe state: %s; motion stopped", self.blind)
-                self.walk.abort(f"safe state: {self.blind}")  # no frames, no balance: no walk
-                self._stop_all(f"safe state: {self.blind}")
-                self.ctx.memory_insert({K.MOTION_SAFE_STATE: self.blind})
-                self._event(K.EV_SENSOR_FRAMES_LOST, {"gap_ms": gap_ms})
+            self._go_blind(f"no sensor frame from the DCM for {gap_ms:.0f} ms", gap_ms)
             return True
+        self._see_again()
+        return False
+
+    def _go_blind(self, why: str, gap_ms: float | None) -> None:
+        """The safe state: every motion ended (blocking callers answered), joints held."""
+        if self.blind is not None:
+            return
+        self.blind = why
+        log.error("safe state: %s; motion stopped", why)
+        self.walk.abort(f"safe state: {why}")  # no frames, no balance: no walk
+        self._stop_all(f"safe state: {why}")
+        self.ctx.memory_insert({K.MOTION_SAFE_STATE: why})
+        self._event(K.EV_SENSOR_FRAMES_LOST, {"gap_ms": gap_ms, "why": why})
+
+    def _see_again(self) -> None:
         if self.blind is not None:
             log.warning("sensor frames are back after the safe state (%s)", self.blind)
             self.blind = None
             self.ctx.memory_insert({K.MOTION_SAFE_STATE: ""})
             self.ctx.raise_event(K.EV_SENSOR_FRAMES_RESUMED, True)
-        return False
+
+    def _on_alive(self, sample: zenoh.Sample) -> None:
+        """The DCM's liveliness: gone, it is the safe state at once, on either clock (under the
+        sim clock no tick would come to notice the gap: blocking callers would wait on a time
+        that stands still)."""
+        if str(sample.key_expr) != self.ctx.keys.alive("DCM") or sample.kind != zenoh.SampleKind.DELETE:
+            return
+        with self.ctx.lock:
+            self._go_blind("the DCM is gone", None)
 
     def step(self, cycle: int, t: float) -> None:
         if self.frame is None:
             return
-        if self.stack.clock == "wall" and self._watch_frames():
-            return
+        if self.stack.clock == "wall":
+            if self._watch_frames():
+                return
+        else:
+            self._see_again()  # a tick came: the DCM is there
         t0 = time.perf_counter_ns()
         snap = self._take_snapshot()
         if not self._judged and not self._judge_start(snap):

@@ -40,6 +40,10 @@ class Supervisor:
     """Starts, watches and stops the services of one stack file."""
 
     MAX_BACKOFF = 10.0
+    #: a service that ran this long [s] before it died was not crash-looping: back at once
+    #: (0.5 s); one that dies sooner waits twice as long each time (the chaos bench kills each
+    #: service every half minute: with 30 s here its restarts had grown to 8 s)
+    RAN_WELL_S = 10.0
 
     def __init__(self, stack_path: str | Path, names: list[str] | None = None,
                  log_dir: str | Path | None = None, restart: bool = True,
@@ -124,7 +128,7 @@ class Supervisor:
                         if not self.restart:
                             log.error("%s; not restarting", msg)
                             continue
-                        if now - child.started_at > 30.0:
+                        if now - child.started_at > self.RAN_WELL_S:
                             child.backoff = 0.5  # it ran well for a while: forget old crashes
                         child.next_start = now + child.backoff
                         log.error("%s; restarting in %.1f s", msg, child.backoff)
