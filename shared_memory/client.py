@@ -137,8 +137,9 @@ class Session:
             # a call its service heard and then died in is not sent again (a moveTo would walk
             # the restarted robot): the caller is told, and decides
             if self._went_away(service, before, min(0.2, max(0.0, timeout - waited))):
-                raise ServiceLostError(f"{service}.{method}: {service} went away during the call, after "
-                                       f"{time.monotonic() - sent:.1f} s; not sent again (it may have run in part)")
+                raise ServiceLostError(f"{service}.{method}: {service} went away during the call (or just "
+                                       f"before it), after {time.monotonic() - sent:.1f} s; not sent again "
+                                       f"(it may have run in part)")
             # Zenoh ends a query at once when no queryable matches: nobody heard it, so wait
             # for the service and ask again while the call's time lasts
             if time.monotonic() - sent < 0.9 * left and waited < timeout:
