@@ -86,13 +86,22 @@ class Session:
         for reply in self.z.liveliness().get(self.keys.alive_all(), timeout=min(self.timeout, 2.0)):
             if reply.ok is not None and is_concrete(str(reply.ok.key_expr)):
                 names.add(str(reply.ok.key_expr).rsplit("/", 1)[-1])
+        # right after connecting, a liveliness query through a router can end before the
+        # tokens are known (while this session's token subscription is set up): the
+        # subscription's own view is waited for, briefly, and counts too
+        with self._presence_cond:
+            if not names:
+                self._presence_cond.wait_for(lambda: any(p[0] for p in self._presence.values()),
+                                             min(self.timeout, 2.0))
+            names |= {n for n, p in self._presence.items() if p[0]}
         return sorted(names)
 
     def is_alive(self, name: str) -> bool:
         for reply in self.z.liveliness().get(self.keys.alive(name), timeout=min(self.timeout, 2.0)):
             if reply.ok is not None and str(reply.ok.key_expr) == self.keys.alive(name):  # not a wildcard token
                 return True
-        return False
+        with self._presence_cond:
+            return self._presence.get(name, [False])[0]
 
     def _on_alive(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)

@@ -1,6 +1,8 @@
 """ALMotion dies mid-motion (SIGKILL), through the four real processes on the sim clock: the
 DCM's watchdog takes the joints within two cycles and says so, a client blocked in moveTo is
 told at once, and a restarted ALMotion reports the state the robot is really in."""
+import os
+import signal
 import threading
 import time
 
@@ -22,9 +24,9 @@ class Watch:
     """The four processes (no restart by the launcher: the test respawns), a session, and what
     the robot said: sensor frames and events."""
 
-    def __init__(self, tmp_path, dcm: dict | None = None) -> None:
+    def __init__(self, tmp_path, dcm: dict | None = None, others: dict | None = None) -> None:
         path = write_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim", service_configs={
-            "DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}, **(dcm or {})}})
+            "DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}, **(dcm or {})}, **(others or {})})
         self.sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
         self.sup.start(wait_timeout=60)
         self.s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=15)
@@ -165,3 +167,23 @@ def test_the_dcm_killed_mid_walk_ends_the_walk_and_its_time_goes_on_after_the_re
     assert all(b["cycle"] > a["cycle"] for a, b in zip(after, after[1:]))
     assert w.dcm.getTime(0) / 1000.0 >= after[0]["time"]
     assert w.motion.goToPosture("Stand", 0.8) is True  # the restarted simulator stands it up again
+
+
+def test_a_paused_dcm_is_waited_out_and_the_stack_goes_on(watch):
+    """SIGSTOP: the DCM is alive (its token stays) but sends no tick for longer than the
+    services' sim_tick_timeout_s; they say so and wait, and go on when it does."""
+    quick = {"sim_tick_timeout_s": 0.5}
+    w = watch(others={"ALMotion": quick, "ALRobotPose": quick})
+    w.motion.wakeUp()
+    pid = w.sup.pids()["DCM"]
+    os.kill(pid, signal.SIGSTOP)
+    try:
+        time.sleep(3.0)
+        assert all(c.proc.poll() is None for c in w.sup.children.values())  # nobody ended
+    finally:
+        os.kill(pid, signal.SIGCONT)
+    seen = len(w.frames)
+    assert wait_for(lambda: len(w.frames) > seen + 20, 20)
+    assert w.motion.goToPosture("StandInit", 0.8) is True
+    log = (w.sup.log_dir / "ALMotion.log").read_text()
+    assert "is the DCM paused?" in log and log.count("is the DCM paused?") == 1  # said once

@@ -89,7 +89,10 @@ def test_services_on_two_hosts_a_client_on_a_third_and_a_router_restart(tmp_path
         later = zq.until(lambda v: v.get(count, 0) > after, "memory", "get", count)[count]
         assert later > after > before  # published once a second: the DCM cycle kept going
         assert zq("call", "ALMotion", "robotIsWakeUp") is True
-        pose = zq.until(lambda v: v.get("robotPose") == "Stand", "memory", "get", "robotPose")
-        assert pose["robotPose"] == "Stand"  # ALRobotPose (host b) still reads the DCM's frames (host a)
+        # with the router gone, the DCM (host a) lost its commander (ALMotion, host b): its
+        # watchdog crouched the robot, and has the commander back now
+        assert zq.until(lambda v: v["commander"] == "commanded", "call", "DCM", "getStatus")["commander"] == "commanded"
+        pose = zq.until(lambda v: v.get("robotPose") == "Crouch", "memory", "get", "robotPose")
+        assert pose["robotPose"] == "Crouch"  # ALRobotPose (host b) still reads the DCM's frames (host a)
     finally:
         hosts.close()
