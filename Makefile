@@ -5,19 +5,30 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 TESTSTAMP := $(VENV)/.installed-test
 
-.PHONY: run test bench clean system-deps
+.PHONY: run test bench clean system-deps container-deps image
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 
-# OSMesa renders MuJoCo pictures on a machine without a GPU; installed when missing and root.
+# Debian packages, installed when missing and root: OSMesa renders MuJoCo pictures on a machine
+# without a GPU; podman, runc and debootstrap build and run the containers (tests/test_containers.py).
+APT_INSTALL = apt-get install -y -qq --no-install-recommends
 system-deps:
 	@if ! ldconfig -p | grep -q libOSMesa; then \
 	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	    echo "installing libosmesa6 (offscreen rendering)"; \
-	    (apt-get install -y -qq libosmesa6 >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq libosmesa6 >/dev/null)); \
+	    ($(APT_INSTALL) libosmesa6 >/dev/null 2>&1 || (apt-get update -qq && $(APT_INSTALL) libosmesa6 >/dev/null)); \
 	  else echo "warning: libOSMesa not found; pictures will be skipped (apt-get install libosmesa6)"; fi; \
+	fi
+
+container-deps:
+	@if ! command -v podman >/dev/null || ! command -v runc >/dev/null || ! command -v debootstrap >/dev/null; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing podman, runc, debootstrap (the container test)"; \
+	    PKGS="podman runc debootstrap netavark aardvark-dns fuse-overlayfs uidmap"; \
+	    ($(APT_INSTALL) $$PKGS >/dev/null 2>&1 || (apt-get update -qq && $(APT_INSTALL) $$PKGS >/dev/null)); \
+	  else echo "warning: podman not found; the container test will be skipped (apt-get install podman runc debootstrap)"; fi; \
 	fi
 
 $(STAMP): pyproject.toml | $(BIN)/python
@@ -31,8 +42,12 @@ $(TESTSTAMP): pyproject.toml $(STAMP)
 run: system-deps $(STAMP)
 	$(BIN)/python -m services.demo
 
-test: system-deps $(TESTSTAMP)
+test: system-deps container-deps $(TESTSTAMP)
 	$(BIN)/python -m pytest
+
+# the container image, offline (docker/build.sh; `docker/build.sh --online` pulls python:3.11-slim)
+image: container-deps $(STAMP)
+	bash docker/build.sh
 
 bench: $(STAMP)
 	$(BIN)/python -m services.cli bench all

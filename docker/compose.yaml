@@ -42,6 +42,9 @@ services:
     restart: unless-stopped
     depends_on:
     - router
+    cap_add:
+    - SYS_NICE
+    - IPC_LOCK
   dcm:
     image: zenoqi:0.1.0
     build:
@@ -63,6 +66,9 @@ services:
     restart: unless-stopped
     depends_on:
     - router
+    cap_add:
+    - SYS_NICE
+    - IPC_LOCK
   alrobotpose:
     image: zenoqi:0.1.0
     build:
@@ -84,6 +90,9 @@ services:
     restart: unless-stopped
     depends_on:
     - router
+    cap_add:
+    - SYS_NICE
+    - IPC_LOCK
   almotion:
     image: zenoqi:0.1.0
     build:
@@ -105,3 +114,6 @@ services:
     restart: unless-stopped
     depends_on:
     - router
+    cap_add:
+    - SYS_NICE
+    - IPC_LOCK

@@ -44,7 +44,8 @@ def test_compose_runs_the_services_of_the_main_stack():
 
 def test_dockerfile_installs_what_the_services_need():
     text = DOCKERFILE.read_text()
-    assert "FROM python:3.11" in text and "libosmesa6" in text and "MUJOCO_GL=osmesa" in text
+    assert "ARG BASE=python:3.11-slim" in text and "FROM ${BASE}" in text
+    assert "libosmesa6" in text and "libgomp1" in text and "MUJOCO_GL=osmesa" in text
     assert f"ZENOQI_CONFIG_DIR={MOUNT}" in text
     pyproject = (REPO / "pyproject.toml").read_text()
     packages = re.search(r'include = \[(.*?)\]', pyproject).group(1)

@@ -46,5 +46,7 @@ def render(stack_path: Path) -> dict[str, Any]:
                             ports=[f"{port}:{port}"]),
     }
     for name in stack.services:
-        services[container_name(name)] = container(inside(sup.command(name)), depends_on=["router"])
+        # SYS_NICE and IPC_LOCK: the real-time scheduling and locked memory the services ask for
+        services[container_name(name)] = container(inside(sup.command(name)), depends_on=["router"],
+                                                   cap_add=["SYS_NICE", "IPC_LOCK"])
     return {"name": "zenoqi", "services": services}
