@@ -50,6 +50,15 @@ def cmd_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_lola(args: argparse.Namespace) -> int:
+    from .lola_server import main
+    try:
+        return main(args)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     from . import scenarios
     print("\n".join(scenarios.names()))
@@ -71,3 +80,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(func=cmd_render)
     ls = ssub.add_parser("list", help="scenario names")
     ls.set_defaults(func=cmd_list)
+    lo = ssub.add_parser("lola", help="the simulated NAO as a LoLA robot on a Unix socket (12 ms frames, real time)")
+    lo.add_argument("--socket", default="/tmp/robocup", help="LoLA's socket (the control channel is <socket>.control)")
+    lo.add_argument("--scenario", default="stand", help="where the robot starts and what happens ('zenoqi sim list')")
+    lo.add_argument("--posture", default="Crouch", help="the stand scenario's posture (a NAO at rest crouches)")
+    lo.add_argument("--stiffness", type=float, default=None, help="stiffness at start (default: the scenario's)")
+    lo.add_argument("--seed", type=int, default=0)
+    lo.add_argument("--seconds", type=float, default=None, help="stop after this long (default: until SIGINT/SIGTERM)")
+    lo.set_defaults(func=cmd_lola)

@@ -47,7 +47,8 @@ ACTIVITIES = ("walk", "posture", "stand")
 #: each service's cheapest call: the one that says it answers again
 PROBES: dict[str, tuple[str, tuple]] = {"ALMotion": ("robotIsWakeUp", ()), "ALRobotPose": ("getActualPoseAndTime", ()),
                                          "ALMemory": ("version", ()), "DCM": ("getTime", (0,))}
-LEGS = [j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"]]
+#: the leg joints a reflex cuts at once (the fall manager keeps the pelvis, LHipYawPitch, 300 ms more)
+LEGS = [j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"] and j != "LHipYawPitch"]
 CALL_TIMEOUT_S = 15.0
 
 

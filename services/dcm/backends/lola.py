@@ -9,6 +9,7 @@ which the DCM reports (``DCM/Status`` and the ``DCM/BackendError`` event).
 """
 from __future__ import annotations
 
+import json
 import logging
 import socket
 import threading
@@ -36,6 +37,10 @@ class LolaParams(BaseModel):
     #: LoLA's IMU axes to NAOqi's, per axis (check on a robot: teams flip some)
     accelerometer_signs: tuple[float, float, float] = (1.0, 1.0, 1.0)
     gyroscope_signs: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    #: the simulated NAO's control channel (``zenoqi sim lola``: ``<socket>.control``), through
+    #: which injectFault pushes, holds and places it and the DCM publishes its truth; a real
+    #: NAO has none (None)
+    control_socket: str | None = None
 
 
 class LolaBackend(Backend):
@@ -50,6 +55,8 @@ class LolaBackend(Backend):
                 raise ValueError(f"lola backend: {name} must be three of 1 or -1, got {signs}")
         self._sock: socket.socket | None = None
         self._thread: threading.Thread | None = None
+        self._control: socket.socket | None = None
+        self._truth: dict[str, Any] | None = None
 
     # -- lifecycle -----------------------------------------------------------------------
     def activate(self) -> None:
@@ -75,6 +82,11 @@ class LolaBackend(Backend):
         if self._frame is None:
             self.deactivate()
             raise BackendError(self._error or f"lola backend: no frame from {p.socket} within {deadline:.0f} s")
+        if p.control_socket:
+            self._control = self._connect(p.control_socket, p.connect_timeout_s)
+            self._control_file = self._control.makefile("rwb")
+            self._truth_sock = self._connect(p.control_socket, p.connect_timeout_s)
+            threading.Thread(target=self._read_truth, name="lola-truth", daemon=True).start()
 
     @staticmethod
     def _connect(path: str, timeout_s: float) -> socket.socket:
@@ -93,6 +105,14 @@ class LolaBackend(Backend):
     def deactivate(self) -> None:
         if self._thread is not None:
             self._stop.set()
+        for c in (self._control, getattr(self, "_truth_sock", None)):
+            if c is not None:
+                try:
+                    c.shutdown(socket.SHUT_RDWR)
+                except OSError:
+                    pass
+                c.close()
+        self._control = None
         if self._sock is not None:
             try:
                 self._sock.shutdown(socket.SHUT_RDWR)
@@ -169,6 +189,54 @@ class LolaBackend(Backend):
         with self._lock:
             self._leds.update(values)
             self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+
+    # -- the simulator's control channel (zenoqi sim lola only) -----------------------------
+    def _ask(self, request: dict[str, Any]) -> dict[str, Any]:
+        if self._control is None:
+            raise ValueError("lola backend: a real NAO takes no injected faults (no control_socket set: "
+                             "only `zenoqi sim lola` has one)")
+        self._control_file.write((json.dumps(request) + "\n").encode())
+        self._control_file.flush()
+        reply = json.loads(self._control_file.readline() or b"{}")
+        if "error" in reply or not reply.get("ok"):
+            raise ValueError(f"sim lola: {reply.get('error', 'no reply')}")
+        return reply
+
+    def inject(self, kind: str, params: dict[str, Any]) -> float:
+        """push, hold, posture, encoder: as on the mujoco backend, through the control channel."""
+        if kind not in ("push", "hold", "posture", "encoder"):
+            raise ValueError(f"lola backend: unknown fault or scenario {kind!r} (push, encoder, hold, posture)")
+        if kind == "posture":
+            # the replies until the DCM takes the new posture over hold it, stiff, where the
+            # simulator puts it (not the old targets and stiffness: a fallen robot's are limp)
+            from robot_sim.description.postures import get
+            angles = get(str(params.get("name"))).angles
+            with self._lock:
+                self._positions.update({j: angles[j] for j in K.MOTOR_JOINTS if j in angles})
+                self._stiffness.update({j: 1.0 for j in K.MOTOR_JOINTS})
+                self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+        reply = self._ask({"op": kind, **params})
+        if kind == "posture":  # the next frame shows the robot where it was put: wait for it
+            seen = self.frames
+            deadline = time.monotonic() + 1.0
+            while self.frames < seen + 2 and time.monotonic() < deadline:
+                time.sleep(0.002)
+            return float(reply.get("settle", 1.0))
+        return 0.0
+
+    def _read_truth(self) -> None:
+        sock = self._truth_sock
+        try:
+            sock.sendall(b'{"op": "truth", "stream": true}\n')
+            for line in sock.makefile("rb"):
+                msg = json.loads(line)
+                if "truth" in msg:
+                    self._truth = msg["truth"]
+        except (OSError, ValueError):
+            return
+
+    def ground_truth(self) -> dict[str, Any] | None:
+        return self._truth
 
     def stats(self) -> dict[str, Any]:
         return {"frames": self.frames, "replies": self.replies, "bad_frames": self.bad_frames,
