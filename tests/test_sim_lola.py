@@ -2,11 +2,9 @@
 through it (wall clock: LoLA runs on the robot's own 12 ms frames)."""
 from __future__ import annotations
 
-import json
 import os
 import signal
 import socket
-import subprocess
 import sys
 import threading
 import time
@@ -18,6 +16,7 @@ import pytest
 from robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sensor_fields
 from robot_sim.sim import NaoSim
 from services.bench.falls import SUPPORT_BODIES
+from services.bench.lola import SimLolaProcess
 from services.dcm.backends import lola_protocol as P
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
@@ -54,38 +53,12 @@ def test_a_command_map_is_checked_field_by_field():
         parse_command({"Position": [0.0] * 25, "Stiffness": [2.0] * 25})
 
 
-class SimLola:
-    """``zenoqi sim lola`` as a process; its control channel as a JSON-lines client."""
-
-    def __init__(self, tmp: Path, posture: str = "StandInit") -> None:
-        self.socket = str(tmp / "robocup")
-        self.log = tmp / "sim_lola.log"
-        self.proc = subprocess.Popen([PY, "-m", "services.cli", "sim", "lola", "--socket", self.socket,
-                                      "--posture", posture, "--stiffness", "1.0"],
-                                     stdout=open(self.log, "wb"), stderr=subprocess.STDOUT)
-        assert wait_for(lambda: os.path.exists(self.socket + ".control"), 30), self.log.read_text()
-        self.ctl = socket.socket(socket.AF_UNIX)
-        self.ctl.connect(self.socket + ".control")
-        self.file = self.ctl.makefile("rwb")
-
-    def ask(self, **req) -> dict:
-        self.file.write((json.dumps(req) + "\n").encode())
-        self.file.flush()
-        return json.loads(self.file.readline())
-
-    def close(self) -> str:
-        self.ctl.close()
-        self.proc.send_signal(signal.SIGTERM)
-        self.proc.wait(10)
-        return self.log.read_text()
-
-
 @pytest.fixture
 def sim_lola(tmp_path):
     made = []
 
     def make(**kw):
-        made.append(SimLola(tmp_path, **kw))
+        made.append(SimLolaProcess(tmp_path, **kw))
         return made[-1]
     yield make
     for s in made:
@@ -126,11 +99,11 @@ def test_a_client_that_goes_silent_leaves_the_robot_holding_its_last_command(sim
 class LolaStack:
     """sim lola + the four services on the wall clock, the DCM on ``backend: lola``."""
 
-    def __init__(self, tmp: Path, robot: SimLola) -> None:
+    def __init__(self, tmp: Path, robot: SimLolaProcess) -> None:
         self.robot = robot
         path = write_stack(tmp, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="wall", service_configs={
             "DCM": {"backend": "lola", "publish_truth": True, "record": None,
-                    "backend_params": {"socket": robot.socket, "control_socket": robot.socket + ".control"}}})
+                    "backend_params": robot.backend_params()}})
         self.sup = Supervisor(path, log_dir=tmp / "logs", restart=False)
         self.sup.start(wait_timeout=60)
         self.s = Session(load_model(path, StackConfig).client_zenoh().open(), timeout=30)

@@ -14,6 +14,7 @@
     zenoqi bench timing     every service's cycle idle and loaded (not in all)
     zenoqi bench soak       ten minutes under three clients (not in all)
     zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
+    zenoqi bench lola       the DCM against `zenoqi sim lola`: cycle resampled vs locked to frames
 
 One module per benchmark; ``rig`` is what they share (a temporary stack of real processes as
 a context manager, loading clients, printing), ``figures`` draws the pictures.
@@ -68,6 +69,9 @@ def run(args: argparse.Namespace) -> int:
         bench_timing(args.seconds_per_phase, out_dir=args.figures)
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes)
+    if what == "lola":
+        from .lola import bench_lola
+        bench_lola()
     if what == "chaos":  # minutes: not part of "all"
         from .chaos import bench_chaos
         bench_chaos(args.kills, args.seed, tuple(args.victims.split(",")), args.watchdog == "on")
@@ -76,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")

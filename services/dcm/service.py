@@ -24,7 +24,7 @@ from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import BadArgumentsError
 from shared_memory.zconf import Keys, is_concrete, refuse_wide
 
-from ..runtime.clock import Clock
+from ..runtime.clock import Clock, FrameClock
 from ..runtime.config import ServiceConfig
 from ..runtime.lockstep import LockstepClock
 from ..runtime.rpc import rpc, rpc_unlocked
@@ -38,6 +38,8 @@ PREFIX = K.DEV + "/"
 STATUS = "DCM/Status"
 ERROR_EVENT = "DCM/BackendError"
 RECOVERED_EVENT = "DCM/BackendRecovered"
+#: LoLA's frame period [ms]: the DCM's, when its cycle is locked to the frames
+FRAME_PERIOD_MS = 12.0
 COMMANDER = "DCM/Commander"
 COMMANDER_LOST = "DCM/CommanderLost"
 COMMANDER_RETURNED = "DCM/CommanderReturned"
@@ -72,11 +74,16 @@ class DCM(Service):
     default_config = "dcm.yaml"
 
     def __init__(self, config: DCMConfig, stack, config_dir=None) -> None:
-        super().__init__(config, stack, config_dir)
         if config.backend == "lola" and stack.clock != "wall":
             raise ValueError("DCM: the lola backend runs on the robot's own time; set 'clock: wall' in the stack config")
-        self.backend = backends.create(config.backend)
-        self.backend.configure(dict(config.backend_params))
+        backend = backends.create(config.backend)
+        backend.configure(dict(config.backend_params))
+        #: locked to the robot's frames (lola's dcm_cycle: frames): the DCM's period is theirs
+        self.frame_locked = getattr(getattr(backend, "params", None), "dcm_cycle", None) == "frames"
+        if self.frame_locked:
+            config = config.model_copy(update={"period_ms": FRAME_PERIOD_MS})
+        super().__init__(config, stack, config_dir)
+        self.backend = backend
         self.limits = joint_limits()
         self.timelines: dict[str, Timeline] = {}
         self.aliases: dict[str, list[str]] = {}
@@ -105,6 +112,8 @@ class DCM(Service):
 
     # -- time ----------------------------------------------------------------------------
     def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
+        if self.frame_locked:
+            return FrameClock(self.backend.wait_frame, FRAME_PERIOD_MS / 1000.0)
         if self.stack.clock != "sim":
             return None
         self._lockstep = LockstepClock(self.stack.sim_participants, self.config.ack_timeout_s, resend=self._resend)
@@ -459,6 +468,7 @@ class DCM(Service):
             self.backend.write(pos, stiff)
             if self.backend.leds:
                 self.backend.write_leds({k: self.timelines[k].advance(now_ms) for k in self.backend.leds})
+            self.backend.end_cycle()
             if self._unwritten:
                 written = time.monotonic()
                 for e in self._unwritten:

@@ -55,6 +55,35 @@ class WallClock(Clock):
         self._stopped.set()
 
 
+class FrameClock(Clock):
+    """Wall time paced by a robot's frames: each sleep ends when the next frame arrives (at
+    most half a period past its deadline: a missing frame still lets the cycle run, and say
+    so; a whole period late, the scheduler would skip the cycle as an overrun).
+
+    For a DCM locked to LoLA's 12 ms frames: one cycle per frame, whatever the phase between
+    the robot's clock and this host's. ``wait_frame(timeout) -> bool`` is the backend's.
+    """
+
+    def __init__(self, wait_frame: Callable[[float], bool], period: float) -> None:
+        self._wait_frame, self.period = wait_frame, period
+        self._stopped = threading.Event()
+        self.missed = 0
+
+    def now(self) -> float:
+        return time.monotonic()
+
+    def sleep_until(self, t: float) -> None:
+        if self._stopped.is_set():
+            raise ClockStopped()
+        if not self._wait_frame(max(0.0, t - time.monotonic()) + 0.5 * self.period):
+            self.missed += 1
+        if self._stopped.is_set():
+            raise ClockStopped()
+
+    def stop(self) -> None:
+        self._stopped.set()
+
+
 class SimClock(Clock):
     """Time is the DCM time carried by each sensor frame (tick).
 

@@ -53,6 +53,14 @@ class Backend(ABC):
     def write_leds(self, values: dict[str, float]) -> None:
         """Send LED intensities [0..1] by NAOqi LED actuator key (only keys in ``leds``)."""
 
+    def end_cycle(self) -> None:
+        """The DCM has written all of this cycle's values (a robot-paced backend may send now)."""
+
+    def wait_frame(self, timeout: float) -> bool:
+        """Block until the robot's next frame (robot-paced backends that lock the DCM's cycle to
+        their frames); False when none came within ``timeout`` s. Others: no such pacing."""
+        raise NotImplementedError(f"{type(self).__name__} has no frames to lock to")
+
     def stats(self) -> dict[str, Any]:
         """Backend figures worth showing in the DCM's status (frames exchanged, ...)."""
         return {}

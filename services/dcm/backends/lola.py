@@ -14,7 +14,8 @@ import logging
 import socket
 import threading
 import time
-from typing import Any
+from collections import deque
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -41,6 +42,13 @@ class LolaParams(BaseModel):
     #: which injectFault pushes, holds and places it and the DCM publishes its truth; a real
     #: NAO has none (None)
     control_socket: str | None = None
+    #: the DCM's cycle against LoLA's 12 ms frames (docs/BACKENDS.md): ``frames``, one DCM cycle
+    #: per frame, its commands sent back on that frame; ``resample``, the DCM's own 10 ms cycle
+    #: reading the newest frame, each frame answered at once with the latest commands
+    dcm_cycle: Literal["frames", "resample"] = "frames"
+    #: frames mode: how long a frame's reply waits for the DCM's cycle before it goes with the
+    #: commands it has (a late cycle must not make LoLA wait)
+    reply_wait_ms: float = Field(default=8.0, gt=0.0, le=11.0)
 
 
 class LolaBackend(Backend):
@@ -70,6 +78,14 @@ class LolaBackend(Backend):
         self._stiffness: dict[str, float] = {}
         self._leds: dict[str, float] = {}
         self._command = P.pack(P.command_map({}, {}, {}))  # limp until the DCM writes
+        self._arrived = threading.Condition(self._lock)
+        self._cycle_done = threading.Event()
+        self._read_no = 0       # the frame the DCM's last read() returned
+        self._command_from = 0  # the frame the current command was computed from
+        self._arrivals: deque[float] = deque(maxlen=64)  # arrival time of the latest frames, by number
+        #: seconds from a frame's arrival to the reply carrying the commands computed from it
+        self.latency: deque[float] = deque(maxlen=4000)
+        self.waited_out = 0     # frames mode: replies sent without the DCM's cycle (it was late)
         self.frames = self.replies = self.bad_frames = 0
         self.max_gap_ms = 0.0
         self.robot_config: list[str] = []
@@ -157,10 +173,20 @@ class LolaBackend(Backend):
             self._frame, self._frame_at = frame, now
             if "RobotConfig" in frame:
                 self.robot_config = frame["RobotConfig"]
-            reply = self._command
-        self.frames += 1
+            self.frames += 1
+            self._arrivals.append(now)
+            self._cycle_done.clear()
+            self._arrived.notify_all()
+        if self.params.dcm_cycle == "frames" and self._read_no:  # the DCM's cycle runs on this frame
+            if not self._cycle_done.wait(self.params.reply_wait_ms / 1000.0):
+                self.waited_out += 1
+        with self._lock:
+            reply, source = self._command, self._command_from
         sock.sendall(reply)  # exactly one command map per frame
         self.replies += 1
+        lag = self.frames - source
+        if source and lag < len(self._arrivals):
+            self.latency.append(time.monotonic() - self._arrivals[-1 - lag])
 
     def _fail(self, msg: str) -> None:
         if not self._stop.is_set():
@@ -173,6 +199,7 @@ class LolaBackend(Backend):
             raise BackendError(self._error)
         with self._lock:
             frame, at, commanded = self._frame, self._frame_at, dict(self._positions)
+            self._read_no = self.frames
         gap = time.monotonic() - at
         if gap > self.params.frame_timeout_s:
             raise BackendError(f"lola backend: no frame from LoLA for {gap * 1000:.0f} ms "
@@ -184,11 +211,21 @@ class LolaBackend(Backend):
             self._positions.update(positions)
             self._stiffness.update(stiffness)
             self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+            self._command_from = self._read_no
 
     def write_leds(self, values: dict[str, float]) -> None:
         with self._lock:
             self._leds.update(values)
             self._command = P.pack(P.command_map(self._positions, self._stiffness, self._leds))
+
+    def end_cycle(self) -> None:
+        self._cycle_done.set()  # frames mode: this frame's reply may go now
+
+    def wait_frame(self, timeout: float) -> bool:
+        with self._lock:
+            seen = self._read_no
+            return self._arrived.wait_for(lambda: self.frames > seen or self._error is not None, timeout) \
+                and self._error is None
 
     # -- the simulator's control channel (zenoqi sim lola only) -----------------------------
     def _ask(self, request: dict[str, Any]) -> dict[str, Any]:
@@ -239,5 +276,10 @@ class LolaBackend(Backend):
         return self._truth
 
     def stats(self) -> dict[str, Any]:
+        lat = sorted(self.latency)
+        pct = (lambda q: round(lat[min(len(lat) - 1, int(q * len(lat)))] * 1000.0, 3)) if lat else (lambda q: None)
         return {"frames": self.frames, "replies": self.replies, "bad_frames": self.bad_frames,
-                "max_gap_ms": round(self.max_gap_ms, 2), "robot_config": self.robot_config}
+                "max_gap_ms": round(self.max_gap_ms, 2), "robot_config": self.robot_config,
+                "dcm_cycle": self.params.dcm_cycle, "frame_to_reply_ms": {"p50": pct(0.5), "p99": pct(0.99),
+                                                                          "samples": len(lat)},
+                "replies_without_the_cycle": self.waited_out}
