@@ -86,5 +86,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     lo.add_argument("--posture", default="Crouch", help="the stand scenario's posture (a NAO at rest crouches)")
     lo.add_argument("--stiffness", type=float, default=None, help="stiffness at start (default: the scenario's)")
     lo.add_argument("--seed", type=int, default=0)
+    lo.add_argument("--encoder-noise", type=float, default=0.0, help="rad, standard deviation")
+    lo.add_argument("--fsr-noise", type=float, default=0.0, help="kg, standard deviation")
     lo.add_argument("--seconds", type=float, default=None, help="stop after this long (default: until SIGINT/SIGTERM)")
     lo.set_defaults(func=cmd_lola)

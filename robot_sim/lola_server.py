@@ -338,7 +338,7 @@ def main(args) -> int:
     from . import scenarios
     logging.basicConfig(level=logging.INFO, format="%(asctime)s sim-lola %(levelname)s %(message)s")
     sc = scenarios.build(args.scenario, {"posture": args.posture} if args.scenario == "stand" else {})
-    sim = NaoSim(seed=args.seed)
+    sim = NaoSim(seed=args.seed, encoder_noise=args.encoder_noise, fsr_noise=args.fsr_noise)
     sim.set_posture(sc.posture, settle=1.0, stiffness=1.0)
     sim.set_stiffness(args.stiffness if args.stiffness is not None else sc.stiffness)
     server = LolaServer(LolaRobot(sim), args.socket)

@@ -2,6 +2,7 @@
 through it (wall clock: LoLA runs on the robot's own 12 ms frames)."""
 from __future__ import annotations
 
+import math
 import os
 import signal
 import socket
@@ -112,12 +113,13 @@ class LolaStack:
         self.legs_limp_at: float | None = None
         self.impact_at: float | None = None
         self.torso: list[float] = [0.0, 0.0, 1.0]
-        self.now = 0.0
+        self.now = self.yaw = 0.0
         self.subs = [self.s.subscribe("nao/ALMemory/event/**", lambda k, v: self.events.append((k.split("/event/", 1)[1], v))),
                      self.s.subscribe("nao/DCM/sensors", self._frame), self.s.subscribe("nao/sim/truth", self._truth)]
 
     def _frame(self, _k, f) -> None:
         self.now = f["time"]
+        self.yaw = f["values"][K.inertial("AngleZ")]
         if self.legs_limp_at is None and max(f["values"][K.joint_hardness_actuator(j)] for j in LEGS) == 0.0:
             self.legs_limp_at = f["time"]
 
@@ -144,9 +146,14 @@ def test_through_lola_the_robot_wakes_stands_walks_and_a_push_is_caught(sim_lola
         assert motion.moveTo(0.5, 0.0, 0.0) is True
         walked = st.torso[0] - x0
         assert walked > 0.4, f"walked {walked:.2f} m of 0.5 m"
+        yaw0 = st.yaw
+        assert motion.moveTo(0.0, 0.0, 1.0) is True  # a turn ends: LoLA has no yaw, the backend integrates it
+        assert abs(st.yaw - yaw0 - 1.0) < 0.25, f"AngleZ turned {st.yaw - yaw0:.2f} rad of 1.0"
         assert [e for e, _ in st.events if e == "ALMotion/RobotIsFalling"] == []  # no false alarm walking
         st.legs_limp_at = None
-        dcm.injectFault("push", {"direction": 180, "impulse": 6.0})  # through the control channel
+        # from the front, against the robot's heading (pushes are in the world's frame, clockwise)
+        back = 180.0 - math.degrees(st.yaw)
+        dcm.injectFault("push", {"direction": back, "impulse": 6.0})  # through the control channel
         assert wait_for(lambda: any(e == "robotHasFallen" for e, _ in st.events), 10)
         falling = [v for e, v in st.events if e == "ALMotion/RobotIsFalling"]
         assert len(falling) == 1 and falling[0]["sector"] == "Back"

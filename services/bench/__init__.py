@@ -25,6 +25,7 @@ import argparse
 import os
 import platform
 import sys
+from pathlib import Path
 
 
 
@@ -63,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         bench_walk()
     if what == "falls":  # the evaluation suite (minutes): not part of "all"
         from .falls import bench_falls
-        bench_falls(args.figures)
+        bench_falls(args.figures if args.backend == "mujoco" else str(Path(args.figures) / args.backend), args.backend)
     if what == "timing":
         from .timing import bench_timing
         bench_timing(args.seconds_per_phase, out_dir=args.figures)
@@ -85,6 +86,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
     p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
+    p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",
+                   help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
     p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")

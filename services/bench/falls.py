@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import sys
+import tempfile
 import threading
 import time
 from contextlib import ExitStack
@@ -38,8 +39,12 @@ SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
 POLYGON_RUNS = ("sit down, hand brake (Fig. 1e)", "walk sideways 20 steps", "push +0 deg 6 N*s")
 #: the fall whose protected version (fall manager on) the report films
 FILM_RUN = "push +0 deg 6 N*s"
+#: the simulated sensors' noise in the evaluation (the same through LoLA)
+NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
 #: the leg stiffness cut, as the DCM receives it
 CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
+#: the legs' stiffness in the DCM's frame (what the robot reports): limp when all are 0
+LIMP_KEYS = tuple(K.joint_hardness_actuator(f"{s}{j}") for s in "LR" for j in ("HipPitch", "KneePitch", "AnklePitch"))
 
 
 @dataclass
@@ -126,12 +131,19 @@ def runs() -> list[Run]:
 class Rig:
     """The four services, a session, and taps on truth, decisions, actuators and events."""
 
-    def __init__(self) -> None:
+    def __init__(self, backend: str = "mujoco") -> None:
         self._exit = ExitStack()
-        self.stack = self._exit.enter_context(stack(
-            FOUR, "sim", {"DCM": {"publish_truth": True, "backend_params": {"posture": "StandInit", "stiffness": 1.0,
-                                                                           "encoder_noise": 0.002, "fsr_noise": 0.02}}},
-            timeout=60))
+        self.backend = backend
+        if backend == "lola":  # the simulated NAO behind LoLA's socket, on the robot's own time
+            from .lola import SimLolaProcess
+            robot = self._exit.enter_context(SimLolaProcess(tempfile.mkdtemp(), "StandInit", 1.0, NOISE))
+            clock, dcm = "wall", {"backend": "lola", "publish_truth": True, "backend_params": robot.backend_params()}
+        elif backend == "mujoco":
+            clock, dcm = "sim", {"publish_truth": True, "backend_params": {"posture": "StandInit", "stiffness": 1.0,
+                                                                           **NOISE}}
+        else:
+            raise ValueError(f"bench falls: backend must be mujoco or lola, got {backend!r}")
+        self.stack = self._exit.enter_context(stack(FOUR, clock, {"DCM": dcm}, timeout=60))
         self.s, keys = self.stack.session, self.stack.keys
         self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
         self.lock = threading.Lock()
@@ -151,6 +163,7 @@ class Rig:
             self.first: dict[str, tuple[float, float | None]] = {}
             self.impact_ms: float | None = None
             self.cut_ms: float | None = None
+            self.limp_ms: float | None = None
             self.head: list[tuple[float, float]] = []  # (ms, head z)
             self.head_impact_speed: float | None = None
             self.torso_z = 1.0
@@ -161,6 +174,9 @@ class Rig:
 
     def _on_frame(self, _k, f) -> None:
         self.now_ms = f["time"] * 1000.0
+        if self.recording and self.limp_ms is None and self.cut_ms is not None and \
+                all(f["values"].get(k, 1.0) == 0.0 for k in LIMP_KEYS):
+            self.limp_ms = self.now_ms  # the robot's own frame says the legs are limp
 
     def _on_truth(self, _k, gt) -> None:
         if not self.recording:
@@ -262,14 +278,15 @@ def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
         print(f"    ({run.name}: {type(exc).__name__}: {exc})", file=sys.stderr)
     rig.wait(run.seconds * 1000.0)
     with rig.lock:
-        return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms,
+        return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms, "limp": rig.limp_ms,
                 "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed,
                 "trace": list(rig.trace), "snapshots": list(rig.snapshots)}
 
 
-def bench_falls(out_dir: str = "out") -> None:
+def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
     suite = runs()
-    rig = Rig()
+    rig = Rig(backend)
+    print(f"falls: backend {backend}, clock {'wall (LoLA keeps the time)' if backend == 'lola' else 'sim'}")
     n = len(suite) + sum(1 for r in suite if r.kind == "fall")
     i = 0
     try:
@@ -288,6 +305,7 @@ def bench_falls(out_dir: str = "out") -> None:
                 if run.name == FILM_RUN:
                     run.result["protected"] = on
                 run.result["cut"] = on["cut"] - on["first"]["virtual"][0] if on["cut"] is not None and "virtual" in on["first"] else None
+                run.result["limp"] = on["limp"] - on["cut"] if on["limp"] is not None and on["cut"] is not None else None
                 print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
                       f"(off {r['head_speed_off'] or 0:.2f})", file=sys.stderr, flush=True)
     finally:
@@ -334,8 +352,12 @@ def report(suite: list[Run], out: Path) -> None:
         print(f"{s:10s}" + "".join(f"{x:9d}" for x in row))
     cuts = [r.result["cut"] for r in real if r.result.get("cut") is not None]
     if cuts:
-        print(f"\ndetection -> legs limp at the DCM (sim clock, DCM time): p50 {np.median(cuts):.0f} ms, "
+        print(f"\ndetection -> legs limp at the DCM (DCM time): p50 {np.median(cuts):.0f} ms, "
               f"max {np.max(cuts):.0f} ms over {len(cuts)} falls (one ALMotion cycle is 20 ms)")
+    limps = [r.result["limp"] for r in real if r.result.get("limp") is not None]
+    if limps:
+        print(f"the cut at the DCM -> the first frame of the robot's with the legs limp: p50 {np.median(limps):.0f} ms, "
+              f"max {np.max(limps):.0f} ms over {len(limps)} falls")
     on = [r.result["head_speed"] for r in real if r.result.get("head_speed") is not None]
     off = [r.result["head_speed_off"] for r in real if r.result.get("head_speed_off") is not None]
     if on or off:

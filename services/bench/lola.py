@@ -32,12 +32,14 @@ from .rig import FOUR, stack
 class SimLolaProcess:
     """``zenoqi sim lola`` as a process and a client of its control channel (JSON lines)."""
 
-    def __init__(self, directory: str | Path, posture: str = "StandInit", stiffness: float = 1.0) -> None:
+    def __init__(self, directory: str | Path, posture: str = "StandInit", stiffness: float = 1.0,
+                 noise: dict[str, float] | None = None) -> None:
         self.socket = str(Path(directory) / "robocup")
         self.control_socket = self.socket + ".control"
         self.log = Path(directory) / "sim_lola.log"
+        extra = [a for k, v in (noise or {}).items() for a in (f"--{k.replace('_', '-')}", str(v))]
         self.proc = subprocess.Popen([sys.executable, "-m", "services.cli", "sim", "lola", "--socket", self.socket,
-                                      "--posture", posture, "--stiffness", str(stiffness)],
+                                      "--posture", posture, "--stiffness", str(stiffness), *extra],
                                      stdout=open(self.log, "wb"), stderr=subprocess.STDOUT)
         end = time.monotonic() + 30
         while not os.path.exists(self.control_socket):

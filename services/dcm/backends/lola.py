@@ -78,6 +78,7 @@ class LolaBackend(Backend):
         self._stiffness: dict[str, float] = {}
         self._leds: dict[str, float] = {}
         self._command = P.pack(P.command_map({}, {}, {}))  # limp until the DCM writes
+        self._yaw = 0.0
         self._arrived = threading.Condition(self._lock)
         self._cycle_done = threading.Event()
         self._read_no = 0       # the frame the DCM's last read() returned
@@ -170,6 +171,9 @@ class LolaBackend(Backend):
         with self._lock:
             if self._frame is not None:
                 self.max_gap_ms = max(self.max_gap_ms, (now - self._frame_at) * 1000.0)
+            if self._frame is not None:  # LoLA has no yaw: integrated from the gyroscope, as NAOqi's AngleZ
+                dt = min(now - self._frame_at, 0.05)
+                self._yaw += self.params.gyroscope_signs[2] * frame["Gyroscope"][2] * dt
             self._frame, self._frame_at = frame, now
             if "RobotConfig" in frame:
                 self.robot_config = frame["RobotConfig"]
@@ -198,13 +202,13 @@ class LolaBackend(Backend):
         if self._error:
             raise BackendError(self._error)
         with self._lock:
-            frame, at, commanded = self._frame, self._frame_at, dict(self._positions)
+            frame, at, commanded, yaw = self._frame, self._frame_at, dict(self._positions), self._yaw
             self._read_no = self.frames
         gap = time.monotonic() - at
         if gap > self.params.frame_timeout_s:
             raise BackendError(f"lola backend: no frame from LoLA for {gap * 1000:.0f} ms "
                                f"(limit {self.params.frame_timeout_s * 1000:.0f} ms)")
-        return P.to_naoqi(frame, commanded, self.params.accelerometer_signs, self.params.gyroscope_signs)
+        return P.to_naoqi(frame, commanded, self.params.accelerometer_signs, self.params.gyroscope_signs, yaw)
 
     def write(self, positions: dict[str, float], stiffness: dict[str, float]) -> None:
         with self._lock:

@@ -72,11 +72,13 @@ def normalise(raw: Any) -> dict[str, list]:
 
 def to_naoqi(frame: dict[str, list], commanded: dict[str, float],
              acc_signs: tuple[float, float, float] = (1.0, 1.0, 1.0),
-             gyro_signs: tuple[float, float, float] = (1.0, 1.0, 1.0)) -> dict[str, float]:
+             gyro_signs: tuple[float, float, float] = (1.0, 1.0, 1.0), angle_z: float = 0.0) -> dict[str, float]:
     """One normalised frame as DCM values under NAOqi keys.
 
     ``commanded`` holds the joint targets last sent (``Position/Actuator/Value``). The sign
     tuples map LoLA's IMU axes onto NAOqi's (accelerometer reading about -9.81 on Z upright).
+    ``angle_z``: the yaw, which LoLA does not give (the backend integrates the gyroscope, as
+    NAOqi's AngleZ is).
     """
     out: dict[str, float] = {}
     for i, j in enumerate(K.MOTOR_JOINTS):
@@ -96,7 +98,7 @@ def to_naoqi(frame: dict[str, list], commanded: dict[str, float],
         out[K.inertial(f"Accelerometer{axis}")] = s_a * a
         out[K.inertial(f"Gyroscope{axis}")] = s_g * g
     out[K.inertial("AngleX")], out[K.inertial("AngleY")] = frame["Angles"]
-    out[K.inertial("AngleZ")] = 0.0  # LoLA has no yaw: NAOqi's AngleZ is integrated gyro anyway
+    out[K.inertial("AngleZ")] = angle_z
     fsr = np.asarray(frame["FSR"], float).reshape(2, 4)
     for foot, loads in zip(K.FEET, fsr):
         for p, v in zip(K.FSR_POINTS, loads):
