@@ -18,7 +18,7 @@ evaluation act on a robot it does not step itself: ``push``, ``hold``, ``posture
 connection after every frame). The DCM's ``lola`` backend uses it when its ``control_socket``
 is set (the simulator only; a real NAO has none).
 
-The protocol tables are the DCM backend's (``services/dcm/backends/lola_protocol.py``); the
+The protocol tables are shared with the DCM backend (``robot_sim/description/lola.py``); the
 fake LoLA of the tests (tests/fake_lola.py) is written independently of both.
 """
 from __future__ import annotations
@@ -34,7 +34,7 @@ from typing import Any
 
 import msgpack
 
-from services.dcm.backends import lola_protocol as P
+from .description import lola as P
 from shared_memory import keys as K
 
 from .sim import NaoSim

@@ -10,7 +10,7 @@ import msgpack
 import pytest
 
 from services.dcm.backends import BackendError, create
-from services.dcm.backends import lola_protocol as P
+from robot_sim.description import lola as P
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory import keys as K

@@ -61,7 +61,7 @@ def test_the_simulator_imports_no_service():
 
 def test_controllers_and_the_lola_backend_load_no_simulator():
     files = [p for p in _files("services/motion") if "keyframe_search" not in p.name and "searches" not in p.parts]
-    files += [ROOT / "services/dcm/backends/lola.py", ROOT / "services/dcm/backends/lola_protocol.py"]
+    files += [ROOT / "services/dcm/backends/lola.py", ROOT / "robot_sim/description/lola.py"]
     # at import time nothing of the simulator; the posture graph's filming tool and the keyframe
     # search with its specs (offline tools that play moves on the simulator) import it inside their functions
     assert not _violations(files, ("robot_sim", "mujoco"), ("robot_sim.description",), top=True)

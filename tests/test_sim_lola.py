@@ -18,7 +18,7 @@ from robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sens
 from robot_sim.sim import NaoSim
 from services.bench.falls import SUPPORT_BODIES
 from services.bench.lola import SimLolaProcess
-from services.dcm.backends import lola_protocol as P
+from robot_sim.description import lola as P
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory import keys as K

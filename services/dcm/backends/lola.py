@@ -21,7 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from shared_memory import keys as K
 
-from . import lola_protocol as P
+from robot_sim.description import lola as P
 from .base import Backend, BackendError, parse_params
 
 log = logging.getLogger("DCM.lola")

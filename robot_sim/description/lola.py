@@ -13,7 +13,7 @@ from typing import Any
 import msgpack
 import numpy as np
 
-from robot_sim.description.table import center_of_pressure, fsr_positions
+from .table import center_of_pressure, fsr_positions
 from shared_memory import keys as K
 
 #: field -> length of every field a NAO V6 frame carries (RobotConfig holds 4 strings)
