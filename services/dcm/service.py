@@ -144,14 +144,7 @@ class DCM(Service):
 
     def _resume_clock(self) -> None:
         """After a restart, DCM time goes on past the last frame ALMemory holds (none: from 0)."""
-        last: dict[str, Any] = {}
-        for key in ("DCM/Cycle", "DCM/Time"):
-            try:
-                for reply in self.ctx.z.get(self.ctx.keys.data(key), timeout=0.5):
-                    if reply.ok is not None:
-                        last[key] = decode(reply.ok.payload.to_bytes())
-            except (CodecError, zenoh.ZError):
-                pass
+        last = self.ctx.memory_get(["DCM/Cycle", "DCM/Time"])
         cycle, t = last.get("DCM/Cycle"), last.get("DCM/Time")
         if isinstance(cycle, int) and isinstance(t, (int, float)) and cycle >= 0 and t >= 0:
             self._base_cycle, self._base_ms = cycle + 1, t * 1000.0 + self.config.period_ms

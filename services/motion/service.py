@@ -131,14 +131,7 @@ class ALMotion(Service):
     def _left_running(self) -> list[str]:
         """What a previous ALMotion left running, as its keys in ALMemory say (the walk, tasks);
         empty when ALMemory does not answer within half a second (it may be down too)."""
-        found: dict[str, Any] = {}
-        for key in (K.WALK_ACTIVE, K.MOTION_TASKS):
-            try:
-                for reply in self.ctx.z.get(self.ctx.keys.data(key), timeout=0.5):
-                    if reply.ok is not None:
-                        found[key] = decode(reply.ok.payload.to_bytes())
-            except (CodecError, zenoh.ZError):
-                continue
+        found = self.ctx.memory_get([K.WALK_ACTIVE, K.MOTION_TASKS])
         tasks = found.get(K.MOTION_TASKS)
         left = [str(row[0]) for row in tasks if isinstance(row, list) and row] if isinstance(tasks, list) else []
         if not left and found.get(K.WALK_ACTIVE) is True:

@@ -76,6 +76,20 @@ class Context:
         """Insert keys into ALMemory, fire and forget (no round trip on a cycle)."""
         self.publisher(self.keys.insert(), "telemetry").put(encode(values))
 
+    def memory_get(self, keys: list[str], timeout: float = 0.5) -> dict[str, Any]:
+        """The values ALMemory holds for ``keys`` (those it has), read through its data
+        queryable; empty when it does not answer within ``timeout`` s (it may be down too).
+        For start-up only: never on a cycle."""
+        found: dict[str, Any] = {}
+        for key in keys:
+            try:
+                for reply in self.z.get(self.keys.data(key), timeout=timeout):
+                    if reply.ok is not None:
+                        found[key] = decode(reply.ok.payload.to_bytes())
+            except (CodecError, zenoh.ZError):
+                continue
+        return found
+
     def raise_event(self, name: str, value: Any) -> None:
         """Raise an ALMemory event: subscribers get it directly, ALMemory records it."""
         self.z.put(self.keys.event(name), encode(value), **QOS["event"])
