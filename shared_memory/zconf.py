@@ -123,6 +123,11 @@ class Keys:
         """The simulator's ground truth, published by the DCM when asked (evaluation only)."""
         return f"{self.ns}/sim/truth"
 
+    def heartbeat(self, service: str) -> str:
+        """A service's cycle saying it runs, every cycle (the DCM's watchdog hears ALMotion's:
+        a wedged commander keeps its liveliness token but stops beating)."""
+        return f"{self.ns}/heartbeat/{service}"
+
     def tick_done(self, service: str = "*") -> str:
         return f"{self.ns}/clock/done/{service}"
 

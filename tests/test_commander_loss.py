@@ -24,8 +24,8 @@ class Watch:
     """The four processes (no restart by the launcher: the test respawns), a session, and what
     the robot said: sensor frames and events."""
 
-    def __init__(self, tmp_path, dcm: dict | None = None, others: dict | None = None) -> None:
-        path = write_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim", service_configs={
+    def __init__(self, tmp_path, dcm: dict | None = None, others: dict | None = None, clock: str = "sim") -> None:
+        path = write_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock=clock, service_configs={
             "DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}, **(dcm or {})}, **(others or {})})
         self.sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
         self.sup.start(wait_timeout=60)
@@ -187,3 +187,22 @@ def test_a_paused_dcm_is_waited_out_and_the_stack_goes_on(watch):
     assert w.motion.goToPosture("StandInit", 0.8) is True
     log = (w.sup.log_dir / "ALMotion.log").read_text()
     assert "is the DCM paused?" in log and log.count("is the DCM paused?") == 1  # said once
+
+
+def test_a_wedged_almotion_keeps_its_token_but_its_silent_heartbeat_is_a_commander_loss(watch):
+    """Wall clock, ALMotion stopped (SIGSTOP): alive for Zenoh until its lease runs out, but its
+    cycle's heartbeat stops; the watchdog takes the joints, and hands them back when it beats."""
+    w = watch(clock="wall")
+    w.motion.wakeUp()
+    pid = w.sup.pids()["ALMotion"]
+    os.kill(pid, signal.SIGSTOP)
+    stopped = time.monotonic()
+    try:
+        lost = w.event("DCM/CommanderLost", timeout=5)[0]
+        took = time.monotonic() - stopped
+    finally:
+        os.kill(pid, signal.SIGCONT)
+    assert lost["why"].startswith("no heartbeat for") and lost["action"] == "crouch"
+    assert took < 2.0, f"noticed {took:.1f} s after the stop"
+    w.event("DCM/CommanderReturned", timeout=5)
+    assert w.dcm.getStatus()["commander"] == "commanded"

@@ -105,6 +105,7 @@ class DCM(Service):
         self.watchdog = Watchdog(config.watchdog)
         self._commander_alive = False
         self._commander_change_ms = 0.0  # DCM time the last liveliness change was seen
+        self._heartbeat_at: float | None = None  # monotonic s of the commander's last heartbeat
         self.recorder = None
         if config.record:
             from .recorder import Recorder
@@ -128,6 +129,7 @@ class DCM(Service):
         z, k = ctx.z, ctx.keys
         self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
         self._decl.append(z.liveliness().declare_subscriber(k.alive_all(), self._on_alive, history=True))
+        self._decl.append(z.declare_subscriber(k.heartbeat(self.config.watchdog.commander), self._on_heartbeat))
         if self._lockstep is not None:
             self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
             self._wait_participants()
@@ -212,6 +214,21 @@ class DCM(Service):
             self._commander_change_ms = self._now_ms
         if self._lockstep is not None:
             self._lockstep.set_alive(name, alive)
+
+    def _on_heartbeat(self, _sample: zenoh.Sample) -> None:
+        self._heartbeat_at = time.monotonic()
+
+    def _commander_state(self) -> tuple[bool, str]:
+        """(alive, why not): the token, and on the wall clock the heartbeat once one was heard
+        (under the sim clock the lockstep waits for the commander's acks: time cannot run past
+        a wedged one)."""
+        if not self._commander_alive:
+            return False, "its liveliness token is gone"
+        if self.stack.clock == "wall" and self._heartbeat_at is not None:
+            silent = time.monotonic() - self._heartbeat_at
+            if silent > self.config.watchdog.heartbeat_timeout_s:
+                return False, f"no heartbeat for {silent * 1000:.0f} ms"
+        return True, ""
 
     def _on_actuators(self, sample: zenoh.Sample) -> None:
         """Fire-and-forget commands: one ``set`` command or a list of them, on the concrete
@@ -478,17 +495,19 @@ class DCM(Service):
         in the very cycle it is given."""
         tilt = trunk_tilt(float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0)))
         legs = max(self.timelines[K.joint_hardness_actuator(j)].value_at(now_ms) for j in LEG_MOTORS)
-        order = self.watchdog.update(now_ms, self._commander_alive, tilt, legs)
+        alive, why = self._commander_state()
+        order = self.watchdog.update(now_ms, alive, tilt, legs)
         if order is None:
             return
         wd, name = self.config.watchdog, self.config.watchdog.commander
         if order == "lost":
             action = wd.action if self.watchdog.state == LOST else "none (the legs are limp)"
-            log.error("commander %s lost with the legs at stiffness %.2f: %s", name, legs, action)
+            log.error("commander %s lost (%s) with the legs at stiffness %.2f: %s", name, why, legs, action)
             if self.watchdog.state == LOST:
                 self._safe_action(values, now_ms)
+            noticed = self._commander_change_ms if not self._commander_alive else now_ms
             self.ctx.raise_event(COMMANDER_LOST, {"commander": name, "action": action, "time": now_ms / 1000.0,
-                                                  "noticed": self._commander_change_ms / 1000.0})
+                                                  "noticed": noticed / 1000.0, "why": why})
         elif order == "limp":
             log.error("commander %s lost and the trunk tilts %.2f rad: legs limp", name, tilt)
             for j in LEG_MOTORS:

@@ -7,7 +7,8 @@ keeps a small safety layer of its own, in the spirit of ros2_control's controlle
 deactivates a dead controller's command interfaces) and of the minimal safety behaviours RoboCup
 teams keep below their main process on LoLA:
 
-- **commander lost** (its liveliness token gone while a leg is stiff): within the next cycle the
+- **commander lost** (its liveliness token gone, or on the wall clock its heartbeat silent for
+  ``heartbeat_timeout_s``, while a leg is stiff): within the next cycle the
   joints either ``hold`` where the robot is, or (``crouch``, the default) move slowly to the
   Crouch posture, statically stable on both feet with the centre of mass low, the legs softened;
 - **tipping** while the commander is lost (trunk tilt, from the inertial unit's angles, beyond
@@ -47,6 +48,9 @@ class WatchdogConfig(BaseModel):
     stiff_above: float = Field(default=0.1, ge=0.0, lt=1.0)
     #: trunk tilt [rad] past which the robot is falling: the legs go limp
     tilt_limit_rad: float = Field(default=0.6, gt=0.0, lt=math.pi / 2)
+    #: wall clock: a commander that has beaten and then not for this long [s] is lost too,
+    #: token or not (wedged, stopped); long enough for a busy machine's late cycles
+    heartbeat_timeout_s: float = Field(default=0.5, gt=0.05, le=10.0)
 
 
 class Watchdog:

@@ -113,6 +113,7 @@ class ALMotion(Service):
                                 and not self.walk.active)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
         self._decl.append(ctx.z.liveliness().declare_subscriber(ctx.keys.alive("DCM"), self._on_alive))
+        self._heartbeat = ctx.publisher(ctx.keys.heartbeat(self.name), "command")
         # NAOqi's ALRobotPosture surface, answered here where the planner and the motion are
         self.posture = ALRobotPosture(self._latest, self.goToPosture, self.stopMove, self.postures.names,
                                       self.postures.apply, self.postures.set_max_tries)
@@ -214,6 +215,7 @@ class ALMotion(Service):
             self._go_blind("the DCM is gone", None)
 
     def step(self, cycle: int, t: float) -> None:
+        self._heartbeat.put(b"")  # every cycle, blind or not: the DCM's watchdog listens
         if self.frame is None:
             return
         if self.stack.clock == "wall":
