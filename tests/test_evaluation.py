@@ -36,10 +36,40 @@ def test_benign_run_is_silent_and_a_push_is_caught_in_its_sector(rig, tmp_path):
         assert (tmp_path / png).stat().st_size > 1000, png
 
 
+def test_a_push_in_the_walks_single_support_meets_one_foot_in_the_air(rig):
+    run = next(r for r in ev.runs() if r.name == "single support, push +0 deg 1.5 N*s")
+    run.result = ev.play(rig, run, fall_manager=False)
+    assert min(rig.push_loads.values()) < ev.LIFTED_KG < max(rig.push_loads.values())
+
+
+def test_the_confusion_table_scores_against_what_happened(capsys):
+    def run(name, kind, first, impact, push_deg=None):
+        r = ev.Run(name, kind, lambda _r: None, push_deg=push_deg)
+        r.result = {"first": first, "impact": impact}
+        return r
+    suite = [run("walk", "benign", {"prior_art": (100.0, 0.0)}, None),
+             run("fall", "fall", {"virtual": (100.0, 10.0), "tilt": (400.0, 10.0)}, 300.0, 0.0),
+             run("probe fell", "probe", {"virtual": (50.0, -125.0)}, 250.0, -112.5),   # Left, 7.5 deg off Back
+             run("probe up", "probe", {"prior_art": (80.0, 0.0)}, None, 0.0)]
+    ev.confusion(suite)
+    out = capsys.readouterr().out
+    assert "2 pushes" in out and "1 fell, 1 survived" in out
+    rows = {line.split()[0]: line.split() for line in out.splitlines() if line.split()[:1] and line.split()[0] in ev.DETECTORS}
+    assert rows["virtual"][1:5] == ["2", "0", "0", "2"]      # both falls caught, no alarm
+    assert rows["virtual"][-1] == "2/2"                      # the boundary push counts Back or Left
+    assert rows["prior_art"][1:5] == ["0", "2", "2", "0"]    # alarms on the walk and the survived push
+    assert rows["tilt"][1:3] == ["0", "2"]                   # after the impact is not caught
+    assert "survived, yet alarmed: probe up: prior_art" in out
+    assert ev.sectors_allowed(-112.5) == {"Back", "Left"} and ev.sectors_allowed(0.0) == {"Forward"}
+
+
 def test_the_suite_covers_what_the_issue_lists():
     names = [r.name for r in ev.runs()]
     kinds = {r.kind for r in ev.runs()}
-    assert kinds == {"benign", "fall"}
+    assert kinds == {"benign", "fall", "probe"}
+    probes = [r for r in ev.runs() if r.kind == "probe"]
+    assert len({r.push_deg for r in probes}) >= 16 and len(probes) >= 56  # more directions than eight
+    assert sum(n.startswith("single support") for n in names) == 8
     assert sum(n.startswith("push ") and "walking" not in n for n in names) == 16  # 8 directions x 2
     assert any("walking" in n for n in names) and any("encoder" in n for n in names)
     assert {"walk forward 20 steps", "walk sideways 20 steps", "turn in place 180 deg", "held in the air",

@@ -50,11 +50,44 @@ LIMP_KEYS = tuple(K.joint_hardness_actuator(f"{s}{j}") for s in "LR" for j in ("
 @dataclass
 class Run:
     name: str
-    kind: str                      # "benign" | "fall"
+    kind: str                      # "benign" | "fall" | "probe" (the simulator decides: fall or survived)
     action: Callable[[Any], None]  # what happens to the robot (given the rig)
     seconds: float = 3.0
     push_deg: float | None = None  # expected direction of a push (clockwise positive, x forward)
     result: dict = field(default_factory=dict)
+
+
+#: the disturbances near the threshold: 16 directions, three impulses each [N*s]
+PROBE_DIRECTIONS = tuple(-180.0 + 22.5 * i for i in range(1, 17))
+PROBE_IMPULSES = (2.0, 3.0, 4.5)
+#: pushes in the walk's single support: directions and impulses
+SINGLE_SUPPORT = ((0.0, 1.5), (0.0, 3.0), (90.0, 1.5), (90.0, 3.0), (180.0, 1.5), (180.0, 3.0),
+                  (-90.0, 1.5), (-90.0, 3.0))
+#: a foot carrying less than this [kg] is in the air: the other one is the single support
+LIFTED_KG = 0.3
+
+
+def probes() -> list[Run]:
+    """Disturbances whose outcome the simulator decides (reflex off): pushes near the
+    threshold in 16 directions, and pushes while one foot is in the air during a walk."""
+    def push(d, imp):
+        return lambda r: r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+
+    def in_single_support(d, imp):
+        def act(r):
+            r.motion.move(0.1, 0.0, 0.0)
+            r.wait(1200)  # into the walk's rhythm
+            lifted = lambda: min(r.values.get(K.fsr_total(f), 9.0) for f in K.FEET) < LIFTED_KG  # noqa: E731
+            r.wait_for(lifted, 2000)
+            r.push_loads = {f: r.values.get(K.fsr_total(f), 0.0) for f in K.FEET}  # what the push met
+            r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+        return act
+
+    out = [Run(f"probe {d:+.1f} deg {imp:g} N*s", "probe", push(d, imp), 3.0, push_deg=d)
+           for d in PROBE_DIRECTIONS for imp in PROBE_IMPULSES]
+    out += [Run(f"single support, push {d:+.0f} deg {imp:g} N*s", "probe", in_single_support(d, imp), 3.0, push_deg=d)
+            for d, imp in SINGLE_SUPPORT]
+    return out
 
 
 def runs() -> list[Run]:
@@ -123,6 +156,7 @@ def runs() -> list[Run]:
         for imp in (3.0, 6.0):
             out.append(Run(f"push {d:+d} deg {imp:g} N*s", "fall", push(d, imp), 3.0, push_deg=d))
     out.append(Run("push forward while walking", "fall", walk_then_push((0.1, 0, 0), 0, 6.0), 3.0, push_deg=0))
+    out += probes()
     out.append(Run("push left while walking", "fall", walk_then_push((0.1, 0, 0), -90, 6.0), 3.0, push_deg=-90))
     out.append(Run("ankle encoder fault", "fall", encoder, 3.0))
     return out
@@ -148,6 +182,7 @@ class Rig:
         self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
         self.lock = threading.Lock()
         self.now_ms = 0.0
+        self.values: dict[str, float] = {}
         self.run_start = 0.0
         self.recording = False
         self.clear()
@@ -174,6 +209,7 @@ class Rig:
 
     def _on_frame(self, _k, f) -> None:
         self.now_ms = f["time"] * 1000.0
+        self.values = f["values"]
         if self.recording and self.limp_ms is None and self.cut_ms is not None and \
                 all(f["values"].get(k, 1.0) == 0.0 for k in LIMP_KEYS):
             self.limp_ms = self.now_ms  # the robot's own frame says the legs are limp
@@ -287,14 +323,14 @@ def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
     suite = runs()
     rig = Rig(backend)
     print(f"falls: backend {backend}, clock {'wall (LoLA keeps the time)' if backend == 'lola' else 'sim'}")
-    n = len(suite) + sum(1 for r in suite if r.kind == "fall")
+    n = len(suite) + sum(1 for r in suite if r.kind == "fall")  # a fall is played twice, a probe once
     i = 0
     try:
         for run in suite:
             i += 1
             # a fall is scored with the reflex off (the detectors keep running in shadow mode):
             # the reflex changes how and when the robot lands, which is what it is for
-            run.result = play(rig, run, fall_manager=run.kind != "fall")
+            run.result = play(rig, run, fall_manager=run.kind == "benign")
             r = run.result
             print(f"  [{i}/{n}] {run.name}: {'on the floor' if r['fell'] else 'on its feet'}; detected by "
                   f"{', '.join(sorted(r['first'])) or 'none'}", file=sys.stderr, flush=True)
@@ -311,6 +347,50 @@ def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
     finally:
         rig.close()
     report(suite, Path(out_dir))
+
+
+def sectors_allowed(push_deg: float, tolerance: float = 15.0) -> set[str]:
+    """The sectors a decision may name for a push: its own, and a neighbour's when the push
+    is within ``tolerance`` degrees of the boundary between them."""
+    return {sector_of(push_deg + o) for o in (-tolerance, 0.0, tolerance)}
+
+
+def confusion(suite: list[Run]) -> None:
+    """Every detector against what the simulator says happened, over every run: falls caught
+    before impact, missed, false alarms, correct silences; leads; sectors with a 15-degree
+    tolerance at the boundaries."""
+    probes = [r for r in suite if r.kind == "probe"]
+    if not probes:
+        return
+    fell = [r for r in probes if r.result["impact"] is not None]
+    survived = [r for r in probes if r.result["impact"] is None]
+    falls = [r for r in suite if r.kind == "fall" and r.result["impact"] is not None] + fell
+    benign = [r for r in suite if r.kind == "benign"]
+    quiet = benign + survived
+    print(f"\ndisturbances decided by the simulator (reflex off): {len(probes)} pushes ({len(PROBE_DIRECTIONS)} "
+          f"directions x {', '.join(f'{i:g}' for i in PROBE_IMPULSES)} N*s, and {len(SINGLE_SUPPORT)} in the walk's "
+          f"single support): {len(fell)} fell, {len(survived)} survived")
+    print(f"confusion per detector over {len(falls)} falls and {len(quiet)} runs without one "
+          f"({len(benign)} benign, {len(survived)} survived disturbances):")
+    print(f"{'detector':10s} {'caught':>7s} {'missed':>7s} {'false alarms':>13s} {'silences':>9s} {'lead p50':>9s} "
+          f"{'lead p5':>8s} {'sectors (15 deg)':>17s}")
+    for det in DETECTORS:
+        leads, right, judged = [], 0, 0
+        for r in falls:
+            f = r.result["first"].get(det)
+            if f is None or f[0] > r.result["impact"]:
+                continue
+            leads.append(r.result["impact"] - f[0])
+            if r.push_deg is not None:
+                judged += 1
+                right += sector_of(f[1]) in sectors_allowed(r.push_deg)
+        alarms = sum(det in r.result["first"] for r in quiet)
+        p50, p5 = (np.median(leads), np.percentile(leads, 5)) if leads else (np.nan, np.nan)
+        print(f"{det:10s} {len(leads):7d} {len(falls) - len(leads):7d} {alarms:13d} {len(quiet) - alarms:9d} "
+              f"{p50:6.0f} ms {p5:5.0f} ms {right:10d}/{judged:<3d}")
+    loud = [r for r in survived if r.result["first"]]
+    for r in loud:
+        print(f"  survived, yet alarmed: {r.name}: {', '.join(sorted(r.result['first']))}")
 
 
 def report(suite: list[Run], out: Path) -> None:
@@ -364,6 +444,7 @@ def report(suite: list[Run], out: Path) -> None:
         print(f"head speed into the floor (m/s; runs where the head touched): fall manager on "
               f"{len(on)} runs, median {np.median(on) if on else float('nan'):.2f}; off {len(off)} runs, "
               f"median {np.median(off) if off else float('nan'):.2f}")
+    confusion(suite)
     p = histograms({d: leads[d] for d in DETECTORS}, out / "bench_falls_lead.png",
                    "Lead time: impact minus detection, per detector (falls that hit the floor)",
                    "lead time [ms]", bins=24, xrange=(0, 1200), marks={"200 ms target": 200})
