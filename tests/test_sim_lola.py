@@ -160,7 +160,7 @@ def test_through_lola_the_robot_wakes_stands_walks_and_a_push_is_caught(sim_lola
         assert wait_for(lambda: st.impact_at is not None, 5)
         assert st.legs_limp_at is not None and st.legs_limp_at < st.impact_at, "legs not limp before impact"
         stats = dcm.getStatus()["backend_stats"]
-        assert stats["frames"] > 500 and stats["replies"] == stats["frames"]
+        assert stats["frames"] > 500 and stats["frames"] - 1 <= stats["replies"] <= stats["frames"]  # one may be in flight
     finally:
         st.close()
     log = robot.close()
