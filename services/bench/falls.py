@@ -57,9 +57,9 @@ class Run:
     result: dict = field(default_factory=dict)
 
 
-#: the disturbances near the threshold: 16 directions, three impulses each [N*s]
+#: the disturbances near the threshold: 16 directions, four impulses each [N*s]
 PROBE_DIRECTIONS = tuple(-180.0 + 22.5 * i for i in range(1, 17))
-PROBE_IMPULSES = (2.0, 3.0, 4.5)
+PROBE_IMPULSES = (1.5, 2.0, 3.0, 4.5)
 #: pushes in the walk's single support: directions and impulses
 SINGLE_SUPPORT = ((0.0, 1.5), (0.0, 3.0), (90.0, 1.5), (90.0, 3.0), (180.0, 1.5), (180.0, 3.0),
                   (-90.0, 1.5), (-90.0, 3.0))
