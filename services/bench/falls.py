@@ -349,6 +349,21 @@ def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
     report(suite, Path(out_dir))
 
 
+def scored(falls: list[Run], det: str, right: Callable[[str | None, float], bool]) -> tuple[list[float], int, int]:
+    """A detector on ``falls``: its leads [ms] on those it caught before the impact, and how
+    many of their sectors ``right(decided sector, push direction)`` accepts, of how many judged."""
+    leads, ok, judged = [], 0, 0
+    for r in falls:
+        f = r.result["first"].get(det)
+        if f is None or f[0] > r.result["impact"]:
+            continue
+        leads.append(r.result["impact"] - f[0])
+        if r.push_deg is not None:
+            judged += 1
+            ok += right(sector_of(f[1]), r.push_deg)
+    return leads, ok, judged
+
+
 def sectors_allowed(push_deg: float, tolerance: float = 15.0) -> set[str]:
     """The sectors a decision may name for a push: its own, and a neighbour's when the push
     is within ``tolerance`` degrees of the boundary between them."""
@@ -375,15 +390,7 @@ def confusion(suite: list[Run]) -> None:
     print(f"{'detector':10s} {'caught':>7s} {'missed':>7s} {'false alarms':>13s} {'silences':>9s} {'lead p50':>9s} "
           f"{'lead p5':>8s} {'sectors (15 deg)':>17s}")
     for det in DETECTORS:
-        leads, right, judged = [], 0, 0
-        for r in falls:
-            f = r.result["first"].get(det)
-            if f is None or f[0] > r.result["impact"]:
-                continue
-            leads.append(r.result["impact"] - f[0])
-            if r.push_deg is not None:
-                judged += 1
-                right += sector_of(f[1]) in sectors_allowed(r.push_deg)
+        leads, right, judged = scored(falls, det, lambda got, push: got in sectors_allowed(push))
         alarms = sum(det in r.result["first"] for r in quiet)
         p50, p5 = (np.median(leads), np.percentile(leads, 5)) if leads else (np.nan, np.nan)
         print(f"{det:10s} {len(leads):7d} {len(falls) - len(leads):7d} {alarms:13d} {len(quiet) - alarms:9d} "
@@ -406,15 +413,7 @@ def report(suite: list[Run], out: Path) -> None:
     print(f"{'detector':10s} {'caught':>8s} {'missed':>7s} {'lead p50':>9s} {'lead p5':>8s} {'>=200ms':>8s} {'sector ok':>10s}")
     leads: dict[str, list[float]] = {}
     for det in DETECTORS:
-        ls, right, judged = [], 0, 0
-        for r in real:
-            f = r.result["first"].get(det)
-            if f is None or f[0] > r.result["impact"]:
-                continue
-            ls.append(r.result["impact"] - f[0])
-            if r.push_deg is not None:
-                judged += 1
-                right += sector_of(f[1]) == sector_of(r.push_deg)
+        ls, right, judged = scored(real, det, lambda got, push: got == sector_of(push))
         leads[det] = ls
         arr = np.array(ls) if ls else np.array([np.nan])
         p50, p5 = (np.median(arr), np.percentile(arr, 5)) if ls else (np.nan, np.nan)
