@@ -89,12 +89,29 @@ class Session:
         # right after connecting, a liveliness query through a router can end before the
         # tokens are known (while this session's token subscription is set up): the
         # subscription's own view is waited for, briefly, and counts too
-        with self._presence_cond:
-            if not names:
+        if not names:
+            with self._presence_cond:
                 self._presence_cond.wait_for(lambda: any(p[0] for p in self._presence.values()),
                                              min(self.timeout, 2.0))
+            self._presence_settled()
+            for reply in self.z.liveliness().get(self.keys.alive_all(), timeout=min(self.timeout, 2.0)):
+                if reply.ok is not None and is_concrete(str(reply.ok.key_expr)):
+                    names.add(str(reply.ok.key_expr).rsplit("/", 1)[-1])
+        with self._presence_cond:
             names |= {n for n, p in self._presence.items() if p[0]}
         return sorted(names)
+
+    def _presence_settled(self, quiet: float = 0.1, limit: float = 1.0) -> None:
+        """Wait until the token subscription has heard nothing new for ``quiet`` s (its first
+        answer comes as a burst: one token first, the others a moment later), ``limit`` at most."""
+        end = time.monotonic() + limit
+        with self._presence_cond:
+            seen = len(self._presence)
+            while time.monotonic() < end:
+                self._presence_cond.wait(quiet)
+                if len(self._presence) == seen:
+                    return
+                seen = len(self._presence)
 
     def is_alive(self, name: str) -> bool:
         for reply in self.z.liveliness().get(self.keys.alive(name), timeout=min(self.timeout, 2.0)):
