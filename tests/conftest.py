@@ -2,12 +2,13 @@
 from __future__ import annotations
 
 import contextlib
-import socket
 import sys
 from pathlib import Path
 
 import pytest
 import yaml
+
+from services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
@@ -22,18 +23,6 @@ def wait_for(pred, timeout: float = 5.0) -> bool:
             return True
         time.sleep(0.02)
     return False
-
-
-def free_ports(n: int) -> list[int]:
-    socks, ports = [], []
-    for _ in range(n):
-        s = socket.socket()
-        s.bind(("127.0.0.1", 0))
-        socks.append(s)
-        ports.append(s.getsockname()[1])
-    for s in socks:
-        s.close()
-    return ports
 
 
 def write_stack(tmp_path: Path, services: list[str], clock: str = "sim",

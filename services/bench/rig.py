@@ -7,6 +7,8 @@ how figures are printed.
 """
 from __future__ import annotations
 
+import os
+import random
 import shutil
 import sys
 import socket
@@ -40,12 +42,21 @@ def pct(xs) -> str:
 
 
 def free_ports(n: int) -> list[int]:
-    socks = [socket.socket() for _ in range(n)]
-    for so in socks:
-        so.bind(("127.0.0.1", 0))
-    ports = [so.getsockname()[1] for so in socks]
-    for so in socks:
-        so.close()
+    """``n`` free loopback ports, below Linux's ephemeral range (32768 and up), where every
+    outgoing connection takes its source port: a port picked there (bind to 0) can be taken by
+    some session's connection before the service binds it ("address already in use")."""
+    rng = random.Random(os.getpid() ^ time.time_ns())
+    ports: list[int] = []
+    while len(ports) < n:
+        p = rng.randrange(20000, 32000)
+        if p in ports:
+            continue
+        with socket.socket() as so:
+            try:
+                so.bind(("127.0.0.1", p))
+            except OSError:
+                continue
+        ports.append(p)
     return ports
 
 
