@@ -88,13 +88,27 @@ def test_a_client_that_goes_silent_leaves_the_robot_holding_its_last_command(sim
     st = robot.ask(op="stats")
     assert st["commands"] >= 40 and st["late"] >= 40 and st["malformed"] == 0
     truth = robot.ask(op="truth")["truth"]
-    head = truth["qpos"]  # the robot still holds HeadYaw at the last target, on its feet
-    assert truth["torso_pos"][2] > 0.28
+    assert truth["torso_pos"][2] > 0.28  # on its feet
     c.close()
+    frame, end = None, time.monotonic() + 10
+    while frame is None and time.monotonic() < end:  # a new client reads where the robot is
+        c = socket.socket(socket.AF_UNIX)  # (turned away while the old one is not yet dropped)
+        c.connect(robot.socket)
+        c.settimeout(1.0)
+        unpack = P.unpacker()
+        try:
+            while frame is None and (data := c.recv(4096)):
+                unpack.feed(data)
+                frame = next(iter(unpack), None)
+        except OSError:
+            pass
+        c.close()
+    assert frame is not None, "no frame for a new client"
+    head = P.normalise(frame)["Position"][K.MOTOR_JOINTS.index("HeadYaw")]
+    assert head == pytest.approx(0.5, abs=0.05)  # the last command, held through the silence
     log = robot.close()
     assert "frames sent" in log and "late replies" in log
     assert all(s == FRAME_BYTES for s in sizes[:5])
-    assert head  # qpos is there for the evaluation
 
 
 class LolaStack:
