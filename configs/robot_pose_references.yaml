@@ -6,1546 +6,1399 @@ references:
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0001, HeadPitch: 0.0022, LShoulderPitch: 1.4053, LShoulderRoll: 0.2452, LElbowYaw: -1.3888, LElbowRoll: -0.9952, LWristYaw: -0.0001, LHipYawPitch: -0.0245, LHipRoll: -0.003, LHipPitch: -0.4681, LKneePitch: 0.7012, LAnklePitch: -0.377, LAnkleRoll: 0.0008, RHipRoll: 0.0031, RHipPitch: -0.468, RKneePitch: 0.7011, RAnklePitch: -0.3768, RAnkleRoll: -0.0007, RShoulderPitch: 1.4053, RShoulderRoll: -0.2452, RElbowYaw: 1.3888, RElbowRoll: 0.9952, RWristYaw: 0.0001}
+  joints: {HeadYaw: -0.0, HeadPitch: 0.0021, LShoulderPitch: 1.4055, LShoulderRoll: 0.2453, LElbowYaw: -1.3889, LElbowRoll: -0.9951, LWristYaw: -0.0, LHipYawPitch: -0.0245, LHipRoll: -0.0031, LHipPitch: -0.468, LKneePitch: 0.7014, LAnklePitch: -0.3766, LAnkleRoll: 0.0009, RHipRoll: 0.0031, RHipPitch: -0.4679, RKneePitch: 0.7013, RAnklePitch: -0.3765, RAnkleRoll: -0.0008, RShoulderPitch: 1.4055, RShoulderRoll: -0.2453, RElbowYaw: 1.3889, RElbowRoll: 0.9952, RWristYaw: 0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.007, AngleY: 0.1844}
+  imu: {AngleX: -0.0001, AngleY: 0.1608}
 - name: StandInit#1
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0579, HeadPitch: 0.0153, LShoulderPitch: 1.4454, LShoulderRoll: 0.2721, LElbowYaw: -1.4369, LElbowRoll: -0.9415, LWristYaw: 0.0349, LHipYawPitch: 0.0235, LHipRoll: 0.0308, LHipPitch: -0.4242, LKneePitch: 0.7973, LAnklePitch: -0.4231, LAnkleRoll: 0.0011, RHipRoll: -0.0403, RHipPitch: -0.4231, RKneePitch: 0.7055, RAnklePitch: -0.3384, RAnkleRoll: 0.056, RShoulderPitch: 1.3117, RShoulderRoll: -0.2941, RElbowYaw: 1.3179, RElbowRoll: 0.9833, RWristYaw: -0.0343}
+  joints: {HeadYaw: -0.0579, HeadPitch: 0.0155, LShoulderPitch: 1.4454, LShoulderRoll: 0.2721, LElbowYaw: -1.4369, LElbowRoll: -0.9414, LWristYaw: 0.035, LHipYawPitch: 0.0231, LHipRoll: 0.0307, LHipPitch: -0.4242, LKneePitch: 0.7975, LAnklePitch: -0.4231, LAnkleRoll: 0.0014, RHipRoll: -0.0404, RHipPitch: -0.4231, RKneePitch: 0.7057, RAnklePitch: -0.3384, RAnkleRoll: 0.0561, RShoulderPitch: 1.3115, RShoulderRoll: -0.2941, RElbowYaw: 1.3179, RElbowRoll: 0.9834, RWristYaw: -0.0344}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0469, AngleY: 0.0611}
+  imu: {AngleX: -0.0306, AngleY: 0.0357}
 - name: StandInit#2
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0857, HeadPitch: -0.0192, LShoulderPitch: 1.4199, LShoulderRoll: 0.2472, LElbowYaw: -1.3881, LElbowRoll: -1.0512, LWristYaw: 0.0166, LHipYawPitch: 0.0031, LHipRoll: 0.0144, LHipPitch: -0.4159, LKneePitch: 0.6858, LAnklePitch: -0.3636, LAnkleRoll: -0.0205, RHipRoll: 0.0116, RHipPitch: -0.5103, RKneePitch: 0.6875, RAnklePitch: -0.2685, RAnkleRoll: -0.0093, RShoulderPitch: 1.4119, RShoulderRoll: -0.1921, RElbowYaw: 1.4513, RElbowRoll: 1.0852, RWristYaw: -0.0259}
+  joints: {HeadYaw: 0.0857, HeadPitch: -0.0192, LShoulderPitch: 1.4197, LShoulderRoll: 0.2473, LElbowYaw: -1.3879, LElbowRoll: -1.0512, LWristYaw: 0.0167, LHipYawPitch: 0.0032, LHipRoll: 0.0143, LHipPitch: -0.4158, LKneePitch: 0.6856, LAnklePitch: -0.3635, LAnkleRoll: -0.0205, RHipRoll: 0.0115, RHipPitch: -0.5103, RKneePitch: 0.6877, RAnklePitch: -0.2686, RAnkleRoll: -0.0094, RShoulderPitch: 1.4118, RShoulderRoll: -0.1921, RElbowYaw: 1.4514, RElbowRoll: 1.0852, RWristYaw: -0.026}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0089, AngleY: 0.1127}
+  imu: {AngleX: 0.0035, AngleY: 0.0897}
 - name: StandInit#3
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0579, HeadPitch: -0.0458, LShoulderPitch: 1.4612, LShoulderRoll: 0.2827, LElbowYaw: -1.3243, LElbowRoll: -1.0412, LWristYaw: -0.0171, LHipYawPitch: -0.0758, LHipRoll: -0.0917, LHipPitch: -0.4704, LKneePitch: 0.7678, LAnklePitch: -0.3189, LAnkleRoll: -0.0233, RHipRoll: -0.0026, RHipPitch: -0.436, RKneePitch: 0.7803, RAnklePitch: -0.372, RAnkleRoll: -0.0287, RShoulderPitch: 1.4386, RShoulderRoll: -0.2545, RElbowYaw: 1.3612, RElbowRoll: 1.0266, RWristYaw: -0.0106}
+  joints: {HeadYaw: -0.0579, HeadPitch: -0.0459, LShoulderPitch: 1.4612, LShoulderRoll: 0.2826, LElbowYaw: -1.3243, LElbowRoll: -1.0411, LWristYaw: -0.017, LHipYawPitch: -0.0762, LHipRoll: -0.0917, LHipPitch: -0.4705, LKneePitch: 0.7679, LAnklePitch: -0.319, LAnkleRoll: -0.0233, RHipRoll: -0.0025, RHipPitch: -0.436, RKneePitch: 0.78, RAnklePitch: -0.372, RAnkleRoll: -0.0287, RShoulderPitch: 1.4386, RShoulderRoll: -0.2547, RElbowYaw: 1.3612, RElbowRoll: 1.0266, RWristYaw: -0.0107}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.017, AngleY: 0.0991}
+  imu: {AngleX: 0.0302, AngleY: 0.0786}
 - name: StandInit#4
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0361, HeadPitch: -0.0438, LShoulderPitch: 1.384, LShoulderRoll: 0.1539, LElbowYaw: -1.3316, LElbowRoll: -0.9908, LWristYaw: 0.023, LHipYawPitch: -0.1193, LHipRoll: 0.002, LHipPitch: -0.4964, LKneePitch: 0.7437, LAnklePitch: -0.4765, LAnkleRoll: 0.0214, RHipRoll: -0.0361, RHipPitch: -0.4723, RKneePitch: 0.6372, RAnklePitch: -0.3881, RAnkleRoll: 0.0472, RShoulderPitch: 1.468, RShoulderRoll: -0.2365, RElbowYaw: 1.3543, RElbowRoll: 1.0247, RWristYaw: 0.0002}
+  joints: {HeadYaw: 0.0362, HeadPitch: -0.0438, LShoulderPitch: 1.3838, LShoulderRoll: 0.1539, LElbowYaw: -1.3316, LElbowRoll: -0.9908, LWristYaw: 0.0231, LHipYawPitch: -0.1193, LHipRoll: 0.002, LHipPitch: -0.4964, LKneePitch: 0.7437, LAnklePitch: -0.4765, LAnkleRoll: 0.0213, RHipRoll: -0.0362, RHipPitch: -0.4723, RKneePitch: 0.6373, RAnklePitch: -0.3881, RAnkleRoll: 0.0474, RShoulderPitch: 1.4679, RShoulderRoll: -0.2367, RElbowYaw: 1.3544, RElbowRoll: 1.0247, RWristYaw: 0.0002}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0444, AngleY: 0.3385}
+  imu: {AngleX: -0.049, AngleY: 0.3123}
 - name: StandInit#5
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0668, HeadPitch: 0.0096, LShoulderPitch: 1.4187, LShoulderRoll: 0.2947, LElbowYaw: -1.415, LElbowRoll: -1.0204, LWristYaw: 0.0253, LHipYawPitch: -0.0204, LHipRoll: -0.0468, LHipPitch: -0.4769, LKneePitch: 0.7295, LAnklePitch: -0.302, LAnkleRoll: 0.0609, RHipRoll: 0.0659, RHipPitch: -0.4272, RKneePitch: 0.7451, RAnklePitch: -0.3621, RAnkleRoll: -0.0468, RShoulderPitch: 1.3967, RShoulderRoll: -0.2912, RElbowYaw: 1.3048, RElbowRoll: 0.9911, RWristYaw: 0.0131}
+  joints: {HeadYaw: 0.0668, HeadPitch: 0.0096, LShoulderPitch: 1.4185, LShoulderRoll: 0.2948, LElbowYaw: -1.415, LElbowRoll: -1.0206, LWristYaw: 0.0254, LHipYawPitch: -0.0204, LHipRoll: -0.0469, LHipPitch: -0.4769, LKneePitch: 0.7291, LAnklePitch: -0.3019, LAnkleRoll: 0.0609, RHipRoll: 0.0659, RHipPitch: -0.4272, RKneePitch: 0.7449, RAnklePitch: -0.3622, RAnkleRoll: -0.047, RShoulderPitch: 1.3966, RShoulderRoll: -0.291, RElbowYaw: 1.3049, RElbowRoll: 0.9911, RWristYaw: 0.013}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0196, AngleY: 0.0848}
+  imu: {AngleX: -0.005, AngleY: 0.0615}
 - name: StandInit#6
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0774, HeadPitch: 0.054, LShoulderPitch: 1.3994, LShoulderRoll: 0.2476, LElbowYaw: -1.3529, LElbowRoll: -1.0229, LWristYaw: 0.1296, LHipYawPitch: 0.0496, LHipRoll: 0.0545, LHipPitch: -0.4407, LKneePitch: 0.6978, LAnklePitch: -0.3211, LAnkleRoll: -0.0415, RHipRoll: -0.0019, RHipPitch: -0.4072, RKneePitch: 0.7154, RAnklePitch: -0.37, RAnkleRoll: 0.0476, RShoulderPitch: 1.4016, RShoulderRoll: -0.2715, RElbowYaw: 1.3629, RElbowRoll: 1.0676, RWristYaw: 0.0017}
+  joints: {HeadYaw: -0.0773, HeadPitch: 0.054, LShoulderPitch: 1.3993, LShoulderRoll: 0.2477, LElbowYaw: -1.353, LElbowRoll: -1.023, LWristYaw: 0.1297, LHipYawPitch: 0.0492, LHipRoll: 0.0545, LHipPitch: -0.4406, LKneePitch: 0.6976, LAnklePitch: -0.321, LAnkleRoll: -0.0415, RHipRoll: -0.0018, RHipPitch: -0.4073, RKneePitch: 0.7155, RAnklePitch: -0.3701, RAnkleRoll: 0.0479, RShoulderPitch: 1.4014, RShoulderRoll: -0.2715, RElbowYaw: 1.3629, RElbowRoll: 1.0676, RWristYaw: 0.0016}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0267, AngleY: 0.0514}
+  imu: {AngleX: -0.0097, AngleY: 0.0278}
 - name: StandInit#7
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0523, HeadPitch: 0.0207, LShoulderPitch: 1.431, LShoulderRoll: 0.3272, LElbowYaw: -1.4234, LElbowRoll: -0.9714, LWristYaw: 0.0647, LHipYawPitch: -0.1541, LHipRoll: 0.0825, LHipPitch: -0.5479, LKneePitch: 0.6309, LAnklePitch: -0.3508, LAnkleRoll: -0.0164, RHipRoll: 0.0319, RHipPitch: -0.4603, RKneePitch: 0.6685, RAnklePitch: -0.4376, RAnkleRoll: 0.0135, RShoulderPitch: 1.3073, RShoulderRoll: -0.254, RElbowYaw: 1.4279, RElbowRoll: 0.9382, RWristYaw: 0.0422}
+  joints: {HeadYaw: -0.0523, HeadPitch: 0.0206, LShoulderPitch: 1.4311, LShoulderRoll: 0.3274, LElbowYaw: -1.4235, LElbowRoll: -0.9716, LWristYaw: 0.0648, LHipYawPitch: -0.1546, LHipRoll: 0.082, LHipPitch: -0.5481, LKneePitch: 0.6323, LAnklePitch: -0.3474, LAnkleRoll: -0.0162, RHipRoll: 0.0319, RHipPitch: -0.4584, RKneePitch: 0.6697, RAnklePitch: -0.4378, RAnkleRoll: 0.0133, RShoulderPitch: 1.3073, RShoulderRoll: -0.2537, RElbowYaw: 1.4279, RElbowRoll: 0.9384, RWristYaw: 0.0421}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0149, AngleY: 0.4001}
+  imu: {AngleX: 0.0054, AngleY: 0.3737}
 - name: StandInit#8
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0076, HeadPitch: 0.0307, LShoulderPitch: 1.4362, LShoulderRoll: 0.2337, LElbowYaw: -1.286, LElbowRoll: -0.9194, LWristYaw: 0.0502, LHipYawPitch: 0.0445, LHipRoll: 0.0441, LHipPitch: -0.5578, LKneePitch: 0.8196, LAnklePitch: -0.4815, LAnkleRoll: -0.0031, RHipRoll: 0.0237, RHipPitch: -0.4297, RKneePitch: 0.7162, RAnklePitch: -0.5092, RAnkleRoll: 0.023, RShoulderPitch: 1.4175, RShoulderRoll: -0.3456, RElbowYaw: 1.4639, RElbowRoll: 0.988, RWristYaw: -0.0378}
+  joints: {HeadYaw: -0.0076, HeadPitch: 0.0307, LShoulderPitch: 1.4363, LShoulderRoll: 0.2338, LElbowYaw: -1.286, LElbowRoll: -0.9196, LWristYaw: 0.0503, LHipYawPitch: 0.0447, LHipRoll: 0.0442, LHipPitch: -0.5575, LKneePitch: 0.8194, LAnklePitch: -0.4812, LAnkleRoll: -0.0031, RHipRoll: 0.0236, RHipPitch: -0.4298, RKneePitch: 0.7166, RAnklePitch: -0.5091, RAnkleRoll: 0.0233, RShoulderPitch: 1.4176, RShoulderRoll: -0.3455, RElbowYaw: 1.4639, RElbowRoll: 0.9881, RWristYaw: -0.0378}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0355, AngleY: 0.2156}
+  imu: {AngleX: -0.0307, AngleY: 0.1901}
 - name: StandInit#9
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0197, HeadPitch: -0.0168, LShoulderPitch: 1.3618, LShoulderRoll: 0.1889, LElbowYaw: -1.3484, LElbowRoll: -0.9896, LWristYaw: -0.0379, LHipYawPitch: -0.0476, LHipRoll: -0.0626, LHipPitch: -0.3724, LKneePitch: 0.7004, LAnklePitch: -0.3954, LAnkleRoll: 0.0584, RHipRoll: -0.0382, RHipPitch: -0.4711, RKneePitch: 0.7427, RAnklePitch: -0.3451, RAnkleRoll: 0.008, RShoulderPitch: 1.4137, RShoulderRoll: -0.2677, RElbowYaw: 1.3332, RElbowRoll: 1.0319, RWristYaw: -0.014}
+  joints: {HeadYaw: 0.0197, HeadPitch: -0.017, LShoulderPitch: 1.3621, LShoulderRoll: 0.1891, LElbowYaw: -1.3485, LElbowRoll: -0.9895, LWristYaw: -0.0378, LHipYawPitch: -0.0475, LHipRoll: -0.0627, LHipPitch: -0.3725, LKneePitch: 0.7005, LAnklePitch: -0.3954, LAnkleRoll: 0.0586, RHipRoll: -0.0381, RHipPitch: -0.4711, RKneePitch: 0.7425, RAnklePitch: -0.345, RAnkleRoll: 0.0078, RShoulderPitch: 1.4139, RShoulderRoll: -0.2674, RElbowYaw: 1.3331, RElbowRoll: 1.0319, RWristYaw: -0.014}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0037, AngleY: 0.126}
+  imu: {AngleX: 0.0074, AngleY: 0.1035}
 - name: StandInit#10
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0201, HeadPitch: -0.0567, LShoulderPitch: 1.3688, LShoulderRoll: 0.1739, LElbowYaw: -1.4507, LElbowRoll: -0.9809, LWristYaw: -0.0262, LHipYawPitch: -0.0651, LHipRoll: -0.0585, LHipPitch: -0.3885, LKneePitch: 0.6888, LAnklePitch: -0.3426, LAnkleRoll: 0.0112, RHipRoll: 0.0338, RHipPitch: -0.4703, RKneePitch: 0.7744, RAnklePitch: -0.3493, RAnkleRoll: -0.0691, RShoulderPitch: 1.3975, RShoulderRoll: -0.2536, RElbowYaw: 1.3826, RElbowRoll: 0.9301, RWristYaw: -0.0867}
+  joints: {HeadYaw: 0.02, HeadPitch: -0.0568, LShoulderPitch: 1.3687, LShoulderRoll: 0.1741, LElbowYaw: -1.4506, LElbowRoll: -0.9809, LWristYaw: -0.0261, LHipYawPitch: -0.0651, LHipRoll: -0.0585, LHipPitch: -0.3886, LKneePitch: 0.6888, LAnklePitch: -0.3425, LAnkleRoll: 0.0113, RHipRoll: 0.0339, RHipPitch: -0.4703, RKneePitch: 0.7746, RAnklePitch: -0.3494, RAnkleRoll: -0.0691, RShoulderPitch: 1.3974, RShoulderRoll: -0.2534, RElbowYaw: 1.3826, RElbowRoll: 0.9301, RWristYaw: -0.0868}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0263, AngleY: 0.1095}
+  imu: {AngleX: 0.0387, AngleY: 0.0891}
 - name: StandInit#11
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0627, HeadPitch: 0.0953, LShoulderPitch: 1.4338, LShoulderRoll: 0.2192, LElbowYaw: -1.2888, LElbowRoll: -1.0743, LWristYaw: -0.0535, LHipYawPitch: -0.089, LHipRoll: 0.0451, LHipPitch: -0.5257, LKneePitch: 0.7133, LAnklePitch: -0.3885, LAnkleRoll: -0.0452, RHipRoll: -0.0418, RHipPitch: -0.4248, RKneePitch: 0.6506, RAnklePitch: -0.4271, RAnkleRoll: 0.0575, RShoulderPitch: 1.3778, RShoulderRoll: -0.1541, RElbowYaw: 1.4567, RElbowRoll: 0.911, RWristYaw: 0.0062}
+  joints: {HeadYaw: -0.0626, HeadPitch: 0.0953, LShoulderPitch: 1.4339, LShoulderRoll: 0.2193, LElbowYaw: -1.2888, LElbowRoll: -1.0744, LWristYaw: -0.0534, LHipYawPitch: -0.0891, LHipRoll: 0.0451, LHipPitch: -0.5256, LKneePitch: 0.7136, LAnklePitch: -0.3885, LAnkleRoll: -0.045, RHipRoll: -0.0418, RHipPitch: -0.4248, RKneePitch: 0.6509, RAnklePitch: -0.427, RAnkleRoll: 0.0574, RShoulderPitch: 1.3778, RShoulderRoll: -0.154, RElbowYaw: 1.4567, RElbowRoll: 0.911, RWristYaw: 0.0061}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0085, AngleY: 0.2886}
+  imu: {AngleX: -0.0097, AngleY: 0.2649}
 - name: StandInit#12
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0078, HeadPitch: 0.0143, LShoulderPitch: 1.4246, LShoulderRoll: 0.1573, LElbowYaw: -1.3939, LElbowRoll: -1.0092, LWristYaw: 0.0218, LHipYawPitch: 0.0091, LHipRoll: -0.0077, LHipPitch: -0.4586, LKneePitch: 0.6776, LAnklePitch: -0.306, LAnkleRoll: 0.0079, RHipRoll: 0.0539, RHipPitch: -0.4276, RKneePitch: 0.6654, RAnklePitch: -0.3169, RAnkleRoll: 0.0129, RShoulderPitch: 1.4121, RShoulderRoll: -0.2871, RElbowYaw: 1.3461, RElbowRoll: 1.0438, RWristYaw: -0.0965}
+  joints: {HeadYaw: -0.0293, HeadPitch: -0.0287, LShoulderPitch: 1.3909, LShoulderRoll: 0.2338, LElbowYaw: -1.4362, LElbowRoll: -0.9845, LWristYaw: -0.0284, LHipYawPitch: -0.085, LHipRoll: 0.0606, LHipPitch: -0.472, LKneePitch: 0.6355, LAnklePitch: -0.4598, LAnkleRoll: -0.028, RHipRoll: -0.0491, RHipPitch: -0.4305, RKneePitch: 0.6574, RAnklePitch: -0.4566, RAnkleRoll: 0.0329, RShoulderPitch: 1.373, RShoulderRoll: -0.2415, RElbowYaw: 1.4778, RElbowRoll: 0.9932, RWristYaw: -0.0317}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.031, AngleY: 0.1001}
+  imu: {AngleX: -0.0493, AngleY: 0.3547}
 - name: StandInit#13
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.017, HeadPitch: 0.0825, LShoulderPitch: 1.4201, LShoulderRoll: 0.1832, LElbowYaw: -1.4232, LElbowRoll: -1.05, LWristYaw: -0.0619, LHipYawPitch: 0.0905, LHipRoll: 0.0131, LHipPitch: -0.4577, LKneePitch: 0.7514, LAnklePitch: -0.3215, LAnkleRoll: -0.02, RHipRoll: -0.074, RHipPitch: -0.4193, RKneePitch: 0.7087, RAnklePitch: -0.3189, RAnkleRoll: 0.0357, RShoulderPitch: 1.3366, RShoulderRoll: -0.2786, RElbowYaw: 1.4604, RElbowRoll: 0.9605, RWristYaw: 0.022}
+  joints: {HeadYaw: 0.0076, HeadPitch: 0.0143, LShoulderPitch: 1.4245, LShoulderRoll: 0.1572, LElbowYaw: -1.3938, LElbowRoll: -1.0089, LWristYaw: 0.022, LHipYawPitch: 0.0077, LHipRoll: -0.0072, LHipPitch: -0.4575, LKneePitch: 0.6767, LAnklePitch: -0.3078, LAnkleRoll: 0.0078, RHipRoll: 0.0542, RHipPitch: -0.4295, RKneePitch: 0.6652, RAnklePitch: -0.3169, RAnkleRoll: 0.0125, RShoulderPitch: 1.4121, RShoulderRoll: -0.2873, RElbowYaw: 1.3462, RElbowRoll: 1.0437, RWristYaw: -0.0965}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0361, AngleY: -0.0124}
+  imu: {AngleX: -0.0172, AngleY: 0.0785}
 - name: StandInit#14
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0458, HeadPitch: -0.0995, LShoulderPitch: 1.4582, LShoulderRoll: 0.2181, LElbowYaw: -1.4214, LElbowRoll: -0.924, LWristYaw: -0.0271, LHipYawPitch: 0.0528, LHipRoll: -0.0194, LHipPitch: -0.4527, LKneePitch: 0.7558, LAnklePitch: -0.3181, LAnkleRoll: 0.0036, RHipRoll: 0.0862, RHipPitch: -0.4599, RKneePitch: 0.8102, RAnklePitch: -0.3684, RAnkleRoll: -0.0464, RShoulderPitch: 1.4154, RShoulderRoll: -0.2435, RElbowYaw: 1.4906, RElbowRoll: 0.9106, RWristYaw: -0.0244}
+  joints: {HeadYaw: -0.0169, HeadPitch: 0.0826, LShoulderPitch: 1.42, LShoulderRoll: 0.1832, LElbowYaw: -1.4231, LElbowRoll: -1.0501, LWristYaw: -0.0618, LHipYawPitch: 0.091, LHipRoll: 0.0132, LHipPitch: -0.4574, LKneePitch: 0.7512, LAnklePitch: -0.3218, LAnkleRoll: -0.0202, RHipRoll: -0.0741, RHipPitch: -0.4196, RKneePitch: 0.709, RAnklePitch: -0.3193, RAnkleRoll: 0.0359, RShoulderPitch: 1.3368, RShoulderRoll: -0.2787, RElbowYaw: 1.4605, RElbowRoll: 0.9604, RWristYaw: 0.0219}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0088, AngleY: -0.0002}
+  imu: {AngleX: -0.0142, AngleY: -0.037}
 - name: StandInit#15
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0047, HeadPitch: 0.0162, LShoulderPitch: 1.4578, LShoulderRoll: 0.2203, LElbowYaw: -1.4141, LElbowRoll: -0.9984, LWristYaw: 0.0374, LHipYawPitch: -0.0986, LHipRoll: 0.0795, LHipPitch: -0.4756, LKneePitch: 0.6828, LAnklePitch: -0.3779, LAnkleRoll: -0.0811, RHipRoll: 0.0004, RHipPitch: -0.4596, RKneePitch: 0.7166, RAnklePitch: -0.4248, RAnkleRoll: 0.001, RShoulderPitch: 1.4283, RShoulderRoll: -0.338, RElbowYaw: 1.381, RElbowRoll: 1.0497, RWristYaw: 0.0845}
+  joints: {HeadYaw: 0.0457, HeadPitch: -0.0995, LShoulderPitch: 1.4584, LShoulderRoll: 0.2181, LElbowYaw: -1.4215, LElbowRoll: -0.9239, LWristYaw: -0.027, LHipYawPitch: 0.0528, LHipRoll: -0.0197, LHipPitch: -0.4527, LKneePitch: 0.7556, LAnklePitch: -0.318, LAnkleRoll: 0.0038, RHipRoll: 0.0867, RHipPitch: -0.4599, RKneePitch: 0.8104, RAnklePitch: -0.3686, RAnkleRoll: -0.0461, RShoulderPitch: 1.4156, RShoulderRoll: -0.2435, RElbowYaw: 1.4905, RElbowRoll: 0.9107, RWristYaw: -0.0245}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0079, AngleY: 0.2618}
+  imu: {AngleX: 0.0119, AngleY: -0.0227}
 - name: StandInit#16
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0349, HeadPitch: -0.0686, LShoulderPitch: 1.3674, LShoulderRoll: 0.2115, LElbowYaw: -1.3911, LElbowRoll: -0.988, LWristYaw: 0.098, LHipYawPitch: -0.0033, LHipRoll: 0.0328, LHipPitch: -0.4878, LKneePitch: 0.6503, LAnklePitch: -0.3997, LAnkleRoll: -0.0383, RHipRoll: 0.0662, RHipPitch: -0.4379, RKneePitch: 0.6708, RAnklePitch: -0.4668, RAnkleRoll: -0.0381, RShoulderPitch: 1.374, RShoulderRoll: -0.2824, RElbowYaw: 1.4107, RElbowRoll: 1.0842, RWristYaw: 0.1044}
+  joints: {HeadYaw: 0.0048, HeadPitch: 0.0163, LShoulderPitch: 1.4579, LShoulderRoll: 0.2201, LElbowYaw: -1.4141, LElbowRoll: -0.9985, LWristYaw: 0.0375, LHipYawPitch: -0.0986, LHipRoll: 0.0795, LHipPitch: -0.4755, LKneePitch: 0.6829, LAnklePitch: -0.3778, LAnkleRoll: -0.0813, RHipRoll: 0.0004, RHipPitch: -0.4596, RKneePitch: 0.7169, RAnklePitch: -0.4248, RAnkleRoll: 0.001, RShoulderPitch: 1.4284, RShoulderRoll: -0.3382, RElbowYaw: 1.381, RElbowRoll: 1.0498, RWristYaw: 0.0844}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0083, AngleY: 0.2614}
+  imu: {AngleX: 0.0087, AngleY: 0.2395}
 - name: Stand
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0, HeadPitch: 0.0007, LShoulderPitch: 1.4542, LShoulderRoll: 0.1465, LElbowYaw: -1.1995, LElbowRoll: -0.497, LWristYaw: -0.0001, LHipYawPitch: -0.0096, LHipRoll: -0.0005, LHipPitch: -0.1763, LKneePitch: 0.3022, LAnklePitch: -0.1602, LAnkleRoll: 0.0007, RHipRoll: 0.0005, RHipPitch: -0.1763, RKneePitch: 0.3022, RAnklePitch: -0.1601, RAnkleRoll: -0.0007, RShoulderPitch: 1.4542, RShoulderRoll: -0.1465, RElbowYaw: 1.1995, RElbowRoll: 0.497, RWristYaw: 0.0001}
+  joints: {HeadYaw: -0.0, HeadPitch: 0.0008, LShoulderPitch: 1.4542, LShoulderRoll: 0.1467, LElbowYaw: -1.1997, LElbowRoll: -0.4972, LWristYaw: -0.0, LHipYawPitch: -0.0092, LHipRoll: -0.0005, LHipPitch: -0.176, LKneePitch: 0.3025, LAnklePitch: -0.1599, LAnkleRoll: 0.0008, RHipRoll: 0.0005, RHipPitch: -0.1759, RKneePitch: 0.3025, RAnklePitch: -0.1598, RAnkleRoll: -0.0008, RShoulderPitch: 1.4542, RShoulderRoll: -0.1467, RElbowYaw: 1.1997, RElbowRoll: 0.4972, RWristYaw: 0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0161, AngleY: 0.0635}
+  imu: {AngleX: -0.0, AngleY: 0.039}
 - name: Stand#1
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0178, HeadPitch: -0.0313, LShoulderPitch: 1.5217, LShoulderRoll: 0.1742, LElbowYaw: -1.1924, LElbowRoll: -0.4673, LWristYaw: -0.0205, LHipYawPitch: -0.0162, LHipRoll: 0.0504, LHipPitch: -0.1151, LKneePitch: 0.322, LAnklePitch: -0.2314, LAnkleRoll: 0.1011, RHipRoll: 0.0378, RHipPitch: -0.2256, RKneePitch: 0.3288, RAnklePitch: -0.1272, RAnkleRoll: 0.0007, RShoulderPitch: 1.5182, RShoulderRoll: -0.2269, RElbowYaw: 1.2663, RElbowRoll: 0.4842, RWristYaw: -0.019}
+  joints: {HeadYaw: -0.0516, HeadPitch: 0.0576, LShoulderPitch: 1.4244, LShoulderRoll: 0.1726, LElbowYaw: -1.2185, LElbowRoll: -0.4992, LWristYaw: -0.0103, LHipYawPitch: -0.09, LHipRoll: 0.0372, LHipPitch: -0.2318, LKneePitch: 0.3504, LAnklePitch: -0.3135, LAnkleRoll: -0.0216, RHipRoll: 0.0449, RHipPitch: -0.2956, RKneePitch: 0.2854, RAnklePitch: -0.1802, RAnkleRoll: 0.0027, RShoulderPitch: 1.4308, RShoulderRoll: -0.1864, RElbowYaw: 1.2076, RElbowRoll: 0.5249, RWristYaw: 0.048}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0023, AngleY: 0.0569}
+  imu: {AngleX: -0.031, AngleY: 0.2578}
 - name: Stand#2
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0163, HeadPitch: -0.0135, LShoulderPitch: 1.4909, LShoulderRoll: 0.2933, LElbowYaw: -1.1588, LElbowRoll: -0.5097, LWristYaw: 0.0675, LHipYawPitch: 0.0485, LHipRoll: -0.0688, LHipPitch: -0.1069, LKneePitch: 0.242, LAnklePitch: -0.1315, LAnkleRoll: 0.0623, RHipRoll: -0.0257, RHipPitch: -0.1998, RKneePitch: 0.3817, RAnklePitch: -0.1769, RAnkleRoll: 0.0048, RShoulderPitch: 1.4796, RShoulderRoll: -0.0943, RElbowYaw: 1.2388, RElbowRoll: 0.4523, RWristYaw: -0.0982}
+  joints: {HeadYaw: 0.035, HeadPitch: -0.0703, LShoulderPitch: 1.4162, LShoulderRoll: 0.113, LElbowYaw: -1.2019, LElbowRoll: -0.4899, LWristYaw: 0.0981, LHipYawPitch: 0.0119, LHipRoll: 0.0353, LHipPitch: -0.1943, LKneePitch: 0.2479, LAnklePitch: -0.1823, LAnkleRoll: -0.0365, RHipRoll: 0.0652, RHipPitch: -0.1481, RKneePitch: 0.2741, RAnklePitch: -0.2521, RAnkleRoll: -0.0386, RShoulderPitch: 1.423, RShoulderRoll: -0.1836, RElbowYaw: 1.2215, RElbowRoll: 0.586, RWristYaw: 0.1043}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.004, AngleY: -0.0179}
+  imu: {AngleX: 0.0054, AngleY: 0.1193}
 - name: Stand#3
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0327, HeadPitch: -0.03, LShoulderPitch: 1.4548, LShoulderRoll: 0.2145, LElbowYaw: -1.2732, LElbowRoll: -0.5069, LWristYaw: -0.0781, LHipYawPitch: 0.0629, LHipRoll: -0.0092, LHipPitch: -0.1969, LKneePitch: 0.2563, LAnklePitch: -0.1103, LAnkleRoll: 0.0046, RHipRoll: 0.0664, RHipPitch: -0.2472, RKneePitch: 0.3139, RAnklePitch: -0.1112, RAnkleRoll: -0.0515, RShoulderPitch: 1.4978, RShoulderRoll: -0.0713, RElbowYaw: 1.1318, RElbowRoll: 0.4659, RWristYaw: -0.0629}
+  joints: {HeadYaw: 0.0178, HeadPitch: -0.0315, LShoulderPitch: 1.5216, LShoulderRoll: 0.1743, LElbowYaw: -1.1926, LElbowRoll: -0.4675, LWristYaw: -0.0205, LHipYawPitch: -0.0166, LHipRoll: 0.0504, LHipPitch: -0.1152, LKneePitch: 0.322, LAnklePitch: -0.2313, LAnkleRoll: 0.1008, RHipRoll: 0.0379, RHipPitch: -0.2256, RKneePitch: 0.3291, RAnklePitch: -0.1274, RAnkleRoll: 0.001, RShoulderPitch: 1.5185, RShoulderRoll: -0.2267, RElbowYaw: 1.2663, RElbowRoll: 0.4843, RWristYaw: -0.019}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0124, AngleY: 0.0251}
+  imu: {AngleX: 0.0186, AngleY: 0.0352}
 - name: Stand#4
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0702, HeadPitch: 0.0011, LShoulderPitch: 1.5876, LShoulderRoll: 0.1162, LElbowYaw: -1.1675, LElbowRoll: -0.4672, LWristYaw: -0.0248, LHipYawPitch: 0.0461, LHipRoll: 0.0016, LHipPitch: -0.1894, LKneePitch: 0.2854, LAnklePitch: -0.099, LAnkleRoll: -0.0059, RHipRoll: -0.0352, RHipPitch: -0.1407, RKneePitch: 0.3432, RAnklePitch: -0.2068, RAnkleRoll: 0.0323, RShoulderPitch: 1.3961, RShoulderRoll: -0.2359, RElbowYaw: 1.1828, RElbowRoll: 0.5136, RWristYaw: 0.0488}
+  joints: {HeadYaw: 0.0163, HeadPitch: -0.0136, LShoulderPitch: 1.4911, LShoulderRoll: 0.2931, LElbowYaw: -1.1588, LElbowRoll: -0.5097, LWristYaw: 0.0675, LHipYawPitch: 0.0489, LHipRoll: -0.0687, LHipPitch: -0.1069, LKneePitch: 0.2421, LAnklePitch: -0.1316, LAnkleRoll: 0.0624, RHipRoll: -0.0257, RHipPitch: -0.1999, RKneePitch: 0.3818, RAnklePitch: -0.1769, RAnkleRoll: 0.0047, RShoulderPitch: 1.4798, RShoulderRoll: -0.0944, RElbowYaw: 1.2389, RElbowRoll: 0.4523, RWristYaw: -0.0982}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0138, AngleY: -0.0078}
+  imu: {AngleX: 0.0182, AngleY: -0.0403}
 - name: Stand#5
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0522, HeadPitch: -0.0011, LShoulderPitch: 1.5105, LShoulderRoll: 0.1793, LElbowYaw: -1.274, LElbowRoll: -0.5372, LWristYaw: 0.0451, LHipYawPitch: -0.1314, LHipRoll: 0.0502, LHipPitch: -0.1851, LKneePitch: 0.2538, LAnklePitch: -0.0401, LAnkleRoll: -0.0407, RHipRoll: 0.0183, RHipPitch: -0.1898, RKneePitch: 0.3449, RAnklePitch: -0.126, RAnkleRoll: -0.0854, RShoulderPitch: 1.5124, RShoulderRoll: -0.092, RElbowYaw: 1.2473, RElbowRoll: 0.5225, RWristYaw: -0.0758}
+  joints: {HeadYaw: 0.0327, HeadPitch: -0.0302, LShoulderPitch: 1.4551, LShoulderRoll: 0.2143, LElbowYaw: -1.2731, LElbowRoll: -0.5069, LWristYaw: -0.078, LHipYawPitch: 0.063, LHipRoll: -0.0088, LHipPitch: -0.196, LKneePitch: 0.2563, LAnklePitch: -0.1114, LAnkleRoll: 0.0041, RHipRoll: 0.0652, RHipPitch: -0.2482, RKneePitch: 0.3139, RAnklePitch: -0.1105, RAnkleRoll: -0.0513, RShoulderPitch: 1.498, RShoulderRoll: -0.0716, RElbowYaw: 1.1318, RElbowRoll: 0.4657, RWristYaw: -0.0629}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0258, AngleY: 0.0868}
+  imu: {AngleX: 0.0067, AngleY: 0.0023}
 - name: Stand#6
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.053, HeadPitch: 0.0019, LShoulderPitch: 1.4898, LShoulderRoll: 0.0973, LElbowYaw: -1.2526, LElbowRoll: -0.4661, LWristYaw: 0.0523, LHipYawPitch: -0.0178, LHipRoll: 0.0241, LHipPitch: -0.1576, LKneePitch: 0.3913, LAnklePitch: -0.119, LAnkleRoll: -0.0674, RHipRoll: 0.0636, RHipPitch: -0.1034, RKneePitch: 0.3811, RAnklePitch: -0.1609, RAnkleRoll: -0.068, RShoulderPitch: 1.4921, RShoulderRoll: -0.1525, RElbowYaw: 1.1873, RElbowRoll: 0.4625, RWristYaw: 0.0174}
+  joints: {HeadYaw: -0.0702, HeadPitch: 0.0009, LShoulderPitch: 1.5877, LShoulderRoll: 0.1163, LElbowYaw: -1.1676, LElbowRoll: -0.4672, LWristYaw: -0.0247, LHipYawPitch: 0.0461, LHipRoll: 0.0015, LHipPitch: -0.1896, LKneePitch: 0.2856, LAnklePitch: -0.099, LAnkleRoll: -0.0057, RHipRoll: -0.035, RHipPitch: -0.1405, RKneePitch: 0.343, RAnklePitch: -0.2069, RAnkleRoll: 0.0321, RShoulderPitch: 1.3963, RShoulderRoll: -0.2359, RElbowYaw: 1.1827, RElbowRoll: 0.5136, RWristYaw: 0.0487}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0178, AngleY: -0.0824}
+  imu: {AngleX: 0.0074, AngleY: -0.0306}
 - name: Stand#7
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0986, HeadPitch: -0.0038, LShoulderPitch: 1.5162, LShoulderRoll: 0.1576, LElbowYaw: -1.1784, LElbowRoll: -0.4879, LWristYaw: 0.1124, LHipYawPitch: 0.0155, LHipRoll: 0.0209, LHipPitch: -0.1745, LKneePitch: 0.2692, LAnklePitch: -0.1043, LAnkleRoll: -0.0241, RHipRoll: 0.0158, RHipPitch: -0.1402, RKneePitch: 0.2577, RAnklePitch: -0.1288, RAnkleRoll: -0.012, RShoulderPitch: 1.3755, RShoulderRoll: -0.2515, RElbowYaw: 1.2166, RElbowRoll: 0.4968, RWristYaw: 0.0421}
+  joints: {HeadYaw: 0.0523, HeadPitch: -0.0013, LShoulderPitch: 1.5106, LShoulderRoll: 0.1795, LElbowYaw: -1.2738, LElbowRoll: -0.5371, LWristYaw: 0.0451, LHipYawPitch: -0.131, LHipRoll: 0.0502, LHipPitch: -0.1851, LKneePitch: 0.2534, LAnklePitch: -0.0404, LAnkleRoll: -0.0405, RHipRoll: 0.0182, RHipPitch: -0.1901, RKneePitch: 0.3445, RAnklePitch: -0.1261, RAnkleRoll: -0.0858, RShoulderPitch: 1.5124, RShoulderRoll: -0.0918, RElbowYaw: 1.2473, RElbowRoll: 0.5225, RWristYaw: -0.0758}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0205, AngleY: 0.0218}
+  imu: {AngleX: -0.0116, AngleY: 0.063}
 - name: Stand#8
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0057, HeadPitch: 0.0259, LShoulderPitch: 1.5474, LShoulderRoll: 0.1452, LElbowYaw: -1.2084, LElbowRoll: -0.5198, LWristYaw: -0.0725, LHipYawPitch: -0.0322, LHipRoll: -0.0707, LHipPitch: -0.2441, LKneePitch: 0.1914, LAnklePitch: -0.1412, LAnkleRoll: 0.0242, RHipRoll: -0.038, RHipPitch: -0.2082, RKneePitch: 0.2463, RAnklePitch: -0.2318, RAnkleRoll: 0.0623, RShoulderPitch: 1.3125, RShoulderRoll: -0.0834, RElbowYaw: 1.2588, RElbowRoll: 0.4743, RWristYaw: 0.0073}
+  joints: {HeadYaw: -0.053, HeadPitch: 0.002, LShoulderPitch: 1.4899, LShoulderRoll: 0.0975, LElbowYaw: -1.2526, LElbowRoll: -0.466, LWristYaw: 0.0523, LHipYawPitch: -0.0175, LHipRoll: 0.0241, LHipPitch: -0.1577, LKneePitch: 0.3916, LAnklePitch: -0.1187, LAnkleRoll: -0.0677, RHipRoll: 0.0636, RHipPitch: -0.1032, RKneePitch: 0.3811, RAnklePitch: -0.1606, RAnkleRoll: -0.068, RShoulderPitch: 1.4921, RShoulderRoll: -0.1524, RElbowYaw: 1.1874, RElbowRoll: 0.4626, RWristYaw: 0.0174}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0099, AngleY: 0.239}
+  imu: {AngleX: 0.0091, AngleY: -0.1062}
 - name: Stand#9
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.1035, HeadPitch: -0.035, LShoulderPitch: 1.5184, LShoulderRoll: 0.0977, LElbowYaw: -1.1378, LElbowRoll: -0.5189, LWristYaw: 0.0369, LHipYawPitch: -0.0293, LHipRoll: -0.0226, LHipPitch: -0.1716, LKneePitch: 0.2146, LAnklePitch: -0.0984, LAnkleRoll: -0.0912, RHipRoll: -0.0437, RHipPitch: -0.1745, RKneePitch: 0.3554, RAnklePitch: -0.18, RAnkleRoll: -0.0143, RShoulderPitch: 1.4687, RShoulderRoll: -0.124, RElbowYaw: 1.2441, RElbowRoll: 0.4731, RWristYaw: 0.0595}
+  joints: {HeadYaw: 0.0987, HeadPitch: -0.0038, LShoulderPitch: 1.5164, LShoulderRoll: 0.1578, LElbowYaw: -1.1784, LElbowRoll: -0.4879, LWristYaw: 0.1124, LHipYawPitch: 0.016, LHipRoll: 0.021, LHipPitch: -0.1746, LKneePitch: 0.2694, LAnklePitch: -0.1041, LAnkleRoll: -0.0241, RHipRoll: 0.0157, RHipPitch: -0.1399, RKneePitch: 0.2578, RAnklePitch: -0.1288, RAnkleRoll: -0.0119, RShoulderPitch: 1.3756, RShoulderRoll: -0.2514, RElbowYaw: 1.2167, RElbowRoll: 0.4968, RWristYaw: 0.042}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0397, AngleY: 0.0378}
+  imu: {AngleX: -0.0015, AngleY: -0.0024}
 - name: Stand#10
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.1128, HeadPitch: 0.0139, LShoulderPitch: 1.4885, LShoulderRoll: 0.1678, LElbowYaw: -1.1839, LElbowRoll: -0.399, LWristYaw: 0.0036, LHipYawPitch: -0.0989, LHipRoll: -0.0393, LHipPitch: -0.1744, LKneePitch: 0.2609, LAnklePitch: -0.2178, LAnkleRoll: 0.046, RHipRoll: 0.0712, RHipPitch: -0.1739, RKneePitch: 0.2284, RAnklePitch: -0.1824, RAnkleRoll: -0.0293, RShoulderPitch: 1.4355, RShoulderRoll: -0.1081, RElbowYaw: 1.1114, RElbowRoll: 0.4909, RWristYaw: 0.0801}
+  joints: {HeadYaw: 0.0058, HeadPitch: 0.0258, LShoulderPitch: 1.5476, LShoulderRoll: 0.145, LElbowYaw: -1.2083, LElbowRoll: -0.5198, LWristYaw: -0.0725, LHipYawPitch: -0.0321, LHipRoll: -0.0707, LHipPitch: -0.2439, LKneePitch: 0.1918, LAnklePitch: -0.1408, LAnkleRoll: 0.024, RHipRoll: -0.038, RHipPitch: -0.208, RKneePitch: 0.2467, RAnklePitch: -0.2314, RAnkleRoll: 0.0624, RShoulderPitch: 1.3127, RShoulderRoll: -0.0837, RElbowYaw: 1.2587, RElbowRoll: 0.4744, RWristYaw: 0.0072}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0183, AngleY: 0.2246}
+  imu: {AngleX: 0.0125, AngleY: 0.2161}
 - name: Stand#11
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0018, HeadPitch: -0.0828, LShoulderPitch: 1.4083, LShoulderRoll: 0.214, LElbowYaw: -1.2333, LElbowRoll: -0.4928, LWristYaw: -0.0036, LHipYawPitch: -0.0663, LHipRoll: 0.0498, LHipPitch: -0.1434, LKneePitch: 0.3082, LAnklePitch: -0.1899, LAnkleRoll: -0.0484, RHipRoll: 0.0382, RHipPitch: -0.2701, RKneePitch: 0.3653, RAnklePitch: -0.123, RAnkleRoll: 0.0015, RShoulderPitch: 1.4541, RShoulderRoll: -0.1952, RElbowYaw: 1.1568, RElbowRoll: 0.4904, RWristYaw: 0.0226}
+  joints: {HeadYaw: -0.1036, HeadPitch: -0.035, LShoulderPitch: 1.5184, LShoulderRoll: 0.0976, LElbowYaw: -1.1378, LElbowRoll: -0.519, LWristYaw: 0.037, LHipYawPitch: -0.0289, LHipRoll: -0.0226, LHipPitch: -0.1715, LKneePitch: 0.2146, LAnklePitch: -0.0981, LAnkleRoll: -0.0915, RHipRoll: -0.0438, RHipPitch: -0.1745, RKneePitch: 0.3555, RAnklePitch: -0.1798, RAnkleRoll: -0.0143, RShoulderPitch: 1.4687, RShoulderRoll: -0.1241, RElbowYaw: 1.2442, RElbowRoll: 0.4731, RWristYaw: 0.0594}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0154, AngleY: 0.0954}
+  imu: {AngleX: 0.0575, AngleY: 0.0182}
 - name: Stand#12
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0803, HeadPitch: 0.0774, LShoulderPitch: 1.4296, LShoulderRoll: 0.1076, LElbowYaw: -1.2095, LElbowRoll: -0.4916, LWristYaw: -0.0786, LHipYawPitch: -0.0744, LHipRoll: -0.0369, LHipPitch: -0.196, LKneePitch: 0.206, LAnklePitch: -0.0648, LAnkleRoll: 0.0301, RHipRoll: 0.0216, RHipPitch: -0.2672, RKneePitch: 0.3176, RAnklePitch: -0.1094, RAnkleRoll: -0.01, RShoulderPitch: 1.4701, RShoulderRoll: -0.1173, RElbowYaw: 1.2763, RElbowRoll: 0.5515, RWristYaw: -0.026}
+  joints: {HeadYaw: 0.1128, HeadPitch: 0.0138, LShoulderPitch: 1.4886, LShoulderRoll: 0.1679, LElbowYaw: -1.1838, LElbowRoll: -0.3991, LWristYaw: 0.0036, LHipYawPitch: -0.0987, LHipRoll: -0.0396, LHipPitch: -0.1743, LKneePitch: 0.2608, LAnklePitch: -0.2179, LAnkleRoll: 0.0462, RHipRoll: 0.0711, RHipPitch: -0.1741, RKneePitch: 0.2284, RAnklePitch: -0.1823, RAnkleRoll: -0.0294, RShoulderPitch: 1.4356, RShoulderRoll: -0.1081, RElbowYaw: 1.1113, RElbowRoll: 0.491, RWristYaw: 0.08}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0016, AngleY: 0.1302}
+  imu: {AngleX: -0.0144, AngleY: 0.2006}
 - name: Stand#13
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0106, HeadPitch: 0.019, LShoulderPitch: 1.4519, LShoulderRoll: 0.1378, LElbowYaw: -1.186, LElbowRoll: -0.4806, LWristYaw: -0.122, LHipYawPitch: -0.0203, LHipRoll: -0.037, LHipPitch: -0.1313, LKneePitch: 0.2628, LAnklePitch: -0.2621, LAnkleRoll: 0.0507, RHipRoll: 0.0194, RHipPitch: -0.2628, RKneePitch: 0.3057, RAnklePitch: -0.1805, RAnkleRoll: 0.0478, RShoulderPitch: 1.4894, RShoulderRoll: -0.1581, RElbowYaw: 1.1944, RElbowRoll: 0.4925, RWristYaw: -0.0258}
+  joints: {HeadYaw: 0.0019, HeadPitch: -0.0827, LShoulderPitch: 1.4083, LShoulderRoll: 0.2139, LElbowYaw: -1.2332, LElbowRoll: -0.4927, LWristYaw: -0.0035, LHipYawPitch: -0.0662, LHipRoll: 0.0498, LHipPitch: -0.1434, LKneePitch: 0.3086, LAnklePitch: -0.19, LAnkleRoll: -0.0482, RHipRoll: 0.0383, RHipPitch: -0.2701, RKneePitch: 0.3656, RAnklePitch: -0.123, RAnkleRoll: 0.0018, RShoulderPitch: 1.454, RShoulderRoll: -0.1952, RElbowYaw: 1.1568, RElbowRoll: 0.4904, RWristYaw: 0.0226}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0333, AngleY: 0.1731}
+  imu: {AngleX: -0.0018, AngleY: 0.0718}
 - name: Stand#14
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0566, HeadPitch: -0.0523, LShoulderPitch: 1.4762, LShoulderRoll: 0.1872, LElbowYaw: -1.1721, LElbowRoll: -0.5005, LWristYaw: 0.0283, LHipYawPitch: -0.0289, LHipRoll: -0.0465, LHipPitch: -0.1406, LKneePitch: 0.3188, LAnklePitch: -0.1238, LAnkleRoll: 0.028, RHipRoll: -0.0282, RHipPitch: -0.1901, RKneePitch: 0.3877, RAnklePitch: -0.1582, RAnkleRoll: 0.0259, RShoulderPitch: 1.4676, RShoulderRoll: -0.1322, RElbowYaw: 1.213, RElbowRoll: 0.5276, RWristYaw: -0.0535}
+  joints: {HeadYaw: -0.0803, HeadPitch: 0.0771, LShoulderPitch: 1.4299, LShoulderRoll: 0.1076, LElbowYaw: -1.2094, LElbowRoll: -0.4913, LWristYaw: -0.0785, LHipYawPitch: -0.0743, LHipRoll: -0.0365, LHipPitch: -0.1959, LKneePitch: 0.2061, LAnklePitch: -0.065, LAnkleRoll: 0.0297, RHipRoll: 0.0214, RHipPitch: -0.2673, RKneePitch: 0.3174, RAnklePitch: -0.1092, RAnkleRoll: -0.0101, RShoulderPitch: 1.4704, RShoulderRoll: -0.1172, RElbowYaw: 1.2761, RElbowRoll: 0.5513, RWristYaw: -0.0261}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0119, AngleY: -0.0102}
+  imu: {AngleX: 0.0096, AngleY: 0.1077}
 - name: Stand#15
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0354, HeadPitch: -0.0368, LShoulderPitch: 1.4919, LShoulderRoll: 0.1066, LElbowYaw: -1.1117, LElbowRoll: -0.5447, LWristYaw: 0.1326, LHipYawPitch: 0.0302, LHipRoll: 0.0551, LHipPitch: -0.1599, LKneePitch: 0.3442, LAnklePitch: -0.2028, LAnkleRoll: -0.0504, RHipRoll: 0.0278, RHipPitch: -0.1722, RKneePitch: 0.3039, RAnklePitch: -0.152, RAnkleRoll: -0.0128, RShoulderPitch: 1.5012, RShoulderRoll: -0.1613, RElbowYaw: 1.2174, RElbowRoll: 0.559, RWristYaw: -0.0074}
+  joints: {HeadYaw: 0.0106, HeadPitch: 0.0189, LShoulderPitch: 1.4521, LShoulderRoll: 0.138, LElbowYaw: -1.1858, LElbowRoll: -0.4803, LWristYaw: -0.122, LHipYawPitch: -0.0203, LHipRoll: -0.037, LHipPitch: -0.1313, LKneePitch: 0.2629, LAnklePitch: -0.2621, LAnkleRoll: 0.0507, RHipRoll: 0.0194, RHipPitch: -0.2628, RKneePitch: 0.3058, RAnklePitch: -0.1806, RAnkleRoll: 0.0479, RShoulderPitch: 1.4896, RShoulderRoll: -0.1579, RElbowYaw: 1.1943, RElbowRoll: 0.4922, RWristYaw: -0.0259}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0284, AngleY: 0.0211}
+  imu: {AngleX: -0.0253, AngleY: 0.1482}
 - name: Stand#16
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.005, HeadPitch: -0.0138, LShoulderPitch: 1.5187, LShoulderRoll: 0.1305, LElbowYaw: -1.2549, LElbowRoll: -0.4818, LWristYaw: -0.0248, LHipYawPitch: 0.0908, LHipRoll: 0.0016, LHipPitch: -0.1737, LKneePitch: 0.2883, LAnklePitch: -0.1038, LAnkleRoll: -0.0237, RHipRoll: -0.0028, RHipPitch: 0.0149, RKneePitch: 0.2867, RAnklePitch: -0.1136, RAnkleRoll: 0.0236, RShoulderPitch: 1.5199, RShoulderRoll: -0.1517, RElbowYaw: 1.2159, RElbowRoll: 0.4854, RWristYaw: 0.1044}
+  joints: {HeadYaw: 0.0567, HeadPitch: -0.0526, LShoulderPitch: 1.4764, LShoulderRoll: 0.1875, LElbowYaw: -1.1721, LElbowRoll: -0.5002, LWristYaw: 0.0284, LHipYawPitch: -0.0288, LHipRoll: -0.0464, LHipPitch: -0.1405, LKneePitch: 0.3188, LAnklePitch: -0.1238, LAnkleRoll: 0.0277, RHipRoll: -0.0282, RHipPitch: -0.19, RKneePitch: 0.3877, RAnklePitch: -0.1583, RAnkleRoll: 0.0259, RShoulderPitch: 1.4678, RShoulderRoll: -0.132, RElbowYaw: 1.2131, RElbowRoll: 0.5277, RWristYaw: -0.0535}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0265, AngleY: -0.2349}
+  imu: {AngleX: 0.0096, AngleY: -0.0331}
 - name: StandZero
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0, HeadPitch: 0.0017, LShoulderPitch: 0.0179, LShoulderRoll: -0.0002, LElbowYaw: 0.0002, LElbowRoll: -0.0349, LWristYaw: 0.0001, LHipYawPitch: -0.0374, LHipRoll: -0.0029, LHipPitch: -0.0269, LKneePitch: -0.0312, LAnklePitch: -0.0343, LAnkleRoll: 0.0005, RHipRoll: 0.0029, RHipPitch: -0.0269, RKneePitch: -0.0311, RAnklePitch: -0.0342, RAnkleRoll: -0.0005, RShoulderPitch: 0.0179, RShoulderRoll: 0.0002, RElbowYaw: -0.0002, RElbowRoll: 0.0349, RWristYaw: -0.0001}
+  joints: {HeadYaw: -0.0, HeadPitch: 0.0016, LShoulderPitch: 0.0179, LShoulderRoll: -0.0001, LElbowYaw: 0.0001, LElbowRoll: -0.0349, LWristYaw: 0.0, LHipYawPitch: -0.0374, LHipRoll: -0.0029, LHipPitch: -0.0267, LKneePitch: -0.0312, LAnklePitch: -0.0344, LAnkleRoll: 0.0007, RHipRoll: 0.003, RHipPitch: -0.0267, RKneePitch: -0.0311, RAnklePitch: -0.0344, RAnkleRoll: -0.0006, RShoulderPitch: 0.0179, RShoulderRoll: 0.0001, RElbowYaw: -0.0001, RElbowRoll: 0.0349, RWristYaw: -0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0102, AngleY: 0.1425}
+  imu: {AngleX: -0.0, AngleY: 0.1194}
 - name: StandZero#1
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0011, HeadPitch: 0.0691, LShoulderPitch: 0.0866, LShoulderRoll: -0.0071, LElbowYaw: 0.0351, LElbowRoll: -0.0351, LWristYaw: -0.0716, LHipYawPitch: 0.0014, LHipRoll: 0.0252, LHipPitch: -0.0033, LKneePitch: 0.068, LAnklePitch: -0.065, LAnkleRoll: -0.0485, RHipRoll: 0.0547, RHipPitch: 0.0153, RKneePitch: -0.012, RAnklePitch: -0.0036, RAnkleRoll: -0.0159, RShoulderPitch: 0.0268, RShoulderRoll: -0.0124, RElbowYaw: 0.063, RElbowRoll: 0.0348, RWristYaw: -0.0632}
+  joints: {HeadYaw: -0.0354, HeadPitch: -0.0357, LShoulderPitch: 0.0556, LShoulderRoll: -0.041, LElbowYaw: 0.0881, LElbowRoll: -0.0483, LWristYaw: 0.1327, LHipYawPitch: 0.0017, LHipRoll: 0.0533, LHipPitch: -0.0108, LKneePitch: 0.0111, LAnklePitch: -0.0776, LAnkleRoll: -0.0518, RHipRoll: 0.027, RHipPitch: -0.0227, RKneePitch: -0.0296, RAnklePitch: -0.0262, RAnkleRoll: -0.0149, RShoulderPitch: 0.0645, RShoulderRoll: -0.0148, RElbowYaw: 0.0178, RElbowRoll: 0.0622, RWristYaw: -0.0075}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.022, AngleY: 0.0227}
+  imu: {AngleX: -0.0054, AngleY: 0.0771}
 - name: StandZero#2
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0434, HeadPitch: 0.0323, LShoulderPitch: -0.0385, LShoulderRoll: -0.0477, LElbowYaw: -0.0289, LElbowRoll: -0.0429, LWristYaw: -0.0202, LHipYawPitch: -0.0536, LHipRoll: -0.0557, LHipPitch: -0.1058, LKneePitch: 0.0632, LAnklePitch: -0.0333, LAnkleRoll: 0.002, RHipRoll: 0.0201, RHipPitch: -0.0077, RKneePitch: -0.0374, RAnklePitch: -0.0348, RAnkleRoll: -0.03, RShoulderPitch: 0.1011, RShoulderRoll: -0.0144, RElbowYaw: 0.0224, RElbowRoll: 0.0349, RWristYaw: -0.091}
+  joints: {HeadYaw: 0.005, HeadPitch: -0.0106, LShoulderPitch: 0.0792, LShoulderRoll: -0.0157, LElbowYaw: -0.0555, LElbowRoll: -0.0348, LWristYaw: -0.0246, LHipYawPitch: 0.0427, LHipRoll: 0.0142, LHipPitch: -0.0122, LKneePitch: -0.0418, LAnklePitch: 0.0228, LAnkleRoll: -0.0087, RHipRoll: -0.0059, RHipPitch: 0.1311, RKneePitch: -0.0903, RAnklePitch: -0.0507, RAnkleRoll: 0.0211, RShoulderPitch: 0.08, RShoulderRoll: -0.0045, RElbowYaw: 0.0164, RElbowRoll: 0.0349, RWristYaw: 0.1043}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.005, AngleY: 0.1389}
+  imu: {AngleX: -0.0049, AngleY: -0.0018}
 - name: StandZero#3
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0876, HeadPitch: 0.0749, LShoulderPitch: 0.066, LShoulderRoll: 0.0145, LElbowYaw: -0.0315, LElbowRoll: -0.0441, LWristYaw: -0.0077, LHipYawPitch: -0.052, LHipRoll: 0.0342, LHipPitch: 0.0024, LKneePitch: 0.0215, LAnklePitch: -0.0276, LAnkleRoll: -0.0278, RHipRoll: -0.0074, RHipPitch: -0.0191, RKneePitch: 0.0089, RAnklePitch: 0.005, RAnkleRoll: 0.0066, RShoulderPitch: 0.1379, RShoulderRoll: 0.0062, RElbowYaw: 0.0165, RElbowRoll: 0.0349, RWristYaw: 0.0498}
+  joints: {HeadYaw: -0.0011, HeadPitch: 0.069, LShoulderPitch: 0.0868, LShoulderRoll: -0.0073, LElbowYaw: 0.0349, LElbowRoll: -0.0349, LWristYaw: -0.0717, LHipYawPitch: 0.0017, LHipRoll: 0.0252, LHipPitch: -0.0035, LKneePitch: 0.068, LAnklePitch: -0.0647, LAnkleRoll: -0.0487, RHipRoll: 0.0546, RHipPitch: 0.0156, RKneePitch: -0.012, RAnklePitch: -0.0039, RAnkleRoll: -0.0158, RShoulderPitch: 0.0268, RShoulderRoll: -0.0122, RElbowYaw: 0.0631, RElbowRoll: 0.0348, RWristYaw: -0.0632}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0171, AngleY: 0.0644}
+  imu: {AngleX: -0.0029, AngleY: -0.0011}
 - name: StandZero#4
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0159, HeadPitch: 0.0065, LShoulderPitch: 0.032, LShoulderRoll: -0.0932, LElbowYaw: 0.0606, LElbowRoll: -0.0353, LWristYaw: -0.024, LHipYawPitch: 0.0018, LHipRoll: -0.0277, LHipPitch: -0.0043, LKneePitch: 0.0716, LAnklePitch: -0.0672, LAnkleRoll: -0.0133, RHipRoll: 0.0129, RHipPitch: -0.0212, RKneePitch: -0.0391, RAnklePitch: 0.0617, RAnkleRoll: -0.029, RShoulderPitch: 0.0541, RShoulderRoll: -0.0203, RElbowYaw: 0.0176, RElbowRoll: 0.0349, RWristYaw: -0.0173}
+  joints: {HeadYaw: -0.0434, HeadPitch: 0.0324, LShoulderPitch: -0.0385, LShoulderRoll: -0.0479, LElbowYaw: -0.029, LElbowRoll: -0.0428, LWristYaw: -0.0202, LHipYawPitch: -0.0533, LHipRoll: -0.0556, LHipPitch: -0.1058, LKneePitch: 0.0635, LAnklePitch: -0.0333, LAnkleRoll: 0.0017, RHipRoll: 0.02, RHipPitch: -0.0077, RKneePitch: -0.0371, RAnklePitch: -0.0347, RAnkleRoll: -0.03, RShoulderPitch: 0.101, RShoulderRoll: -0.0145, RElbowYaw: 0.0226, RElbowRoll: 0.0349, RWristYaw: -0.091}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0074, AngleY: 0.0197}
+  imu: {AngleX: 0.0153, AngleY: 0.1164}
 - name: StandZero#5
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0532, HeadPitch: -0.0317, LShoulderPitch: -0.096, LShoulderRoll: -0.017, LElbowYaw: -0.0459, LElbowRoll: -0.0349, LWristYaw: -0.0442, LHipYawPitch: 0.021, LHipRoll: -0.0131, LHipPitch: -0.0265, LKneePitch: 0.0394, LAnklePitch: -0.0789, LAnkleRoll: 0.013, RHipRoll: -0.0398, RHipPitch: -0.0633, RKneePitch: 0.0628, RAnklePitch: -0.0653, RAnkleRoll: 0.0383, RShoulderPitch: 0.0449, RShoulderRoll: 0.0715, RElbowYaw: -0.0109, RElbowRoll: 0.0349, RWristYaw: -0.0571}
+  joints: {HeadYaw: -0.0877, HeadPitch: 0.0748, LShoulderPitch: 0.0662, LShoulderRoll: 0.0144, LElbowYaw: -0.0316, LElbowRoll: -0.044, LWristYaw: -0.0077, LHipYawPitch: -0.0514, LHipRoll: 0.0344, LHipPitch: 0.0023, LKneePitch: 0.0216, LAnklePitch: -0.0276, LAnkleRoll: -0.028, RHipRoll: -0.0075, RHipPitch: -0.019, RKneePitch: 0.0086, RAnklePitch: 0.0051, RAnkleRoll: 0.0068, RShoulderPitch: 0.1378, RShoulderRoll: 0.0061, RElbowYaw: 0.0166, RElbowRoll: 0.0349, RWristYaw: 0.0498}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0156, AngleY: 0.0747}
+  imu: {AngleX: -0.0012, AngleY: 0.0407}
 - name: StandZero#6
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.072, HeadPitch: -0.0933, LShoulderPitch: 0.0494, LShoulderRoll: 0.035, LElbowYaw: -0.0702, LElbowRoll: -0.0826, LWristYaw: 0.0477, LHipYawPitch: 0.0306, LHipRoll: -0.0828, LHipPitch: -0.0374, LKneePitch: 0.0069, LAnklePitch: -0.0673, LAnkleRoll: 0.0741, RHipRoll: 0.0301, RHipPitch: -0.0178, RKneePitch: -0.0878, RAnklePitch: -0.0135, RAnkleRoll: -0.0457, RShoulderPitch: 0.0701, RShoulderRoll: -0.071, RElbowYaw: -0.0073, RElbowRoll: 0.0349, RWristYaw: 0.029}
+  joints: {HeadYaw: -0.0158, HeadPitch: 0.0065, LShoulderPitch: 0.0321, LShoulderRoll: -0.0932, LElbowYaw: 0.0605, LElbowRoll: -0.0353, LWristYaw: -0.0241, LHipYawPitch: 0.002, LHipRoll: -0.0278, LHipPitch: -0.0045, LKneePitch: 0.0714, LAnklePitch: -0.0673, LAnkleRoll: -0.0136, RHipRoll: 0.013, RHipPitch: -0.0211, RKneePitch: -0.0395, RAnklePitch: 0.0613, RAnkleRoll: -0.029, RShoulderPitch: 0.0541, RShoulderRoll: -0.0204, RElbowYaw: 0.0177, RElbowRoll: 0.0349, RWristYaw: -0.0172}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0001, AngleY: 0.1173}
+  imu: {AngleX: 0.012, AngleY: -0.0024}
 - name: StandZero#7
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0259, HeadPitch: 0.0138, LShoulderPitch: 0.0284, LShoulderRoll: 0.0491, LElbowYaw: -0.0769, LElbowRoll: -0.0373, LWristYaw: 0.002, LHipYawPitch: -0.0764, LHipRoll: -0.0007, LHipPitch: -0.1218, LKneePitch: 0.0691, LAnklePitch: -0.0125, LAnkleRoll: -0.0069, RHipRoll: 0.0562, RHipPitch: 0.024, RKneePitch: -0.054, RAnklePitch: -0.0359, RAnkleRoll: -0.0614, RShoulderPitch: 0.03, RShoulderRoll: 0.0039, RElbowYaw: 0.0531, RElbowRoll: 0.0348, RWristYaw: 0.0612}
+  joints: {HeadYaw: -0.0532, HeadPitch: -0.0318, LShoulderPitch: -0.0959, LShoulderRoll: -0.017, LElbowYaw: -0.046, LElbowRoll: -0.0349, LWristYaw: -0.0442, LHipYawPitch: 0.0214, LHipRoll: -0.0131, LHipPitch: -0.0261, LKneePitch: 0.0395, LAnklePitch: -0.0793, LAnkleRoll: 0.0131, RHipRoll: -0.0397, RHipPitch: -0.0636, RKneePitch: 0.0628, RAnklePitch: -0.0649, RAnkleRoll: 0.0382, RShoulderPitch: 0.0452, RShoulderRoll: 0.0714, RElbowYaw: -0.0108, RElbowRoll: 0.0349, RWristYaw: -0.057}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0031, AngleY: 0.1427}
+  imu: {AngleX: -0.0005, AngleY: 0.051}
 - name: StandZero#8
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0081, HeadPitch: 0.0015, LShoulderPitch: -0.0137, LShoulderRoll: -0.0049, LElbowYaw: -0.0284, LElbowRoll: -0.0349, LWristYaw: 0.0204, LHipYawPitch: -0.0132, LHipRoll: -0.0093, LHipPitch: 0.0319, LKneePitch: -0.0169, LAnklePitch: 0.0018, LAnkleRoll: -0.0047, RHipRoll: -0.0223, RHipPitch: -0.0426, RKneePitch: -0.0318, RAnklePitch: 0.0887, RAnkleRoll: 0.012, RShoulderPitch: 0.0902, RShoulderRoll: -0.045, RElbowYaw: 0.0171, RElbowRoll: 0.0349, RWristYaw: 0.0159}
+  joints: {HeadYaw: -0.072, HeadPitch: -0.0931, LShoulderPitch: 0.0493, LShoulderRoll: 0.0349, LElbowYaw: -0.0703, LElbowRoll: -0.0828, LWristYaw: 0.0477, LHipYawPitch: 0.032, LHipRoll: -0.0798, LHipPitch: -0.0405, LKneePitch: 0.007, LAnklePitch: -0.0643, LAnkleRoll: 0.0764, RHipRoll: 0.0324, RHipPitch: -0.0135, RKneePitch: -0.0857, RAnklePitch: -0.0132, RAnkleRoll: -0.0427, RShoulderPitch: 0.0704, RShoulderRoll: -0.0712, RElbowYaw: -0.0072, RElbowRoll: 0.0349, RWristYaw: 0.029}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.011, AngleY: 0.0159}
+  imu: {AngleX: 0.006, AngleY: 0.0872}
 - name: StandZero#9
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0291, HeadPitch: 0.0179, LShoulderPitch: 0.0359, LShoulderRoll: 0.015, LElbowYaw: 0.0022, LElbowRoll: -0.0349, LWristYaw: 0.0381, LHipYawPitch: -0.0151, LHipRoll: -0.0217, LHipPitch: 0.0058, LKneePitch: 0.0498, LAnklePitch: -0.1008, LAnkleRoll: 0.0197, RHipRoll: -0.0704, RHipPitch: -0.0057, RKneePitch: -0.0088, RAnklePitch: -0.0334, RAnkleRoll: 0.0732, RShoulderPitch: 0.0596, RShoulderRoll: -0.0022, RElbowYaw: -0.066, RElbowRoll: 0.0353, RWristYaw: -0.0408}
+  joints: {HeadYaw: 0.0259, HeadPitch: 0.0138, LShoulderPitch: 0.0284, LShoulderRoll: 0.0492, LElbowYaw: -0.0771, LElbowRoll: -0.0373, LWristYaw: 0.002, LHipYawPitch: -0.0762, LHipRoll: -0.0007, LHipPitch: -0.1217, LKneePitch: 0.0691, LAnklePitch: -0.0127, LAnkleRoll: -0.007, RHipRoll: 0.0562, RHipPitch: 0.024, RKneePitch: -0.0541, RAnklePitch: -0.036, RAnkleRoll: -0.0613, RShoulderPitch: 0.0301, RShoulderRoll: 0.004, RElbowYaw: 0.0532, RElbowRoll: 0.0348, RWristYaw: 0.0612}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0152, AngleY: 0.0808}
+  imu: {AngleX: 0.007, AngleY: 0.1202}
 - name: StandZero#10
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0158, HeadPitch: 0.0737, LShoulderPitch: 0.0573, LShoulderRoll: -0.0107, LElbowYaw: -0.0035, LElbowRoll: -0.0396, LWristYaw: 0.0394, LHipYawPitch: -0.0565, LHipRoll: -0.0166, LHipPitch: -0.0654, LKneePitch: 0.0167, LAnklePitch: 0.1154, LAnkleRoll: 0.0097, RHipRoll: -0.0321, RHipPitch: -0.0233, RKneePitch: -0.0058, RAnklePitch: 0.1001, RAnkleRoll: 0.0407, RShoulderPitch: 0.0316, RShoulderRoll: -0.0468, RElbowYaw: 0.0672, RElbowRoll: 0.0348, RWristYaw: -0.0321}
+  joints: {HeadYaw: -0.0081, HeadPitch: 0.0015, LShoulderPitch: -0.0139, LShoulderRoll: -0.005, LElbowYaw: -0.0285, LElbowRoll: -0.0349, LWristYaw: 0.0203, LHipYawPitch: -0.0135, LHipRoll: -0.0094, LHipPitch: 0.0319, LKneePitch: -0.0166, LAnklePitch: 0.0017, LAnkleRoll: -0.0046, RHipRoll: -0.0222, RHipPitch: -0.0426, RKneePitch: -0.0317, RAnklePitch: 0.0887, RAnkleRoll: 0.0119, RShoulderPitch: 0.09, RShoulderRoll: -0.0452, RElbowYaw: 0.0173, RElbowRoll: 0.0349, RWristYaw: 0.016}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0258, AngleY: -0.0069}
+  imu: {AngleX: 0.0085, AngleY: -0.0068}
 - name: StandZero#11
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0597, HeadPitch: 0.0284, LShoulderPitch: -0.0153, LShoulderRoll: 0.0203, LElbowYaw: 0.0819, LElbowRoll: -0.0355, LWristYaw: -0.0145, LHipYawPitch: -0.0679, LHipRoll: 0.1075, LHipPitch: 0.0143, LKneePitch: -0.0933, LAnklePitch: -0.041, LAnkleRoll: 0.0452, RHipRoll: -0.0111, RHipPitch: -0.013, RKneePitch: -0.0935, RAnklePitch: -0.0204, RAnkleRoll: -0.0079, RShoulderPitch: 0.0608, RShoulderRoll: -0.0108, RElbowYaw: -0.026, RElbowRoll: 0.0795, RWristYaw: 0.0493}
+  joints: {HeadYaw: 0.0291, HeadPitch: 0.0178, LShoulderPitch: 0.0361, LShoulderRoll: 0.015, LElbowYaw: 0.0021, LElbowRoll: -0.0349, LWristYaw: 0.038, LHipYawPitch: -0.0151, LHipRoll: -0.0216, LHipPitch: 0.0059, LKneePitch: 0.0501, LAnklePitch: -0.1007, LAnkleRoll: 0.0197, RHipRoll: -0.0704, RHipPitch: -0.0056, RKneePitch: -0.0085, RAnklePitch: -0.0334, RAnkleRoll: 0.0732, RShoulderPitch: 0.0596, RShoulderRoll: -0.0022, RElbowYaw: -0.0659, RElbowRoll: 0.0354, RWristYaw: -0.0408}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0208, AngleY: 0.194}
+  imu: {AngleX: -0.0004, AngleY: 0.0571}
 - name: StandZero#12
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0865, HeadPitch: -0.006, LShoulderPitch: 0.0167, LShoulderRoll: -0.0071, LElbowYaw: 0.0423, LElbowRoll: -0.0352, LWristYaw: 0.0385, LHipYawPitch: -0.0246, LHipRoll: -0.0049, LHipPitch: -0.094, LKneePitch: 0.0256, LAnklePitch: -0.0341, LAnkleRoll: 0.0237, RHipRoll: 0.0023, RHipPitch: -0.1124, RKneePitch: -0.0474, RAnklePitch: 0.0575, RAnkleRoll: -0.0148, RShoulderPitch: -0.0046, RShoulderRoll: -0.0246, RElbowYaw: 0.0154, RElbowRoll: 0.0349, RWristYaw: -0.0264}
+  joints: {HeadYaw: 0.0157, HeadPitch: 0.0736, LShoulderPitch: 0.0572, LShoulderRoll: -0.0108, LElbowYaw: -0.0035, LElbowRoll: -0.0395, LWristYaw: 0.0394, LHipYawPitch: -0.0564, LHipRoll: -0.0163, LHipPitch: -0.0654, LKneePitch: 0.0171, LAnklePitch: 0.1157, LAnkleRoll: 0.0094, RHipRoll: -0.0323, RHipPitch: -0.0233, RKneePitch: -0.0055, RAnklePitch: 0.1004, RAnkleRoll: 0.0408, RShoulderPitch: 0.0314, RShoulderRoll: -0.047, RElbowYaw: 0.0673, RElbowRoll: 0.0348, RWristYaw: -0.0321}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.003, AngleY: 0.1426}
+  imu: {AngleX: -0.0045, AngleY: -0.0315}
 - name: StandZero#13
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0806, HeadPitch: 0.023, LShoulderPitch: 0.0338, LShoulderRoll: 0.0365, LElbowYaw: 0.1053, LElbowRoll: -0.0431, LWristYaw: 0.0695, LHipYawPitch: -0.0892, LHipRoll: -0.0355, LHipPitch: -0.0066, LKneePitch: 0.0062, LAnklePitch: -0.111, LAnkleRoll: 0.0527, RHipRoll: 0.1185, RHipPitch: -0.0809, RKneePitch: 0.0105, RAnklePitch: -0.0396, RAnkleRoll: -0.0338, RShoulderPitch: 0.0188, RShoulderRoll: -0.0241, RElbowYaw: 0.025, RElbowRoll: 0.0349, RWristYaw: -0.0493}
+  joints: {HeadYaw: 0.0598, HeadPitch: 0.0283, LShoulderPitch: -0.0152, LShoulderRoll: 0.0205, LElbowYaw: 0.0818, LElbowRoll: -0.0356, LWristYaw: -0.0145, LHipYawPitch: -0.0681, LHipRoll: 0.1075, LHipPitch: 0.0143, LKneePitch: -0.0933, LAnklePitch: -0.041, LAnkleRoll: 0.045, RHipRoll: -0.011, RHipPitch: -0.013, RKneePitch: -0.0935, RAnklePitch: -0.0204, RAnkleRoll: -0.008, RShoulderPitch: 0.0608, RShoulderRoll: -0.0106, RElbowYaw: -0.0258, RElbowRoll: 0.0795, RWristYaw: 0.0493}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0308, AngleY: 0.1998}
+  imu: {AngleX: 0.0268, AngleY: 0.1732}
 - name: StandZero#14
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.0262, HeadPitch: -0.0428, LShoulderPitch: 0.0086, LShoulderRoll: -0.0783, LElbowYaw: 0.0847, LElbowRoll: -0.0354, LWristYaw: 0.0094, LHipYawPitch: -0.0226, LHipRoll: -0.008, LHipPitch: -0.0938, LKneePitch: -0.057, LAnklePitch: 0.0109, LAnkleRoll: 0.0373, RHipRoll: -0.0154, RHipPitch: -0.0219, RKneePitch: -0.0928, RAnklePitch: -0.0301, RAnkleRoll: -0.0014, RShoulderPitch: 0.0431, RShoulderRoll: -0.0081, RElbowYaw: -0.0717, RElbowRoll: 0.0352, RWristYaw: -0.039}
+  joints: {HeadYaw: -0.0866, HeadPitch: -0.0059, LShoulderPitch: 0.0168, LShoulderRoll: -0.0073, LElbowYaw: 0.0422, LElbowRoll: -0.0352, LWristYaw: 0.0384, LHipYawPitch: -0.025, LHipRoll: -0.0049, LHipPitch: -0.094, LKneePitch: 0.0255, LAnklePitch: -0.0341, LAnkleRoll: 0.024, RHipRoll: 0.0025, RHipPitch: -0.1124, RKneePitch: -0.0474, RAnklePitch: 0.0574, RAnkleRoll: -0.0151, RShoulderPitch: -0.0043, RShoulderRoll: -0.0248, RElbowYaw: 0.0156, RElbowRoll: 0.0349, RWristYaw: -0.0263}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0122, AngleY: 0.1806}
+  imu: {AngleX: 0.0073, AngleY: 0.1204}
 - name: StandZero#15
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: -0.024, HeadPitch: 0.0683, LShoulderPitch: 0.0023, LShoulderRoll: 0.016, LElbowYaw: 0.0732, LElbowRoll: -0.0353, LWristYaw: -0.0091, LHipYawPitch: -0.0314, LHipRoll: 0.1179, LHipPitch: -0.0303, LKneePitch: -0.0064, LAnklePitch: -0.0851, LAnkleRoll: -0.0015, RHipRoll: 0.0371, RHipPitch: -0.0754, RKneePitch: -0.0041, RAnklePitch: -0.0383, RAnkleRoll: 0.0012, RShoulderPitch: 0.0469, RShoulderRoll: 0.043, RElbowYaw: -0.0395, RElbowRoll: 0.0351, RWristYaw: -0.0026}
+  joints: {HeadYaw: 0.0807, HeadPitch: 0.0229, LShoulderPitch: 0.0338, LShoulderRoll: 0.0367, LElbowYaw: 0.1052, LElbowRoll: -0.043, LWristYaw: 0.0694, LHipYawPitch: -0.0896, LHipRoll: -0.0355, LHipPitch: -0.0071, LKneePitch: 0.0064, LAnklePitch: -0.1108, LAnkleRoll: 0.0526, RHipRoll: 0.1182, RHipPitch: -0.0806, RKneePitch: 0.0107, RAnklePitch: -0.04, RAnkleRoll: -0.0338, RShoulderPitch: 0.0187, RShoulderRoll: -0.0241, RElbowYaw: 0.0251, RElbowRoll: 0.0349, RWristYaw: -0.0493}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0103, AngleY: 0.1666}
+  imu: {AngleX: -0.0248, AngleY: 0.1753}
 - name: StandZero#16
   class: standing
   pose: Stand
   family: Standing
-  joints: {HeadYaw: 0.0563, HeadPitch: -0.0397, LShoulderPitch: 0.0288, LShoulderRoll: 0.0044, LElbowYaw: 0.0077, LElbowRoll: -0.035, LWristYaw: -0.0543, LHipYawPitch: -0.0824, LHipRoll: -0.0291, LHipPitch: -0.0206, LKneePitch: -0.0823, LAnklePitch: 0.0252, LAnkleRoll: 0.0068, RHipRoll: -0.0227, RHipPitch: 0.0276, RKneePitch: 0.0465, RAnklePitch: -0.1537, RAnkleRoll: 0.0165, RShoulderPitch: -0.0343, RShoulderRoll: 0.0218, RElbowYaw: 0.0107, RElbowRoll: 0.0349, RWristYaw: -0.0039}
+  joints: {HeadYaw: -0.0262, HeadPitch: -0.0428, LShoulderPitch: 0.0087, LShoulderRoll: -0.0783, LElbowYaw: 0.0846, LElbowRoll: -0.0353, LWristYaw: 0.0093, LHipYawPitch: -0.0226, LHipRoll: -0.008, LHipPitch: -0.0938, LKneePitch: -0.057, LAnklePitch: 0.0108, LAnkleRoll: 0.037, RHipRoll: -0.0155, RHipPitch: -0.0219, RKneePitch: -0.0929, RAnklePitch: -0.0301, RAnkleRoll: -0.0012, RShoulderPitch: 0.0434, RShoulderRoll: -0.0081, RElbowYaw: -0.0716, RElbowRoll: 0.0354, RWristYaw: -0.0389}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.007, AngleY: 0.1599}
+  imu: {AngleX: 0.0192, AngleY: 0.1591}
 - name: Crouch
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0, HeadPitch: -0.0005, LShoulderPitch: 0.9137, LShoulderRoll: 0.0987, LElbowYaw: -1.1985, LElbowRoll: -0.9942, LWristYaw: -0.0002, LHipYawPitch: -0.0109, LHipRoll: 0.0001, LHipPitch: -0.8557, LKneePitch: 2.116, LAnklePitch: -1.1911, LAnkleRoll: 0.0013, RHipRoll: 0.0003, RHipPitch: -0.858, RKneePitch: 2.1158, RAnklePitch: -1.1885, RAnkleRoll: -0.0008, RShoulderPitch: 0.9137, RShoulderRoll: -0.0987, RElbowYaw: 1.1985, RElbowRoll: 0.9942, RWristYaw: 0.0002}
+  joints: {HeadYaw: 0.0, HeadPitch: -0.0004, LShoulderPitch: 0.9138, LShoulderRoll: 0.0987, LElbowYaw: -1.1986, LElbowRoll: -0.9942, LWristYaw: -0.0, LHipYawPitch: -0.0113, LHipRoll: -0.0, LHipPitch: -0.8555, LKneePitch: 2.116, LAnklePitch: -1.1911, LAnkleRoll: 0.0015, RHipRoll: 0.0005, RHipPitch: -0.8578, RKneePitch: 2.1158, RAnklePitch: -1.1885, RAnkleRoll: -0.001, RShoulderPitch: 0.9138, RShoulderRoll: -0.0987, RElbowYaw: 1.1985, RElbowRoll: 0.9942, RWristYaw: 0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0241, AngleY: -0.0376}
+  imu: {AngleX: -0.0006, AngleY: -0.0611}
 - name: Crouch#1
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0451, HeadPitch: 0.0748, LShoulderPitch: 0.951, LShoulderRoll: 0.037, LElbowYaw: -1.2788, LElbowRoll: -0.9116, LWristYaw: -0.0045, LHipYawPitch: -0.0688, LHipRoll: 0.0327, LHipPitch: -0.8819, LKneePitch: 2.1155, LAnklePitch: -1.1947, LAnkleRoll: -0.0072, RHipRoll: 0.0261, RHipPitch: -0.9315, RKneePitch: 2.1151, RAnklePitch: -1.1457, RAnkleRoll: 0.0333, RShoulderPitch: 0.8971, RShoulderRoll: -0.1015, RElbowYaw: 1.16, RElbowRoll: 0.9094, RWristYaw: -0.0271}
+  joints: {HeadYaw: -0.0241, HeadPitch: 0.0659, LShoulderPitch: 0.8984, LShoulderRoll: 0.115, LElbowYaw: -1.1253, LElbowRoll: -0.9586, LWristYaw: -0.0092, LHipYawPitch: -0.0028, LHipRoll: 0.1135, LHipPitch: -0.8785, LKneePitch: 2.1174, LAnklePitch: -1.1941, LAnkleRoll: -0.0024, RHipRoll: 0.0309, RHipPitch: -0.8857, RKneePitch: 2.1144, RAnklePitch: -1.1852, RAnkleRoll: 0.0033, RShoulderPitch: 0.9424, RShoulderRoll: -0.0564, RElbowYaw: 1.1594, RElbowRoll: 0.9048, RWristYaw: -0.0025}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0394, AngleY: 0.0352}
+  imu: {AngleX: 0.0056, AngleY: -0.0416}
 - name: Crouch#2
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0564, HeadPitch: -0.0303, LShoulderPitch: 0.9364, LShoulderRoll: 0.0892, LElbowYaw: -1.1784, LElbowRoll: -1.0318, LWristYaw: -0.0075, LHipYawPitch: -0.0078, LHipRoll: 0.0149, LHipPitch: -0.783, LKneePitch: 2.0794, LAnklePitch: -1.1898, LAnkleRoll: -0.0295, RHipRoll: -0.0365, RHipPitch: -0.8305, RKneePitch: 2.1174, RAnklePitch: -1.1839, RAnkleRoll: 0.0623, RShoulderPitch: 0.8605, RShoulderRoll: -0.0957, RElbowYaw: 1.179, RElbowRoll: 0.9375, RWristYaw: 0.0176}
+  joints: {HeadYaw: 0.0563, HeadPitch: -0.0425, LShoulderPitch: 0.925, LShoulderRoll: 0.1035, LElbowYaw: -1.1909, LElbowRoll: -0.9221, LWristYaw: -0.0544, LHipYawPitch: -0.0498, LHipRoll: -0.017, LHipPitch: -0.8447, LKneePitch: 2.1128, LAnklePitch: -1.1394, LAnkleRoll: 0.0108, RHipRoll: -0.029, RHipPitch: -0.8005, RKneePitch: 2.1165, RAnklePitch: -1.1882, RAnkleRoll: 0.0179, RShoulderPitch: 0.8622, RShoulderRoll: -0.0775, RElbowYaw: 1.2095, RElbowRoll: 1.0109, RWristYaw: -0.0038}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0116, AngleY: -0.077}
+  imu: {AngleX: 0.0091, AngleY: -0.093}
 - name: Crouch#3
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0392, HeadPitch: 0.0111, LShoulderPitch: 0.926, LShoulderRoll: 0.1871, LElbowYaw: -1.1767, LElbowRoll: -1.0241, LWristYaw: -0.0813, LHipYawPitch: -0.0182, LHipRoll: 0.0378, LHipPitch: -0.8258, LKneePitch: 2.1137, LAnklePitch: -1.1904, LAnkleRoll: 0.005, RHipRoll: 0.0211, RHipPitch: -0.8619, RKneePitch: 2.1154, RAnklePitch: -1.1547, RAnkleRoll: -0.1024, RShoulderPitch: 0.7812, RShoulderRoll: -0.0466, RElbowYaw: 1.1768, RElbowRoll: 1.0505, RWristYaw: 0.0741}
+  joints: {HeadYaw: -0.0452, HeadPitch: 0.0746, LShoulderPitch: 0.9513, LShoulderRoll: 0.0373, LElbowYaw: -1.279, LElbowRoll: -0.9115, LWristYaw: -0.0044, LHipYawPitch: -0.0687, LHipRoll: 0.0327, LHipPitch: -0.8816, LKneePitch: 2.1155, LAnklePitch: -1.1947, LAnkleRoll: -0.007, RHipRoll: 0.0261, RHipPitch: -0.9317, RKneePitch: 2.1152, RAnklePitch: -1.1453, RAnkleRoll: 0.0336, RShoulderPitch: 0.8969, RShoulderRoll: -0.1012, RElbowYaw: 1.1599, RElbowRoll: 0.9094, RWristYaw: -0.0272}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.06, AngleY: -0.0589}
+  imu: {AngleX: -0.0213, AngleY: 0.01}
 - name: Crouch#4
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.053, HeadPitch: 0.0542, LShoulderPitch: 0.9317, LShoulderRoll: 0.1383, LElbowYaw: -1.2142, LElbowRoll: -0.9729, LWristYaw: -0.021, LHipYawPitch: 0.0281, LHipRoll: -0.0551, LHipPitch: -0.8644, LKneePitch: 2.1173, LAnklePitch: -1.1933, LAnkleRoll: 0.0636, RHipRoll: -0.0195, RHipPitch: -0.8678, RKneePitch: 2.1142, RAnklePitch: -1.1877, RAnkleRoll: 0.0277, RShoulderPitch: 0.9317, RShoulderRoll: -0.087, RElbowYaw: 1.2208, RElbowRoll: 1.0591, RWristYaw: -0.0137}
+  joints: {HeadYaw: 0.0564, HeadPitch: -0.0302, LShoulderPitch: 0.9365, LShoulderRoll: 0.0892, LElbowYaw: -1.1785, LElbowRoll: -1.0319, LWristYaw: -0.0074, LHipYawPitch: -0.0076, LHipRoll: 0.0149, LHipPitch: -0.7829, LKneePitch: 2.0792, LAnklePitch: -1.1898, LAnkleRoll: -0.0294, RHipRoll: -0.0365, RHipPitch: -0.8305, RKneePitch: 2.1174, RAnklePitch: -1.184, RAnkleRoll: 0.0625, RShoulderPitch: 0.8605, RShoulderRoll: -0.0956, RElbowYaw: 1.1789, RElbowRoll: 0.9375, RWristYaw: 0.0175}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.031, AngleY: -0.0548}
+  imu: {AngleX: 0.0149, AngleY: -0.0996}
 - name: Crouch#5
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0555, HeadPitch: -0.0195, LShoulderPitch: 0.8681, LShoulderRoll: 0.1541, LElbowYaw: -1.2013, LElbowRoll: -0.9443, LWristYaw: 0.0291, LHipYawPitch: -0.0649, LHipRoll: 0.0143, LHipPitch: -0.8653, LKneePitch: 2.0885, LAnklePitch: -1.1606, LAnkleRoll: -0.032, RHipRoll: -0.0071, RHipPitch: -0.8319, RKneePitch: 2.0949, RAnklePitch: -1.1945, RAnkleRoll: -0.0075, RShoulderPitch: 0.8581, RShoulderRoll: -0.0933, RElbowYaw: 1.2231, RElbowRoll: 0.9659, RWristYaw: -0.0626}
+  joints: {HeadYaw: -0.0392, HeadPitch: 0.0113, LShoulderPitch: 0.926, LShoulderRoll: 0.1872, LElbowYaw: -1.1766, LElbowRoll: -1.0242, LWristYaw: -0.0812, LHipYawPitch: -0.0186, LHipRoll: 0.0379, LHipPitch: -0.8261, LKneePitch: 2.1137, LAnklePitch: -1.1904, LAnkleRoll: 0.005, RHipRoll: 0.0211, RHipPitch: -0.8617, RKneePitch: 2.1154, RAnklePitch: -1.1551, RAnkleRoll: -0.1026, RShoulderPitch: 0.7811, RShoulderRoll: -0.0465, RElbowYaw: 1.1769, RElbowRoll: 1.0506, RWristYaw: 0.074}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0086, AngleY: 0.0028}
+  imu: {AngleX: -0.0349, AngleY: -0.0846}
 - name: Crouch#6
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0384, HeadPitch: -0.0047, LShoulderPitch: 0.8727, LShoulderRoll: 0.0564, LElbowYaw: -1.1664, LElbowRoll: -1.0856, LWristYaw: 0.0658, LHipYawPitch: -0.0038, LHipRoll: 0.0444, LHipPitch: -0.8813, LKneePitch: 2.1051, LAnklePitch: -1.1917, LAnkleRoll: -0.0244, RHipRoll: -0.0073, RHipPitch: -0.8551, RKneePitch: 2.0791, RAnklePitch: -1.1903, RAnkleRoll: 0.0329, RShoulderPitch: 0.8447, RShoulderRoll: -0.1592, RElbowYaw: 1.276, RElbowRoll: 1.0242, RWristYaw: 0.045}
+  joints: {HeadYaw: 0.053, HeadPitch: 0.0543, LShoulderPitch: 0.9317, LShoulderRoll: 0.1384, LElbowYaw: -1.2142, LElbowRoll: -0.973, LWristYaw: -0.0208, LHipYawPitch: 0.0282, LHipRoll: -0.0553, LHipPitch: -0.8642, LKneePitch: 2.1172, LAnklePitch: -1.1933, LAnkleRoll: 0.0637, RHipRoll: -0.0193, RHipPitch: -0.8677, RKneePitch: 2.1142, RAnklePitch: -1.1877, RAnkleRoll: 0.0275, RShoulderPitch: 0.9316, RShoulderRoll: -0.0871, RElbowYaw: 1.2209, RElbowRoll: 1.059, RWristYaw: -0.0138}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0427, AngleY: -0.0046}
+  imu: {AngleX: -0.0062, AngleY: -0.0791}
 - name: Crouch#7
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0103, HeadPitch: 0.0121, LShoulderPitch: 0.974, LShoulderRoll: 0.1796, LElbowYaw: -1.2188, LElbowRoll: -0.9653, LWristYaw: -0.0341, LHipYawPitch: -0.027, LHipRoll: 0.0025, LHipPitch: -0.903, LKneePitch: 2.0995, LAnklePitch: -1.0686, LAnkleRoll: -0.025, RHipRoll: -0.0305, RHipPitch: -0.8432, RKneePitch: 2.087, RAnklePitch: -1.1144, RAnkleRoll: 0.0267, RShoulderPitch: 0.8461, RShoulderRoll: -0.098, RElbowYaw: 1.2365, RElbowRoll: 0.9267, RWristYaw: 0.0701}
+  joints: {HeadYaw: -0.0555, HeadPitch: -0.0196, LShoulderPitch: 0.8679, LShoulderRoll: 0.1542, LElbowYaw: -1.2013, LElbowRoll: -0.9442, LWristYaw: 0.0292, LHipYawPitch: -0.0649, LHipRoll: 0.0143, LHipPitch: -0.8655, LKneePitch: 2.0886, LAnklePitch: -1.1604, LAnkleRoll: -0.0319, RHipRoll: -0.007, RHipPitch: -0.8319, RKneePitch: 2.0948, RAnklePitch: -1.1945, RAnkleRoll: -0.0075, RShoulderPitch: 0.858, RShoulderRoll: -0.0931, RElbowYaw: 1.2231, RElbowRoll: 0.9659, RWristYaw: -0.0627}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0261, AngleY: -0.0863}
+  imu: {AngleX: 0.0118, AngleY: -0.0196}
 - name: Crouch#8
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0747, HeadPitch: -0.0164, LShoulderPitch: 0.9716, LShoulderRoll: 0.1001, LElbowYaw: -1.2272, LElbowRoll: -1.0461, LWristYaw: -0.0353, LHipYawPitch: 0.0391, LHipRoll: -0.032, LHipPitch: -0.9091, LKneePitch: 2.1186, LAnklePitch: -1.1918, LAnkleRoll: 0.0672, RHipRoll: 0.0053, RHipPitch: -0.9125, RKneePitch: 2.0894, RAnklePitch: -1.16, RAnkleRoll: 0.0298, RShoulderPitch: 0.9079, RShoulderRoll: -0.0615, RElbowYaw: 1.2009, RElbowRoll: 0.9095, RWristYaw: 0.0272}
+  joints: {HeadYaw: -0.0383, HeadPitch: -0.0046, LShoulderPitch: 0.8729, LShoulderRoll: 0.0566, LElbowYaw: -1.1663, LElbowRoll: -1.0857, LWristYaw: 0.0659, LHipYawPitch: -0.0037, LHipRoll: 0.0443, LHipPitch: -0.8811, LKneePitch: 2.1054, LAnklePitch: -1.1917, LAnkleRoll: -0.0243, RHipRoll: -0.0073, RHipPitch: -0.8549, RKneePitch: 2.0795, RAnklePitch: -1.1903, RAnkleRoll: 0.0327, RShoulderPitch: 0.8447, RShoulderRoll: -0.1591, RElbowYaw: 1.276, RElbowRoll: 1.0241, RWristYaw: 0.0449}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0543, AngleY: -0.0186}
+  imu: {AngleX: -0.0214, AngleY: -0.0303}
 - name: Crouch#9
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0242, HeadPitch: 0.0854, LShoulderPitch: 0.9212, LShoulderRoll: 0.0417, LElbowYaw: -1.2078, LElbowRoll: -0.9015, LWristYaw: -0.019, LHipYawPitch: -0.0502, LHipRoll: 0.0174, LHipPitch: -0.7999, LKneePitch: 2.12, LAnklePitch: -1.1814, LAnkleRoll: 0.0025, RHipRoll: 0.0221, RHipPitch: -0.8955, RKneePitch: 2.1131, RAnklePitch: -1.0733, RAnkleRoll: -0.004, RShoulderPitch: 0.9261, RShoulderRoll: -0.0901, RElbowYaw: 1.1482, RElbowRoll: 1.0441, RWristYaw: -0.03}
+  joints: {HeadYaw: -0.0103, HeadPitch: 0.0122, LShoulderPitch: 0.9739, LShoulderRoll: 0.1797, LElbowYaw: -1.2189, LElbowRoll: -0.9653, LWristYaw: -0.034, LHipYawPitch: -0.0267, LHipRoll: 0.0025, LHipPitch: -0.9031, LKneePitch: 2.0997, LAnklePitch: -1.0688, LAnkleRoll: -0.0253, RHipRoll: -0.0304, RHipPitch: -0.8431, RKneePitch: 2.0868, RAnklePitch: -1.1142, RAnkleRoll: 0.0267, RShoulderPitch: 0.8461, RShoulderRoll: -0.098, RElbowYaw: 1.2364, RElbowRoll: 0.9268, RWristYaw: 0.0699}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0445, AngleY: -0.081}
+  imu: {AngleX: 0.0008, AngleY: -0.1102}
 - name: Crouch#10
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0841, HeadPitch: -0.0198, LShoulderPitch: 0.9601, LShoulderRoll: 0.092, LElbowYaw: -1.1193, LElbowRoll: -0.8938, LWristYaw: 0.0043, LHipYawPitch: -0.0086, LHipRoll: -0.0194, LHipPitch: -0.846, LKneePitch: 2.1174, LAnklePitch: -1.171, LAnkleRoll: 0.0296, RHipRoll: 0.0167, RHipPitch: -0.8662, RKneePitch: 2.1134, RAnklePitch: -1.1458, RAnkleRoll: -0.0125, RShoulderPitch: 0.9101, RShoulderRoll: -0.1023, RElbowYaw: 1.1918, RElbowRoll: 0.965, RWristYaw: -0.0011}
+  joints: {HeadYaw: -0.0748, HeadPitch: -0.0163, LShoulderPitch: 0.9718, LShoulderRoll: 0.1, LElbowYaw: -1.2273, LElbowRoll: -1.0461, LWristYaw: -0.0352, LHipYawPitch: 0.039, LHipRoll: -0.0323, LHipPitch: -0.9088, LKneePitch: 2.1186, LAnklePitch: -1.1918, LAnkleRoll: 0.0674, RHipRoll: 0.0055, RHipPitch: -0.9127, RKneePitch: 2.0895, RAnklePitch: -1.1596, RAnkleRoll: 0.0295, RShoulderPitch: 0.9079, RShoulderRoll: -0.0616, RElbowYaw: 1.2007, RElbowRoll: 0.9096, RWristYaw: 0.0271}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0331, AngleY: -0.0706}
+  imu: {AngleX: -0.0321, AngleY: -0.0446}
 - name: Crouch#11
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0385, HeadPitch: 0.039, LShoulderPitch: 0.8402, LShoulderRoll: 0.117, LElbowYaw: -1.2416, LElbowRoll: -1.0486, LWristYaw: -0.0831, LHipYawPitch: 0.0339, LHipRoll: -0.043, LHipPitch: -0.8408, LKneePitch: 2.1153, LAnklePitch: -1.1572, LAnkleRoll: 0.0035, RHipRoll: 0.0192, RHipPitch: -0.7838, RKneePitch: 2.0869, RAnklePitch: -1.1858, RAnkleRoll: 0.0331, RShoulderPitch: 0.9491, RShoulderRoll: -0.1652, RElbowYaw: 1.1238, RElbowRoll: 0.9527, RWristYaw: -0.0406}
+  joints: {HeadYaw: -0.0242, HeadPitch: 0.0855, LShoulderPitch: 0.9212, LShoulderRoll: 0.0419, LElbowYaw: -1.2076, LElbowRoll: -0.9016, LWristYaw: -0.0189, LHipYawPitch: -0.0501, LHipRoll: 0.0174, LHipPitch: -0.8002, LKneePitch: 2.12, LAnklePitch: -1.1811, LAnkleRoll: 0.0025, RHipRoll: 0.0221, RHipPitch: -0.8953, RKneePitch: 2.1131, RAnklePitch: -1.0735, RAnkleRoll: -0.0042, RShoulderPitch: 0.9263, RShoulderRoll: -0.09, RElbowYaw: 1.1483, RElbowRoll: 1.044, RWristYaw: -0.0301}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0441, AngleY: -0.1166}
+  imu: {AngleX: -0.0177, AngleY: -0.106}
 - name: Crouch#12
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0841, HeadPitch: 0.0164, LShoulderPitch: 0.932, LShoulderRoll: 0.1245, LElbowYaw: -1.2196, LElbowRoll: -1.0462, LWristYaw: -0.0635, LHipYawPitch: -0.0078, LHipRoll: -0.0642, LHipPitch: -0.9412, LKneePitch: 2.1137, LAnklePitch: -1.1889, LAnkleRoll: 0.0603, RHipRoll: 0.0426, RHipPitch: -0.9363, RKneePitch: 2.1039, RAnklePitch: -1.1874, RAnkleRoll: -0.0051, RShoulderPitch: 0.8373, RShoulderRoll: -0.0622, RElbowYaw: 1.182, RElbowRoll: 0.9799, RWristYaw: -0.0323}
+  joints: {HeadYaw: 0.0839, HeadPitch: -0.0197, LShoulderPitch: 0.9601, LShoulderRoll: 0.0919, LElbowYaw: -1.1193, LElbowRoll: -0.894, LWristYaw: 0.0044, LHipYawPitch: -0.0082, LHipRoll: -0.0196, LHipPitch: -0.8457, LKneePitch: 2.1174, LAnklePitch: -1.1712, LAnkleRoll: 0.0299, RHipRoll: 0.017, RHipPitch: -0.8665, RKneePitch: 2.1134, RAnklePitch: -1.1455, RAnkleRoll: -0.0127, RShoulderPitch: 0.9103, RShoulderRoll: -0.1024, RElbowYaw: 1.1919, RElbowRoll: 0.9651, RWristYaw: -0.0011}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0301, AngleY: 0.0487}
+  imu: {AngleX: -0.0071, AngleY: -0.0951}
 - name: Crouch#13
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0821, HeadPitch: 0.0145, LShoulderPitch: 0.9428, LShoulderRoll: 0.1058, LElbowYaw: -1.326, LElbowRoll: -0.9712, LWristYaw: -0.0271, LHipYawPitch: -0.0668, LHipRoll: 0.0347, LHipPitch: -0.7969, LKneePitch: 2.0951, LAnklePitch: -1.1925, LAnkleRoll: -0.043, RHipRoll: -0.02, RHipPitch: -0.8211, RKneePitch: 2.1136, RAnklePitch: -1.1885, RAnkleRoll: 0.0067, RShoulderPitch: 0.9251, RShoulderRoll: -0.0396, RElbowYaw: 1.1374, RElbowRoll: 0.9946, RWristYaw: 0.0855}
+  joints: {HeadYaw: -0.0384, HeadPitch: 0.0391, LShoulderPitch: 0.8402, LShoulderRoll: 0.1169, LElbowYaw: -1.2415, LElbowRoll: -1.0487, LWristYaw: -0.083, LHipYawPitch: 0.0335, LHipRoll: -0.043, LHipPitch: -0.841, LKneePitch: 2.1152, LAnklePitch: -1.1571, LAnkleRoll: 0.0035, RHipRoll: 0.0192, RHipPitch: -0.784, RKneePitch: 2.0867, RAnklePitch: -1.1856, RAnkleRoll: 0.0331, RShoulderPitch: 0.9492, RShoulderRoll: -0.1652, RElbowYaw: 1.1238, RElbowRoll: 0.9529, RWristYaw: -0.0407}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0109, AngleY: -0.0347}
+  imu: {AngleX: -0.0148, AngleY: -0.1409}
 - name: Crouch#14
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0185, HeadPitch: 0.0277, LShoulderPitch: 0.8782, LShoulderRoll: 0.0417, LElbowYaw: -1.2721, LElbowRoll: -1.0367, LWristYaw: 0.023, LHipYawPitch: 0.0608, LHipRoll: -0.0138, LHipPitch: -0.8428, LKneePitch: 2.1169, LAnklePitch: -1.192, LAnkleRoll: 0.0091, RHipRoll: -0.0049, RHipPitch: -0.8471, RKneePitch: 2.1164, RAnklePitch: -1.188, RAnkleRoll: 0.033, RShoulderPitch: 0.936, RShoulderRoll: -0.1089, RElbowYaw: 1.2536, RElbowRoll: 1.0546, RWristYaw: 0.0177}
+  joints: {HeadYaw: -0.0841, HeadPitch: 0.0163, LShoulderPitch: 0.9322, LShoulderRoll: 0.1245, LElbowYaw: -1.2198, LElbowRoll: -1.046, LWristYaw: -0.0634, LHipYawPitch: -0.0078, LHipRoll: -0.0643, LHipPitch: -0.9409, LKneePitch: 2.1137, LAnklePitch: -1.189, LAnkleRoll: 0.0603, RHipRoll: 0.0427, RHipPitch: -0.936, RKneePitch: 2.1038, RAnklePitch: -1.1874, RAnkleRoll: -0.0051, RShoulderPitch: 0.8372, RShoulderRoll: -0.0622, RElbowYaw: 1.1819, RElbowRoll: 0.9798, RWristYaw: -0.0324}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0338, AngleY: -0.1007}
+  imu: {AngleX: -0.013, AngleY: 0.0243}
 - name: Crouch#15
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0206, HeadPitch: 0.0316, LShoulderPitch: 0.9592, LShoulderRoll: 0.0355, LElbowYaw: -1.1892, LElbowRoll: -1.0175, LWristYaw: -0.0364, LHipYawPitch: -0.0782, LHipRoll: -0.0539, LHipPitch: -0.9031, LKneePitch: 2.1134, LAnklePitch: -1.1753, LAnkleRoll: 0.0488, RHipRoll: -0.0164, RHipPitch: -0.8903, RKneePitch: 2.1178, RAnklePitch: -1.1917, RAnkleRoll: -0.0151, RShoulderPitch: 0.837, RShoulderRoll: -0.0908, RElbowYaw: 1.2638, RElbowRoll: 0.9747, RWristYaw: 0.0772}
+  joints: {HeadYaw: -0.0821, HeadPitch: 0.0147, LShoulderPitch: 0.943, LShoulderRoll: 0.1059, LElbowYaw: -1.326, LElbowRoll: -0.9714, LWristYaw: -0.027, LHipYawPitch: -0.0664, LHipRoll: 0.0347, LHipPitch: -0.7966, LKneePitch: 2.0953, LAnklePitch: -1.1925, LAnkleRoll: -0.0428, RHipRoll: -0.0199, RHipPitch: -0.8206, RKneePitch: 2.1136, RAnklePitch: -1.1885, RAnkleRoll: 0.0066, RShoulderPitch: 0.9252, RShoulderRoll: -0.0394, RElbowYaw: 1.1374, RElbowRoll: 0.9947, RWristYaw: 0.0854}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0161, AngleY: 0.0439}
+  imu: {AngleX: 0.0123, AngleY: -0.0581}
 - name: Crouch#16
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0173, HeadPitch: 0.0595, LShoulderPitch: 0.8933, LShoulderRoll: 0.072, LElbowYaw: -1.202, LElbowRoll: -0.9298, LWristYaw: 0.0216, LHipYawPitch: 0.0045, LHipRoll: -0.069, LHipPitch: -0.8848, LKneePitch: 2.1153, LAnklePitch: -1.1863, LAnkleRoll: 0.0701, RHipRoll: 0.0353, RHipPitch: -0.8864, RKneePitch: 2.1167, RAnklePitch: -1.1879, RAnkleRoll: 0.0078, RShoulderPitch: 0.9208, RShoulderRoll: 0.0134, RElbowYaw: 1.1971, RElbowRoll: 0.8823, RWristYaw: 0.0289}
+  joints: {HeadYaw: 0.0185, HeadPitch: 0.0278, LShoulderPitch: 0.8781, LShoulderRoll: 0.042, LElbowYaw: -1.2723, LElbowRoll: -1.0367, LWristYaw: 0.0232, LHipYawPitch: 0.0604, LHipRoll: -0.0138, LHipPitch: -0.8431, LKneePitch: 2.1168, LAnklePitch: -1.192, LAnkleRoll: 0.0091, RHipRoll: -0.0049, RHipPitch: -0.8474, RKneePitch: 2.1164, RAnklePitch: -1.188, RAnkleRoll: 0.0331, RShoulderPitch: 0.9359, RShoulderRoll: -0.109, RElbowYaw: 1.2535, RElbowRoll: 1.0546, RWristYaw: 0.0176}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0326, AngleY: -0.0218}
+  imu: {AngleX: -0.0056, AngleY: -0.1243}
 - name: CrouchRest
   class: crouching
   pose: Crouch
   family: Crouching
   joints: {HeadYaw: 0.0, HeadPitch: -0.001, LShoulderPitch: 1.5793, LShoulderRoll: -0.0094, LElbowYaw: -1.2, LElbowRoll: -0.0987, LWristYaw: -0.0, LHipYawPitch: 0.0086, LHipRoll: -0.001, LHipPitch: -0.841, LKneePitch: 2.1178, LAnklePitch: -1.1908, LAnkleRoll: 0.0017, RHipRoll: 0.0015, RHipPitch: -0.8438, RKneePitch: 2.1176, RAnklePitch: -1.1878, RAnkleRoll: -0.0011, RShoulderPitch: 1.5793, RShoulderRoll: 0.0112, RElbowYaw: 1.2, RElbowRoll: 0.0986, RWristYaw: 0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0265, AngleY: -0.069}
+  imu: {AngleX: -0.0006, AngleY: -0.0927}
 - name: CrouchRest#1
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0262, HeadPitch: 0.0172, LShoulderPitch: 1.563, LShoulderRoll: -0.0115, LElbowYaw: -1.2579, LElbowRoll: -0.0732, LWristYaw: 0.0159, LHipYawPitch: -0.0094, LHipRoll: -0.0312, LHipPitch: -0.8354, LKneePitch: 2.1172, LAnklePitch: -1.1912, LAnkleRoll: 0.031, RHipRoll: -0.0158, RHipPitch: -0.8401, RKneePitch: 2.1181, RAnklePitch: -1.1877, RAnkleRoll: 0.0141, RShoulderPitch: 1.5674, RShoulderRoll: 0.0337, RElbowYaw: 1.2699, RElbowRoll: 0.079, RWristYaw: -0.0183}
+  joints: {HeadYaw: -0.0206, HeadPitch: 0.0311, LShoulderPitch: 1.5483, LShoulderRoll: 0.0108, LElbowYaw: -1.1903, LElbowRoll: -0.1226, LWristYaw: -0.0363, LHipYawPitch: -0.0588, LHipRoll: -0.0496, LHipPitch: -0.8753, LKneePitch: 2.117, LAnklePitch: -1.1898, LAnkleRoll: 0.0496, RHipRoll: -0.0142, RHipPitch: -0.8745, RKneePitch: 2.1173, RAnklePitch: -1.1898, RAnkleRoll: 0.0101, RShoulderPitch: 1.4926, RShoulderRoll: 0.0084, RElbowYaw: 1.265, RElbowRoll: 0.0792, RWristYaw: 0.077}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0252, AngleY: -0.0608}
+  imu: {AngleX: -0.0003, AngleY: -0.0111}
 - name: CrouchRest#2
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0367, HeadPitch: -0.0541, LShoulderPitch: 1.5401, LShoulderRoll: -0.0188, LElbowYaw: -1.1875, LElbowRoll: -0.0354, LWristYaw: -0.0036, LHipYawPitch: -0.1715, LHipRoll: -0.0799, LHipPitch: -0.902, LKneePitch: 2.1167, LAnklePitch: -1.193, LAnkleRoll: 0.08, RHipRoll: 0.04, RHipPitch: -0.9055, RKneePitch: 2.1164, RAnklePitch: -1.1886, RAnkleRoll: -0.032, RShoulderPitch: 1.4879, RShoulderRoll: 0.0076, RElbowYaw: 1.1378, RElbowRoll: 0.0405, RWristYaw: -0.0209}
+  joints: {HeadYaw: -0.0174, HeadPitch: 0.0593, LShoulderPitch: 1.5411, LShoulderRoll: -0.0038, LElbowYaw: -1.2033, LElbowRoll: -0.0348, LWristYaw: 0.0218, LHipYawPitch: 0.0253, LHipRoll: -0.0908, LHipPitch: -0.8646, LKneePitch: 2.1178, LAnklePitch: -1.1907, LAnkleRoll: 0.0934, RHipRoll: 0.0438, RHipPitch: -0.8667, RKneePitch: 2.1174, RAnklePitch: -1.1883, RAnkleRoll: -0.0386, RShoulderPitch: 1.5318, RShoulderRoll: -0.0135, RElbowYaw: 1.1981, RElbowRoll: 0.0347, RWristYaw: 0.0288}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0154, AngleY: 0.1234}
+  imu: {AngleX: -0.0044, AngleY: -0.0807}
 - name: CrouchRest#3
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0309, HeadPitch: 0.0628, LShoulderPitch: 1.5536, LShoulderRoll: -0.0111, LElbowYaw: -1.1946, LElbowRoll: -0.0873, LWristYaw: 0.0232, LHipYawPitch: -0.0107, LHipRoll: 0.0318, LHipPitch: -0.8483, LKneePitch: 2.1171, LAnklePitch: -1.1905, LAnkleRoll: -0.032, RHipRoll: 0.0304, RHipPitch: -0.8511, RKneePitch: 2.1181, RAnklePitch: -1.1886, RAnkleRoll: -0.0334, RShoulderPitch: 1.5454, RShoulderRoll: 0.0337, RElbowYaw: 1.1954, RElbowRoll: 0.0347, RWristYaw: -0.0218}
+  joints: {HeadYaw: -0.0981, HeadPitch: -0.0569, LShoulderPitch: 1.5851, LShoulderRoll: -0.0105, LElbowYaw: -1.2603, LElbowRoll: -0.0348, LWristYaw: -0.0181, LHipYawPitch: 0.0103, LHipRoll: -0.0215, LHipPitch: -0.8448, LKneePitch: 2.1183, LAnklePitch: -1.1912, LAnkleRoll: 0.029, RHipRoll: -0.0033, RHipPitch: -0.8835, RKneePitch: 2.1174, RAnklePitch: -1.1523, RAnkleRoll: 0.0107, RShoulderPitch: 1.6105, RShoulderRoll: -0.0121, RElbowYaw: 1.1887, RElbowRoll: 0.1754, RWristYaw: -0.0652}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0233, AngleY: -0.0477}
+  imu: {AngleX: -0.0069, AngleY: -0.09}
 - name: CrouchRest#4
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0407, HeadPitch: 0.0024, LShoulderPitch: 1.5728, LShoulderRoll: -0.0203, LElbowYaw: -1.2171, LElbowRoll: -0.1109, LWristYaw: 0.0013, LHipYawPitch: -0.0839, LHipRoll: -0.0496, LHipPitch: -0.7869, LKneePitch: 2.1179, LAnklePitch: -1.1915, LAnkleRoll: 0.0659, RHipRoll: 0.0017, RHipPitch: -0.8375, RKneePitch: 2.1175, RAnklePitch: -1.1401, RAnkleRoll: 0.0011, RShoulderPitch: 1.5384, RShoulderRoll: 0.0401, RElbowYaw: 1.1682, RElbowRoll: 0.0347, RWristYaw: 0.0076}
+  joints: {HeadYaw: -0.0146, HeadPitch: 0.162, LShoulderPitch: 1.5325, LShoulderRoll: -0.0473, LElbowYaw: -1.1711, LElbowRoll: -0.0347, LWristYaw: -0.0233, LHipYawPitch: -0.0122, LHipRoll: 0.0086, LHipPitch: -0.8392, LKneePitch: 2.1174, LAnklePitch: -1.192, LAnkleRoll: -0.0066, RHipRoll: 0.0519, RHipPitch: -0.845, RKneePitch: 2.1176, RAnklePitch: -1.1868, RAnkleRoll: -0.0512, RShoulderPitch: 1.5554, RShoulderRoll: 0.0284, RElbowYaw: 1.181, RElbowRoll: 0.1236, RWristYaw: -0.0305}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0346, AngleY: -0.0567}
+  imu: {AngleX: 0.0002, AngleY: -0.0778}
 - name: CrouchRest#5
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0794, HeadPitch: -0.0006, LShoulderPitch: 1.5574, LShoulderRoll: 0.0052, LElbowYaw: -1.1388, LElbowRoll: -0.1526, LWristYaw: -0.0735, LHipYawPitch: -0.0181, LHipRoll: 0.0435, LHipPitch: -0.843, LKneePitch: 2.1181, LAnklePitch: -1.1908, LAnkleRoll: -0.0451, RHipRoll: -0.1256, RHipPitch: -0.8437, RKneePitch: 2.117, RAnklePitch: -1.1883, RAnkleRoll: 0.118, RShoulderPitch: 1.6047, RShoulderRoll: -0.0188, RElbowYaw: 1.2293, RElbowRoll: 0.1592, RWristYaw: 0.0085}
+  joints: {HeadYaw: -0.0213, HeadPitch: 0.0553, LShoulderPitch: 1.5568, LShoulderRoll: -0.0195, LElbowYaw: -1.1453, LElbowRoll: -0.0447, LWristYaw: 0.0395, LHipYawPitch: -0.0606, LHipRoll: -0.0674, LHipPitch: -0.8429, LKneePitch: 2.1174, LAnklePitch: -1.1925, LAnkleRoll: 0.0756, RHipRoll: -0.026, RHipPitch: -0.8526, RKneePitch: 2.1172, RAnklePitch: -1.1835, RAnkleRoll: 0.0282, RShoulderPitch: 1.4905, RShoulderRoll: 0.0298, RElbowYaw: 1.2766, RElbowRoll: 0.0347, RWristYaw: 0.0143}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0199, AngleY: -0.0488}
+  imu: {AngleX: -0.0046, AngleY: -0.0391}
 - name: CrouchRest#6
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0121, HeadPitch: 0.0312, LShoulderPitch: 1.5979, LShoulderRoll: -0.0123, LElbowYaw: -1.1355, LElbowRoll: -0.081, LWristYaw: -0.0902, LHipYawPitch: 0.0111, LHipRoll: 0.0055, LHipPitch: -0.8442, LKneePitch: 2.1171, LAnklePitch: -1.1849, LAnkleRoll: -0.0103, RHipRoll: 0.0271, RHipPitch: -0.8417, RKneePitch: 2.1185, RAnklePitch: -1.1883, RAnkleRoll: -0.031, RShoulderPitch: 1.561, RShoulderRoll: 0.0222, RElbowYaw: 1.1692, RElbowRoll: 0.0598, RWristYaw: 0.009}
+  joints: {HeadYaw: -0.0998, HeadPitch: -0.0535, LShoulderPitch: 1.5196, LShoulderRoll: 0.0214, LElbowYaw: -1.1868, LElbowRoll: -0.1168, LWristYaw: -0.0031, LHipYawPitch: -0.0922, LHipRoll: -0.1019, LHipPitch: -0.9386, LKneePitch: 2.1182, LAnklePitch: -1.1922, LAnkleRoll: 0.1094, RHipRoll: 0.0487, RHipPitch: -0.9362, RKneePitch: 2.115, RAnklePitch: -1.1893, RAnkleRoll: -0.0359, RShoulderPitch: 1.4768, RShoulderRoll: 0.0349, RElbowYaw: 1.0978, RElbowRoll: 0.0616, RWristYaw: -0.0647}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0233, AngleY: -0.0733}
+  imu: {AngleX: -0.0093, AngleY: 0.0771}
 - name: CrouchRest#7
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0202, HeadPitch: 0.0109, LShoulderPitch: 1.5265, LShoulderRoll: -0.0027, LElbowYaw: -1.1932, LElbowRoll: -0.0571, LWristYaw: 0.0242, LHipYawPitch: -0.0452, LHipRoll: -0.0595, LHipPitch: -0.8288, LKneePitch: 2.1175, LAnklePitch: -1.1916, LAnkleRoll: 0.0638, RHipRoll: 0.0415, RHipPitch: -0.8334, RKneePitch: 2.1176, RAnklePitch: -1.1876, RAnkleRoll: -0.0423, RShoulderPitch: 1.5908, RShoulderRoll: 0.0186, RElbowYaw: 1.324, RElbowRoll: 0.1344, RWristYaw: 0.0875}
+  joints: {HeadYaw: -0.0756, HeadPitch: -0.043, LShoulderPitch: 1.5764, LShoulderRoll: -0.0635, LElbowYaw: -1.1595, LElbowRoll: -0.1559, LWristYaw: 0.0353, LHipYawPitch: -0.0052, LHipRoll: 0.0577, LHipPitch: -0.8455, LKneePitch: 2.1175, LAnklePitch: -1.1837, LAnkleRoll: -0.0551, RHipRoll: -0.0106, RHipPitch: -0.8409, RKneePitch: 2.118, RAnklePitch: -1.1884, RAnkleRoll: 0.0069, RShoulderPitch: 1.5567, RShoulderRoll: -0.0497, RElbowYaw: 1.1131, RElbowRoll: 0.0433, RWristYaw: 0.1117}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0256, AngleY: -0.0416}
+  imu: {AngleX: 0.0, AngleY: -0.0854}
 - name: CrouchRest#8
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0398, HeadPitch: 0.0254, LShoulderPitch: 1.5799, LShoulderRoll: -0.013, LElbowYaw: -1.1401, LElbowRoll: -0.0349, LWristYaw: -0.044, LHipYawPitch: 0.0269, LHipRoll: -0.0652, LHipPitch: -0.9413, LKneePitch: 2.1178, LAnklePitch: -1.1054, LAnkleRoll: 0.0539, RHipRoll: 0.0482, RHipPitch: -0.8582, RKneePitch: 2.118, RAnklePitch: -1.188, RAnkleRoll: -0.0572, RShoulderPitch: 1.6407, RShoulderRoll: -0.0154, RElbowYaw: 1.1748, RElbowRoll: 0.2198, RWristYaw: -0.019}
+  joints: {HeadYaw: -0.0296, HeadPitch: -0.0488, LShoulderPitch: 1.5022, LShoulderRoll: -0.0213, LElbowYaw: -1.1715, LElbowRoll: -0.1031, LWristYaw: -0.0202, LHipYawPitch: -0.0752, LHipRoll: -0.0674, LHipPitch: -0.8856, LKneePitch: 2.1166, LAnklePitch: -1.1912, LAnkleRoll: 0.0685, RHipRoll: 0.0032, RHipPitch: -0.8876, RKneePitch: 2.1173, RAnklePitch: -1.1894, RAnkleRoll: -0.0042, RShoulderPitch: 1.5353, RShoulderRoll: 0.0191, RElbowYaw: 1.1817, RElbowRoll: 0.1068, RWristYaw: 0.0166}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.016, AngleY: -0.0682}
+  imu: {AngleX: -0.0017, AngleY: 0.0131}
 - name: CrouchRest#9
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0151, HeadPitch: -0.0586, LShoulderPitch: 1.4232, LShoulderRoll: -0.0557, LElbowYaw: -1.2295, LElbowRoll: -0.0348, LWristYaw: 0.0059, LHipYawPitch: -0.148, LHipRoll: 0.0262, LHipPitch: -0.8777, LKneePitch: 2.1164, LAnklePitch: -1.1917, LAnkleRoll: -0.0276, RHipRoll: 0.0541, RHipPitch: -0.8801, RKneePitch: 2.1169, RAnklePitch: -1.1896, RAnkleRoll: -0.0559, RShoulderPitch: 1.4688, RShoulderRoll: 0.0302, RElbowYaw: 1.1733, RElbowRoll: 0.1028, RWristYaw: -0.0451}
+  joints: {HeadYaw: -0.0705, HeadPitch: 0.0874, LShoulderPitch: 1.4854, LShoulderRoll: 0.0398, LElbowYaw: -1.1425, LElbowRoll: -0.2024, LWristYaw: 0.0121, LHipYawPitch: -0.1122, LHipRoll: -0.0246, LHipPitch: -0.8983, LKneePitch: 2.1183, LAnklePitch: -1.1921, LAnkleRoll: 0.0286, RHipRoll: -0.0456, RHipPitch: -0.8966, RKneePitch: 2.115, RAnklePitch: -1.1892, RAnkleRoll: 0.0504, RShoulderPitch: 1.5377, RShoulderRoll: 0.007, RElbowYaw: 1.1477, RElbowRoll: 0.1064, RWristYaw: 0.0357}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0133, AngleY: 0.081}
+  imu: {AngleX: -0.0033, AngleY: 0.0511}
 - name: CrouchRest#10
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0585, HeadPitch: -0.0409, LShoulderPitch: 1.5629, LShoulderRoll: -0.0417, LElbowYaw: -1.1407, LElbowRoll: -0.0348, LWristYaw: 0.0817, LHipYawPitch: -0.0504, LHipRoll: -0.0718, LHipPitch: -0.8025, LKneePitch: 2.1173, LAnklePitch: -1.1913, LAnkleRoll: 0.0775, RHipRoll: -0.0216, RHipPitch: -0.8078, RKneePitch: 2.1182, RAnklePitch: -1.1873, RAnkleRoll: 0.0188, RShoulderPitch: 1.5485, RShoulderRoll: -0.0022, RElbowYaw: 1.2224, RElbowRoll: 0.0719, RWristYaw: 0.0837}
+  joints: {HeadYaw: 0.0641, HeadPitch: 0.0146, LShoulderPitch: 1.531, LShoulderRoll: -0.0279, LElbowYaw: -1.2375, LElbowRoll: -0.0459, LWristYaw: 0.0954, LHipYawPitch: 0.0039, LHipRoll: 0.0252, LHipPitch: -0.8566, LKneePitch: 2.1178, LAnklePitch: -1.1909, LAnkleRoll: -0.0244, RHipRoll: -0.0297, RHipPitch: -0.8585, RKneePitch: 2.1173, RAnklePitch: -1.1883, RAnkleRoll: 0.0305, RShoulderPitch: 1.5466, RShoulderRoll: -0.019, RElbowYaw: 1.1282, RElbowRoll: 0.1103, RWristYaw: 0.0672}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0282, AngleY: -0.0644}
+  imu: {AngleX: -0.0008, AngleY: -0.0737}
 - name: CrouchRest#11
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0945, HeadPitch: 0.124, LShoulderPitch: 1.5819, LShoulderRoll: 0.0012, LElbowYaw: -1.2911, LElbowRoll: -0.1248, LWristYaw: -0.0039, LHipYawPitch: 0.0076, LHipRoll: -0.0604, LHipPitch: -0.873, LKneePitch: 2.118, LAnklePitch: -1.1911, LAnkleRoll: 0.064, RHipRoll: 0.0292, RHipPitch: -0.8746, RKneePitch: 2.1168, RAnklePitch: -1.1882, RAnkleRoll: -0.0257, RShoulderPitch: 1.5667, RShoulderRoll: 0.0137, RElbowYaw: 1.2274, RElbowRoll: 0.1044, RWristYaw: 0.0763}
+  joints: {HeadYaw: -0.0597, HeadPitch: 0.0027, LShoulderPitch: 1.5431, LShoulderRoll: -0.0174, LElbowYaw: -1.2211, LElbowRoll: -0.0751, LWristYaw: -0.0468, LHipYawPitch: 0.0699, LHipRoll: 0.017, LHipPitch: -0.9189, LKneePitch: 2.1178, LAnklePitch: -1.1921, LAnkleRoll: -0.0152, RHipRoll: -0.0258, RHipPitch: -0.9242, RKneePitch: 2.1171, RAnklePitch: -1.1869, RAnkleRoll: 0.0302, RShoulderPitch: 1.5627, RShoulderRoll: 0.0171, RElbowYaw: 1.2928, RElbowRoll: 0.137, RWristYaw: -0.0884}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0268, AngleY: -0.0359}
+  imu: {AngleX: -0.0018, AngleY: -0.0563}
 - name: CrouchRest#12
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0633, HeadPitch: -0.047, LShoulderPitch: 1.4983, LShoulderRoll: -0.0169, LElbowYaw: -1.2307, LElbowRoll: -0.0347, LWristYaw: 0.0806, LHipYawPitch: -0.0584, LHipRoll: 0.0814, LHipPitch: -0.8477, LKneePitch: 2.1172, LAnklePitch: -1.192, LAnkleRoll: -0.0739, RHipRoll: 0.0061, RHipPitch: -0.8526, RKneePitch: 2.1174, RAnklePitch: -1.1877, RAnkleRoll: -0.0044, RShoulderPitch: 1.495, RShoulderRoll: -0.0105, RElbowYaw: 1.294, RElbowRoll: 0.0347, RWristYaw: 0.0175}
+  joints: {HeadYaw: 0.0702, HeadPitch: 0.0321, LShoulderPitch: 1.4896, LShoulderRoll: 0.0093, LElbowYaw: -1.2531, LElbowRoll: -0.0796, LWristYaw: 0.0698, LHipYawPitch: -0.0617, LHipRoll: -0.0594, LHipPitch: -0.876, LKneePitch: 2.1167, LAnklePitch: -1.1923, LAnkleRoll: 0.0616, RHipRoll: 0.0458, RHipPitch: -0.8815, RKneePitch: 2.1174, RAnklePitch: -1.1881, RAnkleRoll: -0.0466, RShoulderPitch: 1.5285, RShoulderRoll: -0.0041, RElbowYaw: 1.2419, RElbowRoll: 0.1337, RWristYaw: -0.0189}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0252, AngleY: -0.0126}
+  imu: {AngleX: -0.0008, AngleY: -0.0046}
 - name: CrouchRest#13
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.1218, HeadPitch: -0.0179, LShoulderPitch: 1.5473, LShoulderRoll: 0.0098, LElbowYaw: -1.2351, LElbowRoll: -0.1763, LWristYaw: 0.0144, LHipYawPitch: -0.0097, LHipRoll: -0.066, LHipPitch: -0.8708, LKneePitch: 2.117, LAnklePitch: -1.192, LAnkleRoll: 0.0682, RHipRoll: -0.0052, RHipPitch: -0.8767, RKneePitch: 2.1178, RAnklePitch: -1.1876, RAnkleRoll: 0.0067, RShoulderPitch: 1.5467, RShoulderRoll: -0.0189, RElbowYaw: 1.1938, RElbowRoll: 0.1278, RWristYaw: -0.0272}
+  joints: {HeadYaw: -0.0237, HeadPitch: 0.0056, LShoulderPitch: 1.5045, LShoulderRoll: -0.0005, LElbowYaw: -1.2078, LElbowRoll: -0.0865, LWristYaw: -0.0256, LHipYawPitch: -0.0055, LHipRoll: -0.0465, LHipPitch: -0.8878, LKneePitch: 2.1174, LAnklePitch: -1.1924, LAnkleRoll: 0.0528, RHipRoll: 0.0703, RHipPitch: -0.9221, RKneePitch: 2.1173, RAnklePitch: -1.1591, RAnkleRoll: -0.0654, RShoulderPitch: 1.5389, RShoulderRoll: 0.0015, RElbowYaw: 1.2939, RElbowRoll: 0.0449, RWristYaw: -0.0944}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0248, AngleY: -0.0236}
+  imu: {AngleX: -0.0044, AngleY: -0.0331}
 - name: CrouchRest#14
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0012, HeadPitch: 0.0368, LShoulderPitch: 1.5334, LShoulderRoll: 0.0135, LElbowYaw: -1.281, LElbowRoll: -0.1542, LWristYaw: -0.0354, LHipYawPitch: 0.0105, LHipRoll: -0.0661, LHipPitch: -0.9045, LKneePitch: 2.1177, LAnklePitch: -1.1924, LAnkleRoll: 0.0746, RHipRoll: 0.0418, RHipPitch: -0.9307, RKneePitch: 2.117, RAnklePitch: -1.1666, RAnkleRoll: -0.0337, RShoulderPitch: 1.6027, RShoulderRoll: 0.0252, RElbowYaw: 1.2649, RElbowRoll: 0.0349, RWristYaw: 0.0045}
+  joints: {HeadYaw: -0.0527, HeadPitch: -0.0448, LShoulderPitch: 1.5525, LShoulderRoll: -0.0243, LElbowYaw: -1.2125, LElbowRoll: -0.1195, LWristYaw: 0.0337, LHipYawPitch: -0.0813, LHipRoll: 0.022, LHipPitch: -0.9265, LKneePitch: 2.1165, LAnklePitch: -1.1929, LAnkleRoll: -0.0218, RHipRoll: -0.0291, RHipPitch: -0.9317, RKneePitch: 2.1168, RAnklePitch: -1.1884, RAnkleRoll: 0.0303, RShoulderPitch: 1.481, RShoulderRoll: 0.0069, RElbowYaw: 1.1512, RElbowRoll: 0.1617, RWristYaw: -0.0545}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0283, AngleY: -0.0041}
+  imu: {AngleX: -0.0004, AngleY: 0.0608}
 - name: CrouchRest#15
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: -0.0276, HeadPitch: -0.0043, LShoulderPitch: 1.4768, LShoulderRoll: 0.0245, LElbowYaw: -1.1755, LElbowRoll: -0.1234, LWristYaw: 0.0109, LHipYawPitch: -0.0575, LHipRoll: 0.0205, LHipPitch: -0.8931, LKneePitch: 2.1179, LAnklePitch: -1.1917, LAnkleRoll: -0.0167, RHipRoll: -0.0254, RHipPitch: -0.8938, RKneePitch: 2.1162, RAnklePitch: -1.1888, RAnkleRoll: 0.0271, RShoulderPitch: 1.5555, RShoulderRoll: 0.0295, RElbowYaw: 1.1395, RElbowRoll: 0.0353, RWristYaw: 0.0197}
+  joints: {HeadYaw: -0.0932, HeadPitch: -0.0694, LShoulderPitch: 1.6066, LShoulderRoll: -0.0199, LElbowYaw: -1.2475, LElbowRoll: -0.1328, LWristYaw: 0.0838, LHipYawPitch: 0.0139, LHipRoll: -0.0746, LHipPitch: -0.8454, LKneePitch: 2.1182, LAnklePitch: -1.1908, LAnkleRoll: 0.0757, RHipRoll: -0.0672, RHipPitch: -0.8474, RKneePitch: 2.1173, RAnklePitch: -1.1879, RAnkleRoll: 0.0682, RShoulderPitch: 1.5625, RShoulderRoll: 0.0352, RElbowYaw: 1.2501, RElbowRoll: 0.0988, RWristYaw: -0.0127}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0205, AngleY: 0.0308}
+  imu: {AngleX: -0.0019, AngleY: -0.0924}
 - name: CrouchRest#16
   class: crouching
   pose: Crouch
   family: Crouching
-  joints: {HeadYaw: 0.0169, HeadPitch: 0.0259, LShoulderPitch: 1.5769, LShoulderRoll: -0.0338, LElbowYaw: -1.188, LElbowRoll: -0.143, LWristYaw: 0.0434, LHipYawPitch: -0.0259, LHipRoll: -0.0588, LHipPitch: -0.8541, LKneePitch: 2.1176, LAnklePitch: -1.1576, LAnkleRoll: 0.0564, RHipRoll: -0.0076, RHipPitch: -0.8234, RKneePitch: 2.1179, RAnklePitch: -1.1883, RAnkleRoll: 0.0007, RShoulderPitch: 1.5921, RShoulderRoll: 0.0088, RElbowYaw: 1.1921, RElbowRoll: 0.1566, RWristYaw: 0.0031}
+  joints: {HeadYaw: 0.029, HeadPitch: -0.087, LShoulderPitch: 1.5501, LShoulderRoll: -0.0325, LElbowYaw: -1.1699, LElbowRoll: -0.1159, LWristYaw: -0.0056, LHipYawPitch: -0.0633, LHipRoll: -0.0262, LHipPitch: -0.8437, LKneePitch: 2.1176, LAnklePitch: -1.1923, LAnkleRoll: 0.0316, RHipRoll: 0.0304, RHipPitch: -0.8486, RKneePitch: 2.1171, RAnklePitch: -1.1873, RAnkleRoll: -0.0304, RShoulderPitch: 1.496, RShoulderRoll: 0.0229, RElbowYaw: 1.2889, RElbowRoll: 0.0347, RWristYaw: 0.0085}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0223, AngleY: -0.065}
+  imu: {AngleX: -0.0016, AngleY: -0.037}
 - name: Frog
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0001, HeadPitch: 0.0028, LShoulderPitch: 0.8965, LShoulderRoll: 0.7898, LElbowYaw: -1.4863, LElbowRoll: -0.4631, LWristYaw: -0.0001, LHipYawPitch: -0.3373, LHipRoll: -0.38, LHipPitch: -1.194, LKneePitch: 2.1151, LAnklePitch: -0.8617, LAnkleRoll: 0.3523, RHipRoll: 0.38, RHipPitch: -1.1933, RKneePitch: 2.115, RAnklePitch: -0.862, RAnkleRoll: -0.3521, RShoulderPitch: 0.8965, RShoulderRoll: -0.7898, RElbowYaw: 1.4863, RElbowRoll: 0.4631, RWristYaw: 0.0001}
+  joints: {HeadYaw: 0.0, HeadPitch: 0.0025, LShoulderPitch: 0.8967, LShoulderRoll: 0.7901, LElbowYaw: -1.4863, LElbowRoll: -0.4629, LWristYaw: -0.0, LHipYawPitch: -0.3375, LHipRoll: -0.38, LHipPitch: -1.1939, LKneePitch: 2.1151, LAnklePitch: -0.8615, LAnkleRoll: 0.3523, RHipRoll: 0.38, RHipPitch: -1.1934, RKneePitch: 2.1151, RAnklePitch: -0.8617, RAnkleRoll: -0.3521, RShoulderPitch: 0.8968, RShoulderRoll: -0.79, RElbowYaw: 1.4862, RElbowRoll: 0.463, RWristYaw: 0.0001}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0032, AngleY: 0.2347}
+  imu: {AngleX: -0.0002, AngleY: 0.2117}
 - name: Frog#1
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0147, HeadPitch: 0.1649, LShoulderPitch: 0.8862, LShoulderRoll: 0.8679, LElbowYaw: -1.4575, LElbowRoll: -0.3835, LWristYaw: -0.0234, LHipYawPitch: -0.3584, LHipRoll: -0.3798, LHipPitch: -1.1916, LKneePitch: 2.1139, LAnklePitch: -0.8381, LAnkleRoll: 0.3139, RHipRoll: 0.3802, RHipPitch: -1.229, RKneePitch: 2.1123, RAnklePitch: -0.8042, RAnkleRoll: -0.3367, RShoulderPitch: 0.9422, RShoulderRoll: -0.8405, RElbowYaw: 1.4671, RElbowRoll: 0.4879, RWristYaw: -0.0305}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0064, AngleY: 0.2176}
+  joints: {HeadYaw: -0.0221, HeadPitch: -0.0094, LShoulderPitch: 0.9151, LShoulderRoll: 0.7801, LElbowYaw: -1.5036, LElbowRoll: -0.4398, LWristYaw: -0.0322, LHipYawPitch: -0.3902, LHipRoll: -0.3802, LHipPitch: -1.2111, LKneePitch: 2.1162, LAnklePitch: -0.8459, LAnkleRoll: 0.3047, RHipRoll: 0.3799, RHipPitch: -1.1725, RKneePitch: 2.113, RAnklePitch: -0.846, RAnkleRoll: -0.3367, RShoulderPitch: 0.9165, RShoulderRoll: -0.7634, RElbowYaw: 1.5111, RElbowRoll: 0.452, RWristYaw: -0.0392}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: -0.0167, AngleY: 0.223}
 - name: Frog#2
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0214, HeadPitch: 0.0585, LShoulderPitch: 0.9505, LShoulderRoll: 0.8024, LElbowYaw: -1.4316, LElbowRoll: -0.4087, LWristYaw: 0.0394, LHipYawPitch: -0.4075, LHipRoll: -0.3799, LHipPitch: -1.1868, LKneePitch: 2.1147, LAnklePitch: -0.8648, LAnkleRoll: 0.3093, RHipRoll: 0.38, RHipPitch: -1.2346, RKneePitch: 2.1153, RAnklePitch: -0.8252, RAnkleRoll: -0.3163, RShoulderPitch: 0.8833, RShoulderRoll: -0.7896, RElbowYaw: 1.5633, RElbowRoll: 0.3732, RWristYaw: 0.0144}
+  joints: {HeadYaw: 0.0769, HeadPitch: 0.0441, LShoulderPitch: 0.9472, LShoulderRoll: 0.7448, LElbowYaw: -1.4794, LElbowRoll: -0.561, LWristYaw: -0.0753, LHipYawPitch: -0.1413, LHipRoll: -0.3802, LHipPitch: -1.1851, LKneePitch: 2.1111, LAnklePitch: -0.8053, LAnkleRoll: 0.3761, RHipRoll: 0.3795, RHipPitch: -1.1931, RKneePitch: 2.1169, RAnklePitch: -0.838, RAnkleRoll: -0.2838, RShoulderPitch: 0.8858, RShoulderRoll: -0.7822, RElbowYaw: 1.48, RElbowRoll: 0.5537, RWristYaw: -0.0603}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0112, AngleY: 0.2745}
+  imu: {AngleX: 0.0034, AngleY: 0.0174}
 - name: Frog#3
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0624, HeadPitch: -0.0019, LShoulderPitch: 0.8551, LShoulderRoll: 0.759, LElbowYaw: -1.485, LElbowRoll: -0.4322, LWristYaw: 0.0537, LHipYawPitch: -0.3398, LHipRoll: -0.3801, LHipPitch: -1.1875, LKneePitch: 2.1151, LAnklePitch: -0.7981, LAnkleRoll: 0.3721, RHipRoll: 0.3794, RHipPitch: -1.1832, RKneePitch: 2.1163, RAnklePitch: -0.835, RAnkleRoll: -0.2673, RShoulderPitch: 0.8498, RShoulderRoll: -0.7964, RElbowYaw: 1.5225, RElbowRoll: 0.4112, RWristYaw: 0.0509}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0137, AngleY: 0.1741}
+  joints: {HeadYaw: -0.0518, HeadPitch: -0.0117, LShoulderPitch: 0.9651, LShoulderRoll: 0.8261, LElbowYaw: -1.4227, LElbowRoll: -0.5217, LWristYaw: -0.0, LHipYawPitch: -0.3484, LHipRoll: -0.3806, LHipPitch: -1.1182, LKneePitch: 2.1147, LAnklePitch: -0.9043, LAnkleRoll: 0.3557, RHipRoll: 0.3802, RHipPitch: -1.1789, RKneePitch: 2.1166, RAnklePitch: -0.8783, RAnkleRoll: -0.3756, RShoulderPitch: 0.9366, RShoulderRoll: -0.7754, RElbowYaw: 1.4373, RElbowRoll: 0.469, RWristYaw: 0.014}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: 0.013, AngleY: 0.1915}
 - name: Frog#4
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0214, HeadPitch: -0.0053, LShoulderPitch: 0.8995, LShoulderRoll: 0.734, LElbowYaw: -1.4389, LElbowRoll: -0.4202, LWristYaw: -0.0552, LHipYawPitch: -0.3019, LHipRoll: -0.3803, LHipPitch: -1.1823, LKneePitch: 2.1086, LAnklePitch: -0.7432, LAnkleRoll: 0.3993, RHipRoll: 0.3798, RHipPitch: -1.0828, RKneePitch: 2.115, RAnklePitch: -0.8538, RAnkleRoll: -0.321, RShoulderPitch: 0.937, RShoulderRoll: -0.7912, RElbowYaw: 1.4939, RElbowRoll: 0.5177, RWristYaw: -0.0213}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0394, AngleY: 0.0902}
+  joints: {HeadYaw: -0.034, HeadPitch: -0.1006, LShoulderPitch: 0.8681, LShoulderRoll: 0.7857, LElbowYaw: -1.4304, LElbowRoll: -0.5207, LWristYaw: -0.0611, LHipYawPitch: -0.303, LHipRoll: -0.38, LHipPitch: -1.076, LKneePitch: 2.1072, LAnklePitch: -0.823, LAnkleRoll: 0.3343, RHipRoll: 0.3802, RHipPitch: -1.2025, RKneePitch: 2.1156, RAnklePitch: -0.7489, RAnkleRoll: -0.3273, RShoulderPitch: 0.8835, RShoulderRoll: -0.7894, RElbowYaw: 1.5387, RElbowRoll: 0.5159, RWristYaw: -0.0293}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: 0.0521, AngleY: 0.0513}
 - name: Frog#5
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0082, HeadPitch: 0.0076, LShoulderPitch: 0.8607, LShoulderRoll: 0.773, LElbowYaw: -1.5731, LElbowRoll: -0.4411, LWristYaw: 0.0055, LHipYawPitch: -0.2239, LHipRoll: -0.38, LHipPitch: -1.1988, LKneePitch: 2.1116, LAnklePitch: -0.8551, LAnkleRoll: 0.3712, RHipRoll: 0.3808, RHipPitch: -1.2113, RKneePitch: 2.1127, RAnklePitch: -0.8216, RAnkleRoll: -0.3885, RShoulderPitch: 0.8541, RShoulderRoll: -0.7993, RElbowYaw: 1.487, RElbowRoll: 0.3929, RWristYaw: -0.0325}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0058, AngleY: 0.1364}
+  joints: {HeadYaw: -0.1094, HeadPitch: 0.0564, LShoulderPitch: 0.9058, LShoulderRoll: 0.7261, LElbowYaw: -1.4058, LElbowRoll: -0.4678, LWristYaw: 0.0229, LHipYawPitch: -0.2575, LHipRoll: -0.3806, LHipPitch: -1.2827, LKneePitch: 2.1159, LAnklePitch: -0.8912, LAnkleRoll: 0.3793, RHipRoll: 0.3807, RHipPitch: -1.2288, RKneePitch: 2.1001, RAnklePitch: -0.926, RAnkleRoll: -0.3311, RShoulderPitch: 0.8863, RShoulderRoll: -0.7948, RElbowYaw: 1.5184, RElbowRoll: 0.4854, RWristYaw: -0.0265}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: -0.0263, AngleY: 0.2613}
 - name: Frog#6
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0625, HeadPitch: 0.0364, LShoulderPitch: 0.9054, LShoulderRoll: 0.7927, LElbowYaw: -1.5003, LElbowRoll: -0.4466, LWristYaw: 0.0414, LHipYawPitch: -0.306, LHipRoll: -0.3803, LHipPitch: -1.1346, LKneePitch: 2.117, LAnklePitch: -0.9718, LAnkleRoll: 0.3915, RHipRoll: 0.3802, RHipPitch: -1.1854, RKneePitch: 2.1108, RAnklePitch: -0.8976, RAnkleRoll: -0.3466, RShoulderPitch: 0.9275, RShoulderRoll: -0.7876, RElbowYaw: 1.4787, RElbowRoll: 0.4054, RWristYaw: 0.0479}
+  joints: {HeadYaw: 0.0386, HeadPitch: -0.0576, LShoulderPitch: 0.8096, LShoulderRoll: 0.8499, LElbowYaw: -1.5419, LElbowRoll: -0.5603, LWristYaw: 0.0287, LHipYawPitch: -0.3272, LHipRoll: -0.3804, LHipPitch: -1.2099, LKneePitch: 2.1166, LAnklePitch: -0.8753, LAnkleRoll: 0.3609, RHipRoll: 0.3799, RHipPitch: -1.2122, RKneePitch: 2.1138, RAnklePitch: -0.8911, RAnkleRoll: -0.2777, RShoulderPitch: 0.9146, RShoulderRoll: -0.7612, RElbowYaw: 1.4344, RElbowRoll: 0.4695, RWristYaw: -0.0155}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.015, AngleY: 0.2457}
+  imu: {AngleX: -0.0072, AngleY: 0.2297}
 - name: Frog#7
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0203, HeadPitch: -0.0194, LShoulderPitch: 0.9141, LShoulderRoll: 0.7315, LElbowYaw: -1.4956, LElbowRoll: -0.4294, LWristYaw: 0.0592, LHipYawPitch: -0.3487, LHipRoll: -0.3801, LHipPitch: -1.1508, LKneePitch: 2.1163, LAnklePitch: -0.8858, LAnkleRoll: 0.4216, RHipRoll: 0.3811, RHipPitch: -1.1519, RKneePitch: 2.0786, RAnklePitch: -0.8444, RAnkleRoll: -0.4052, RShoulderPitch: 0.9273, RShoulderRoll: -0.7815, RElbowYaw: 1.5777, RElbowRoll: 0.4785, RWristYaw: 0.0264}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.056, AngleY: 0.2114}
+  joints: {HeadYaw: -0.0215, HeadPitch: 0.0041, LShoulderPitch: 0.8973, LShoulderRoll: 0.8608, LElbowYaw: -1.449, LElbowRoll: -0.3949, LWristYaw: 0.0294, LHipYawPitch: -0.3485, LHipRoll: -0.3798, LHipPitch: -1.1807, LKneePitch: 2.1154, LAnklePitch: -0.8356, LAnkleRoll: 0.2999, RHipRoll: 0.3806, RHipPitch: -1.0971, RKneePitch: 2.1162, RAnklePitch: -0.8978, RAnkleRoll: -0.3924, RShoulderPitch: 0.9714, RShoulderRoll: -0.8393, RElbowYaw: 1.5167, RElbowRoll: 0.5848, RWristYaw: 0.0077}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: -0.0123, AngleY: 0.1547}
 - name: Frog#8
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0296, HeadPitch: -0.0457, LShoulderPitch: 0.8945, LShoulderRoll: 0.8193, LElbowYaw: -1.4577, LElbowRoll: -0.467, LWristYaw: -0.0203, LHipYawPitch: -0.4084, LHipRoll: -0.3807, LHipPitch: -1.2105, LKneePitch: 2.1148, LAnklePitch: -0.7941, LAnkleRoll: 0.3845, RHipRoll: 0.3801, RHipPitch: -1.2398, RKneePitch: 2.1155, RAnklePitch: -0.8616, RAnkleRoll: -0.3692, RShoulderPitch: 0.9295, RShoulderRoll: -0.8125, RElbowYaw: 1.4679, RElbowRoll: 0.4706, RWristYaw: 0.0167}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: 0.0069, AngleY: 0.234}
+  joints: {HeadYaw: 0.023, HeadPitch: -0.0396, LShoulderPitch: 0.9016, LShoulderRoll: 0.9668, LElbowYaw: -1.4637, LElbowRoll: -0.4427, LWristYaw: 0.0093, LHipYawPitch: -0.3224, LHipRoll: -0.3802, LHipPitch: -1.1549, LKneePitch: 2.1182, LAnklePitch: -0.9561, LAnkleRoll: 0.3483, RHipRoll: 0.3804, RHipPitch: -1.2347, RKneePitch: 2.1005, RAnklePitch: -0.801, RAnkleRoll: -0.3509, RShoulderPitch: 0.9103, RShoulderRoll: -0.7854, RElbowYaw: 1.4504, RElbowRoll: 0.523, RWristYaw: -0.0555}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: -0.0139, AngleY: 0.2026}
 - name: Frog#9
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0596, HeadPitch: 0.006, LShoulderPitch: 0.9146, LShoulderRoll: 0.7994, LElbowYaw: -1.5074, LElbowRoll: -0.4393, LWristYaw: -0.0469, LHipYawPitch: -0.2785, LHipRoll: -0.3763, LHipPitch: -1.2725, LKneePitch: 2.1154, LAnklePitch: -0.8168, LAnkleRoll: 0.2398, RHipRoll: 0.38, RHipPitch: -1.3044, RKneePitch: 2.1147, RAnklePitch: -0.7871, RAnkleRoll: -0.3011, RShoulderPitch: 0.9112, RShoulderRoll: -0.7983, RElbowYaw: 1.5791, RElbowRoll: 0.5014, RWristYaw: -0.0883}
+  joints: {HeadYaw: -0.0174, HeadPitch: 0.0139, LShoulderPitch: 0.8995, LShoulderRoll: 0.8031, LElbowYaw: -1.5198, LElbowRoll: -0.4446, LWristYaw: 0.0372, LHipYawPitch: -0.2993, LHipRoll: -0.3798, LHipPitch: -1.1938, LKneePitch: 2.1139, LAnklePitch: -0.8996, LAnkleRoll: 0.3114, RHipRoll: 0.3802, RHipPitch: -1.26, RKneePitch: 2.1166, RAnklePitch: -0.8451, RAnkleRoll: -0.331, RShoulderPitch: 0.7859, RShoulderRoll: -0.8011, RElbowYaw: 1.4957, RElbowRoll: 0.4665, RWristYaw: -0.0611}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.016, AngleY: 0.1983}
+  imu: {AngleX: 0.0171, AngleY: 0.2139}
 - name: Frog#10
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0891, HeadPitch: -0.0803, LShoulderPitch: 0.9612, LShoulderRoll: 0.7861, LElbowYaw: -1.5162, LElbowRoll: -0.4886, LWristYaw: 0.0554, LHipYawPitch: -0.3501, LHipRoll: -0.3801, LHipPitch: -1.1649, LKneePitch: 2.1145, LAnklePitch: -0.8562, LAnkleRoll: 0.3537, RHipRoll: 0.38, RHipPitch: -1.1938, RKneePitch: 2.1155, RAnklePitch: -0.8402, RAnkleRoll: -0.3376, RShoulderPitch: 0.8998, RShoulderRoll: -0.7517, RElbowYaw: 1.4912, RElbowRoll: 0.5414, RWristYaw: -0.0233}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 0.0021, AngleY: 0.2128}
+  joints: {HeadYaw: 0.111, HeadPitch: 0.0593, LShoulderPitch: 0.89, LShoulderRoll: 0.8054, LElbowYaw: -1.487, LElbowRoll: -0.5054, LWristYaw: -0.0502, LHipYawPitch: -0.3498, LHipRoll: -0.38, LHipPitch: -1.1578, LKneePitch: 2.1166, LAnklePitch: -0.8339, LAnkleRoll: 0.3362, RHipRoll: 0.3803, RHipPitch: -1.1777, RKneePitch: 2.1096, RAnklePitch: -0.7873, RAnkleRoll: -0.3737, RShoulderPitch: 0.9365, RShoulderRoll: -0.6978, RElbowYaw: 1.4961, RElbowRoll: 0.4565, RWristYaw: -0.0291}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: -0.0034, AngleY: 0.1445}
 - name: Frog#11
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0155, HeadPitch: -0.0043, LShoulderPitch: 0.8262, LShoulderRoll: 0.8096, LElbowYaw: -1.5613, LElbowRoll: -0.4979, LWristYaw: -0.0136, LHipYawPitch: -0.2677, LHipRoll: -0.3801, LHipPitch: -1.1815, LKneePitch: 2.1011, LAnklePitch: -0.8804, LAnkleRoll: 0.3736, RHipRoll: 0.3818, RHipPitch: -1.1541, RKneePitch: 2.0844, RAnklePitch: -0.9297, RAnkleRoll: -0.4515, RShoulderPitch: 0.7742, RShoulderRoll: -0.816, RElbowYaw: 1.475, RElbowRoll: 0.5162, RWristYaw: 0.1093}
+  joints: {HeadYaw: 0.0891, HeadPitch: 0.0732, LShoulderPitch: 0.9403, LShoulderRoll: 0.756, LElbowYaw: -1.529, LElbowRoll: -0.4616, LWristYaw: 0.0453, LHipYawPitch: -0.3345, LHipRoll: -0.3762, LHipPitch: -1.2087, LKneePitch: 2.1096, LAnklePitch: -0.9887, LAnkleRoll: 0.2875, RHipRoll: 0.3805, RHipPitch: -1.2669, RKneePitch: 2.1165, RAnklePitch: -0.9335, RAnkleRoll: -0.3426, RShoulderPitch: 0.892, RShoulderRoll: -0.7777, RElbowYaw: 1.4779, RElbowRoll: 0.506, RWristYaw: -0.0125}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0127, AngleY: 0.2147}
+  imu: {AngleX: 0.0147, AngleY: 0.3405}
 - name: Frog#12
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.033, HeadPitch: -0.0233, LShoulderPitch: 0.869, LShoulderRoll: 0.7914, LElbowYaw: -1.4898, LElbowRoll: -0.44, LWristYaw: -0.064, LHipYawPitch: -0.3423, LHipRoll: -0.3806, LHipPitch: -1.1201, LKneePitch: 2.1141, LAnklePitch: -0.9002, LAnkleRoll: 0.359, RHipRoll: 0.3801, RHipPitch: -1.1777, RKneePitch: 2.1146, RAnklePitch: -0.8985, RAnkleRoll: -0.326, RShoulderPitch: 0.8326, RShoulderRoll: -0.7815, RElbowYaw: 1.4391, RElbowRoll: 0.4273, RWristYaw: 0.0143}
+  joints: {HeadYaw: 0.062, HeadPitch: 0.0615, LShoulderPitch: 0.9035, LShoulderRoll: 0.7721, LElbowYaw: -1.476, LElbowRoll: -0.4221, LWristYaw: 0.0342, LHipYawPitch: -0.363, LHipRoll: -0.38, LHipPitch: -1.1884, LKneePitch: 2.1149, LAnklePitch: -0.7569, LAnkleRoll: 0.3098, RHipRoll: 0.3802, RHipPitch: -1.1753, RKneePitch: 2.1172, RAnklePitch: -0.8062, RAnkleRoll: -0.4111, RShoulderPitch: 0.8389, RShoulderRoll: -0.7331, RElbowYaw: 1.507, RElbowRoll: 0.5226, RWristYaw: 0.0008}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: 0.0056, AngleY: 0.2079}
+  imu: {AngleX: -0.0003, AngleY: 0.1054}
 - name: Frog#13
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0142, HeadPitch: 0.1036, LShoulderPitch: 0.8544, LShoulderRoll: 0.8163, LElbowYaw: -1.4341, LElbowRoll: -0.5076, LWristYaw: 0.0051, LHipYawPitch: -0.3286, LHipRoll: -0.3785, LHipPitch: -1.1306, LKneePitch: 2.1136, LAnklePitch: -0.8279, LAnkleRoll: 0.2644, RHipRoll: 0.3804, RHipPitch: -1.1968, RKneePitch: 2.1175, RAnklePitch: -0.8017, RAnkleRoll: -0.3513, RShoulderPitch: 0.8918, RShoulderRoll: -0.7801, RElbowYaw: 1.4214, RElbowRoll: 0.4735, RWristYaw: -0.0845}
+  joints: {HeadYaw: -0.0079, HeadPitch: 0.0704, LShoulderPitch: 0.8946, LShoulderRoll: 0.8473, LElbowYaw: -1.5566, LElbowRoll: -0.4477, LWristYaw: 0.1303, LHipYawPitch: -0.2787, LHipRoll: -0.3794, LHipPitch: -1.2812, LKneePitch: 2.1046, LAnklePitch: -0.8622, LAnkleRoll: 0.3287, RHipRoll: 0.38, RHipPitch: -1.2203, RKneePitch: 2.0701, RAnklePitch: -0.8707, RAnkleRoll: -0.2958, RShoulderPitch: 0.9163, RShoulderRoll: -0.81, RElbowYaw: 1.6029, RElbowRoll: 0.4578, RWristYaw: -0.0255}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: 0.0215, AngleY: 0.1164}
+  imu: {AngleX: -0.0464, AngleY: 0.2408}
 - name: Frog#14
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0933, HeadPitch: -0.0654, LShoulderPitch: 1.0001, LShoulderRoll: 0.8247, LElbowYaw: -1.5338, LElbowRoll: -0.4972, LWristYaw: 0.0838, LHipYawPitch: -0.3344, LHipRoll: -0.3805, LHipPitch: -1.2546, LKneePitch: 2.1194, LAnklePitch: -0.8167, LAnkleRoll: 0.4135, RHipRoll: 0.3764, RHipPitch: -1.2231, RKneePitch: 2.1005, RAnklePitch: -0.8141, RAnkleRoll: -0.301, RShoulderPitch: 0.942, RShoulderRoll: -0.842, RElbowYaw: 1.5363, RElbowRoll: 0.4633, RWristYaw: -0.0126}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0412, AngleY: 0.2356}
+  joints: {HeadYaw: -0.03, HeadPitch: -0.0437, LShoulderPitch: 0.8865, LShoulderRoll: 0.7894, LElbowYaw: -1.5056, LElbowRoll: -0.4715, LWristYaw: 0.0191, LHipYawPitch: -0.296, LHipRoll: -0.3799, LHipPitch: -1.2111, LKneePitch: 2.1151, LAnklePitch: -0.8015, LAnkleRoll: 0.3253, RHipRoll: 0.3801, RHipPitch: -1.2243, RKneePitch: 2.1167, RAnklePitch: -0.7843, RAnkleRoll: -0.3613, RShoulderPitch: 0.9713, RShoulderRoll: -0.8107, RElbowYaw: 1.4327, RElbowRoll: 0.5271, RWristYaw: -0.0036}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: 0.0072, AngleY: 0.1305}
 - name: Frog#15
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: 0.0751, HeadPitch: 0.0075, LShoulderPitch: 0.9517, LShoulderRoll: 0.7106, LElbowYaw: -1.4908, LElbowRoll: -0.5733, LWristYaw: 0.0192, LHipYawPitch: -0.2778, LHipRoll: -0.3801, LHipPitch: -1.136, LKneePitch: 2.1171, LAnklePitch: -0.9289, LAnkleRoll: 0.3262, RHipRoll: 0.3799, RHipPitch: -1.2263, RKneePitch: 2.114, RAnklePitch: -0.8185, RAnkleRoll: -0.3612, RShoulderPitch: 0.8773, RShoulderRoll: -0.7725, RElbowYaw: 1.5321, RElbowRoll: 0.4223, RWristYaw: 0.0807}
+  joints: {HeadYaw: -0.0679, HeadPitch: 0.0608, LShoulderPitch: 0.9429, LShoulderRoll: 0.7896, LElbowYaw: -1.4834, LElbowRoll: -0.4064, LWristYaw: 0.0525, LHipYawPitch: -0.3275, LHipRoll: -0.3804, LHipPitch: -1.2022, LKneePitch: 2.102, LAnklePitch: -0.8737, LAnkleRoll: 0.395, RHipRoll: 0.3805, RHipPitch: -1.1668, RKneePitch: 2.0732, RAnklePitch: -0.8775, RAnkleRoll: -0.337, RShoulderPitch: 0.9261, RShoulderRoll: -0.773, RElbowYaw: 1.4752, RElbowRoll: 0.405, RWristYaw: -0.0426}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0008, AngleY: 0.1834}
+  imu: {AngleX: -0.0422, AngleY: 0.2321}
 - name: Frog#16
   class: frog
   pose: Frog
   family: Sitting
-  joints: {HeadYaw: -0.0221, HeadPitch: -0.0092, LShoulderPitch: 0.9152, LShoulderRoll: 0.78, LElbowYaw: -1.5035, LElbowRoll: -0.4398, LWristYaw: -0.0322, LHipYawPitch: -0.3901, LHipRoll: -0.3802, LHipPitch: -1.2113, LKneePitch: 2.1162, LAnklePitch: -0.846, LAnkleRoll: 0.3049, RHipRoll: 0.3799, RHipPitch: -1.1725, RKneePitch: 2.1129, RAnklePitch: -0.8463, RAnkleRoll: -0.3365, RShoulderPitch: 0.9164, RShoulderRoll: -0.7632, RElbowYaw: 1.5112, RElbowRoll: 0.4521, RWristYaw: -0.0392}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.019, AngleY: 0.2473}
+  joints: {HeadYaw: 0.0639, HeadPitch: -0.0016, LShoulderPitch: 0.9176, LShoulderRoll: 0.8075, LElbowYaw: -1.4739, LElbowRoll: -0.4572, LWristYaw: -0.0472, LHipYawPitch: -0.3634, LHipRoll: -0.3798, LHipPitch: -1.0906, LKneePitch: 2.1145, LAnklePitch: -0.7915, LAnkleRoll: 0.3472, RHipRoll: 0.3802, RHipPitch: -1.1663, RKneePitch: 2.1173, RAnklePitch: -0.7658, RAnkleRoll: -0.3303, RShoulderPitch: 0.8174, RShoulderRoll: -0.7704, RElbowYaw: 1.4116, RElbowRoll: 0.6081, RWristYaw: 0.0235}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: 0.0313, AngleY: 0.0719}
 - name: Knee
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: 0.0, HeadPitch: -0.0006, LShoulderPitch: 2.063, LShoulderRoll: 0.1744, LElbowYaw: -0.6373, LElbowRoll: -0.2509, LWristYaw: -0.146, LHipYawPitch: 0.0153, LHipRoll: -0.0099, LHipPitch: 0.1067, LKneePitch: 1.6186, LAnklePitch: 0.8174, LAnkleRoll: 0.0002, RHipRoll: 0.0098, RHipPitch: 0.1065, RKneePitch: 1.6186, RAnklePitch: 0.8174, RAnkleRoll: -0.0002, RShoulderPitch: 2.063, RShoulderRoll: -0.1744, RElbowYaw: 0.6373, RElbowRoll: 0.2509, RWristYaw: 0.146}
+  joints: {HeadYaw: 0.0, HeadPitch: -0.0005, LShoulderPitch: 2.063, LShoulderRoll: 0.1745, LElbowYaw: -0.6373, LElbowRoll: -0.251, LWristYaw: -0.146, LHipYawPitch: 0.0151, LHipRoll: -0.0099, LHipPitch: 0.1069, LKneePitch: 1.6186, LAnklePitch: 0.8175, LAnkleRoll: 0.0001, RHipRoll: 0.0098, RHipPitch: 0.1064, RKneePitch: 1.619, RAnklePitch: 0.8171, RAnkleRoll: -0.0001, RShoulderPitch: 2.063, RShoulderRoll: -0.1745, RElbowYaw: 0.6372, RElbowRoll: 0.251, RWristYaw: 0.146}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0243, AngleY: -0.0467}
+  imu: {AngleX: -0.0001, AngleY: -0.0704}
 - name: Knee#1
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0028, HeadPitch: 0.0692, LShoulderPitch: 2.0787, LShoulderRoll: 0.1299, LElbowYaw: -0.6811, LElbowRoll: -0.3064, LWristYaw: -0.1794, LHipYawPitch: 0.0839, LHipRoll: -0.1015, LHipPitch: 0.052, LKneePitch: 1.5704, LAnklePitch: 0.8207, LAnkleRoll: 0.0549, RHipRoll: 0.0648, RHipPitch: 0.0501, RKneePitch: 1.5884, RAnklePitch: 0.8383, RAnkleRoll: -0.0183, RShoulderPitch: 2.0449, RShoulderRoll: -0.1282, RElbowYaw: 0.5997, RElbowRoll: 0.2515, RWristYaw: 0.0738}
+  joints: {HeadYaw: -0.0317, HeadPitch: -0.0871, LShoulderPitch: 2.0764, LShoulderRoll: 0.165, LElbowYaw: -0.569, LElbowRoll: -0.248, LWristYaw: -0.1831, LHipYawPitch: -0.0276, LHipRoll: -0.0074, LHipPitch: 0.0517, LKneePitch: 1.5277, LAnklePitch: 0.8479, LAnkleRoll: 0.0137, RHipRoll: 0.0547, RHipPitch: 0.0922, RKneePitch: 1.6379, RAnklePitch: 0.8037, RAnkleRoll: 0.082, RShoulderPitch: 2.0217, RShoulderRoll: -0.14, RElbowYaw: 0.6436, RElbowRoll: 0.2154, RWristYaw: 0.1311}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0259, AngleY: 0.0078}
+  imu: {AngleX: 0.0251, AngleY: 0.1083}
 - name: Knee#2
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.1103, HeadPitch: 0.046, LShoulderPitch: 2.0778, LShoulderRoll: 0.1635, LElbowYaw: -0.6235, LElbowRoll: -0.2165, LWristYaw: -0.088, LHipYawPitch: -0.0004, LHipRoll: -0.0752, LHipPitch: 0.1338, LKneePitch: 1.5083, LAnklePitch: 0.905, LAnkleRoll: -0.0186, RHipRoll: -0.0127, RHipPitch: 0.0233, RKneePitch: 1.6196, RAnklePitch: 0.7786, RAnkleRoll: -0.0037, RShoulderPitch: 2.0776, RShoulderRoll: -0.066, RElbowYaw: 0.6531, RElbowRoll: 0.221, RWristYaw: 0.1652}
+  joints: {HeadYaw: -0.0344, HeadPitch: 0.0284, LShoulderPitch: 2.0809, LShoulderRoll: 0.2052, LElbowYaw: -0.621, LElbowRoll: -0.2455, LWristYaw: -0.1306, LHipYawPitch: 0.0381, LHipRoll: 0.0524, LHipPitch: 0.1598, LKneePitch: 1.6413, LAnklePitch: 0.8626, LAnkleRoll: -0.0583, RHipRoll: -0.0236, RHipPitch: 0.0873, RKneePitch: 1.7181, RAnklePitch: 0.7927, RAnkleRoll: 0.1064, RShoulderPitch: 2.0273, RShoulderRoll: -0.2199, RElbowYaw: 0.6909, RElbowRoll: 0.2825, RWristYaw: 0.1211}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0425, AngleY: 0.0497}
+  imu: {AngleX: 0.0031, AngleY: -0.1664}
 - name: Knee#3
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: 0.0332, HeadPitch: 0.0312, LShoulderPitch: 2.0792, LShoulderRoll: 0.1342, LElbowYaw: -0.6328, LElbowRoll: -0.2358, LWristYaw: -0.1387, LHipYawPitch: -0.0331, LHipRoll: 0.0538, LHipPitch: 0.1378, LKneePitch: 1.6233, LAnklePitch: 0.8393, LAnkleRoll: 0.0045, RHipRoll: -0.0148, RHipPitch: 0.0677, RKneePitch: 1.6884, RAnklePitch: 0.7664, RAnkleRoll: -0.0463, RShoulderPitch: 2.0793, RShoulderRoll: -0.2035, RElbowYaw: 0.6852, RElbowRoll: 0.2038, RWristYaw: 0.2331}
+  joints: {HeadYaw: -0.0503, HeadPitch: 0.0657, LShoulderPitch: 2.0584, LShoulderRoll: 0.065, LElbowYaw: -0.6215, LElbowRoll: -0.1859, LWristYaw: -0.1075, LHipYawPitch: -0.0581, LHipRoll: 0.0059, LHipPitch: 0.1967, LKneePitch: 1.6912, LAnklePitch: 0.8508, LAnkleRoll: -0.0011, RHipRoll: -0.0016, RHipPitch: 0.0735, RKneePitch: 1.6458, RAnklePitch: 0.7974, RAnkleRoll: 0.0305, RShoulderPitch: 1.9952, RShoulderRoll: -0.1099, RElbowYaw: 0.6433, RElbowRoll: 0.2116, RWristYaw: 0.241}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.026, AngleY: -0.046}
+  imu: {AngleX: -0.0259, AngleY: -0.0122}
 - name: Knee#4
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: 0.0162, HeadPitch: -0.0724, LShoulderPitch: 2.0794, LShoulderRoll: 0.2024, LElbowYaw: -0.5894, LElbowRoll: -0.2009, LWristYaw: -0.1643, LHipYawPitch: 0.0054, LHipRoll: -0.1133, LHipPitch: 0.096, LKneePitch: 1.6509, LAnklePitch: 0.8109, LAnkleRoll: -0.0384, RHipRoll: 0.031, RHipPitch: 0.1214, RKneePitch: 1.6269, RAnklePitch: 0.8851, RAnkleRoll: -0.0516, RShoulderPitch: 2.0798, RShoulderRoll: -0.1867, RElbowYaw: 0.6692, RElbowRoll: 0.2858, RWristYaw: 0.1725}
+  joints: {HeadYaw: 0.0187, HeadPitch: 0.0015, LShoulderPitch: 2.0562, LShoulderRoll: 0.0782, LElbowYaw: -0.6963, LElbowRoll: -0.1672, LWristYaw: -0.1207, LHipYawPitch: -0.0275, LHipRoll: 0.0934, LHipPitch: 0.0739, LKneePitch: 1.5408, LAnklePitch: 0.7811, LAnkleRoll: -0.0278, RHipRoll: 0.1258, RHipPitch: 0.0929, RKneePitch: 1.6593, RAnklePitch: 0.7897, RAnkleRoll: -0.0053, RShoulderPitch: 2.0777, RShoulderRoll: -0.2309, RElbowYaw: 0.6254, RElbowRoll: 0.2789, RWristYaw: 0.1166}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0383, AngleY: -0.0609}
+  imu: {AngleX: 0.033, AngleY: 0.0708}
 - name: Knee#5
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0056, HeadPitch: 0.0301, LShoulderPitch: 2.0433, LShoulderRoll: 0.1664, LElbowYaw: -0.5839, LElbowRoll: -0.252, LWristYaw: -0.1372, LHipYawPitch: -0.0114, LHipRoll: 0.0058, LHipPitch: 0.0138, LKneePitch: 1.6569, LAnklePitch: 0.8048, LAnkleRoll: -0.0119, RHipRoll: -0.0405, RHipPitch: 0.1735, RKneePitch: 1.7461, RAnklePitch: 0.7823, RAnkleRoll: 0.0627, RShoulderPitch: 2.0689, RShoulderRoll: -0.1358, RElbowYaw: 0.64, RElbowRoll: 0.2626, RWristYaw: 0.1263}
+  joints: {HeadYaw: -0.1286, HeadPitch: 0.0391, LShoulderPitch: 2.0649, LShoulderRoll: 0.2402, LElbowYaw: -0.5705, LElbowRoll: -0.2764, LWristYaw: -0.1036, LHipYawPitch: 0.031, LHipRoll: 0.011, LHipPitch: -0.0121, LKneePitch: 1.6205, LAnklePitch: 0.8134, LAnkleRoll: -0.079, RHipRoll: -0.0031, RHipPitch: -0.0066, RKneePitch: 1.6163, RAnklePitch: 0.7899, RAnkleRoll: -0.0693, RShoulderPitch: 2.0782, RShoulderRoll: -0.2556, RElbowYaw: 0.6409, RElbowRoll: 0.2631, RWristYaw: 0.1928}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 0.0205, AngleY: 0.0239}
+  imu: {AngleX: 0.0011, AngleY: 0.036}
 - name: Knee#6
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0107, HeadPitch: 0.1061, LShoulderPitch: 2.0195, LShoulderRoll: 0.0422, LElbowYaw: -0.6358, LElbowRoll: -0.3026, LWristYaw: -0.18, LHipYawPitch: -0.0133, LHipRoll: 0.0648, LHipPitch: 0.1411, LKneePitch: 1.5294, LAnklePitch: 0.7393, LAnkleRoll: 0.0662, RHipRoll: -0.0007, RHipPitch: 0.1271, RKneePitch: 1.5594, RAnklePitch: 0.7676, RAnkleRoll: -0.0151, RShoulderPitch: 2.0247, RShoulderRoll: -0.1652, RElbowYaw: 0.7022, RElbowRoll: 0.2621, RWristYaw: 0.1228}
+  joints: {HeadYaw: 0.012, HeadPitch: 0.0242, LShoulderPitch: 2.0787, LShoulderRoll: 0.1763, LElbowYaw: -0.6489, LElbowRoll: -0.2889, LWristYaw: -0.1099, LHipYawPitch: 0.0102, LHipRoll: -0.0747, LHipPitch: 0.0832, LKneePitch: 1.6592, LAnklePitch: 0.7677, LAnkleRoll: -0.0299, RHipRoll: 0.0974, RHipPitch: 0.059, RKneePitch: 1.6353, RAnklePitch: 0.7411, RAnkleRoll: -0.03, RShoulderPitch: 2.0782, RShoulderRoll: -0.0244, RElbowYaw: 0.6758, RElbowRoll: 0.1939, RWristYaw: 0.1435}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0168, AngleY: 0.0276}
+  imu: {AngleX: -0.0019, AngleY: -0.0368}
 - name: Knee#7
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: 0.0893, HeadPitch: 0.0675, LShoulderPitch: 2.0806, LShoulderRoll: 0.1416, LElbowYaw: -0.68, LElbowRoll: -0.2487, LWristYaw: -0.1007, LHipYawPitch: 0.0353, LHipRoll: -0.0229, LHipPitch: 0.083, LKneePitch: 1.7075, LAnklePitch: 0.7044, LAnkleRoll: -0.0704, RHipRoll: 0.0355, RHipPitch: 0.0704, RKneePitch: 1.7131, RAnklePitch: 0.7613, RAnkleRoll: -0.0029, RShoulderPitch: 2.0605, RShoulderRoll: -0.1628, RElbowYaw: 0.6292, RElbowRoll: 0.2927, RWristYaw: 0.1334}
+  joints: {HeadYaw: -0.0171, HeadPitch: -0.0489, LShoulderPitch: 2.0216, LShoulderRoll: 0.2136, LElbowYaw: -0.6221, LElbowRoll: -0.2947, LWristYaw: -0.1322, LHipYawPitch: -0.0146, LHipRoll: 0.0828, LHipPitch: 0.111, LKneePitch: 1.6021, LAnklePitch: 0.8412, LAnkleRoll: -0.0318, RHipRoll: -0.012, RHipPitch: 0.1249, RKneePitch: 1.5829, RAnklePitch: 0.7894, RAnkleRoll: -0.0349, RShoulderPitch: 2.0781, RShoulderRoll: -0.1761, RElbowYaw: 0.6094, RElbowRoll: 0.1407, RWristYaw: 0.0337}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0314, AngleY: -0.1226}
+  imu: {AngleX: 0.0002, AngleY: -0.0336}
 - name: Knee#8
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0897, HeadPitch: -0.0175, LShoulderPitch: 2.0773, LShoulderRoll: 0.1705, LElbowYaw: -0.5644, LElbowRoll: -0.2883, LWristYaw: -0.1278, LHipYawPitch: 0.0234, LHipRoll: -0.1584, LHipPitch: 0.0477, LKneePitch: 1.5403, LAnklePitch: 0.8363, LAnkleRoll: -0.0768, RHipRoll: -0.0006, RHipPitch: 0.0453, RKneePitch: 1.5369, RAnklePitch: 0.9271, RAnkleRoll: 0.0377, RShoulderPitch: 2.0595, RShoulderRoll: -0.091, RElbowYaw: 0.625, RElbowRoll: 0.2841, RWristYaw: 0.1314}
+  joints: {HeadYaw: -0.0648, HeadPitch: 0.037, LShoulderPitch: 2.0004, LShoulderRoll: 0.1216, LElbowYaw: -0.6648, LElbowRoll: -0.3196, LWristYaw: -0.1514, LHipYawPitch: -0.0234, LHipRoll: -0.059, LHipPitch: 0.1466, LKneePitch: 1.5575, LAnklePitch: 0.8007, LAnkleRoll: -0.0507, RHipRoll: 0.029, RHipPitch: 0.1212, RKneePitch: 1.5861, RAnklePitch: 0.8318, RAnkleRoll: 0.0168, RShoulderPitch: 1.9994, RShoulderRoll: -0.1811, RElbowYaw: 0.6623, RElbowRoll: 0.151, RWristYaw: 0.1377}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0498, AngleY: 0.0904}
+  imu: {AngleX: -0.0059, AngleY: -0.0218}
 - name: Knee#9
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0512, HeadPitch: -0.0594, LShoulderPitch: 2.0798, LShoulderRoll: 0.1306, LElbowYaw: -0.5854, LElbowRoll: -0.2565, LWristYaw: -0.1387, LHipYawPitch: -0.0273, LHipRoll: 0.0379, LHipPitch: 0.1486, LKneePitch: 1.6432, LAnklePitch: 0.795, LAnkleRoll: 0.0054, RHipRoll: 0.0291, RHipPitch: 0.1755, RKneePitch: 1.6131, RAnklePitch: 0.7824, RAnkleRoll: -0.0633, RShoulderPitch: 2.0682, RShoulderRoll: -0.1831, RElbowYaw: 0.6285, RElbowRoll: 0.3655, RWristYaw: 0.2433}
+  joints: {HeadYaw: -0.0114, HeadPitch: 0.0054, LShoulderPitch: 2.0776, LShoulderRoll: 0.1933, LElbowYaw: -0.6225, LElbowRoll: -0.1811, LWristYaw: -0.0744, LHipYawPitch: -0.038, LHipRoll: 0.0412, LHipPitch: 0.029, LKneePitch: 1.6332, LAnklePitch: 0.7745, LAnkleRoll: 0.0659, RHipRoll: 0.0353, RHipPitch: 0.0852, RKneePitch: 1.5744, RAnklePitch: 0.8457, RAnkleRoll: -0.0333, RShoulderPitch: 2.0782, RShoulderRoll: -0.2179, RElbowYaw: 0.7794, RElbowRoll: 0.2828, RWristYaw: 0.1838}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0224, AngleY: -0.0818}
+  imu: {AngleX: 0.0088, AngleY: 0.0328}
 - name: Knee#10
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0318, HeadPitch: -0.0375, LShoulderPitch: 2.0791, LShoulderRoll: 0.2111, LElbowYaw: -0.6783, LElbowRoll: -0.1766, LWristYaw: -0.0566, LHipYawPitch: 0.0016, LHipRoll: -0.0452, LHipPitch: 0.1034, LKneePitch: 1.6197, LAnklePitch: 0.8548, LAnkleRoll: -0.0546, RHipRoll: -0.0336, RHipPitch: 0.146, RKneePitch: 1.5798, RAnklePitch: 0.8106, RAnkleRoll: 0.1333, RShoulderPitch: 2.0231, RShoulderRoll: -0.1846, RElbowYaw: 0.5335, RElbowRoll: 0.2217, RWristYaw: 0.1444}
+  joints: {HeadYaw: 0.0231, HeadPitch: -0.0284, LShoulderPitch: 2.0141, LShoulderRoll: 0.09, LElbowYaw: -0.6926, LElbowRoll: -0.2929, LWristYaw: -0.1237, LHipYawPitch: -0.0122, LHipRoll: -0.0267, LHipPitch: 0.1897, LKneePitch: 1.6178, LAnklePitch: 0.7751, LAnkleRoll: 0.0479, RHipRoll: 0.0538, RHipPitch: 0.1098, RKneePitch: 1.6772, RAnklePitch: 0.8064, RAnkleRoll: -0.0535, RShoulderPitch: 2.0799, RShoulderRoll: -0.2206, RElbowYaw: 0.6779, RElbowRoll: 0.2534, RWristYaw: 0.0834}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0257, AngleY: -0.036}
+  imu: {AngleX: -0.003, AngleY: -0.116}
 - name: Knee#11
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: 0.0531, HeadPitch: 0.0707, LShoulderPitch: 2.0334, LShoulderRoll: 0.2715, LElbowYaw: -0.6111, LElbowRoll: -0.1672, LWristYaw: -0.1937, LHipYawPitch: -0.0136, LHipRoll: -0.0134, LHipPitch: 0.0346, LKneePitch: 1.5667, LAnklePitch: 0.8617, LAnkleRoll: -0.0424, RHipRoll: -0.0506, RHipPitch: 0.0968, RKneePitch: 1.5534, RAnklePitch: 0.8269, RAnkleRoll: -0.0123, RShoulderPitch: 2.0772, RShoulderRoll: -0.1877, RElbowYaw: 0.5489, RElbowRoll: 0.2877, RWristYaw: 0.1018}
+  joints: {HeadYaw: -0.0998, HeadPitch: 0.0381, LShoulderPitch: 2.0772, LShoulderRoll: 0.1583, LElbowYaw: -0.6021, LElbowRoll: -0.2293, LWristYaw: -0.1649, LHipYawPitch: -0.0728, LHipRoll: -0.0151, LHipPitch: 0.1688, LKneePitch: 1.656, LAnklePitch: 0.8523, LAnkleRoll: -0.0612, RHipRoll: -0.0129, RHipPitch: 0.0719, RKneePitch: 1.5901, RAnklePitch: 0.853, RAnkleRoll: -0.0685, RShoulderPitch: 2.0453, RShoulderRoll: -0.1766, RElbowYaw: 0.6382, RElbowRoll: 0.2747, RWristYaw: 0.0919}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0049, AngleY: 0.0972}
+  imu: {AngleX: -0.0294, AngleY: 0.0569}
 - name: Knee#12
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0218, HeadPitch: -0.0475, LShoulderPitch: 2.0648, LShoulderRoll: 0.2166, LElbowYaw: -0.6758, LElbowRoll: -0.2325, LWristYaw: -0.1986, LHipYawPitch: 0.0499, LHipRoll: -0.1059, LHipPitch: 0.0843, LKneePitch: 1.586, LAnklePitch: 0.8041, LAnkleRoll: -0.0281, RHipRoll: 0.0351, RHipPitch: 0.0806, RKneePitch: 1.6057, RAnklePitch: 0.7872, RAnkleRoll: -0.0605, RShoulderPitch: 1.965, RShoulderRoll: -0.2159, RElbowYaw: 0.6252, RElbowRoll: 0.2649, RWristYaw: 0.0951}
+  joints: {HeadYaw: -0.0359, HeadPitch: 0.0076, LShoulderPitch: 2.0782, LShoulderRoll: 0.1578, LElbowYaw: -0.579, LElbowRoll: -0.314, LWristYaw: -0.1142, LHipYawPitch: 0.021, LHipRoll: 0.0073, LHipPitch: 0.0994, LKneePitch: 1.5354, LAnklePitch: 0.7619, LAnkleRoll: -0.0406, RHipRoll: -0.0047, RHipPitch: 0.1436, RKneePitch: 1.5349, RAnklePitch: 0.8188, RAnkleRoll: -0.0456, RShoulderPitch: 2.0245, RShoulderRoll: -0.2012, RElbowYaw: 0.6544, RElbowRoll: 0.1837, RWristYaw: 0.1239}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0332, AngleY: -0.0153}
+  imu: {AngleX: 0.0107, AngleY: 0.0165}
 - name: Knee#13
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0232, HeadPitch: 0.073, LShoulderPitch: 2.079, LShoulderRoll: 0.2679, LElbowYaw: -0.6224, LElbowRoll: -0.2439, LWristYaw: -0.0609, LHipYawPitch: -0.0319, LHipRoll: -0.0205, LHipPitch: 0.0654, LKneePitch: 1.6547, LAnklePitch: 0.8359, LAnkleRoll: -0.0599, RHipRoll: 0.0351, RHipPitch: 0.1155, RKneePitch: 1.6057, RAnklePitch: 0.8976, RAnkleRoll: -0.0285, RShoulderPitch: 2.0703, RShoulderRoll: -0.1511, RElbowYaw: 0.6323, RElbowRoll: 0.211, RWristYaw: 0.0963}
+  joints: {HeadYaw: -0.0585, HeadPitch: -0.0347, LShoulderPitch: 2.0773, LShoulderRoll: 0.2193, LElbowYaw: -0.6464, LElbowRoll: -0.2501, LWristYaw: -0.1513, LHipYawPitch: 0.0135, LHipRoll: -0.0115, LHipPitch: 0.0342, LKneePitch: 1.531, LAnklePitch: 0.799, LAnkleRoll: -0.0134, RHipRoll: -0.0282, RHipPitch: 0.0765, RKneePitch: 1.5735, RAnklePitch: 0.7708, RAnkleRoll: 0.1413, RShoulderPitch: 2.0504, RShoulderRoll: -0.1776, RElbowYaw: 0.6619, RElbowRoll: 0.2284, RWristYaw: 0.1409}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0167, AngleY: -0.0098}
+  imu: {AngleX: 0.0101, AngleY: 0.0935}
 - name: Knee#14
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0316, HeadPitch: -0.0867, LShoulderPitch: 2.0761, LShoulderRoll: 0.165, LElbowYaw: -0.569, LElbowRoll: -0.2482, LWristYaw: -0.1831, LHipYawPitch: -0.0279, LHipRoll: -0.0072, LHipPitch: 0.0516, LKneePitch: 1.5276, LAnklePitch: 0.8477, LAnkleRoll: 0.0137, RHipRoll: 0.0546, RHipPitch: 0.0922, RKneePitch: 1.6381, RAnklePitch: 0.8035, RAnkleRoll: 0.0819, RShoulderPitch: 2.0215, RShoulderRoll: -0.1401, RElbowYaw: 0.6438, RElbowRoll: 0.2154, RWristYaw: 0.131}
+  joints: {HeadYaw: -0.0412, HeadPitch: -0.0567, LShoulderPitch: 2.0759, LShoulderRoll: 0.1554, LElbowYaw: -0.6257, LElbowRoll: -0.2521, LWristYaw: -0.1496, LHipYawPitch: -0.0296, LHipRoll: -0.065, LHipPitch: 0.0644, LKneePitch: 1.7059, LAnklePitch: 0.7767, LAnkleRoll: -0.0533, RHipRoll: 0.0608, RHipPitch: 0.1523, RKneePitch: 1.6128, RAnklePitch: 0.8779, RAnkleRoll: -0.0077, RShoulderPitch: 2.0585, RShoulderRoll: -0.1034, RElbowYaw: 0.7136, RElbowRoll: 0.2443, RWristYaw: 0.2242}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 0.0142, AngleY: 0.1299}
+  imu: {AngleX: -0.0018, AngleY: -0.0813}
 - name: Knee#15
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0344, HeadPitch: 0.0283, LShoulderPitch: 2.0809, LShoulderRoll: 0.2051, LElbowYaw: -0.6208, LElbowRoll: -0.2455, LWristYaw: -0.1306, LHipYawPitch: 0.0381, LHipRoll: 0.0524, LHipPitch: 0.16, LKneePitch: 1.6411, LAnklePitch: 0.8629, LAnkleRoll: -0.0584, RHipRoll: -0.0236, RHipPitch: 0.087, RKneePitch: 1.7183, RAnklePitch: 0.7923, RAnkleRoll: 0.1064, RShoulderPitch: 2.0274, RShoulderRoll: -0.2199, RElbowYaw: 0.6909, RElbowRoll: 0.2826, RWristYaw: 0.1211}
+  joints: {HeadYaw: -0.0912, HeadPitch: 0.0381, LShoulderPitch: 2.0803, LShoulderRoll: 0.0884, LElbowYaw: -0.6817, LElbowRoll: -0.2351, LWristYaw: -0.1181, LHipYawPitch: 0.1085, LHipRoll: -0.0232, LHipPitch: 0.1202, LKneePitch: 1.6901, LAnklePitch: 0.8608, LAnkleRoll: -0.0138, RHipRoll: 0.0366, RHipPitch: 0.0734, RKneePitch: 1.6647, RAnklePitch: 0.797, RAnkleRoll: -0.0303, RShoulderPitch: 2.065, RShoulderRoll: -0.1683, RElbowYaw: 0.5617, RElbowRoll: 0.2643, RWristYaw: 0.0317}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0283, AngleY: -0.1428}
+  imu: {AngleX: -0.0076, AngleY: -0.1548}
 - name: Knee#16
   class: kneeling
   pose: Knee
   family: Kneeling
-  joints: {HeadYaw: -0.0503, HeadPitch: 0.0654, LShoulderPitch: 2.0587, LShoulderRoll: 0.0647, LElbowYaw: -0.6216, LElbowRoll: -0.1858, LWristYaw: -0.1075, LHipYawPitch: -0.058, LHipRoll: 0.0059, LHipPitch: 0.1967, LKneePitch: 1.6911, LAnklePitch: 0.8506, LAnkleRoll: -0.0011, RHipRoll: -0.0016, RHipPitch: 0.0735, RKneePitch: 1.6458, RAnklePitch: 0.7977, RAnkleRoll: 0.0304, RShoulderPitch: 1.9953, RShoulderRoll: -0.1101, RElbowYaw: 0.6433, RElbowRoll: 0.2115, RWristYaw: 0.2409}
+  joints: {HeadYaw: 0.0244, HeadPitch: -0.0948, LShoulderPitch: 2.0789, LShoulderRoll: 0.0084, LElbowYaw: -0.7172, LElbowRoll: -0.2471, LWristYaw: -0.2022, LHipYawPitch: -0.0201, LHipRoll: 0.0254, LHipPitch: 0.1484, LKneePitch: 1.5691, LAnklePitch: 0.8479, LAnkleRoll: -0.0217, RHipRoll: 0.0521, RHipPitch: 0.1139, RKneePitch: 1.6065, RAnklePitch: 0.814, RAnkleRoll: 0.0147, RShoulderPitch: 2.079, RShoulderRoll: -0.1357, RElbowYaw: 0.5804, RElbowRoll: 0.2772, RWristYaw: 0.1999}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0457, AngleY: 0.0131}
+  imu: {AngleX: 0.0049, AngleY: -0.0388}
 - name: Sit
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0, HeadPitch: -0.0005, LShoulderPitch: 1.0275, LShoulderRoll: -0.2063, LElbowYaw: -0.1339, LElbowRoll: -0.0383, LWristYaw: -0.0, LHipYawPitch: -0.0049, LHipRoll: 0.6492, LHipPitch: -1.5336, LKneePitch: -0.0111, LAnklePitch: 0.4507, LAnkleRoll: 0.0031, RHipRoll: -0.6491, RHipPitch: -1.5336, RKneePitch: -0.0111, RAnklePitch: 0.4507, RAnkleRoll: -0.003, RShoulderPitch: 1.0275, RShoulderRoll: 0.2063, RElbowYaw: 0.1339, RElbowRoll: 0.0383, RWristYaw: 0.0}
+  joints: {HeadYaw: 0.0, HeadPitch: -0.0006, LShoulderPitch: 1.0278, LShoulderRoll: -0.2063, LElbowYaw: -0.134, LElbowRoll: -0.0383, LWristYaw: -0.0, LHipYawPitch: -0.0048, LHipRoll: 0.649, LHipPitch: -1.5338, LKneePitch: -0.011, LAnklePitch: 0.4509, LAnkleRoll: 0.0028, RHipRoll: -0.6489, RHipPitch: -1.5338, RKneePitch: -0.011, RAnklePitch: 0.4509, RAnkleRoll: -0.0028, RShoulderPitch: 1.0278, RShoulderRoll: 0.2063, RElbowYaw: 0.134, RElbowRoll: 0.0383, RWristYaw: 0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0236, AngleY: -0.0376}
+  imu: {AngleX: -0.0, AngleY: -0.0611}
 - name: Sit#1
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.026, HeadPitch: -0.0224, LShoulderPitch: 1.0685, LShoulderRoll: -0.297, LElbowYaw: -0.1036, LElbowRoll: -0.0918, LWristYaw: -0.0272, LHipYawPitch: -0.0193, LHipRoll: 0.6272, LHipPitch: -1.5368, LKneePitch: -0.0376, LAnklePitch: 0.4366, LAnkleRoll: 0.0093, RHipRoll: -0.6177, RHipPitch: -1.5246, RKneePitch: -0.0542, RAnklePitch: 0.4312, RAnkleRoll: -0.0524, RShoulderPitch: 1.0544, RShoulderRoll: 0.145, RElbowYaw: 0.1666, RElbowRoll: 0.0568, RWristYaw: 0.0523}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0212, AngleY: -0.0111}
+  joints: {HeadYaw: 0.01, HeadPitch: -0.0257, LShoulderPitch: 1.0267, LShoulderRoll: -0.3033, LElbowYaw: -0.0833, LElbowRoll: -0.0346, LWristYaw: -0.0658, LHipYawPitch: 0.0645, LHipRoll: 0.6504, LHipPitch: -1.5378, LKneePitch: 0.0414, LAnklePitch: 0.4694, LAnkleRoll: 0.0684, RHipRoll: -0.6853, RHipPitch: -1.4968, RKneePitch: -0.0389, RAnklePitch: 0.4405, RAnkleRoll: -0.0427, RShoulderPitch: 0.9761, RShoulderRoll: 0.2204, RElbowYaw: 0.1445, RElbowRoll: 0.0346, RWristYaw: 0.0558}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: 0.008, AngleY: -0.125}
 - name: Sit#2
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0187, HeadPitch: 0.0004, LShoulderPitch: 1.0226, LShoulderRoll: -0.3014, LElbowYaw: -0.1931, LElbowRoll: -0.0345, LWristYaw: 0.0253, LHipYawPitch: -0.0395, LHipRoll: 0.7424, LHipPitch: -1.5039, LKneePitch: -0.0584, LAnklePitch: 0.4178, LAnkleRoll: -0.0283, RHipRoll: -0.5418, RHipPitch: -1.5387, RKneePitch: 0.0248, RAnklePitch: 0.4183, RAnkleRoll: -0.0101, RShoulderPitch: 1.0844, RShoulderRoll: 0.151, RElbowYaw: 0.1219, RElbowRoll: 0.0663, RWristYaw: -0.0293}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0491, AngleY: -0.0165}
+  joints: {HeadYaw: -0.0831, HeadPitch: 0.0231, LShoulderPitch: 0.9914, LShoulderRoll: -0.2231, LElbowYaw: -0.0933, LElbowRoll: -0.0923, LWristYaw: 0.084, LHipYawPitch: 0.0138, LHipRoll: 0.6905, LHipPitch: -1.538, LKneePitch: 0.0231, LAnklePitch: 0.3992, LAnkleRoll: -0.0802, RHipRoll: -0.6251, RHipPitch: -1.5101, RKneePitch: -0.0353, RAnklePitch: 0.521, RAnkleRoll: -0.0536, RShoulderPitch: 0.9642, RShoulderRoll: 0.2792, RElbowYaw: 0.2121, RElbowRoll: 0.0743, RWristYaw: -0.0242}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: -0.0051, AngleY: -0.0865}
 - name: Sit#3
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.1286, HeadPitch: 0.0377, LShoulderPitch: 1.0316, LShoulderRoll: -0.1409, LElbowYaw: -0.067, LElbowRoll: -0.0638, LWristYaw: 0.0424, LHipYawPitch: 0.0263, LHipRoll: 0.6655, LHipPitch: -1.5368, LKneePitch: -0.0084, LAnklePitch: 0.4464, LAnkleRoll: -0.0758, RHipRoll: -0.6595, RHipPitch: -1.5274, RKneePitch: 0.0033, RAnklePitch: 0.4241, RAnkleRoll: -0.0711, RShoulderPitch: 1.0994, RShoulderRoll: 0.1253, RElbowYaw: 0.1374, RElbowRoll: 0.0502, RWristYaw: 0.0468}
+  joints: {HeadYaw: 0.0401, HeadPitch: 0.0595, LShoulderPitch: 1.0584, LShoulderRoll: -0.2206, LElbowYaw: -0.1827, LElbowRoll: -0.036, LWristYaw: 0.0327, LHipYawPitch: -0.062, LHipRoll: 0.687, LHipPitch: -1.5334, LKneePitch: -0.07, LAnklePitch: 0.5031, LAnkleRoll: 0.0443, RHipRoll: -0.6437, RHipPitch: -1.5363, RKneePitch: -0.0631, RAnklePitch: 0.4166, RAnkleRoll: 0.0577, RShoulderPitch: 1.0705, RShoulderRoll: 0.2453, RElbowYaw: 0.1513, RElbowRoll: 0.0346, RWristYaw: 0.0287}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0253, AngleY: -0.0634}
+  imu: {AngleX: -0.0052, AngleY: 0.0025}
 - name: Sit#4
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0121, HeadPitch: 0.0233, LShoulderPitch: 1.0973, LShoulderRoll: -0.2047, LElbowYaw: -0.1452, LElbowRoll: -0.0761, LWristYaw: 0.0361, LHipYawPitch: 0.0001, LHipRoll: 0.5897, LHipPitch: -1.5376, LKneePitch: 0.0374, LAnklePitch: 0.3985, LAnkleRoll: -0.0263, RHipRoll: -0.5668, RHipPitch: -1.5142, RKneePitch: 0.0032, RAnklePitch: 0.3788, RAnkleRoll: -0.0303, RShoulderPitch: 1.0607, RShoulderRoll: 0.311, RElbowYaw: 0.1726, RElbowRoll: 0.0345, RWristYaw: -0.0024}
+  joints: {HeadYaw: -0.0199, HeadPitch: -0.0557, LShoulderPitch: 1.033, LShoulderRoll: -0.2337, LElbowYaw: -0.1016, LElbowRoll: -0.0346, LWristYaw: -0.0577, LHipYawPitch: 0.0397, LHipRoll: 0.6629, LHipPitch: -1.5075, LKneePitch: -0.0611, LAnklePitch: 0.4003, LAnkleRoll: 0.0181, RHipRoll: -0.5904, RHipPitch: -1.5367, RKneePitch: -0.0295, RAnklePitch: 0.4389, RAnkleRoll: 0.0953, RShoulderPitch: 1.0934, RShoulderRoll: 0.2974, RElbowYaw: 0.1731, RElbowRoll: 0.1186, RWristYaw: -0.0448}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0254, AngleY: -0.0555}
+  imu: {AngleX: -0.0108, AngleY: -0.0866}
 - name: Sit#5
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0283, HeadPitch: 0.0531, LShoulderPitch: 1.1151, LShoulderRoll: -0.2376, LElbowYaw: -0.1861, LElbowRoll: -0.0609, LWristYaw: 0.0363, LHipYawPitch: 0.0771, LHipRoll: 0.5928, LHipPitch: -1.5267, LKneePitch: -0.0358, LAnklePitch: 0.4333, LAnkleRoll: -0.0402, RHipRoll: -0.6134, RHipPitch: -1.4951, RKneePitch: -0.0693, RAnklePitch: 0.3821, RAnkleRoll: -0.0495, RShoulderPitch: 1.0717, RShoulderRoll: 0.18, RElbowYaw: 0.1625, RElbowRoll: 0.0346, RWristYaw: -0.0359}
+  joints: {HeadYaw: -0.1444, HeadPitch: 0.0125, LShoulderPitch: 1.0732, LShoulderRoll: -0.1377, LElbowYaw: -0.1782, LElbowRoll: -0.0733, LWristYaw: 0.0192, LHipYawPitch: 0.0411, LHipRoll: 0.5847, LHipPitch: -1.5049, LKneePitch: -0.0603, LAnklePitch: 0.476, LAnkleRoll: -0.012, RHipRoll: -0.6266, RHipPitch: -1.5364, RKneePitch: 0.0141, RAnklePitch: 0.4171, RAnkleRoll: -0.0139, RShoulderPitch: 0.968, RShoulderRoll: 0.2163, RElbowYaw: 0.0868, RElbowRoll: 0.0347, RWristYaw: 0.0167}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0227, AngleY: -0.0917}
+  imu: {AngleX: 0.0025, AngleY: -0.0984}
 - name: Sit#6
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0399, HeadPitch: -0.0099, LShoulderPitch: 1.0577, LShoulderRoll: -0.1828, LElbowYaw: -0.0902, LElbowRoll: -0.0347, LWristYaw: 0.1486, LHipYawPitch: 0.0054, LHipRoll: 0.64, LHipPitch: -1.4885, LKneePitch: -0.0734, LAnklePitch: 0.4828, LAnkleRoll: 0.0399, RHipRoll: -0.6628, RHipPitch: -1.494, RKneePitch: -0.0653, RAnklePitch: 0.3889, RAnkleRoll: 0.0375, RShoulderPitch: 1.0643, RShoulderRoll: 0.1407, RElbowYaw: 0.1018, RElbowRoll: 0.0347, RWristYaw: -0.0638}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -0.021, AngleY: -0.0532}
+  joints: {HeadYaw: -0.0049, HeadPitch: 0.079, LShoulderPitch: 1.0146, LShoulderRoll: -0.1857, LElbowYaw: -0.1629, LElbowRoll: -0.0346, LWristYaw: 0.0833, LHipYawPitch: -0.0171, LHipRoll: 0.4912, LHipPitch: -1.5364, LKneePitch: -0.0532, LAnklePitch: 0.4343, LAnkleRoll: 0.1375, RHipRoll: -0.6395, RHipPitch: -1.5188, RKneePitch: -0.0918, RAnklePitch: 0.3511, RAnkleRoll: -0.0223, RShoulderPitch: 0.9877, RShoulderRoll: 0.1792, RElbowYaw: 0.15, RElbowRoll: 0.0346, RWristYaw: 0.0186}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: 0.0183, AngleY: -0.0178}
 - name: Sit#7
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0171, HeadPitch: -0.0493, LShoulderPitch: 0.9866, LShoulderRoll: -0.1673, LElbowYaw: -0.1187, LElbowRoll: -0.082, LWristYaw: 0.0137, LHipYawPitch: -0.0316, LHipRoll: 0.737, LHipPitch: -1.5341, LKneePitch: -0.0165, LAnklePitch: 0.4728, LAnkleRoll: -0.0256, RHipRoll: -0.6697, RHipPitch: -1.5069, RKneePitch: -0.0501, RAnklePitch: 0.4259, RAnkleRoll: -0.0362, RShoulderPitch: 1.0622, RShoulderRoll: 0.2045, RElbowYaw: 0.1063, RElbowRoll: 0.0346, RWristYaw: -0.1122}
+  joints: {HeadYaw: -0.0049, HeadPitch: -0.0587, LShoulderPitch: 1.0631, LShoulderRoll: -0.1709, LElbowYaw: -0.0918, LElbowRoll: -0.0571, LWristYaw: -0.0292, LHipYawPitch: -0.0053, LHipRoll: 0.6137, LHipPitch: -1.5312, LKneePitch: 0.0048, LAnklePitch: 0.441, LAnkleRoll: -0.0753, RHipRoll: -0.5965, RHipPitch: -1.536, RKneePitch: 0.022, RAnklePitch: 0.4528, RAnkleRoll: 0.0022, RShoulderPitch: 1.0188, RShoulderRoll: 0.3098, RElbowYaw: 0.1207, RElbowRoll: 0.0346, RWristYaw: 0.1032}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0276, AngleY: -0.0189}
+  imu: {AngleX: -0.0024, AngleY: -0.0737}
 - name: Sit#8
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0648, HeadPitch: 0.0366, LShoulderPitch: 0.9653, LShoulderRoll: -0.2592, LElbowYaw: -0.1611, LElbowRoll: -0.1072, LWristYaw: -0.0054, LHipYawPitch: -0.0404, LHipRoll: 0.5995, LHipPitch: -1.4931, LKneePitch: -0.074, LAnklePitch: 0.4352, LAnkleRoll: -0.0493, RHipRoll: -0.6272, RHipPitch: -1.5159, RKneePitch: -0.0305, RAnklePitch: 0.4637, RAnkleRoll: 0.0132, RShoulderPitch: 0.965, RShoulderRoll: 0.1993, RElbowYaw: 0.1592, RElbowRoll: 0.0346, RWristYaw: -0.0082}
+  joints: {HeadYaw: 0.0145, HeadPitch: 0.0224, LShoulderPitch: 0.9995, LShoulderRoll: -0.1479, LElbowYaw: -0.13, LElbowRoll: -0.1269, LWristYaw: -0.0008, LHipYawPitch: -0.1041, LHipRoll: 0.7061, LHipPitch: -1.5368, LKneePitch: -0.0424, LAnklePitch: 0.4875, LAnkleRoll: 0.0303, RHipRoll: -0.6026, RHipPitch: -1.5255, RKneePitch: -0.0615, RAnklePitch: 0.5003, RAnkleRoll: -0.0268, RShoulderPitch: 1.0534, RShoulderRoll: 0.2551, RElbowYaw: 0.173, RElbowRoll: 0.1084, RWristYaw: 0.0095}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0211, AngleY: -0.02}
+  imu: {AngleX: -0.0116, AngleY: 0.0231}
 - name: Sit#9
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0152, HeadPitch: -0.0399, LShoulderPitch: 1.1454, LShoulderRoll: -0.268, LElbowYaw: -0.2389, LElbowRoll: -0.0345, LWristYaw: -0.015, LHipYawPitch: 0.0053, LHipRoll: 0.56, LHipPitch: -1.4848, LKneePitch: -0.078, LAnklePitch: 0.4828, LAnkleRoll: 0.0277, RHipRoll: -0.7104, RHipPitch: -1.506, RKneePitch: 0.0062, RAnklePitch: 0.5028, RAnkleRoll: -0.0391, RShoulderPitch: 1.0487, RShoulderRoll: 0.2476, RElbowYaw: 0.0695, RElbowRoll: 0.0583, RWristYaw: -0.0151}
+  joints: {HeadYaw: -0.075, HeadPitch: -0.0602, LShoulderPitch: 1.0886, LShoulderRoll: -0.2231, LElbowYaw: -0.1363, LElbowRoll: -0.0404, LWristYaw: 0.0894, LHipYawPitch: 0.0994, LHipRoll: 0.6473, LHipPitch: -1.4945, LKneePitch: 0.0018, LAnklePitch: 0.4144, LAnkleRoll: 0.0312, RHipRoll: -0.6645, RHipPitch: -1.5379, RKneePitch: 0.0767, RAnklePitch: 0.4229, RAnkleRoll: 0.0781, RShoulderPitch: 1.0908, RShoulderRoll: 0.2483, RElbowYaw: 0.1163, RElbowRoll: 0.0346, RWristYaw: 0.0795}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0118, AngleY: -0.0735}
+  imu: {AngleX: -0.0015, AngleY: -0.1715}
 - name: Sit#10
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0114, HeadPitch: 0.0045, LShoulderPitch: 1.0489, LShoulderRoll: -0.1873, LElbowYaw: -0.1193, LElbowRoll: -0.0346, LWristYaw: 0.0716, LHipYawPitch: -0.0504, LHipRoll: 0.6934, LHipPitch: -1.5374, LKneePitch: 0.0081, LAnklePitch: 0.4047, LAnkleRoll: 0.0719, RHipRoll: -0.6222, RHipPitch: -1.5225, RKneePitch: -0.0458, RAnklePitch: 0.4809, RAnkleRoll: -0.0344, RShoulderPitch: 1.092, RShoulderRoll: 0.1636, RElbowYaw: 0.2762, RElbowRoll: 0.0695, RWristYaw: 0.0379}
+  joints: {HeadYaw: -0.0466, HeadPitch: 0.0261, LShoulderPitch: 0.997, LShoulderRoll: -0.2982, LElbowYaw: -0.1846, LElbowRoll: -0.0345, LWristYaw: -0.0404, LHipYawPitch: 0.0437, LHipRoll: 0.699, LHipPitch: -1.5371, LKneePitch: -0.0053, LAnklePitch: 0.4348, LAnkleRoll: -0.0039, RHipRoll: -0.683, RHipPitch: -1.5138, RKneePitch: -0.0638, RAnklePitch: 0.4983, RAnkleRoll: -0.0083, RShoulderPitch: 1.1034, RShoulderRoll: 0.2106, RElbowYaw: 0.1766, RElbowRoll: 0.0507, RWristYaw: 0.0149}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0275, AngleY: 0.0002}
+  imu: {AngleX: 0.0004, AngleY: -0.0937}
 - name: Sit#11
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0044, HeadPitch: 0.0517, LShoulderPitch: 1.0404, LShoulderRoll: -0.0808, LElbowYaw: -0.1521, LElbowRoll: -0.0347, LWristYaw: 0.0071, LHipYawPitch: -0.0525, LHipRoll: 0.6135, LHipPitch: -1.5377, LKneePitch: -0.0476, LAnklePitch: 0.411, LAnkleRoll: 0.016, RHipRoll: -0.7227, RHipPitch: -1.526, RKneePitch: -0.0892, RAnklePitch: 0.4331, RAnkleRoll: 0.012, RShoulderPitch: 0.9865, RShoulderRoll: 0.1234, RElbowYaw: 0.143, RElbowRoll: 0.0468, RWristYaw: -0.1104}
+  joints: {HeadYaw: 0.0439, HeadPitch: -0.056, LShoulderPitch: 1.0698, LShoulderRoll: -0.2993, LElbowYaw: -0.1555, LElbowRoll: -0.0346, LWristYaw: -0.0592, LHipYawPitch: -0.0183, LHipRoll: 0.6685, LHipPitch: -1.5366, LKneePitch: -0.0273, LAnklePitch: 0.3801, LAnkleRoll: 0.0067, RHipRoll: -0.6605, RHipPitch: -1.5256, RKneePitch: -0.0694, RAnklePitch: 0.5039, RAnkleRoll: -0.0341, RShoulderPitch: 1.0984, RShoulderRoll: 0.176, RElbowYaw: 0.063, RElbowRoll: 0.0899, RWristYaw: 0.0037}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0045, AngleY: 0.02}
+  imu: {AngleX: -0.0001, AngleY: -0.0358}
 - name: Sit#12
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0231, HeadPitch: -0.0284, LShoulderPitch: 0.9782, LShoulderRoll: -0.2912, LElbowYaw: -0.1891, LElbowRoll: -0.0802, LWristYaw: 0.0222, LHipYawPitch: -0.0263, LHipRoll: 0.6373, LHipPitch: -1.4708, LKneePitch: -0.0092, LAnklePitch: 0.4041, LAnkleRoll: 0.054, RHipRoll: -0.6095, RHipPitch: -1.5044, RKneePitch: 0.0367, RAnklePitch: 0.4454, RAnkleRoll: -0.0528, RShoulderPitch: 1.0642, RShoulderRoll: 0.1597, RElbowYaw: 0.1746, RElbowRoll: 0.0404, RWristYaw: -0.0626}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -0.0295, AngleY: -0.0646}
+  joints: {HeadYaw: -0.1644, HeadPitch: -0.0462, LShoulderPitch: 1.0623, LShoulderRoll: -0.156, LElbowYaw: -0.1653, LElbowRoll: -0.0346, LWristYaw: 0.0563, LHipYawPitch: -0.0976, LHipRoll: 0.6279, LHipPitch: -1.492, LKneePitch: -0.0784, LAnklePitch: 0.4356, LAnkleRoll: -0.0096, RHipRoll: -0.6445, RHipPitch: -1.5308, RKneePitch: 0.0445, RAnklePitch: 0.4564, RAnkleRoll: 0.0084, RShoulderPitch: 1.0298, RShoulderRoll: 0.2589, RElbowYaw: 0.1777, RElbowRoll: 0.0432, RWristYaw: -0.0957}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: -0.0027, AngleY: -0.0209}
 - name: Sit#13
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0504, HeadPitch: -0.0625, LShoulderPitch: 1.047, LShoulderRoll: -0.2464, LElbowYaw: -0.057, LElbowRoll: -0.0683, LWristYaw: -0.027, LHipYawPitch: 0.0301, LHipRoll: 0.6721, LHipPitch: -1.4933, LKneePitch: 0.0769, LAnklePitch: 0.4167, LAnkleRoll: -0.0418, RHipRoll: -0.6511, RHipPitch: -1.4415, RKneePitch: -0.0146, RAnklePitch: 0.4958, RAnkleRoll: -0.0583, RShoulderPitch: 0.9932, RShoulderRoll: 0.2379, RElbowYaw: 0.1669, RElbowRoll: 0.0346, RWristYaw: 0.0123}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: -0.0308, AngleY: -0.1326}
+  joints: {HeadYaw: -0.0262, HeadPitch: 0.0259, LShoulderPitch: 1.0327, LShoulderRoll: -0.1916, LElbowYaw: -0.1446, LElbowRoll: -0.0346, LWristYaw: 0.0989, LHipYawPitch: 0.0182, LHipRoll: 0.6376, LHipPitch: -1.4737, LKneePitch: -0.076, LAnklePitch: 0.4383, LAnkleRoll: -0.0356, RHipRoll: -0.5969, RHipPitch: -1.5151, RKneePitch: -0.0134, RAnklePitch: 0.4816, RAnkleRoll: 0.0552, RShoulderPitch: 1.0445, RShoulderRoll: 0.2693, RElbowYaw: 0.1696, RElbowRoll: 0.0454, RWristYaw: 0.0268}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: -0.007, AngleY: -0.0987}
 - name: Sit#14
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0847, HeadPitch: 0.0605, LShoulderPitch: 1.045, LShoulderRoll: -0.2501, LElbowYaw: -0.1845, LElbowRoll: -0.0346, LWristYaw: 0.0097, LHipYawPitch: 0.0452, LHipRoll: 0.6362, LHipPitch: -1.4839, LKneePitch: -0.0302, LAnklePitch: 0.4417, LAnkleRoll: 0.0501, RHipRoll: -0.7551, RHipPitch: -1.526, RKneePitch: 0.0182, RAnklePitch: 0.4949, RAnkleRoll: 0.0827, RShoulderPitch: 1.0354, RShoulderRoll: 0.1453, RElbowYaw: 0.1051, RElbowRoll: 0.0569, RWristYaw: 0.0068}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.0164, AngleY: -0.1008}
+  joints: {HeadYaw: 0.006, HeadPitch: -0.0207, LShoulderPitch: 0.9786, LShoulderRoll: -0.231, LElbowYaw: -0.1792, LElbowRoll: -0.0539, LWristYaw: -0.0091, LHipYawPitch: -0.0748, LHipRoll: 0.7824, LHipPitch: -1.539, LKneePitch: 0.076, LAnklePitch: 0.4218, LAnkleRoll: -0.0597, RHipRoll: -0.614, RHipPitch: -1.4927, RKneePitch: -0.0427, RAnklePitch: 0.336, RAnkleRoll: 0.0264, RShoulderPitch: 1.0546, RShoulderRoll: 0.205, RElbowYaw: 0.1311, RElbowRoll: 0.0346, RWristYaw: 0.0677}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: -0.0153, AngleY: -0.0433}
 - name: Sit#15
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0998, HeadPitch: 0.0367, LShoulderPitch: 1.1091, LShoulderRoll: -0.2231, LElbowYaw: -0.0987, LElbowRoll: -0.0346, LWristYaw: -0.0189, LHipYawPitch: -0.0816, LHipRoll: 0.644, LHipPitch: -1.514, LKneePitch: 0.0178, LAnklePitch: 0.4822, LAnkleRoll: -0.0556, RHipRoll: -0.6677, RHipPitch: -1.4972, RKneePitch: -0.0043, RAnklePitch: 0.4914, RAnkleRoll: -0.0672, RShoulderPitch: 1.0118, RShoulderRoll: 0.2039, RElbowYaw: 0.1349, RElbowRoll: 0.0615, RWristYaw: -0.054}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -0.0163, AngleY: -0.0166}
+  joints: {HeadYaw: 0.0106, HeadPitch: 0.0048, LShoulderPitch: 1.0108, LShoulderRoll: -0.1513, LElbowYaw: -0.1646, LElbowRoll: -0.0347, LWristYaw: 0.014, LHipYawPitch: -0.0441, LHipRoll: 0.6157, LHipPitch: -1.5377, LKneePitch: 0.0416, LAnklePitch: 0.3585, LAnkleRoll: 0.0869, RHipRoll: -0.6841, RHipPitch: -1.5224, RKneePitch: -0.0078, RAnklePitch: 0.4112, RAnkleRoll: -0.0548, RShoulderPitch: 0.9657, RShoulderRoll: 0.2118, RElbowYaw: 0.193, RElbowRoll: 0.0475, RWristYaw: 0.0058}
+  contacts: {LFoot: true, RFoot: true}
+  imu: {AngleX: 0.0098, AngleY: -0.0371}
 - name: Sit#16
   class: sitting arms in front
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0359, HeadPitch: 0.0066, LShoulderPitch: 1.0707, LShoulderRoll: -0.2229, LElbowYaw: -0.0752, LElbowRoll: -0.1013, LWristYaw: 0.0318, LHipYawPitch: 0.0092, LHipRoll: 0.6656, LHipPitch: -1.5169, LKneePitch: -0.0789, LAnklePitch: 0.3981, LAnkleRoll: -0.0394, RHipRoll: -0.6656, RHipPitch: -1.5076, RKneePitch: -0.0858, RAnklePitch: 0.4491, RAnkleRoll: -0.0516, RShoulderPitch: 0.9905, RShoulderRoll: 0.1794, RElbowYaw: 0.1513, RElbowRoll: 0.0346, RWristYaw: -0.022}
+  joints: {HeadYaw: 0.0112, HeadPitch: -0.0809, LShoulderPitch: 1.0634, LShoulderRoll: -0.0807, LElbowYaw: -0.2248, LElbowRoll: -0.088, LWristYaw: -0.0102, LHipYawPitch: -0.0841, LHipRoll: 0.7114, LHipPitch: -1.5364, LKneePitch: 0.0325, LAnklePitch: 0.4233, LAnkleRoll: -0.0331, RHipRoll: -0.7354, RHipPitch: -1.5102, RKneePitch: -0.0073, RAnklePitch: 0.4307, RAnkleRoll: -0.0137, RShoulderPitch: 1.0177, RShoulderRoll: 0.1953, RElbowYaw: 0.1981, RElbowRoll: 0.0748, RWristYaw: 0.0743}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: -0.023, AngleY: -0.0316}
+  imu: {AngleX: 0.0044, AngleY: -0.0212}
 - name: SitRelax
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0001, HeadPitch: -0.0032, LShoulderPitch: 1.8856, LShoulderRoll: 0.1108, LElbowYaw: -1.1475, LElbowRoll: -0.0464, LWristYaw: 0.0, LHipYawPitch: 0.0061, LHipRoll: -0.0007, LHipPitch: -1.5347, LKneePitch: 0.6409, LAnklePitch: -0.4596, LAnkleRoll: 0.0, RHipRoll: -0.0007, RHipPitch: -1.5345, RKneePitch: 0.6411, RAnklePitch: -0.4596, RAnkleRoll: -0.0, RShoulderPitch: 1.8801, RShoulderRoll: -0.1079, RElbowYaw: 1.1475, RElbowRoll: 0.0502, RWristYaw: -0.0}
+  joints: {HeadYaw: 0.0001, HeadPitch: -0.0035, LShoulderPitch: 1.8905, LShoulderRoll: 0.1105, LElbowYaw: -1.1476, LElbowRoll: -0.0437, LWristYaw: 0.0, LHipYawPitch: 0.0019, LHipRoll: -0.0, LHipPitch: -1.5361, LKneePitch: 0.6377, LAnklePitch: -0.4593, LAnkleRoll: 0.0, RHipRoll: 0.0005, RHipPitch: -1.5362, RKneePitch: 0.6374, RAnklePitch: -0.4594, RAnkleRoll: 0.0, RShoulderPitch: 1.8927, RShoulderRoll: -0.1114, RElbowYaw: 1.1476, RElbowRoll: 0.0422, RWristYaw: -0.0}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0405, AngleY: -0.2547}
+  imu: {AngleX: 0.0002, AngleY: -0.2747}
 - name: SitRelax#1
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0892, HeadPitch: 0.0161, LShoulderPitch: 1.8576, LShoulderRoll: 0.0481, LElbowYaw: -1.231, LElbowRoll: -0.046, LWristYaw: -0.0567, LHipYawPitch: -0.0142, LHipRoll: 0.0025, LHipPitch: -1.5219, LKneePitch: 0.6632, LAnklePitch: -0.5171, LAnkleRoll: 0.0887, RHipRoll: 0.0253, RHipPitch: -1.5366, RKneePitch: 0.691, RAnklePitch: -0.4481, RAnkleRoll: 0.009, RShoulderPitch: 1.8144, RShoulderRoll: -0.0539, RElbowYaw: 1.1962, RElbowRoll: 0.0474, RWristYaw: 0.0131}
+  joints: {HeadYaw: -0.0082, HeadPitch: -0.0416, LShoulderPitch: 1.8461, LShoulderRoll: 0.1159, LElbowYaw: -1.1395, LElbowRoll: -0.0356, LWristYaw: 0.0303, LHipYawPitch: -0.0034, LHipRoll: 0.0633, LHipPitch: -1.4353, LKneePitch: 0.7066, LAnklePitch: -0.481, LAnkleRoll: 0.0262, RHipRoll: -0.1515, RHipPitch: -1.4828, RKneePitch: 0.6504, RAnklePitch: -0.4394, RAnkleRoll: -0.022, RShoulderPitch: 1.868, RShoulderRoll: -0.1676, RElbowYaw: 1.0729, RElbowRoll: 0.0633, RWristYaw: -0.0034}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0381, AngleY: -0.2548}
+  imu: {AngleX: 0.0056, AngleY: -0.369}
 - name: SitRelax#2
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0584, HeadPitch: -0.0388, LShoulderPitch: 1.9141, LShoulderRoll: 0.1468, LElbowYaw: -1.1576, LElbowRoll: -0.0541, LWristYaw: -0.0053, LHipYawPitch: 0.0131, LHipRoll: -0.0008, LHipPitch: -1.5251, LKneePitch: 0.5714, LAnklePitch: -0.4781, LAnkleRoll: -0.0134, RHipRoll: -0.0357, RHipPitch: -1.5369, RKneePitch: 0.6091, RAnklePitch: -0.5058, RAnkleRoll: 0.1413, RShoulderPitch: 1.8839, RShoulderRoll: -0.1149, RElbowYaw: 1.1725, RElbowRoll: 0.041, RWristYaw: -0.0051}
+  joints: {HeadYaw: -0.067, HeadPitch: 0.0239, LShoulderPitch: 1.9087, LShoulderRoll: 0.1282, LElbowYaw: -1.1211, LElbowRoll: -0.0428, LWristYaw: 0.0781, LHipYawPitch: -0.0643, LHipRoll: 0.0125, LHipPitch: -1.5368, LKneePitch: 0.6537, LAnklePitch: -0.5289, LAnkleRoll: -0.0064, RHipRoll: 0.0384, RHipPitch: -1.5359, RKneePitch: 0.6518, RAnklePitch: -0.463, RAnkleRoll: -0.1123, RShoulderPitch: 1.9224, RShoulderRoll: -0.0885, RElbowYaw: 1.0874, RElbowRoll: 0.0387, RWristYaw: -0.0765}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.044, AngleY: -0.245}
+  imu: {AngleX: -0.0038, AngleY: -0.2461}
 - name: SitRelax#3
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0468, HeadPitch: -0.0269, LShoulderPitch: 1.8446, LShoulderRoll: 0.1257, LElbowYaw: -1.1681, LElbowRoll: -0.0491, LWristYaw: -0.0029, LHipYawPitch: 0.0131, LHipRoll: 0.0628, LHipPitch: -1.5122, LKneePitch: 0.614, LAnklePitch: -0.5021, LAnkleRoll: 0.0981, RHipRoll: 0.1011, RHipPitch: -1.5375, RKneePitch: 0.6565, RAnklePitch: -0.612, RAnkleRoll: -0.0006, RShoulderPitch: 1.848, RShoulderRoll: -0.1058, RElbowYaw: 1.2162, RElbowRoll: 0.0406, RWristYaw: -0.0483}
+  joints: {HeadYaw: -0.0686, HeadPitch: 0.0483, LShoulderPitch: 1.881, LShoulderRoll: 0.0517, LElbowYaw: -1.2506, LElbowRoll: -0.0551, LWristYaw: -0.0136, LHipYawPitch: 0.0467, LHipRoll: -0.0723, LHipPitch: -1.5369, LKneePitch: 0.7125, LAnklePitch: -0.4863, LAnkleRoll: -0.0149, RHipRoll: 0.0195, RHipPitch: -1.515, RKneePitch: 0.6629, RAnklePitch: -0.5356, RAnkleRoll: -0.0581, RShoulderPitch: 1.8623, RShoulderRoll: -0.0622, RElbowYaw: 1.1423, RElbowRoll: 0.0761, RWristYaw: 0.0048}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0434, AngleY: -0.2648}
+  imu: {AngleX: 0.0026, AngleY: -0.32}
 - name: SitRelax#4
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0875, HeadPitch: -0.0027, LShoulderPitch: 1.91, LShoulderRoll: 0.0944, LElbowYaw: -1.2029, LElbowRoll: -0.0734, LWristYaw: -0.0455, LHipYawPitch: 0.0965, LHipRoll: -0.0734, LHipPitch: -1.5136, LKneePitch: 0.5732, LAnklePitch: -0.504, LAnkleRoll: -0.0206, RHipRoll: 0.0315, RHipPitch: -1.5301, RKneePitch: 0.6207, RAnklePitch: -0.4494, RAnkleRoll: 0.0113, RShoulderPitch: 1.9024, RShoulderRoll: -0.0141, RElbowYaw: 1.1622, RElbowRoll: 0.0441, RWristYaw: -0.0208}
+  joints: {HeadYaw: -0.0004, HeadPitch: 0.0434, LShoulderPitch: 1.9046, LShoulderRoll: 0.1485, LElbowYaw: -1.141, LElbowRoll: -0.1512, LWristYaw: -0.0183, LHipYawPitch: 0.015, LHipRoll: -0.0013, LHipPitch: -1.5364, LKneePitch: 0.612, LAnklePitch: -0.5186, LAnkleRoll: 0.0833, RHipRoll: 0.0656, RHipPitch: -1.5179, RKneePitch: 0.5664, RAnklePitch: -0.4223, RAnkleRoll: -0.0857, RShoulderPitch: 1.8827, RShoulderRoll: -0.1377, RElbowYaw: 1.0655, RElbowRoll: 0.0499, RWristYaw: -0.0571}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0515, AngleY: -0.2925}
+  imu: {AngleX: -0.0016, AngleY: -0.2768}
 - name: SitRelax#5
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0002, HeadPitch: -0.0077, LShoulderPitch: 1.8515, LShoulderRoll: 0.0762, LElbowYaw: -1.2172, LElbowRoll: -0.0662, LWristYaw: -0.0382, LHipYawPitch: 0.0446, LHipRoll: 0.0341, LHipPitch: -1.5367, LKneePitch: 0.7259, LAnklePitch: -0.5043, LAnkleRoll: 0.0042, RHipRoll: 0.0034, RHipPitch: -1.4727, RKneePitch: 0.5813, RAnklePitch: -0.4718, RAnkleRoll: -0.0649, RShoulderPitch: 1.8952, RShoulderRoll: -0.0565, RElbowYaw: 1.1466, RElbowRoll: 0.0454, RWristYaw: -0.054}
+  joints: {HeadYaw: -0.1157, HeadPitch: 0.0572, LShoulderPitch: 1.829, LShoulderRoll: 0.1462, LElbowYaw: -1.2488, LElbowRoll: -0.048, LWristYaw: 0.0746, LHipYawPitch: 0.0249, LHipRoll: -0.0476, LHipPitch: -1.5238, LKneePitch: 0.6259, LAnklePitch: -0.4957, LAnkleRoll: 0.027, RHipRoll: -0.033, RHipPitch: -1.5196, RKneePitch: 0.6194, RAnklePitch: -0.3574, RAnkleRoll: -0.0353, RShoulderPitch: 1.8955, RShoulderRoll: -0.2077, RElbowYaw: 1.1735, RElbowRoll: 0.0429, RWristYaw: 0.0284}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0472, AngleY: -0.2967}
+  imu: {AngleX: 0.0069, AngleY: -0.2996}
 - name: SitRelax#6
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0411, HeadPitch: -0.0593, LShoulderPitch: 1.905, LShoulderRoll: 0.0915, LElbowYaw: -1.1356, LElbowRoll: -0.0435, LWristYaw: -0.0036, LHipYawPitch: -0.0396, LHipRoll: -0.0511, LHipPitch: -1.5369, LKneePitch: 0.7293, LAnklePitch: -0.5004, LAnkleRoll: -0.0533, RHipRoll: 0.046, RHipPitch: -1.4866, RKneePitch: 0.6271, RAnklePitch: -0.3991, RAnkleRoll: -0.0076, RShoulderPitch: 1.8721, RShoulderRoll: -0.0311, RElbowYaw: 1.2235, RElbowRoll: 0.0534, RWristYaw: 0.0782}
+  joints: {HeadYaw: -0.0386, HeadPitch: -0.0402, LShoulderPitch: 1.8139, LShoulderRoll: 0.1308, LElbowYaw: -1.2029, LElbowRoll: -0.0527, LWristYaw: 0.089, LHipYawPitch: 0.0243, LHipRoll: 0.0042, LHipPitch: -1.5156, LKneePitch: 0.6972, LAnklePitch: -0.4768, LAnkleRoll: 0.1556, RHipRoll: -0.0193, RHipPitch: -1.5063, RKneePitch: 0.684, RAnklePitch: -0.5041, RAnkleRoll: 0.0668, RShoulderPitch: 1.8793, RShoulderRoll: -0.1094, RElbowYaw: 1.2137, RElbowRoll: 0.0417, RWristYaw: 0.084}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0468, AngleY: -0.2562}
+  imu: {AngleX: -0.002, AngleY: -0.3248}
 - name: SitRelax#7
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0911, HeadPitch: 0.0354, LShoulderPitch: 1.9552, LShoulderRoll: 0.0125, LElbowYaw: -1.1914, LElbowRoll: -0.0467, LWristYaw: 0.0279, LHipYawPitch: 0.0945, LHipRoll: -0.0074, LHipPitch: -1.5308, LKneePitch: 0.7223, LAnklePitch: -0.4158, LAnkleRoll: -0.0139, RHipRoll: 0.0241, RHipPitch: -1.5126, RKneePitch: 0.6642, RAnklePitch: -0.478, RAnkleRoll: -0.0302, RShoulderPitch: 1.8791, RShoulderRoll: -0.0943, RElbowYaw: 1.0731, RElbowRoll: 0.0655, RWristYaw: -0.1143}
+  joints: {HeadYaw: 0.0019, HeadPitch: 0.0963, LShoulderPitch: 1.9185, LShoulderRoll: 0.1248, LElbowYaw: -1.0987, LElbowRoll: -0.0576, LWristYaw: -0.0175, LHipYawPitch: -0.0189, LHipRoll: -0.0571, LHipPitch: -1.5003, LKneePitch: 0.6102, LAnklePitch: -0.4443, LAnkleRoll: 0.0097, RHipRoll: -0.0877, RHipPitch: -1.5175, RKneePitch: 0.6526, RAnklePitch: -0.4662, RAnkleRoll: -0.0748, RShoulderPitch: 1.9204, RShoulderRoll: -0.2023, RElbowYaw: 1.1784, RElbowRoll: 0.0453, RWristYaw: 0.0238}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0352, AngleY: -0.3248}
+  imu: {AngleX: 0.0079, AngleY: -0.2874}
 - name: SitRelax#8
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0359, HeadPitch: -0.0617, LShoulderPitch: 1.8016, LShoulderRoll: 0.0447, LElbowYaw: -1.0869, LElbowRoll: -0.0439, LWristYaw: -0.0184, LHipYawPitch: 0.0507, LHipRoll: 0.0597, LHipPitch: -1.4293, LKneePitch: 0.586, LAnklePitch: -0.3271, LAnkleRoll: 0.0859, RHipRoll: 0.0618, RHipPitch: -1.4943, RKneePitch: 0.6217, RAnklePitch: -0.392, RAnkleRoll: -0.0072, RShoulderPitch: 1.8481, RShoulderRoll: -0.0692, RElbowYaw: 1.2077, RElbowRoll: 0.0678, RWristYaw: 0.1068}
+  joints: {HeadYaw: 0.0271, HeadPitch: -0.0363, LShoulderPitch: 1.9211, LShoulderRoll: 0.0417, LElbowYaw: -1.2093, LElbowRoll: -0.0408, LWristYaw: -0.0425, LHipYawPitch: -0.0303, LHipRoll: 0.0704, LHipPitch: -1.5286, LKneePitch: 0.6175, LAnklePitch: -0.4582, LAnkleRoll: -0.015, RHipRoll: 0.0074, RHipPitch: -1.5369, RKneePitch: 0.6161, RAnklePitch: -0.4859, RAnkleRoll: 0.0547, RShoulderPitch: 1.8109, RShoulderRoll: -0.1161, RElbowYaw: 1.1759, RElbowRoll: 0.0412, RWristYaw: -0.0014}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0444, AngleY: -0.3303}
+  imu: {AngleX: 0.006, AngleY: -0.2473}
 - name: SitRelax#9
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0092, HeadPitch: -0.1049, LShoulderPitch: 1.8862, LShoulderRoll: 0.086, LElbowYaw: -1.1638, LElbowRoll: -0.0404, LWristYaw: 0.0114, LHipYawPitch: 0.015, LHipRoll: -0.0238, LHipPitch: -1.5081, LKneePitch: 0.5924, LAnklePitch: -0.5317, LAnkleRoll: 0.1473, RHipRoll: 0.0154, RHipPitch: -1.537, RKneePitch: 0.6569, RAnklePitch: -0.3814, RAnkleRoll: 0.074, RShoulderPitch: 1.8684, RShoulderRoll: -0.1001, RElbowYaw: 1.1665, RElbowRoll: 0.0404, RWristYaw: -0.0391}
+  joints: {HeadYaw: 0.0522, HeadPitch: -0.0391, LShoulderPitch: 1.8625, LShoulderRoll: 0.0969, LElbowYaw: -1.1457, LElbowRoll: -0.0426, LWristYaw: -0.0136, LHipYawPitch: 0.0368, LHipRoll: -0.024, LHipPitch: -1.5022, LKneePitch: 0.6854, LAnklePitch: -0.3639, LAnkleRoll: -0.0495, RHipRoll: 0.0766, RHipPitch: -1.4857, RKneePitch: 0.645, RAnklePitch: -0.5201, RAnkleRoll: -0.0211, RShoulderPitch: 1.8595, RShoulderRoll: -0.1316, RElbowYaw: 1.0585, RElbowRoll: 0.041, RWristYaw: -0.0428}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.039, AngleY: -0.2615}
+  imu: {AngleX: 0.0032, AngleY: -0.3375}
 - name: SitRelax#10
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0246, HeadPitch: -0.0975, LShoulderPitch: 1.8967, LShoulderRoll: -0.0769, LElbowYaw: -1.2261, LElbowRoll: -0.0577, LWristYaw: -0.0562, LHipYawPitch: -0.0308, LHipRoll: 0.0305, LHipPitch: -1.4954, LKneePitch: 0.5913, LAnklePitch: -0.4288, LAnkleRoll: -0.0217, RHipRoll: 0.0435, RHipPitch: -1.5254, RKneePitch: 0.6344, RAnklePitch: -0.463, RAnkleRoll: 0.0147, RShoulderPitch: 1.9204, RShoulderRoll: -0.0698, RElbowYaw: 1.0902, RElbowRoll: 0.068, RWristYaw: 0.0539}
+  joints: {HeadYaw: -0.0757, HeadPitch: -0.0547, LShoulderPitch: 1.9669, LShoulderRoll: 0.0661, LElbowYaw: -1.1398, LElbowRoll: -0.0413, LWristYaw: -0.0554, LHipYawPitch: -0.0038, LHipRoll: -0.0607, LHipPitch: -1.5369, LKneePitch: 0.6411, LAnklePitch: -0.3822, LAnkleRoll: 0.0502, RHipRoll: 0.0022, RHipPitch: -1.5222, RKneePitch: 0.6089, RAnklePitch: -0.5321, RAnkleRoll: -0.0355, RShoulderPitch: 1.872, RShoulderRoll: -0.1254, RElbowYaw: 1.1389, RElbowRoll: 0.047, RWristYaw: 0.0772}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0297, AngleY: -0.2352}
+  imu: {AngleX: 0.0033, AngleY: -0.2734}
 - name: SitRelax#11
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0101, HeadPitch: -0.0282, LShoulderPitch: 1.89, LShoulderRoll: 0.0087, LElbowYaw: -1.0964, LElbowRoll: -0.043, LWristYaw: -0.0658, LHipYawPitch: 0.0617, LHipRoll: 0.0028, LHipPitch: -1.5378, LKneePitch: 0.6949, LAnklePitch: -0.4374, LAnkleRoll: 0.0617, RHipRoll: -0.0368, RHipPitch: -1.5016, RKneePitch: 0.6024, RAnklePitch: -0.4745, RAnkleRoll: -0.0438, RShoulderPitch: 1.8358, RShoulderRoll: -0.0972, RElbowYaw: 1.1584, RElbowRoll: 0.0425, RWristYaw: 0.0558}
+  joints: {HeadYaw: -0.0212, HeadPitch: 0.0114, LShoulderPitch: 1.9116, LShoulderRoll: 0.0835, LElbowYaw: -1.0755, LElbowRoll: -0.0741, LWristYaw: -0.0185, LHipYawPitch: -0.0026, LHipRoll: -0.0204, LHipPitch: -1.4942, LKneePitch: 0.515, LAnklePitch: -0.493, LAnkleRoll: -0.0675, RHipRoll: 0.0175, RHipPitch: -1.5392, RKneePitch: 0.6487, RAnklePitch: -0.4867, RAnkleRoll: -0.0543, RShoulderPitch: 1.8193, RShoulderRoll: -0.1436, RElbowYaw: 1.1518, RElbowRoll: 0.0838, RWristYaw: -0.0253}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0317, AngleY: -0.2926}
+  imu: {AngleX: 0.0063, AngleY: -0.2747}
 - name: SitRelax#12
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.083, HeadPitch: 0.0205, LShoulderPitch: 1.8594, LShoulderRoll: 0.0883, LElbowYaw: -1.1066, LElbowRoll: -0.096, LWristYaw: 0.084, LHipYawPitch: 0.0172, LHipRoll: 0.0422, LHipPitch: -1.5377, LKneePitch: 0.6762, LAnklePitch: -0.5083, LAnkleRoll: -0.0852, RHipRoll: 0.0208, RHipPitch: -1.5098, RKneePitch: 0.611, RAnklePitch: -0.3926, RAnkleRoll: -0.0541, RShoulderPitch: 1.8161, RShoulderRoll: -0.0193, RElbowYaw: 1.2262, RElbowRoll: 0.085, RWristYaw: -0.0242}
+  joints: {HeadYaw: -0.0606, HeadPitch: 0.0536, LShoulderPitch: 2.0252, LShoulderRoll: 0.1149, LElbowYaw: -1.1105, LElbowRoll: -0.0602, LWristYaw: 0.1034, LHipYawPitch: -0.0754, LHipRoll: 0.0614, LHipPitch: -1.5183, LKneePitch: 0.673, LAnklePitch: -0.3945, LAnkleRoll: -0.0044, RHipRoll: 0.0055, RHipPitch: -1.4948, RKneePitch: 0.6216, RAnklePitch: -0.4632, RAnkleRoll: 0.0588, RShoulderPitch: 1.898, RShoulderRoll: -0.1322, RElbowYaw: 1.1642, RElbowRoll: 0.0667, RWristYaw: 0.1009}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0458, AngleY: -0.2641}
+  imu: {AngleX: -0.0035, AngleY: -0.2632}
 - name: SitRelax#13
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: 0.0401, HeadPitch: 0.0567, LShoulderPitch: 1.9314, LShoulderRoll: 0.0946, LElbowYaw: -1.1959, LElbowRoll: -0.0505, LWristYaw: 0.0328, LHipYawPitch: -0.0602, LHipRoll: 0.0398, LHipPitch: -1.5342, LKneePitch: 0.5802, LAnklePitch: -0.4076, LAnkleRoll: 0.0415, RHipRoll: 0.004, RHipPitch: -1.5366, RKneePitch: 0.5836, RAnklePitch: -0.4934, RAnkleRoll: 0.0602, RShoulderPitch: 1.9386, RShoulderRoll: -0.0681, RElbowYaw: 1.1645, RElbowRoll: 0.0465, RWristYaw: 0.0287}
+  joints: {HeadYaw: 0.0008, HeadPitch: 0.0271, LShoulderPitch: 1.9947, LShoulderRoll: 0.1544, LElbowYaw: -1.1221, LElbowRoll: -0.0513, LWristYaw: 0.0637, LHipYawPitch: 0.0437, LHipRoll: -0.0199, LHipPitch: -1.441, LKneePitch: 0.5881, LAnklePitch: -0.4629, LAnkleRoll: -0.055, RHipRoll: -0.0824, RHipPitch: -1.4515, RKneePitch: 0.6212, RAnklePitch: -0.5068, RAnkleRoll: 0.0273, RShoulderPitch: 1.7302, RShoulderRoll: -0.1215, RElbowYaw: 1.1913, RElbowRoll: 0.1647, RWristYaw: 0.0352}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0376, AngleY: -0.196}
+  imu: {AngleX: 0.0057, AngleY: -0.3601}
 - name: SitRelax#14
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0198, HeadPitch: -0.0583, LShoulderPitch: 1.8967, LShoulderRoll: 0.087, LElbowYaw: -1.115, LElbowRoll: -0.0415, LWristYaw: -0.0576, LHipYawPitch: 0.04, LHipRoll: 0.0139, LHipPitch: -1.5184, LKneePitch: 0.5842, LAnklePitch: -0.511, LAnkleRoll: 0.0164, RHipRoll: 0.0554, RHipPitch: -1.5366, RKneePitch: 0.6226, RAnklePitch: -0.4707, RAnkleRoll: 0.0974, RShoulderPitch: 1.9559, RShoulderRoll: -0.0132, RElbowYaw: 1.1863, RElbowRoll: 0.129, RWristYaw: -0.0448}
+  joints: {HeadYaw: -0.0081, HeadPitch: -0.051, LShoulderPitch: 1.9224, LShoulderRoll: 0.1063, LElbowYaw: -1.132, LElbowRoll: -0.0387, LWristYaw: 0.054, LHipYawPitch: 0.0227, LHipRoll: 0.0395, LHipPitch: -1.5377, LKneePitch: 0.6333, LAnklePitch: -0.3966, LAnkleRoll: -0.0198, RHipRoll: -0.0085, RHipPitch: -1.5163, RKneePitch: 0.5726, RAnklePitch: -0.5241, RAnkleRoll: 0.006, RShoulderPitch: 1.8689, RShoulderRoll: -0.1711, RElbowYaw: 1.2229, RElbowRoll: 0.0574, RWristYaw: -0.0437}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0456, AngleY: -0.2594}
+  imu: {AngleX: 0.0062, AngleY: -0.2826}
 - name: SitRelax#15
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.1444, HeadPitch: 0.0097, LShoulderPitch: 1.9394, LShoulderRoll: 0.1728, LElbowYaw: -1.1918, LElbowRoll: -0.0817, LWristYaw: 0.0192, LHipYawPitch: 0.0397, LHipRoll: -0.0626, LHipPitch: -1.5097, LKneePitch: 0.5878, LAnklePitch: -0.435, LAnkleRoll: -0.0134, RHipRoll: 0.0204, RHipPitch: -1.5366, RKneePitch: 0.6616, RAnklePitch: -0.4929, RAnkleRoll: -0.0113, RShoulderPitch: 1.8277, RShoulderRoll: -0.0943, RElbowYaw: 1.101, RElbowRoll: 0.0439, RWristYaw: 0.0167}
+  joints: {HeadYaw: -0.0259, HeadPitch: 0.0141, LShoulderPitch: 2.038, LShoulderRoll: 0.1041, LElbowYaw: -1.2013, LElbowRoll: -0.0899, LWristYaw: -0.0185, LHipYawPitch: 0.0355, LHipRoll: 0.0336, LHipPitch: -1.5382, LKneePitch: 0.84, LAnklePitch: -0.4628, LAnkleRoll: -0.013, RHipRoll: 0.0221, RHipPitch: -1.4741, RKneePitch: 0.6259, RAnklePitch: -0.4559, RAnkleRoll: 0.0292, RShoulderPitch: 1.7997, RShoulderRoll: 0.0301, RElbowYaw: 1.1037, RElbowRoll: 0.1577, RWristYaw: 0.0244}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0515, AngleY: -0.2804}
+  imu: {AngleX: -0.0114, AngleY: -0.3533}
 - name: SitRelax#16
   class: sitting arms behind
   pose: Sit
   family: Sitting
-  joints: {HeadYaw: -0.0049, HeadPitch: 0.076, LShoulderPitch: 1.8669, LShoulderRoll: 0.1302, LElbowYaw: -1.178, LElbowRoll: -0.0506, LWristYaw: 0.0833, LHipYawPitch: -0.0014, LHipRoll: -0.1564, LHipPitch: -1.5353, LKneePitch: 0.6017, LAnklePitch: -0.4749, LAnkleRoll: 0.1356, RHipRoll: 0.0088, RHipPitch: -1.5138, RKneePitch: 0.5644, RAnklePitch: -0.5572, RAnkleRoll: -0.0187, RShoulderPitch: 1.8441, RShoulderRoll: -0.1354, RElbowYaw: 1.1647, RElbowRoll: 0.0484, RWristYaw: 0.0185}
+  joints: {HeadYaw: -0.0426, HeadPitch: 0.0138, LShoulderPitch: 1.8915, LShoulderRoll: 0.0809, LElbowYaw: -1.1772, LElbowRoll: -0.0977, LWristYaw: 0.0134, LHipYawPitch: -0.0606, LHipRoll: 0.1023, LHipPitch: -1.5215, LKneePitch: 0.6606, LAnklePitch: -0.3909, LAnkleRoll: 0.0416, RHipRoll: -0.0473, RHipPitch: -1.5368, RKneePitch: 0.6667, RAnklePitch: -0.4117, RAnkleRoll: -0.0533, RShoulderPitch: 1.8518, RShoulderRoll: -0.1784, RElbowYaw: 1.1775, RElbowRoll: 0.0419, RWristYaw: 0.0421}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -0.0386, AngleY: -0.2424}
+  imu: {AngleX: 0.0109, AngleY: -0.2529}
 - name: LyingBack
   class: lying on the back
   pose: Back
   family: LyingBack
-  joints: {HeadYaw: 0.0003, HeadPitch: -0.0123, LShoulderPitch: 1.617, LShoulderRoll: 0.1499, LElbowYaw: -1.1991, LElbowRoll: -0.4949, LWristYaw: -0.0001, LHipYawPitch: 0.0276, LHipRoll: -0.0001, LHipPitch: 0.0179, LKneePitch: 0.0031, LAnklePitch: 0.0016, LAnkleRoll: -0.0, RHipRoll: 0.0003, RHipPitch: 0.0193, RKneePitch: 0.0038, RAnklePitch: 0.0016, RAnkleRoll: 0.0, RShoulderPitch: 1.617, RShoulderRoll: -0.1498, RElbowYaw: 1.1991, RElbowRoll: 0.4949, RWristYaw: 0.0001}
+  joints: {HeadYaw: 0.0001, HeadPitch: -0.0121, LShoulderPitch: 1.6167, LShoulderRoll: 0.1499, LElbowYaw: -1.1993, LElbowRoll: -0.4951, LWristYaw: -0.0, LHipYawPitch: 0.0278, LHipRoll: -0.0001, LHipPitch: 0.018, LKneePitch: 0.0032, LAnklePitch: 0.0017, LAnkleRoll: -0.0, RHipRoll: 0.0001, RHipPitch: 0.0191, RKneePitch: 0.0039, RAnklePitch: 0.0017, RAnkleRoll: 0.0, RShoulderPitch: 1.6167, RShoulderRoll: -0.15, RElbowYaw: 1.1993, RElbowRoll: 0.4951, RWristYaw: 0.0}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3364, AngleY: -1.4912}
+  imu: {AngleX: -2.4639, AngleY: -1.5664}
 - name: LyingBack#1
   class: lying on the back
   pose: Back
   family: LyingBack
-  joints: {HeadYaw: 0.0148, HeadPitch: 0.0094, LShoulderPitch: 1.5889, LShoulderRoll: 0.2103, LElbowYaw: -1.1955, LElbowRoll: -0.5837, LWristYaw: -0.001, LHipYawPitch: -0.0341, LHipRoll: 0.0622, LHipPitch: 0.0103, LKneePitch: -0.0118, LAnklePitch: 0.0392, LAnkleRoll: 0.0265, RHipRoll: 0.0492, RHipPitch: 0.055, RKneePitch: -0.0313, RAnklePitch: 0.0512, RAnkleRoll: -0.0243, RShoulderPitch: 1.6443, RShoulderRoll: -0.0981, RElbowYaw: 1.2378, RElbowRoll: 0.5659, RWristYaw: 0.0096}
+  joints: {HeadYaw: -0.0394, HeadPitch: 0.0444, LShoulderPitch: 1.6042, LShoulderRoll: 0.1203, LElbowYaw: -1.284, LElbowRoll: -0.5343, LWristYaw: 0.0131, LHipYawPitch: 0.0497, LHipRoll: 0.0174, LHipPitch: 0.0191, LKneePitch: 0.0451, LAnklePitch: -0.017, LAnkleRoll: -0.0049, RHipRoll: 0.0646, RHipPitch: 0.0135, RKneePitch: 0.0869, RAnklePitch: -0.0081, RAnkleRoll: -0.0237, RShoulderPitch: 1.6248, RShoulderRoll: -0.0576, RElbowYaw: 1.1815, RElbowRoll: 0.4538, RWristYaw: 0.0208}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4412, AngleY: -1.3739}
+  imu: {AngleX: -2.3929, AngleY: -1.5195}
 - name: LyingBack#2
   class: lying on the back
   pose: Back
   family: LyingBack
-  joints: {HeadYaw: -0.0747, HeadPitch: -0.0698, LShoulderPitch: 1.6741, LShoulderRoll: 0.1345, LElbowYaw: -1.2018, LElbowRoll: -0.4965, LWristYaw: 0.0893, LHipYawPitch: 0.1051, LHipRoll: -0.0004, LHipPitch: -0.0298, LKneePitch: -0.0124, LAnklePitch: -0.0398, LAnkleRoll: 0.0327, RHipRoll: -0.0113, RHipPitch: -0.002, RKneePitch: 0.1013, RAnklePitch: -0.0243, RAnkleRoll: 0.0833, RShoulderPitch: 1.6797, RShoulderRoll: -0.1047, RElbowYaw: 1.1811, RElbowRoll: 0.477, RWristYaw: 0.0796}
+  joints: {HeadYaw: -0.0129, HeadPitch: -0.0067, LShoulderPitch: 1.6328, LShoulderRoll: 0.1596, LElbowYaw: -1.2566, LElbowRoll: -0.5338, LWristYaw: -0.0339, LHipYawPitch: 0.0353, LHipRoll: 0.0619, LHipPitch: 0.0504, LKneePitch: 0.0181, LAnklePitch: 0.0114, LAnkleRoll: -0.0111, RHipRoll: -0.0051, RHipPitch: 0.068, RKneePitch: 0.0487, RAnklePitch: 0.0197, RAnkleRoll: 0.0798, RShoulderPitch: 1.6195, RShoulderRoll: -0.1707, RElbowYaw: 1.2079, RElbowRoll: 0.5278, RWristYaw: 0.0127}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.6175, AngleY: -1.3592}
+  imu: {AngleX: -2.3129, AngleY: -1.4998}
 - name: LyingBack#3
   class: lying on the back
   pose: Back
   family: LyingBack
-  joints: {HeadYaw: 0.0442, HeadPitch: -0.0673, LShoulderPitch: 1.6605, LShoulderRoll: 0.0572, LElbowYaw: -1.2209, LElbowRoll: -0.49, LWristYaw: -0.0593, LHipYawPitch: 0.0331, LHipRoll: 0.0217, LHipPitch: -0.023, LKneePitch: -0.0011, LAnklePitch: -0.0677, LAnkleRoll: 0.0032, RHipRoll: -0.0076, RHipPitch: 0.0423, RKneePitch: -0.0465, RAnklePitch: 0.0536, RAnkleRoll: -0.0321, RShoulderPitch: 1.6966, RShoulderRoll: -0.1801, RElbowYaw: 1.1274, RElbowRoll: 0.545, RWristYaw: 0.0038}
+  joints: {HeadYaw: 0.008, HeadPitch: -0.0081, LShoulderPitch: 1.5647, LShoulderRoll: 0.186, LElbowYaw: -1.2688, LElbowRoll: -0.3392, LWristYaw: 0.002, LHipYawPitch: 0.0141, LHipRoll: 0.0038, LHipPitch: 0.0838, LKneePitch: -0.0418, LAnklePitch: 0.0049, LAnkleRoll: -0.0032, RHipRoll: -0.0044, RHipPitch: 0.0584, RKneePitch: 0.0356, RAnklePitch: 0.0373, RAnkleRoll: 0.0562, RShoulderPitch: 1.6171, RShoulderRoll: -0.1111, RElbowYaw: 1.1853, RElbowRoll: 0.415, RWristYaw: 0.0015}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4192, AngleY: -1.4025}
-- name: LyingBack#4
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.1641, HeadPitch: -0.0577, LShoulderPitch: 1.6527, LShoulderRoll: 0.203, LElbowYaw: -1.2309, LElbowRoll: -0.3966, LWristYaw: 0.0562, LHipYawPitch: -0.0509, LHipRoll: -0.0149, LHipPitch: -0.0073, LKneePitch: -0.0762, LAnklePitch: -0.0189, LAnkleRoll: -0.0082, RHipRoll: 0.005, RHipPitch: 0.063, RKneePitch: 0.0805, RAnklePitch: 0.0117, RAnkleRoll: 0.0155, RShoulderPitch: 1.6197, RShoulderRoll: -0.0941, RElbowYaw: 1.2426, RElbowRoll: 0.5005, RWristYaw: -0.0956}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4772, AngleY: -1.3719}
-- name: LyingBack#5
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: 0.0109, HeadPitch: -0.0072, LShoulderPitch: 1.6003, LShoulderRoll: 0.2056, LElbowYaw: -1.2299, LElbowRoll: -0.454, LWristYaw: 0.0139, LHipYawPitch: 0.0106, LHipRoll: -0.0332, LHipPitch: -0.0172, LKneePitch: 0.0808, LAnklePitch: -0.0866, LAnkleRoll: 0.0816, RHipRoll: -0.0354, RHipPitch: 0.0177, RKneePitch: 0.0056, RAnklePitch: -0.0396, RAnkleRoll: -0.0538, RShoulderPitch: 1.5546, RShoulderRoll: -0.1448, RElbowYaw: 1.2583, RElbowRoll: 0.5042, RWristYaw: 0.0059}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.2051, AngleY: -1.5013}
-- name: LyingBack#6
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: 0.0114, HeadPitch: -0.092, LShoulderPitch: 1.6532, LShoulderRoll: 0.2785, LElbowYaw: -1.2904, LElbowRoll: -0.544, LWristYaw: -0.0104, LHipYawPitch: -0.0327, LHipRoll: 0.0646, LHipPitch: -0.0159, LKneePitch: 0.0515, LAnklePitch: -0.0261, LAnkleRoll: -0.0358, RHipRoll: -0.0815, RHipPitch: 0.0725, RKneePitch: 0.0234, RAnklePitch: -0.018, RAnkleRoll: -0.0095, RShoulderPitch: 1.6072, RShoulderRoll: -0.1591, RElbowYaw: 1.2631, RElbowRoll: 0.5319, RWristYaw: 0.0744}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4348, AngleY: -1.3924}
-- name: LyingBack#7
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0667, HeadPitch: 0.0143, LShoulderPitch: 1.6282, LShoulderRoll: 0.1697, LElbowYaw: -1.1727, LElbowRoll: -0.4725, LWristYaw: 0.078, LHipYawPitch: -0.008, LHipRoll: 0.0171, LHipPitch: -0.0228, LKneePitch: 0.0322, LAnklePitch: -0.0679, LAnkleRoll: -0.0061, RHipRoll: 0.0424, RHipPitch: 0.0009, RKneePitch: 0.0302, RAnklePitch: -0.0021, RAnkleRoll: -0.112, RShoulderPitch: 1.6403, RShoulderRoll: -0.1236, RElbowYaw: 1.1388, RElbowRoll: 0.4262, RWristYaw: -0.0764}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4423, AngleY: -1.3754}
-- name: LyingBack#8
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.1154, HeadPitch: 0.0478, LShoulderPitch: 1.5615, LShoulderRoll: 0.192, LElbowYaw: -1.2986, LElbowRoll: -0.4963, LWristYaw: 0.0745, LHipYawPitch: 0.0628, LHipRoll: -0.0436, LHipPitch: -0.069, LKneePitch: -0.0027, LAnklePitch: -0.0349, LAnkleRoll: 0.0271, RHipRoll: -0.0309, RHipPitch: 0.0438, RKneePitch: -0.012, RAnklePitch: 0.1036, RAnkleRoll: -0.0351, RShoulderPitch: 1.6179, RShoulderRoll: -0.2434, RElbowYaw: 1.2238, RElbowRoll: 0.4879, RWristYaw: 0.0285}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4723, AngleY: -1.3666}
-- name: LyingBack#9
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0384, HeadPitch: -0.0481, LShoulderPitch: 1.544, LShoulderRoll: 0.181, LElbowYaw: -1.253, LElbowRoll: -0.5037, LWristYaw: 0.0888, LHipYawPitch: 0.0387, LHipRoll: 0.0032, LHipPitch: -0.0261, LKneePitch: 0.0436, LAnklePitch: -0.016, LAnkleRoll: 0.1559, RHipRoll: -0.0133, RHipPitch: 0.0704, RKneePitch: 0.0591, RAnklePitch: -0.0431, RAnkleRoll: 0.0671, RShoulderPitch: 1.603, RShoulderRoll: -0.1485, RElbowYaw: 1.2648, RElbowRoll: 0.4006, RWristYaw: 0.0841}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.61, AngleY: -1.3308}
-- name: LyingBack#10
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: 0.0272, HeadPitch: -0.0451, LShoulderPitch: 1.6404, LShoulderRoll: 0.0854, LElbowYaw: -1.2616, LElbowRoll: -0.4148, LWristYaw: -0.0426, LHipYawPitch: 0.0206, LHipRoll: 0.0707, LHipPitch: 0.0118, LKneePitch: -0.0137, LAnklePitch: 0.0029, LAnkleRoll: -0.0149, RHipRoll: 0.0093, RHipPitch: 0.0223, RKneePitch: 0.0024, RAnklePitch: -0.0248, RAnkleRoll: 0.0548, RShoulderPitch: 1.5346, RShoulderRoll: -0.1541, RElbowYaw: 1.2271, RElbowRoll: 0.4221, RWristYaw: -0.0013}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3425, AngleY: -1.4598}
-- name: LyingBack#11
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: 0.0388, HeadPitch: -0.0348, LShoulderPitch: 1.5902, LShoulderRoll: 0.1388, LElbowYaw: -1.197, LElbowRoll: -0.4427, LWristYaw: -0.0138, LHipYawPitch: 0.0357, LHipRoll: -0.0235, LHipPitch: -0.0288, LKneePitch: 0.0349, LAnklePitch: 0.0969, LAnkleRoll: -0.0493, RHipRoll: 0.0753, RHipPitch: 0.0634, RKneePitch: 0.0041, RAnklePitch: -0.059, RAnkleRoll: -0.0206, RShoulderPitch: 1.5815, RShoulderRoll: -0.174, RElbowYaw: 1.1084, RElbowRoll: 0.4885, RWristYaw: -0.0427}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.554, AngleY: -1.3474}
-- name: LyingBack#12
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0209, HeadPitch: 0.0022, LShoulderPitch: 1.641, LShoulderRoll: 0.1332, LElbowYaw: -1.1278, LElbowRoll: -0.5196, LWristYaw: -0.0186, LHipYawPitch: 0.0357, LHipRoll: -0.0201, LHipPitch: 0.0178, LKneePitch: -0.0866, LAnklePitch: -0.032, LAnkleRoll: -0.0673, RHipRoll: 0.0218, RHipPitch: 0.0243, RKneePitch: 0.0404, RAnklePitch: -0.0256, RAnkleRoll: -0.0539, RShoulderPitch: 1.5295, RShoulderRoll: -0.1871, RElbowYaw: 1.2034, RElbowRoll: 0.5452, RWristYaw: -0.0252}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4712, AngleY: -1.362}
-- name: LyingBack#13
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0604, HeadPitch: 0.0439, LShoulderPitch: 1.7474, LShoulderRoll: 0.164, LElbowYaw: -1.1639, LElbowRoll: -0.501, LWristYaw: 0.1032, LHipYawPitch: -0.0444, LHipRoll: 0.062, LHipPitch: 0.0195, LKneePitch: 0.031, LAnklePitch: 0.0665, LAnkleRoll: -0.0041, RHipRoll: 0.0076, RHipPitch: 0.0879, RKneePitch: 0.0016, RAnklePitch: -0.0021, RAnkleRoll: 0.0589, RShoulderPitch: 1.6151, RShoulderRoll: -0.1733, RElbowYaw: 1.2157, RElbowRoll: 0.5219, RWristYaw: 0.101}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.4505, AngleY: -1.4171}
-- name: LyingBack#14
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0078, HeadPitch: -0.0594, LShoulderPitch: 1.6418, LShoulderRoll: 0.1451, LElbowYaw: -1.1837, LElbowRoll: -0.416, LWristYaw: 0.0539, LHipYawPitch: 0.0679, LHipRoll: 0.036, LHipPitch: -0.0171, LKneePitch: 0.0188, LAnklePitch: 0.0643, LAnkleRoll: -0.0198, RHipRoll: -0.0075, RHipPitch: 0.0187, RKneePitch: -0.0644, RAnklePitch: -0.063, RAnkleRoll: 0.006, RShoulderPitch: 1.5965, RShoulderRoll: -0.2203, RElbowYaw: 1.2729, RElbowRoll: 0.5039, RWristYaw: -0.0436}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.2083, AngleY: -1.5034}
-- name: LyingBack#15
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0424, HeadPitch: 0.0044, LShoulderPitch: 1.6209, LShoulderRoll: 0.1248, LElbowYaw: -1.229, LElbowRoll: -0.5447, LWristYaw: 0.0133, LHipYawPitch: -0.025, LHipRoll: 0.1015, LHipPitch: 0.0295, LKneePitch: 0.025, LAnklePitch: 0.07, LAnkleRoll: 0.0418, RHipRoll: -0.0476, RHipPitch: 0.0309, RKneePitch: 0.0452, RAnklePitch: 0.0493, RAnkleRoll: -0.0534, RShoulderPitch: 1.5679, RShoulderRoll: -0.2241, RElbowYaw: 1.2291, RElbowRoll: 0.495, RWristYaw: 0.0422}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3346, AngleY: -1.4788}
-- name: LyingBack#16
-  class: lying on the back
-  pose: Back
-  family: LyingBack
-  joints: {HeadYaw: -0.0178, HeadPitch: -0.0092, LShoulderPitch: 1.5344, LShoulderRoll: 0.1761, LElbowYaw: -1.2862, LElbowRoll: -0.5072, LWristYaw: 0.0214, LHipYawPitch: 0.0663, LHipRoll: -0.0135, LHipPitch: 0.0066, LKneePitch: -0.013, LAnklePitch: -0.0774, LAnkleRoll: 0.031, RHipRoll: -0.0275, RHipPitch: 0.0214, RKneePitch: -0.0776, RAnklePitch: -0.0151, RAnkleRoll: 0.0216, RShoulderPitch: 1.6396, RShoulderRoll: -0.1073, RElbowYaw: 1.1562, RElbowRoll: 0.4744, RWristYaw: -0.0211}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.0306, AngleY: -1.5258}
+  imu: {AngleX: -2.4485, AngleY: -1.5291}
 - name: LyingBelly
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: -0.0003, HeadPitch: 0.0122, LShoulderPitch: 1.635, LShoulderRoll: 0.2982, LElbowYaw: -1.1948, LElbowRoll: -0.4779, LWristYaw: 0.0001, LHipYawPitch: -0.0064, LHipRoll: 0.0002, LHipPitch: -0.0097, LKneePitch: 0.0033, LAnklePitch: 0.0044, LAnkleRoll: 0.0004, RHipRoll: -0.0002, RHipPitch: -0.0097, RKneePitch: 0.0033, RAnklePitch: 0.0044, RAnkleRoll: -0.0004, RShoulderPitch: 1.6345, RShoulderRoll: -0.2983, RElbowYaw: 1.1948, RElbowRoll: 0.4782, RWristYaw: -0.0001}
+  joints: {HeadYaw: -0.0001, HeadPitch: 0.012, LShoulderPitch: 1.6345, LShoulderRoll: 0.298, LElbowYaw: -1.1945, LElbowRoll: -0.4783, LWristYaw: 0.0, LHipYawPitch: -0.0072, LHipRoll: 0.0009, LHipPitch: -0.01, LKneePitch: 0.0029, LAnklePitch: 0.004, LAnkleRoll: 0.0001, RHipRoll: -0.0008, RHipPitch: -0.01, RKneePitch: 0.0029, RAnklePitch: 0.004, RAnkleRoll: -0.0001, RShoulderPitch: 1.634, RShoulderRoll: -0.2981, RElbowYaw: 1.1946, RElbowRoll: 0.4786, RWristYaw: -0.0}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.5699, AngleY: 1.4313}
+  imu: {AngleX: -3.1366, AngleY: 1.4747}
 - name: LyingBelly#1
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: -0.0328, HeadPitch: -0.04, LShoulderPitch: 1.6683, LShoulderRoll: 0.2804, LElbowYaw: -1.2258, LElbowRoll: -0.5436, LWristYaw: 0.0301, LHipYawPitch: -0.0178, LHipRoll: 0.0588, LHipPitch: 0.0138, LKneePitch: -0.0354, LAnklePitch: -0.018, LAnkleRoll: 0.0292, RHipRoll: 0.0123, RHipPitch: 0.0053, RKneePitch: -0.0475, RAnklePitch: 0.0641, RAnkleRoll: -0.0451, RShoulderPitch: 1.6265, RShoulderRoll: -0.2143, RElbowYaw: 1.1433, RElbowRoll: 0.4908, RWristYaw: -0.0832}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 2.6006, AngleY: 1.4254}
+  joints: {HeadYaw: -0.0128, HeadPitch: 0.0795, LShoulderPitch: 1.6916, LShoulderRoll: 0.3163, LElbowYaw: -1.2254, LElbowRoll: -0.5093, LWristYaw: -0.0007, LHipYawPitch: 0.046, LHipRoll: 0.0736, LHipPitch: -0.0226, LKneePitch: 0.0762, LAnklePitch: 0.0001, LAnkleRoll: 0.0019, RHipRoll: -0.0632, RHipPitch: 0.0268, RKneePitch: 0.0004, RAnklePitch: -0.0594, RAnkleRoll: 0.0414, RShoulderPitch: 1.6465, RShoulderRoll: -0.2943, RElbowYaw: 1.2034, RElbowRoll: 0.4574, RWristYaw: 0.1164}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: -2.9905, AngleY: 1.5109}
 - name: LyingBelly#2
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: 0.0506, HeadPitch: 0.0442, LShoulderPitch: 1.6578, LShoulderRoll: 0.2888, LElbowYaw: -1.0695, LElbowRoll: -0.4889, LWristYaw: -0.0181, LHipYawPitch: 0.029, LHipRoll: 0.0075, LHipPitch: -0.007, LKneePitch: 0.0412, LAnklePitch: 0.0185, LAnkleRoll: -0.0073, RHipRoll: -0.0437, RHipPitch: 0.027, RKneePitch: -0.0478, RAnklePitch: 0.0507, RAnkleRoll: 0.0166, RShoulderPitch: 1.6446, RShoulderRoll: -0.2897, RElbowYaw: 1.2165, RElbowRoll: 0.4739, RWristYaw: -0.0106}
+  joints: {HeadYaw: 0.0139, HeadPitch: 0.0145, LShoulderPitch: 1.6514, LShoulderRoll: 0.3933, LElbowYaw: -1.2622, LElbowRoll: -0.4381, LWristYaw: -0.0071, LHipYawPitch: -0.0482, LHipRoll: 0.0718, LHipPitch: 0.0874, LKneePitch: -0.0497, LAnklePitch: -0.0076, LAnkleRoll: 0.0269, RHipRoll: 0.0049, RHipPitch: 0.0035, RKneePitch: 0.1039, RAnklePitch: -0.0595, RAnkleRoll: -0.0001, RShoulderPitch: 1.6444, RShoulderRoll: -0.2492, RElbowYaw: 1.1182, RElbowRoll: 0.5032, RWristYaw: -0.0625}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 2.5771, AngleY: 1.4646}
+  imu: {AngleX: -2.9657, AngleY: 1.4937}
 - name: LyingBelly#3
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: 0.0306, HeadPitch: -0.0083, LShoulderPitch: 1.6184, LShoulderRoll: 0.3137, LElbowYaw: -1.2484, LElbowRoll: -0.4204, LWristYaw: 0.0443, LHipYawPitch: 0.0372, LHipRoll: -0.0001, LHipPitch: 0.0108, LKneePitch: 0.0491, LAnklePitch: 0.1005, LAnkleRoll: -0.0242, RHipRoll: -0.0434, RHipPitch: -0.0582, RKneePitch: -0.0259, RAnklePitch: 0.0339, RAnkleRoll: 0.0952, RShoulderPitch: 1.6655, RShoulderRoll: -0.2999, RElbowYaw: 1.2671, RElbowRoll: 0.4648, RWristYaw: -0.0754}
+  joints: {HeadYaw: 0.0207, HeadPitch: 0.0496, LShoulderPitch: 1.6647, LShoulderRoll: 0.2642, LElbowYaw: -1.2084, LElbowRoll: -0.4965, LWristYaw: 0.0304, LHipYawPitch: 0.0259, LHipRoll: -0.0074, LHipPitch: -0.0147, LKneePitch: -0.0022, LAnklePitch: 0.0628, LAnkleRoll: 0.0259, RHipRoll: -0.0224, RHipPitch: 0.018, RKneePitch: -0.0659, RAnklePitch: 0.0093, RAnkleRoll: 0.0236, RShoulderPitch: 1.6487, RShoulderRoll: -0.3007, RElbowYaw: 1.2349, RElbowRoll: 0.5075, RWristYaw: 0.0455}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 2.7981, AngleY: 1.4308}
+  imu: {AngleX: -2.909, AngleY: 1.4833}
 - name: LyingBelly#4
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: -0.0403, HeadPitch: 0.0008, LShoulderPitch: 1.6256, LShoulderRoll: 0.2834, LElbowYaw: -1.1473, LElbowRoll: -0.4591, LWristYaw: 0.0558, LHipYawPitch: -0.0087, LHipRoll: -0.0244, LHipPitch: 0.0204, LKneePitch: -0.0239, LAnklePitch: 0.0265, LAnkleRoll: 0.0525, RHipRoll: -0.0617, RHipPitch: 0.0022, RKneePitch: 0.0427, RAnklePitch: -0.0884, RAnkleRoll: -0.0392, RShoulderPitch: 1.6081, RShoulderRoll: -0.2888, RElbowYaw: 1.1442, RElbowRoll: 0.4197, RWristYaw: -0.0696}
+  joints: {HeadYaw: 0.0208, HeadPitch: -0.0388, LShoulderPitch: 1.6457, LShoulderRoll: 0.3067, LElbowYaw: -1.1808, LElbowRoll: -0.5126, LWristYaw: -0.021, LHipYawPitch: 0.0109, LHipRoll: 0.0374, LHipPitch: 0.0035, LKneePitch: -0.0736, LAnklePitch: -0.0589, LAnkleRoll: 0.028, RHipRoll: 0.0062, RHipPitch: -0.0731, RKneePitch: 0.0233, RAnklePitch: -0.0218, RAnkleRoll: 0.0071, RShoulderPitch: 1.5732, RShoulderRoll: -0.3301, RElbowYaw: 1.1317, RElbowRoll: 0.4381, RWristYaw: 0.0296}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.5041, AngleY: 1.4387}
+  imu: {AngleX: -2.9765, AngleY: 1.4484}
 - name: LyingBelly#5
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: 0.0266, HeadPitch: 0.0375, LShoulderPitch: 1.657, LShoulderRoll: 0.2743, LElbowYaw: -1.2126, LElbowRoll: -0.4806, LWristYaw: -0.09, LHipYawPitch: -0.0268, LHipRoll: -0.0402, LHipPitch: 0.0126, LKneePitch: 0.0224, LAnklePitch: 0.0472, LAnkleRoll: 0.0429, RHipRoll: -0.035, RHipPitch: 0.0227, RKneePitch: 0.0237, RAnklePitch: -0.0219, RAnkleRoll: 0.0398, RShoulderPitch: 1.6514, RShoulderRoll: -0.3102, RElbowYaw: 1.2664, RElbowRoll: 0.4843, RWristYaw: 0.0595}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.5722, AngleY: 1.4503}
+  joints: {HeadYaw: 0.01, HeadPitch: 0.1061, LShoulderPitch: 1.5824, LShoulderRoll: 0.2712, LElbowYaw: -1.1143, LElbowRoll: -0.5013, LWristYaw: 0.0466, LHipYawPitch: -0.1214, LHipRoll: 0.0918, LHipPitch: -0.0294, LKneePitch: 0.0319, LAnklePitch: 0.022, LAnkleRoll: 0.0491, RHipRoll: 0.0754, RHipPitch: 0.0229, RKneePitch: -0.0385, RAnklePitch: 0.0513, RAnkleRoll: 0.0049, RShoulderPitch: 1.5532, RShoulderRoll: -0.3679, RElbowYaw: 1.1375, RElbowRoll: 0.4609, RWristYaw: 0.0252}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: -3.0615, AngleY: 1.4442}
 - name: LyingBelly#6
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: -0.0387, HeadPitch: 0.0683, LShoulderPitch: 1.6777, LShoulderRoll: 0.2663, LElbowYaw: -1.2784, LElbowRoll: -0.5117, LWristYaw: 0.0133, LHipYawPitch: 0.0145, LHipRoll: 0.0163, LHipPitch: 0.0013, LKneePitch: 0.05, LAnklePitch: -0.0147, LAnkleRoll: -0.0044, RHipRoll: 0.0653, RHipPitch: -0.0145, RKneePitch: 0.0865, RAnklePitch: -0.0054, RAnkleRoll: -0.023, RShoulderPitch: 1.6442, RShoulderRoll: -0.2049, RElbowYaw: 1.1767, RElbowRoll: 0.4365, RWristYaw: 0.0206}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.313, AngleY: 1.4479}
+  joints: {HeadYaw: 0.022, HeadPitch: 0.0364, LShoulderPitch: 1.6624, LShoulderRoll: 0.3174, LElbowYaw: -1.1075, LElbowRoll: -0.491, LWristYaw: -0.056, LHipYawPitch: 0.0459, LHipRoll: 0.0827, LHipPitch: 0.0283, LKneePitch: 0.0072, LAnklePitch: -0.0152, LAnkleRoll: 0.0433, RHipRoll: 0.024, RHipPitch: -0.0322, RKneePitch: 0.0237, RAnklePitch: 0.051, RAnkleRoll: -0.002, RShoulderPitch: 1.6078, RShoulderRoll: -0.264, RElbowYaw: 1.0982, RElbowRoll: 0.434, RWristYaw: -0.0162}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: -2.8962, AngleY: 1.4979}
 - name: LyingBelly#7
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: 0.0667, HeadPitch: 0.0378, LShoulderPitch: 1.6707, LShoulderRoll: 0.2992, LElbowYaw: -1.185, LElbowRoll: -0.4704, LWristYaw: -0.0232, LHipYawPitch: 0.0464, LHipRoll: -0.0149, LHipPitch: -0.0304, LKneePitch: 0.0566, LAnklePitch: 0.0339, LAnkleRoll: 0.0868, RHipRoll: 0.0061, RHipPitch: -0.0672, RKneePitch: 0.0997, RAnklePitch: -0.0246, RAnkleRoll: -0.0364, RShoulderPitch: 1.5902, RShoulderRoll: -0.2907, RElbowYaw: 1.1896, RElbowRoll: 0.3993, RWristYaw: 0.0488}
+  joints: {HeadYaw: 0.0061, HeadPitch: 0.0101, LShoulderPitch: 1.6055, LShoulderRoll: 0.2561, LElbowYaw: -1.1783, LElbowRoll: -0.4421, LWristYaw: 0.0027, LHipYawPitch: -0.009, LHipRoll: 0.027, LHipPitch: -0.0061, LKneePitch: 0.0061, LAnklePitch: -0.1067, LAnkleRoll: -0.0292, RHipRoll: -0.0162, RHipPitch: 0.0181, RKneePitch: -0.0653, RAnklePitch: -0.0087, RAnkleRoll: -0.0126, RShoulderPitch: 1.7057, RShoulderRoll: -0.3007, RElbowYaw: 1.208, RElbowRoll: 0.5834, RWristYaw: -0.0011}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.6993, AngleY: 1.4678}
+  imu: {AngleX: -3.1104, AngleY: 1.4667}
 - name: LyingBelly#8
   class: lying on the belly
   pose: Belly
   family: LyingBelly
-  joints: {HeadYaw: 0.0068, HeadPitch: -0.0387, LShoulderPitch: 1.6825, LShoulderRoll: 0.2623, LElbowYaw: -1.2452, LElbowRoll: -0.4809, LWristYaw: 0.0077, LHipYawPitch: 0.051, LHipRoll: -0.0185, LHipPitch: -0.0046, LKneePitch: 0.0614, LAnklePitch: -0.0423, LAnkleRoll: 0.0514, RHipRoll: 0.0083, RHipPitch: -0.0642, RKneePitch: 0.0781, RAnklePitch: 0.0823, RAnkleRoll: 0.0856, RShoulderPitch: 1.6222, RShoulderRoll: -0.2958, RElbowYaw: 1.1593, RElbowRoll: 0.4419, RWristYaw: 0.0316}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 2.5902, AngleY: 1.4716}
-- name: LyingBelly#9
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: 0.0783, HeadPitch: -0.0315, LShoulderPitch: 1.7011, LShoulderRoll: 0.313, LElbowYaw: -1.2481, LElbowRoll: -0.485, LWristYaw: 0.0403, LHipYawPitch: 0.0219, LHipRoll: -0.0811, LHipPitch: 0.0645, LKneePitch: -0.0144, LAnklePitch: 0.0755, LAnkleRoll: -0.0338, RHipRoll: 0.0519, RHipPitch: 0.0742, RKneePitch: -0.008, RAnklePitch: -0.0091, RAnkleRoll: 0.0022, RShoulderPitch: 1.6579, RShoulderRoll: -0.2544, RElbowYaw: 1.2315, RElbowRoll: 0.4206, RWristYaw: 0.073}
+  joints: {HeadYaw: -0.0019, HeadPitch: 0.0111, LShoulderPitch: 1.6465, LShoulderRoll: 0.2808, LElbowYaw: -1.2218, LElbowRoll: -0.4998, LWristYaw: 0.0656, LHipYawPitch: 0.0431, LHipRoll: -0.0152, LHipPitch: -0.0358, LKneePitch: -0.0134, LAnklePitch: -0.0019, LAnkleRoll: 0.0625, RHipRoll: -0.0174, RHipPitch: -0.0307, RKneePitch: -0.0318, RAnklePitch: 0.0177, RAnkleRoll: -0.0074, RShoulderPitch: 1.5976, RShoulderRoll: -0.3306, RElbowYaw: 1.2459, RElbowRoll: 0.4113, RWristYaw: 0.0017}
   contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.2582, AngleY: 1.4829}
-- name: LyingBelly#10
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0238, HeadPitch: 0.0695, LShoulderPitch: 1.6548, LShoulderRoll: 0.3074, LElbowYaw: -1.1999, LElbowRoll: -0.5144, LWristYaw: -0.0326, LHipYawPitch: -0.0001, LHipRoll: 0.0353, LHipPitch: 0.0244, LKneePitch: -0.0099, LAnklePitch: -0.0258, LAnkleRoll: -0.0362, RHipRoll: -0.0631, RHipPitch: 0.0136, RKneePitch: 0.051, RAnklePitch: -0.1067, RAnkleRoll: 0.0257, RShoulderPitch: 1.6931, RShoulderRoll: -0.3236, RElbowYaw: 1.223, RElbowRoll: 0.5218, RWristYaw: 0.0029}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.3595, AngleY: 1.4323}
-- name: LyingBelly#11
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0277, HeadPitch: 0.0605, LShoulderPitch: 1.6282, LShoulderRoll: 0.2775, LElbowYaw: -1.1945, LElbowRoll: -0.4788, LWristYaw: 0.0379, LHipYawPitch: -0.0383, LHipRoll: -0.0395, LHipPitch: 0.0268, LKneePitch: 0.0086, LAnklePitch: 0.0582, LAnkleRoll: 0.0258, RHipRoll: -0.0758, RHipPitch: 0.0224, RKneePitch: 0.0118, RAnklePitch: 0.0895, RAnkleRoll: 0.0147, RShoulderPitch: 1.6974, RShoulderRoll: -0.2433, RElbowYaw: 1.1893, RElbowRoll: 0.5429, RWristYaw: 0.0338}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.3371, AngleY: 1.4261}
-- name: LyingBelly#12
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0379, HeadPitch: -0.0849, LShoulderPitch: 1.6025, LShoulderRoll: 0.309, LElbowYaw: -1.1659, LElbowRoll: -0.4449, LWristYaw: -0.0411, LHipYawPitch: 0.041, LHipRoll: -0.0837, LHipPitch: -0.0228, LKneePitch: -0.0473, LAnklePitch: 0.0077, LAnkleRoll: -0.01, RHipRoll: 0.0007, RHipPitch: -0.0243, RKneePitch: -0.0207, RAnklePitch: -0.0011, RAnkleRoll: 0.0004, RShoulderPitch: 1.6226, RShoulderRoll: -0.3325, RElbowYaw: 1.228, RElbowRoll: 0.4282, RWristYaw: -0.089}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.4929, AngleY: 1.42}
-- name: LyingBelly#13
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: 0.023, HeadPitch: 0.0086, LShoulderPitch: 1.6276, LShoulderRoll: 0.2816, LElbowYaw: -1.0914, LElbowRoll: -0.4178, LWristYaw: 0.0429, LHipYawPitch: 0.0146, LHipRoll: -0.0078, LHipPitch: 0.0092, LKneePitch: -0.0011, LAnklePitch: -0.0096, LAnkleRoll: 0.055, RHipRoll: 0.0054, RHipPitch: -0.0683, RKneePitch: 0.0614, RAnklePitch: 0.0739, RAnkleRoll: -0.0556, RShoulderPitch: 1.5901, RShoulderRoll: -0.3303, RElbowYaw: 1.2797, RElbowRoll: 0.4336, RWristYaw: 0.0042}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.8879, AngleY: 1.4564}
-- name: LyingBelly#14
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0434, HeadPitch: 0.0627, LShoulderPitch: 1.6199, LShoulderRoll: 0.2661, LElbowYaw: -1.1999, LElbowRoll: -0.4839, LWristYaw: 0.0493, LHipYawPitch: 0.0493, LHipRoll: -0.0733, LHipPitch: -0.0009, LKneePitch: -0.0444, LAnklePitch: 0.0227, LAnkleRoll: 0.003, RHipRoll: -0.0779, RHipPitch: 0.027, RKneePitch: -0.0232, RAnklePitch: -0.0068, RAnkleRoll: 0.0418, RShoulderPitch: 1.6831, RShoulderRoll: -0.3075, RElbowYaw: 1.2026, RElbowRoll: 0.4712, RWristYaw: -0.0265}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.228, AngleY: 1.4123}
-- name: LyingBelly#15
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0119, HeadPitch: -0.0306, LShoulderPitch: 1.654, LShoulderRoll: 0.3108, LElbowYaw: -1.1159, LElbowRoll: -0.3605, LWristYaw: 0.0247, LHipYawPitch: 0.0541, LHipRoll: -0.0082, LHipPitch: -0.0027, LKneePitch: -0.0369, LAnklePitch: 0.0067, LAnkleRoll: 0.0285, RHipRoll: -0.0132, RHipPitch: -0.0542, RKneePitch: 0.0414, RAnklePitch: -0.1149, RAnkleRoll: -0.0214, RShoulderPitch: 1.5325, RShoulderRoll: -0.2323, RElbowYaw: 1.1958, RElbowRoll: 0.3295, RWristYaw: 0.0299}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.8273, AngleY: 1.4528}
-- name: LyingBelly#16
-  class: lying on the belly
-  pose: Belly
-  family: LyingBelly
-  joints: {HeadYaw: -0.0572, HeadPitch: -0.0528, LShoulderPitch: 1.6277, LShoulderRoll: 0.281, LElbowYaw: -1.2032, LElbowRoll: -0.4722, LWristYaw: 0.092, LHipYawPitch: 0.0081, LHipRoll: -0.0078, LHipPitch: -0.0434, LKneePitch: 0.0145, LAnklePitch: 0.0667, LAnkleRoll: 0.0064, RHipRoll: 0.0991, RHipPitch: -0.0099, RKneePitch: -0.0207, RAnklePitch: -0.0004, RAnkleRoll: 0.0633, RShoulderPitch: 1.6147, RShoulderRoll: -0.3135, RElbowYaw: 1.1843, RElbowRoll: 0.4427, RWristYaw: 0.0355}
-  contacts: {LFoot: true, RFoot: true}
-  imu: {AngleX: 2.5586, AngleY: 1.427}
+  imu: {AngleX: -3.1094, AngleY: 1.4711}
 - name: LyingLeft
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0002, HeadPitch: 0.0018, LShoulderPitch: -0.6992, LShoulderRoll: 0.0184, LElbowYaw: -0.9774, LElbowRoll: -0.0361, LWristYaw: 0.1728, LHipYawPitch: -0.043, LHipRoll: -0.0475, LHipPitch: 0.4849, LKneePitch: 0.5329, LAnklePitch: 0.0001, LAnkleRoll: -0.0011, RHipRoll: 0.0336, RHipPitch: 0.4742, RKneePitch: 0.5237, RAnklePitch: -0.0003, RAnkleRoll: 0.0018, RShoulderPitch: -0.6811, RShoulderRoll: -0.4068, RElbowYaw: 0.9767, RElbowRoll: 0.0409, RWristYaw: -0.1731}
+  joints: {HeadYaw: 0.0002, HeadPitch: 0.0017, LShoulderPitch: -0.7061, LShoulderRoll: 0.0548, LElbowYaw: -0.9765, LElbowRoll: -0.0597, LWristYaw: 0.1729, LHipYawPitch: -0.0524, LHipRoll: -0.0608, LHipPitch: 0.4852, LKneePitch: 0.5365, LAnklePitch: -0.0004, LAnkleRoll: -0.0004, RHipRoll: 0.0334, RHipPitch: 0.4744, RKneePitch: 0.5238, RAnklePitch: -0.0003, RAnkleRoll: 0.0018, RShoulderPitch: -0.6808, RShoulderRoll: -0.4069, RElbowYaw: 0.9767, RElbowRoll: 0.0409, RWristYaw: -0.173}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3824, AngleY: 0.2212}
+  imu: {AngleX: -1.3494, AngleY: 0.1373}
 - name: LyingLeft#1
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0401, HeadPitch: 0.0654, LShoulderPitch: -0.6551, LShoulderRoll: 0.0211, LElbowYaw: -1.0, LElbowRoll: -0.0914, LWristYaw: 0.133, LHipYawPitch: -0.011, LHipRoll: -0.033, LHipPitch: 0.4848, LKneePitch: 0.4745, LAnklePitch: 0.0498, LAnkleRoll: -0.117, RHipRoll: 0.0794, RHipPitch: 0.4702, RKneePitch: 0.4245, RAnklePitch: 0.0018, RAnkleRoll: -0.0057, RShoulderPitch: -0.6533, RShoulderRoll: -0.3556, RElbowYaw: 0.9885, RElbowRoll: 0.0672, RWristYaw: -0.258}
+  joints: {HeadYaw: -0.1275, HeadPitch: -0.0239, LShoulderPitch: -0.7088, LShoulderRoll: 0.0743, LElbowYaw: -0.9462, LElbowRoll: -0.0561, LWristYaw: 0.1179, LHipYawPitch: -0.079, LHipRoll: -0.0883, LHipPitch: 0.4852, LKneePitch: 0.5053, LAnklePitch: 0.0307, LAnkleRoll: -0.0342, RHipRoll: 0.1016, RHipPitch: 0.4744, RKneePitch: 0.6023, RAnklePitch: -0.0877, RAnkleRoll: 0.0136, RShoulderPitch: -0.6772, RShoulderRoll: -0.2956, RElbowYaw: 0.9565, RElbowRoll: 0.126, RWristYaw: -0.1475}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3611, AngleY: 0.2747}
+  imu: {AngleX: -1.3472, AngleY: 0.1126}
 - name: LyingLeft#2
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0137, HeadPitch: 0.0986, LShoulderPitch: -0.7081, LShoulderRoll: 0.1108, LElbowYaw: -1.0144, LElbowRoll: -0.1295, LWristYaw: 0.1865, LHipYawPitch: -0.0498, LHipRoll: -0.0688, LHipPitch: 0.4849, LKneePitch: 0.5312, LAnklePitch: -0.0235, LAnkleRoll: -0.0729, RHipRoll: 0.0571, RHipPitch: 0.4726, RKneePitch: 0.5589, RAnklePitch: -0.0504, RAnkleRoll: 0.0144, RShoulderPitch: -0.5909, RShoulderRoll: -0.3968, RElbowYaw: 1.0948, RElbowRoll: 0.1065, RWristYaw: -0.204}
+  joints: {HeadYaw: 0.0223, HeadPitch: 0.0764, LShoulderPitch: -0.6444, LShoulderRoll: 0.1122, LElbowYaw: -0.9384, LElbowRoll: -0.0773, LWristYaw: 0.3015, LHipYawPitch: -0.0097, LHipRoll: -0.1803, LHipPitch: 0.4847, LKneePitch: 0.5925, LAnklePitch: 0.0263, LAnkleRoll: 0.0617, RHipRoll: -0.1453, RHipPitch: 0.4792, RKneePitch: 0.5252, RAnklePitch: -0.0215, RAnkleRoll: -0.0114, RShoulderPitch: -0.7362, RShoulderRoll: -0.4322, RElbowYaw: 0.999, RElbowRoll: 0.1374, RWristYaw: -0.0982}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3448, AngleY: 0.232}
+  imu: {AngleX: -1.3291, AngleY: 0.0816}
 - name: LyingLeft#3
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.1227, HeadPitch: -0.0619, LShoulderPitch: -0.7031, LShoulderRoll: 0.0438, LElbowYaw: -0.9998, LElbowRoll: -0.0341, LWristYaw: 0.0763, LHipYawPitch: -0.1281, LHipRoll: -0.0375, LHipPitch: 0.4851, LKneePitch: 0.5452, LAnklePitch: 0.0943, LAnkleRoll: -0.0079, RHipRoll: 0.1082, RHipPitch: 0.4762, RKneePitch: 0.5236, RAnklePitch: -0.0082, RAnkleRoll: -0.0498, RShoulderPitch: -0.6847, RShoulderRoll: -0.4411, RElbowYaw: 0.9454, RElbowRoll: 0.037, RWristYaw: -0.2121}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3859, AngleY: 0.1829}
+  joints: {HeadYaw: 0.002, HeadPitch: -0.0207, LShoulderPitch: -0.7555, LShoulderRoll: 0.1512, LElbowYaw: -0.874, LElbowRoll: -0.0562, LWristYaw: 0.1423, LHipYawPitch: -0.0668, LHipRoll: -0.2046, LHipPitch: 0.4845, LKneePitch: 0.5106, LAnklePitch: 0.0563, LAnkleRoll: 0.0196, RHipRoll: 0.0701, RHipPitch: 0.4773, RKneePitch: 0.5285, RAnklePitch: -0.0076, RAnkleRoll: -0.0199, RShoulderPitch: -0.5849, RShoulderRoll: -0.4185, RElbowYaw: 0.9589, RElbowRoll: 0.0575, RWristYaw: -0.179}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3334, AngleY: 0.0389}
 - name: LyingLeft#4
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0935, HeadPitch: -0.0656, LShoulderPitch: -0.7835, LShoulderRoll: 0.0902, LElbowYaw: -1.0459, LElbowRoll: -0.0882, LWristYaw: 0.1211, LHipYawPitch: -0.0671, LHipRoll: -0.0493, LHipPitch: 0.485, LKneePitch: 0.5487, LAnklePitch: 0.0941, LAnkleRoll: -0.0117, RHipRoll: 0.112, RHipPitch: 0.4728, RKneePitch: 0.5087, RAnklePitch: -0.0171, RAnkleRoll: -0.0354, RShoulderPitch: -0.7224, RShoulderRoll: -0.3878, RElbowYaw: 0.9278, RElbowRoll: 0.0796, RWristYaw: -0.157}
+  joints: {HeadYaw: -0.0318, HeadPitch: -0.1042, LShoulderPitch: -0.6151, LShoulderRoll: 0.0091, LElbowYaw: -0.9837, LElbowRoll: -0.0474, LWristYaw: 0.0948, LHipYawPitch: -0.0744, LHipRoll: -0.0367, LHipPitch: 0.4855, LKneePitch: 0.506, LAnklePitch: 0.0668, LAnkleRoll: -0.0508, RHipRoll: -0.012, RHipPitch: 0.4764, RKneePitch: 0.4878, RAnklePitch: 0.0075, RAnkleRoll: 0.0224, RShoulderPitch: -0.6171, RShoulderRoll: -0.38, RElbowYaw: 0.9061, RElbowRoll: 0.0947, RWristYaw: -0.1754}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3653, AngleY: 0.2191}
+  imu: {AngleX: -1.3577, AngleY: 0.1442}
 - name: LyingLeft#5
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0423, HeadPitch: 0.024, LShoulderPitch: -0.7444, LShoulderRoll: 0.0087, LElbowYaw: -1.0556, LElbowRoll: -0.0339, LWristYaw: 0.1701, LHipYawPitch: 0.0171, LHipRoll: -0.0488, LHipPitch: 0.4849, LKneePitch: 0.5699, LAnklePitch: -0.0829, LAnkleRoll: 0.0409, RHipRoll: 0.0322, RHipPitch: 0.4721, RKneePitch: 0.5474, RAnklePitch: 0.0702, RAnkleRoll: -0.0213, RShoulderPitch: -0.7142, RShoulderRoll: -0.4842, RElbowYaw: 0.8762, RElbowRoll: 0.0371, RWristYaw: -0.223}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3857, AngleY: 0.2395}
+  joints: {HeadYaw: -0.0672, HeadPitch: 0.0165, LShoulderPitch: -0.6467, LShoulderRoll: 0.0793, LElbowYaw: -0.9953, LElbowRoll: -0.0595, LWristYaw: 0.1707, LHipYawPitch: -0.1258, LHipRoll: -0.0927, LHipPitch: 0.4852, LKneePitch: 0.5054, LAnklePitch: -0.0562, LAnkleRoll: 0.0026, RHipRoll: 0.0238, RHipPitch: 0.4792, RKneePitch: 0.3895, RAnklePitch: 0.0332, RAnkleRoll: -0.0077, RShoulderPitch: -0.7235, RShoulderRoll: -0.4151, RElbowYaw: 0.9463, RElbowRoll: 0.038, RWristYaw: -0.1272}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3474, AngleY: 0.087}
 - name: LyingLeft#6
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0185, HeadPitch: 0.012, LShoulderPitch: -0.6765, LShoulderRoll: 0.061, LElbowYaw: -0.9812, LElbowRoll: -0.0622, LWristYaw: 0.25, LHipYawPitch: -0.0937, LHipRoll: -0.0714, LHipPitch: 0.485, LKneePitch: 0.5117, LAnklePitch: -0.0136, LAnkleRoll: 0.0132, RHipRoll: 0.0724, RHipPitch: 0.4753, RKneePitch: 0.5334, RAnklePitch: 0.0884, RAnkleRoll: -0.0803, RShoulderPitch: -0.6239, RShoulderRoll: -0.4208, RElbowYaw: 1.064, RElbowRoll: 0.05, RWristYaw: -0.2508}
+  joints: {HeadYaw: -0.0379, HeadPitch: 0.0167, LShoulderPitch: -0.7149, LShoulderRoll: 0.0661, LElbowYaw: -0.973, LElbowRoll: -0.0783, LWristYaw: 0.0506, LHipYawPitch: -0.0446, LHipRoll: -0.0499, LHipPitch: 0.4856, LKneePitch: 0.5654, LAnklePitch: -0.0372, LAnkleRoll: -0.0295, RHipRoll: -0.0291, RHipPitch: 0.4755, RKneePitch: 0.4635, RAnklePitch: -0.064, RAnkleRoll: -0.056, RShoulderPitch: -0.6943, RShoulderRoll: -0.3801, RElbowYaw: 0.9651, RElbowRoll: 0.0368, RWristYaw: -0.1532}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.371, AngleY: 0.1933}
+  imu: {AngleX: -1.3463, AngleY: 0.145}
 - name: LyingLeft#7
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0081, HeadPitch: 0.0065, LShoulderPitch: -0.7508, LShoulderRoll: 0.0243, LElbowYaw: -1.0466, LElbowRoll: -0.0343, LWristYaw: 0.1749, LHipYawPitch: -0.0452, LHipRoll: -0.0498, LHipPitch: 0.4849, LKneePitch: 0.4942, LAnklePitch: 0.004, LAnkleRoll: -0.0062, RHipRoll: 0.0282, RHipPitch: 0.4742, RKneePitch: 0.5574, RAnklePitch: 0.0353, RAnkleRoll: 0.058, RShoulderPitch: -0.6808, RShoulderRoll: -0.3678, RElbowYaw: 0.9626, RElbowRoll: 0.0369, RWristYaw: -0.1716}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3833, AngleY: 0.2258}
+  joints: {HeadYaw: 0.0268, HeadPitch: 0.0217, LShoulderPitch: -0.7227, LShoulderRoll: 0.1546, LElbowYaw: -1.0465, LElbowRoll: -0.1437, LWristYaw: 0.1405, LHipYawPitch: -0.0617, LHipRoll: -0.1003, LHipPitch: 0.4851, LKneePitch: 0.5772, LAnklePitch: 0.0502, LAnkleRoll: -0.039, RHipRoll: -0.0103, RHipPitch: 0.4757, RKneePitch: 0.5309, RAnklePitch: -0.0344, RAnkleRoll: 0.0146, RShoulderPitch: -0.6581, RShoulderRoll: -0.4175, RElbowYaw: 0.9463, RElbowRoll: 0.1345, RWristYaw: -0.1267}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.316, AngleY: 0.1235}
 - name: LyingLeft#8
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0288, HeadPitch: -0.021, LShoulderPitch: -0.7234, LShoulderRoll: -0.0313, LElbowYaw: -0.9265, LElbowRoll: -0.0349, LWristYaw: 0.1603, LHipYawPitch: -0.0438, LHipRoll: -0.0663, LHipPitch: 0.485, LKneePitch: 0.3998, LAnklePitch: -0.0073, LAnkleRoll: 0.0616, RHipRoll: 0.1081, RHipPitch: 0.4729, RKneePitch: 0.5771, RAnklePitch: -0.0782, RAnkleRoll: 0.0141, RShoulderPitch: -0.6793, RShoulderRoll: -0.3891, RElbowYaw: 1.0184, RElbowRoll: 0.0963, RWristYaw: -0.1274}
+  joints: {HeadYaw: -0.0556, HeadPitch: 0.0637, LShoulderPitch: -0.709, LShoulderRoll: -0.0074, LElbowYaw: -0.9688, LElbowRoll: -0.0621, LWristYaw: 0.2321, LHipYawPitch: 0.0596, LHipRoll: -0.0139, LHipPitch: 0.4854, LKneePitch: 0.5289, LAnklePitch: 0.0491, LAnkleRoll: -0.0642, RHipRoll: 0.0416, RHipPitch: 0.4687, RKneePitch: 0.5158, RAnklePitch: 0.0469, RAnkleRoll: 0.0149, RShoulderPitch: -0.7003, RShoulderRoll: -0.3532, RElbowYaw: 0.9926, RElbowRoll: 0.0902, RWristYaw: -0.2477}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3983, AngleY: 0.2182}
+  imu: {AngleX: -1.3519, AngleY: 0.2188}
 - name: LyingLeft#9
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0685, HeadPitch: 0.0566, LShoulderPitch: -0.6858, LShoulderRoll: 0.0717, LElbowYaw: -1.0675, LElbowRoll: -0.0933, LWristYaw: 0.1273, LHipYawPitch: -0.0874, LHipRoll: -0.0484, LHipPitch: 0.4852, LKneePitch: 0.5497, LAnklePitch: 0.0172, LAnkleRoll: -0.0462, RHipRoll: 0.0103, RHipPitch: 0.4761, RKneePitch: 0.5013, RAnklePitch: 0.0054, RAnkleRoll: -0.0048, RShoulderPitch: -0.6271, RShoulderRoll: -0.3973, RElbowYaw: 1.0242, RElbowRoll: 0.0512, RWristYaw: -0.1395}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.366, AngleY: 0.2096}
+  joints: {HeadYaw: 0.0076, HeadPitch: 0.0399, LShoulderPitch: -0.6885, LShoulderRoll: 0.0597, LElbowYaw: -0.9992, LElbowRoll: -0.0736, LWristYaw: 0.2494, LHipYawPitch: -0.0335, LHipRoll: -0.0784, LHipPitch: 0.4851, LKneePitch: 0.5032, LAnklePitch: 0.0081, LAnkleRoll: 0.0164, RHipRoll: 0.0537, RHipPitch: 0.4733, RKneePitch: 0.4399, RAnklePitch: -0.0128, RAnkleRoll: -0.0849, RShoulderPitch: -0.7427, RShoulderRoll: -0.3626, RElbowYaw: 1.0259, RElbowRoll: 0.0366, RWristYaw: -0.2107}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3414, AngleY: 0.1455}
 - name: LyingLeft#10
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0711, HeadPitch: -0.0236, LShoulderPitch: -0.7216, LShoulderRoll: 0.091, LElbowYaw: -0.988, LElbowRoll: -0.0347, LWristYaw: 0.2243, LHipYawPitch: -0.1269, LHipRoll: -0.0976, LHipPitch: 0.4848, LKneePitch: 0.6134, LAnklePitch: 0.0276, LAnkleRoll: 0.0901, RHipRoll: 0.0355, RHipPitch: 0.4795, RKneePitch: 0.5339, RAnklePitch: -0.1149, RAnkleRoll: 0.0481, RShoulderPitch: -0.568, RShoulderRoll: -0.3277, RElbowYaw: 0.925, RElbowRoll: 0.0568, RWristYaw: -0.1445}
+  joints: {HeadYaw: 0.0012, HeadPitch: 0.1144, LShoulderPitch: -0.7813, LShoulderRoll: 0.0624, LElbowYaw: -1.0454, LElbowRoll: -0.0685, LWristYaw: 0.1046, LHipYawPitch: 0.0359, LHipRoll: -0.097, LHipPitch: 0.4848, LKneePitch: 0.4625, LAnklePitch: -0.0094, LAnkleRoll: 0.0946, RHipRoll: 0.085, RHipPitch: 0.4696, RKneePitch: 0.5998, RAnklePitch: 0.0244, RAnkleRoll: -0.0152, RShoulderPitch: -0.6471, RShoulderRoll: -0.4305, RElbowYaw: 0.8696, RElbowRoll: 0.0371, RWristYaw: -0.0737}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3782, AngleY: 0.1348}
+  imu: {AngleX: -1.3405, AngleY: 0.17}
 - name: LyingLeft#11
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0276, HeadPitch: -0.0843, LShoulderPitch: -0.6624, LShoulderRoll: -0.1066, LElbowYaw: -0.9874, LElbowRoll: -0.0481, LWristYaw: 0.1487, LHipYawPitch: -0.0416, LHipRoll: -0.0057, LHipPitch: 0.4852, LKneePitch: 0.451, LAnklePitch: 0.0441, LAnkleRoll: -0.0468, RHipRoll: 0.0479, RHipPitch: 0.4739, RKneePitch: 0.5086, RAnklePitch: -0.0091, RAnkleRoll: 0.0302, RShoulderPitch: -0.6793, RShoulderRoll: -0.3806, RElbowYaw: 0.9928, RElbowRoll: 0.0368, RWristYaw: -0.2461}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.4165, AngleY: 0.2435}
+  joints: {HeadYaw: 0.0358, HeadPitch: 0.0476, LShoulderPitch: -0.7089, LShoulderRoll: 0.0463, LElbowYaw: -0.9561, LElbowRoll: -0.0716, LWristYaw: 0.1644, LHipYawPitch: -0.0382, LHipRoll: -0.0261, LHipPitch: 0.4853, LKneePitch: 0.5552, LAnklePitch: 0.0203, LAnkleRoll: -0.0985, RHipRoll: -0.0013, RHipPitch: 0.4738, RKneePitch: 0.5233, RAnklePitch: -0.0271, RAnkleRoll: -0.017, RShoulderPitch: -0.7149, RShoulderRoll: -0.4557, RElbowYaw: 0.9736, RElbowRoll: 0.0939, RWristYaw: -0.1635}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3478, AngleY: 0.165}
 - name: LyingLeft#12
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.0384, HeadPitch: -0.0705, LShoulderPitch: -0.6339, LShoulderRoll: -0.0042, LElbowYaw: -0.9999, LElbowRoll: -0.1061, LWristYaw: 0.2041, LHipYawPitch: -0.03, LHipRoll: -0.0048, LHipPitch: 0.4855, LKneePitch: 0.578, LAnklePitch: 0.101, LAnkleRoll: 0.0203, RHipRoll: 0.0372, RHipPitch: 0.4702, RKneePitch: 0.6209, RAnklePitch: -0.0248, RAnkleRoll: -0.0326, RShoulderPitch: -0.7247, RShoulderRoll: -0.4279, RElbowYaw: 1.0088, RElbowRoll: 0.0474, RWristYaw: -0.213}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3576, AngleY: 0.3127}
+  joints: {HeadYaw: -0.01, HeadPitch: -0.0155, LShoulderPitch: -0.6546, LShoulderRoll: 0.1016, LElbowYaw: -0.9969, LElbowRoll: -0.0633, LWristYaw: 0.1979, LHipYawPitch: -0.1752, LHipRoll: -0.0763, LHipPitch: 0.4853, LKneePitch: 0.5641, LAnklePitch: 0.0131, LAnkleRoll: -0.029, RHipRoll: 0.1092, RHipPitch: 0.4791, RKneePitch: 0.5006, RAnklePitch: -0.0202, RAnkleRoll: -0.0038, RShoulderPitch: -0.6349, RShoulderRoll: -0.4002, RElbowYaw: 0.9899, RElbowRoll: 0.0366, RWristYaw: -0.1931}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3494, AngleY: 0.0625}
 - name: LyingLeft#13
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.005, HeadPitch: 0.0363, LShoulderPitch: -0.679, LShoulderRoll: 0.0354, LElbowYaw: -0.9648, LElbowRoll: -0.0562, LWristYaw: 0.2213, LHipYawPitch: -0.0592, LHipRoll: -0.042, LHipPitch: 0.4851, LKneePitch: 0.5617, LAnklePitch: 0.0563, LAnkleRoll: 0.0023, RHipRoll: 0.0872, RHipPitch: 0.4735, RKneePitch: 0.4786, RAnklePitch: 0.0642, RAnkleRoll: -0.0487, RShoulderPitch: -0.6663, RShoulderRoll: -0.3824, RElbowYaw: 0.9641, RElbowRoll: 0.0426, RWristYaw: -0.1726}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3772, AngleY: 0.2158}
+  joints: {HeadYaw: 0.0587, HeadPitch: -0.0304, LShoulderPitch: -0.7329, LShoulderRoll: 0.0589, LElbowYaw: -1.0243, LElbowRoll: -0.0575, LWristYaw: 0.1494, LHipYawPitch: -0.077, LHipRoll: -0.054, LHipPitch: 0.4852, LKneePitch: 0.5098, LAnklePitch: 0.0526, LAnkleRoll: -0.057, RHipRoll: -0.0159, RHipPitch: 0.4767, RKneePitch: 0.5835, RAnklePitch: 0.0241, RAnkleRoll: 0.0581, RShoulderPitch: -0.6792, RShoulderRoll: -0.424, RElbowYaw: 1.015, RElbowRoll: 0.0367, RWristYaw: -0.1276}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3511, AngleY: 0.1354}
 - name: LyingLeft#14
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0443, HeadPitch: -0.0025, LShoulderPitch: -0.679, LShoulderRoll: 0.108, LElbowYaw: -0.957, LElbowRoll: -0.1148, LWristYaw: 0.1082, LHipYawPitch: -0.1018, LHipRoll: -0.0595, LHipPitch: 0.4851, LKneePitch: 0.5534, LAnklePitch: 0.0961, LAnkleRoll: -0.0292, RHipRoll: -0.0211, RHipPitch: 0.4772, RKneePitch: 0.4784, RAnklePitch: -0.011, RAnkleRoll: 0.0096, RShoulderPitch: -0.6172, RShoulderRoll: -0.3948, RElbowYaw: 1.0168, RElbowRoll: 0.0877, RWristYaw: -0.2071}
+  joints: {HeadYaw: 0.0327, HeadPitch: 0.0146, LShoulderPitch: -0.7452, LShoulderRoll: 0.0603, LElbowYaw: -1.0338, LElbowRoll: -0.093, LWristYaw: 0.2906, LHipYawPitch: 0.0225, LHipRoll: -0.0504, LHipPitch: 0.4852, LKneePitch: 0.5426, LAnklePitch: 0.0047, LAnkleRoll: -0.0196, RHipRoll: 0.0577, RHipPitch: 0.4703, RKneePitch: 0.525, RAnklePitch: -0.0075, RAnkleRoll: -0.0513, RShoulderPitch: -0.7371, RShoulderRoll: -0.3845, RElbowYaw: 0.9778, RElbowRoll: 0.0551, RWristYaw: -0.177}
   contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3522, AngleY: 0.2056}
+  imu: {AngleX: -1.3392, AngleY: 0.184}
 - name: LyingLeft#15
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: 0.1557, HeadPitch: 0.0367, LShoulderPitch: -0.6808, LShoulderRoll: 0.1543, LElbowYaw: -0.9936, LElbowRoll: -0.1579, LWristYaw: 0.1855, LHipYawPitch: -0.0061, LHipRoll: -0.1595, LHipPitch: 0.4847, LKneePitch: 0.4173, LAnklePitch: -0.0032, LAnkleRoll: 0.0269, RHipRoll: 0.043, RHipPitch: 0.4718, RKneePitch: 0.4629, RAnklePitch: -0.0024, RAnkleRoll: 0.0228, RShoulderPitch: -0.8026, RShoulderRoll: -0.4633, RElbowYaw: 0.8044, RElbowRoll: 0.0694, RWristYaw: -0.1115}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: -1.3209, AngleY: 0.2194}
+  joints: {HeadYaw: 0.0845, HeadPitch: -0.0112, LShoulderPitch: -0.6707, LShoulderRoll: 0.0882, LElbowYaw: -0.8871, LElbowRoll: -0.0935, LWristYaw: 0.2049, LHipYawPitch: -0.0961, LHipRoll: 0.0229, LHipPitch: 0.4861, LKneePitch: 0.6, LAnklePitch: 0.0156, LAnkleRoll: -0.0866, RHipRoll: -0.0369, RHipPitch: 0.4797, RKneePitch: 0.5857, RAnklePitch: 0.0018, RAnkleRoll: -0.0146, RShoulderPitch: -0.744, RShoulderRoll: -0.3748, RElbowYaw: 0.9822, RElbowRoll: 0.1191, RWristYaw: -0.1608}
+  contacts: {LFoot: true, RFoot: false}
+  imu: {AngleX: -1.3826, AngleY: 0.0887}
 - name: LyingLeft#16
   class: lying on the side
   pose: Left
   family: LyingLeft
-  joints: {HeadYaw: -0.0684, HeadPitch: 0.0825, LShoulderPitch: -0.674, LShoulderRoll: -0.0415, LElbowYaw: -0.9368, LElbowRoll: -0.1116, LWristYaw: 0.1791, LHipYawPitch: -0.0045, LHipRoll: 0.0138, LHipPitch: 0.485, LKneePitch: 0.4942, LAnklePitch: 0.0677, LAnkleRoll: -0.0425, RHipRoll: 0.0337, RHipPitch: 0.4667, RKneePitch: 0.513, RAnklePitch: -0.0504, RAnkleRoll: 0.0279, RShoulderPitch: -0.656, RShoulderRoll: -0.3627, RElbowYaw: 1.0573, RElbowRoll: 0.0357, RWristYaw: -0.1286}
-  contacts: {LFoot: true, RFoot: false}
-  imu: {AngleX: -1.3458, AngleY: 0.3993}
+  joints: {HeadYaw: 0.0679, HeadPitch: -0.0332, LShoulderPitch: -0.709, LShoulderRoll: 0.0431, LElbowYaw: -0.9454, LElbowRoll: -0.06, LWristYaw: 0.1474, LHipYawPitch: -0.0198, LHipRoll: -0.0588, LHipPitch: 0.4851, LKneePitch: 0.5214, LAnklePitch: 0.0626, LAnkleRoll: 0.0172, RHipRoll: 0.0726, RHipPitch: 0.472, RKneePitch: 0.4613, RAnklePitch: 0.0842, RAnkleRoll: -0.0032, RShoulderPitch: -0.6235, RShoulderRoll: -0.3751, RElbowYaw: 1.0168, RElbowRoll: 0.0585, RWristYaw: -0.1869}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: -1.3478, AngleY: 0.1576}
 - name: LyingRight
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.0003, HeadPitch: 0.0018, LShoulderPitch: -0.6811, LShoulderRoll: 0.4068, LElbowYaw: -0.9767, LElbowRoll: -0.0409, LWristYaw: 0.1731, LHipYawPitch: -0.0431, LHipRoll: -0.0336, LHipPitch: 0.4742, LKneePitch: 0.5237, LAnklePitch: -0.0003, LAnkleRoll: -0.0018, RHipRoll: 0.0475, RHipPitch: 0.4849, RKneePitch: 0.5327, RAnklePitch: 0.0001, RAnkleRoll: 0.0011, RShoulderPitch: -0.6989, RShoulderRoll: -0.0182, RElbowYaw: 0.9774, RElbowRoll: 0.0358, RWristYaw: -0.1728}
+  joints: {HeadYaw: -0.0003, HeadPitch: 0.0017, LShoulderPitch: -0.6808, LShoulderRoll: 0.4069, LElbowYaw: -0.9767, LElbowRoll: -0.0409, LWristYaw: 0.173, LHipYawPitch: -0.0524, LHipRoll: -0.0334, LHipPitch: 0.4744, LKneePitch: 0.5238, LAnklePitch: -0.0003, LAnkleRoll: -0.0018, RHipRoll: 0.0608, RHipPitch: 0.4852, RKneePitch: 0.5365, RAnklePitch: -0.0004, RAnkleRoll: 0.0004, RShoulderPitch: -0.7061, RShoulderRoll: -0.0549, RElbowYaw: 0.9765, RElbowRoll: 0.0597, RWristYaw: -0.1729}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3456, AngleY: 0.0764}
+  imu: {AngleX: 1.3494, AngleY: 0.1372}
 - name: LyingRight#1
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0818, HeadPitch: 0.0109, LShoulderPitch: -0.6584, LShoulderRoll: 0.5291, LElbowYaw: -0.9459, LElbowRoll: -0.0562, LWristYaw: 0.1123, LHipYawPitch: -0.0902, LHipRoll: -0.0234, LHipPitch: 0.4766, LKneePitch: 0.5164, LAnklePitch: -0.0009, LAnkleRoll: -0.0648, RHipRoll: 0.0409, RHipPitch: 0.4851, RKneePitch: 0.5424, RAnklePitch: -0.1, RAnkleRoll: 0.0595, RShoulderPitch: -0.6266, RShoulderRoll: -0.0149, RElbowYaw: 1.0272, RElbowRoll: 0.0382, RWristYaw: -0.1624}
+  joints: {HeadYaw: 0.0177, HeadPitch: 0.0706, LShoulderPitch: -0.8092, LShoulderRoll: 0.4257, LElbowYaw: -0.9263, LElbowRoll: -0.0369, LWristYaw: 0.126, LHipYawPitch: -0.0028, LHipRoll: -0.0175, LHipPitch: 0.4722, LKneePitch: 0.5152, LAnklePitch: 0.0691, LAnkleRoll: 0.0365, RHipRoll: 0.0667, RHipPitch: 0.4854, RKneePitch: 0.5198, RAnklePitch: 0.0281, RAnkleRoll: 0.0015, RShoulderPitch: -0.7205, RShoulderRoll: -0.0769, RElbowYaw: 1.063, RElbowRoll: 0.1081, RWristYaw: -0.1821}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 1.3472, AngleY: 0.0548}
+  imu: {AngleX: 1.3331, AngleY: 0.1702}
 - name: LyingRight#2
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0267, HeadPitch: 0.0066, LShoulderPitch: -0.7373, LShoulderRoll: 0.434, LElbowYaw: -0.917, LElbowRoll: -0.0968, LWristYaw: 0.1489, LHipYawPitch: -0.0769, LHipRoll: -0.0671, LHipPitch: 0.4749, LKneePitch: 0.5007, LAnklePitch: 0.0934, LAnkleRoll: 0.0449, RHipRoll: 0.0717, RHipPitch: 0.4851, RKneePitch: 0.5222, RAnklePitch: -0.0367, RAnkleRoll: -0.0229, RShoulderPitch: -0.5976, RShoulderRoll: -0.0369, RElbowYaw: 0.9086, RElbowRoll: 0.0591, RWristYaw: -0.1991}
-  contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 1.3342, AngleY: 0.0533}
+  joints: {HeadYaw: -0.0104, HeadPitch: -0.0067, LShoulderPitch: -0.7215, LShoulderRoll: 0.3762, LElbowYaw: -0.9318, LElbowRoll: -0.037, LWristYaw: 0.2111, LHipYawPitch: 0.0476, LHipRoll: -0.1098, LHipPitch: 0.469, LKneePitch: 0.5423, LAnklePitch: 0.0532, LAnkleRoll: -0.0258, RHipRoll: 0.059, RHipPitch: 0.485, RKneePitch: 0.5812, RAnklePitch: -0.0533, RAnkleRoll: -0.0125, RShoulderPitch: -0.619, RShoulderRoll: -0.0026, RElbowYaw: 0.9536, RElbowRoll: 0.0601, RWristYaw: -0.2641}
+  contacts: {LFoot: false, RFoot: false}
+  imu: {AngleX: 1.348, AngleY: 0.1759}
 - name: LyingRight#3
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.0147, HeadPitch: 0.0559, LShoulderPitch: -0.6707, LShoulderRoll: 0.3944, LElbowYaw: -1.035, LElbowRoll: -0.0476, LWristYaw: 0.239, LHipYawPitch: 0.0092, LHipRoll: 0.0227, LHipPitch: 0.4732, LKneePitch: 0.6226, LAnklePitch: -0.0099, LAnkleRoll: -0.0129, RHipRoll: 0.0216, RHipPitch: 0.4849, RKneePitch: 0.5719, RAnklePitch: 0.0393, RAnkleRoll: 0.11, RShoulderPitch: -0.7044, RShoulderRoll: 0.0023, RElbowYaw: 0.9423, RElbowRoll: 0.039, RWristYaw: -0.1563}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3473, AngleY: 0.1097}
+  joints: {HeadYaw: 0.0265, HeadPitch: -0.0294, LShoulderPitch: -0.6194, LShoulderRoll: 0.3889, LElbowYaw: -1.0307, LElbowRoll: -0.0364, LWristYaw: 0.1495, LHipYawPitch: 0.0281, LHipRoll: -0.0705, LHipPitch: 0.4697, LKneePitch: 0.5029, LAnklePitch: -0.0273, LAnkleRoll: -0.015, RHipRoll: 0.0477, RHipPitch: 0.4853, RKneePitch: 0.5648, RAnklePitch: -0.0171, RAnkleRoll: 0.0237, RShoulderPitch: -0.7224, RShoulderRoll: -0.0564, RElbowYaw: 0.9774, RElbowRoll: 0.0919, RWristYaw: -0.1552}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3387, AngleY: 0.184}
 - name: LyingRight#4
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0274, HeadPitch: 0.0432, LShoulderPitch: -0.6417, LShoulderRoll: 0.4004, LElbowYaw: -0.8735, LElbowRoll: -0.0373, LWristYaw: 0.1207, LHipYawPitch: -0.032, LHipRoll: 0.03, LHipPitch: 0.4765, LKneePitch: 0.5402, LAnklePitch: -0.0398, LAnkleRoll: -0.0945, RHipRoll: 0.1142, RHipPitch: 0.4847, RKneePitch: 0.5445, RAnklePitch: -0.0023, RAnkleRoll: -0.0343, RShoulderPitch: -0.6781, RShoulderRoll: -0.0543, RElbowYaw: 0.9927, RElbowRoll: 0.0431, RWristYaw: -0.2852}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3342, AngleY: 0.0399}
+  joints: {HeadYaw: -0.0567, HeadPitch: -0.0571, LShoulderPitch: -0.6621, LShoulderRoll: 0.4581, LElbowYaw: -0.9091, LElbowRoll: -0.037, LWristYaw: 0.2729, LHipYawPitch: -0.0058, LHipRoll: -0.032, LHipPitch: 0.4733, LKneePitch: 0.6092, LAnklePitch: -0.0201, LAnkleRoll: 0.0084, RHipRoll: 0.0486, RHipPitch: 0.4855, RKneePitch: 0.5797, RAnklePitch: 0.0582, RAnkleRoll: -0.0792, RShoulderPitch: -0.7329, RShoulderRoll: -0.0226, RElbowYaw: 0.9883, RElbowRoll: 0.0373, RWristYaw: -0.1319}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3621, AngleY: 0.1505}
 - name: LyingRight#5
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.032, HeadPitch: 0.0362, LShoulderPitch: -0.6805, LShoulderRoll: 0.3763, LElbowYaw: -0.9944, LElbowRoll: -0.0368, LWristYaw: 0.1656, LHipYawPitch: -0.0904, LHipRoll: -0.1, LHipPitch: 0.4757, LKneePitch: 0.5267, LAnklePitch: -0.1115, LAnkleRoll: 0.0399, RHipRoll: 0.1169, RHipPitch: 0.4847, RKneePitch: 0.451, RAnklePitch: 0.0232, RAnkleRoll: 0.0151, RShoulderPitch: -0.778, RShoulderRoll: -0.0834, RElbowYaw: 0.9703, RElbowRoll: 0.0348, RWristYaw: -0.1808}
+  joints: {HeadYaw: 0.0745, HeadPitch: -0.026, LShoulderPitch: -0.6595, LShoulderRoll: 0.3968, LElbowYaw: -1.0143, LElbowRoll: -0.185, LWristYaw: 0.1986, LHipYawPitch: 0.0386, LHipRoll: -0.0678, LHipPitch: 0.4708, LKneePitch: 0.5125, LAnklePitch: -0.0027, LAnkleRoll: 0.0301, RHipRoll: 0.1184, RHipPitch: 0.4849, RKneePitch: 0.5308, RAnklePitch: 0.0001, RAnkleRoll: -0.0013, RShoulderPitch: -0.6695, RShoulderRoll: -0.0577, RElbowYaw: 1.0104, RElbowRoll: 0.0758, RWristYaw: -0.1855}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3351, AngleY: 0.0226}
+  imu: {AngleX: 1.3361, AngleY: 0.1477}
 - name: LyingRight#6
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0901, HeadPitch: 0.0969, LShoulderPitch: -0.6825, LShoulderRoll: 0.4329, LElbowYaw: -0.9977, LElbowRoll: -0.1368, LWristYaw: 0.241, LHipYawPitch: -0.028, LHipRoll: -0.061, LHipPitch: 0.4721, LKneePitch: 0.5281, LAnklePitch: -0.0013, LAnkleRoll: -0.0398, RHipRoll: 0.0818, RHipPitch: 0.4848, RKneePitch: 0.6045, RAnklePitch: -0.0111, RAnkleRoll: 0.0185, RShoulderPitch: -0.6516, RShoulderRoll: -0.1231, RElbowYaw: 0.9177, RElbowRoll: 0.1388, RWristYaw: -0.1635}
+  joints: {HeadYaw: -0.015, HeadPitch: -0.1115, LShoulderPitch: -0.6944, LShoulderRoll: 0.4176, LElbowYaw: -0.998, LElbowRoll: -0.0408, LWristYaw: 0.1727, LHipYawPitch: -0.0937, LHipRoll: -0.0325, LHipPitch: 0.4775, LKneePitch: 0.5294, LAnklePitch: -0.0099, LAnkleRoll: 0.0337, RHipRoll: 0.1029, RHipPitch: 0.4851, RKneePitch: 0.5766, RAnklePitch: -0.0175, RAnkleRoll: -0.0312, RShoulderPitch: -0.6089, RShoulderRoll: -0.0816, RElbowYaw: 0.9854, RElbowRoll: 0.0685, RWristYaw: -0.1964}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3008, AngleY: 0.0798}
+  imu: {AngleX: 1.3437, AngleY: 0.085}
 - name: LyingRight#7
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0243, HeadPitch: 0.041, LShoulderPitch: -0.6276, LShoulderRoll: 0.2761, LElbowYaw: -1.0104, LElbowRoll: -0.0366, LWristYaw: 0.0818, LHipYawPitch: -0.0341, LHipRoll: -0.0599, LHipPitch: 0.4727, LKneePitch: 0.5123, LAnklePitch: 0.0157, LAnkleRoll: 0.0224, RHipRoll: 0.0496, RHipPitch: 0.4848, RKneePitch: 0.4678, RAnklePitch: 0.066, RAnkleRoll: 0.0363, RShoulderPitch: -0.7205, RShoulderRoll: -0.0147, RElbowYaw: 0.9478, RElbowRoll: 0.0376, RWristYaw: -0.1971}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.343, AngleY: 0.0951}
+  joints: {HeadYaw: 0.0186, HeadPitch: 0.0874, LShoulderPitch: -0.7217, LShoulderRoll: 0.3861, LElbowYaw: -0.9798, LElbowRoll: -0.1042, LWristYaw: 0.2, LHipYawPitch: -0.0849, LHipRoll: 0.0456, LHipPitch: 0.4786, LKneePitch: 0.5519, LAnklePitch: -0.018, LAnkleRoll: -0.0003, RHipRoll: 0.0455, RHipPitch: 0.4853, RKneePitch: 0.6372, RAnklePitch: -0.0107, RAnkleRoll: -0.014, RShoulderPitch: -0.7119, RShoulderRoll: -0.0651, RElbowYaw: 1.0053, RElbowRoll: 0.0506, RWristYaw: -0.1662}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3578, AngleY: 0.1066}
 - name: LyingRight#8
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.0516, HeadPitch: 0.0129, LShoulderPitch: -0.646, LShoulderRoll: 0.5262, LElbowYaw: -0.9627, LElbowRoll: -0.1035, LWristYaw: 0.2278, LHipYawPitch: -0.0719, LHipRoll: -0.0366, LHipPitch: 0.4755, LKneePitch: 0.5862, LAnklePitch: -0.0283, LAnkleRoll: 0.0137, RHipRoll: 0.0441, RHipPitch: 0.4851, RKneePitch: 0.5529, RAnklePitch: -0.0356, RAnkleRoll: 0.0049, RShoulderPitch: -0.7642, RShoulderRoll: -0.043, RElbowYaw: 0.9225, RElbowRoll: 0.0335, RWristYaw: -0.1514}
+  joints: {HeadYaw: 0.0155, HeadPitch: 0.0726, LShoulderPitch: -0.7083, LShoulderRoll: 0.3826, LElbowYaw: -1.0486, LElbowRoll: -0.0362, LWristYaw: 0.1976, LHipYawPitch: -0.0619, LHipRoll: -0.0034, LHipPitch: 0.4759, LKneePitch: 0.4555, LAnklePitch: -0.0785, LAnkleRoll: -0.0913, RHipRoll: 0.0114, RHipPitch: 0.486, RKneePitch: 0.6635, RAnklePitch: -0.0315, RAnkleRoll: 0.0046, RShoulderPitch: -0.7579, RShoulderRoll: -0.0341, RElbowYaw: 0.9073, RElbowRoll: 0.0349, RWristYaw: -0.2523}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 1.3478, AngleY: 0.0592}
+  imu: {AngleX: 1.3678, AngleY: 0.1379}
 - name: LyingRight#9
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.0462, HeadPitch: -0.0242, LShoulderPitch: -0.7019, LShoulderRoll: 0.3737, LElbowYaw: -0.9664, LElbowRoll: -0.0368, LWristYaw: 0.0535, LHipYawPitch: -0.0267, LHipRoll: 0.0133, LHipPitch: 0.474, LKneePitch: 0.4935, LAnklePitch: 0.0239, LAnkleRoll: 0.0504, RHipRoll: 0.0417, RHipPitch: 0.4848, RKneePitch: 0.4705, RAnklePitch: -0.0284, RAnkleRoll: 0.0675, RShoulderPitch: -0.8071, RShoulderRoll: -0.0293, RElbowYaw: 1.0989, RElbowRoll: 0.0396, RWristYaw: -0.0872}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3449, AngleY: 0.1028}
+  joints: {HeadYaw: 0.0653, HeadPitch: 0.0098, LShoulderPitch: -0.6323, LShoulderRoll: 0.3895, LElbowYaw: -0.9486, LElbowRoll: -0.1038, LWristYaw: 0.1275, LHipYawPitch: 0.0367, LHipRoll: -0.0164, LHipPitch: 0.4706, LKneePitch: 0.5212, LAnklePitch: -0.061, LAnkleRoll: 0.0284, RHipRoll: 0.0624, RHipPitch: 0.4856, RKneePitch: 0.62, RAnklePitch: -0.0232, RAnkleRoll: -0.0183, RShoulderPitch: -0.6789, RShoulderRoll: -0.0925, RElbowYaw: 1.0403, RElbowRoll: 0.1464, RWristYaw: -0.1424}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3203, AngleY: 0.1854}
 - name: LyingRight#10
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0121, HeadPitch: -0.001, LShoulderPitch: -0.7274, LShoulderRoll: 0.4032, LElbowYaw: -1.0076, LElbowRoll: -0.139, LWristYaw: 0.217, LHipYawPitch: 0.0358, LHipRoll: -0.0337, LHipPitch: 0.4721, LKneePitch: 0.576, LAnklePitch: 0.031, LAnkleRoll: -0.0902, RHipRoll: 0.0868, RHipPitch: 0.4848, RKneePitch: 0.6633, RAnklePitch: -0.0143, RAnkleRoll: -0.0409, RShoulderPitch: -0.7362, RShoulderRoll: -0.0395, RElbowYaw: 0.999, RElbowRoll: 0.0401, RWristYaw: -0.2492}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3399, AngleY: 0.0712}
+  joints: {HeadYaw: -0.0152, HeadPitch: 0.047, LShoulderPitch: -0.6551, LShoulderRoll: 0.3015, LElbowYaw: -0.9845, LElbowRoll: -0.0368, LWristYaw: 0.107, LHipYawPitch: -0.0331, LHipRoll: -0.0144, LHipPitch: 0.4745, LKneePitch: 0.5737, LAnklePitch: 0.0179, LAnkleRoll: 0.0387, RHipRoll: 0.0809, RHipPitch: 0.4857, RKneePitch: 0.5115, RAnklePitch: -0.0495, RAnkleRoll: -0.0556, RShoulderPitch: -0.6166, RShoulderRoll: -0.0376, RElbowYaw: 0.9638, RElbowRoll: 0.0691, RWristYaw: -0.2112}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3469, AngleY: 0.1369}
 - name: LyingRight#11
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0136, HeadPitch: 0.0034, LShoulderPitch: -0.6593, LShoulderRoll: 0.4586, LElbowYaw: -1.0544, LElbowRoll: -0.0363, LWristYaw: 0.1106, LHipYawPitch: -0.1228, LHipRoll: -0.0279, LHipPitch: 0.4781, LKneePitch: 0.6052, LAnklePitch: -0.0697, LAnkleRoll: -0.0012, RHipRoll: 0.1202, RHipPitch: 0.4849, RKneePitch: 0.4957, RAnklePitch: -0.0076, RAnkleRoll: 0.0254, RShoulderPitch: -0.6744, RShoulderRoll: -0.1164, RElbowYaw: 0.9108, RElbowRoll: 0.08, RWristYaw: -0.18}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3179, AngleY: 0.0133}
+  joints: {HeadYaw: -0.0078, HeadPitch: 0.038, LShoulderPitch: -0.6924, LShoulderRoll: 0.3783, LElbowYaw: -0.9948, LElbowRoll: -0.0367, LWristYaw: 0.2113, LHipYawPitch: -0.0521, LHipRoll: -0.0856, LHipPitch: 0.4739, LKneePitch: 0.4808, LAnklePitch: -0.0471, LAnkleRoll: -0.006, RHipRoll: 0.0496, RHipPitch: 0.4857, RKneePitch: 0.5923, RAnklePitch: -0.0345, RAnkleRoll: -0.0464, RShoulderPitch: -0.6926, RShoulderRoll: -0.0286, RElbowYaw: 1.0061, RElbowRoll: 0.0345, RWristYaw: -0.2824}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3648, AngleY: 0.123}
 - name: LyingRight#12
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0276, HeadPitch: 0.0611, LShoulderPitch: -0.6704, LShoulderRoll: 0.4024, LElbowYaw: -0.9354, LElbowRoll: -0.037, LWristYaw: 0.2187, LHipYawPitch: -0.0449, LHipRoll: -0.0557, LHipPitch: 0.4737, LKneePitch: 0.4264, LAnklePitch: -0.0016, LAnkleRoll: 0.0223, RHipRoll: 0.0311, RHipPitch: 0.4848, RKneePitch: 0.5446, RAnklePitch: 0.0639, RAnkleRoll: 0.0255, RShoulderPitch: -0.7319, RShoulderRoll: -0.0216, RElbowYaw: 0.9577, RElbowRoll: 0.0364, RWristYaw: -0.1425}
-  contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3468, AngleY: 0.0843}
+  joints: {HeadYaw: 0.0135, HeadPitch: 0.0174, LShoulderPitch: -0.6693, LShoulderRoll: 0.4593, LElbowYaw: -0.9841, LElbowRoll: -0.0367, LWristYaw: 0.2, LHipYawPitch: -0.0359, LHipRoll: -0.1413, LHipPitch: 0.4709, LKneePitch: 0.5407, LAnklePitch: 0.0051, LAnkleRoll: -0.0199, RHipRoll: 0.058, RHipPitch: 0.4853, RKneePitch: 0.4762, RAnklePitch: 0.0837, RAnkleRoll: -0.0113, RShoulderPitch: -0.7314, RShoulderRoll: -0.0402, RElbowYaw: 0.9069, RElbowRoll: 0.0516, RWristYaw: -0.1378}
+  contacts: {LFoot: false, RFoot: true}
+  imu: {AngleX: 1.3512, AngleY: 0.1574}
 - name: LyingRight#13
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: -0.0046, HeadPitch: -0.026, LShoulderPitch: -0.6983, LShoulderRoll: 0.3752, LElbowYaw: -0.9951, LElbowRoll: -0.0774, LWristYaw: 0.1265, LHipYawPitch: -0.0159, LHipRoll: -0.0205, LHipPitch: 0.4739, LKneePitch: 0.4818, LAnklePitch: 0.05, LAnkleRoll: -0.023, RHipRoll: 0.0605, RHipPitch: 0.4847, RKneePitch: 0.4783, RAnklePitch: 0.0172, RAnkleRoll: -0.0697, RShoulderPitch: -0.6339, RShoulderRoll: 0.0393, RElbowYaw: 1.052, RElbowRoll: 0.0829, RWristYaw: -0.152}
+  joints: {HeadYaw: 0.0721, HeadPitch: -0.0152, LShoulderPitch: -0.7078, LShoulderRoll: 0.3883, LElbowYaw: -0.9467, LElbowRoll: -0.0368, LWristYaw: 0.1512, LHipYawPitch: 0.0197, LHipRoll: -0.0649, LHipPitch: 0.4709, LKneePitch: 0.5632, LAnklePitch: 0.0196, LAnkleRoll: 0.0704, RHipRoll: 0.0548, RHipPitch: 0.4853, RKneePitch: 0.5129, RAnklePitch: 0.0404, RAnkleRoll: -0.0629, RShoulderPitch: -0.6982, RShoulderRoll: -0.0005, RElbowYaw: 0.9932, RElbowRoll: 0.0391, RWristYaw: -0.2169}
   contacts: {LFoot: false, RFoot: true}
-  imu: {AngleX: 1.3533, AngleY: 0.0834}
+  imu: {AngleX: 1.3593, AngleY: 0.1713}
 - name: LyingRight#14
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0691, HeadPitch: 0.0126, LShoulderPitch: -0.7444, LShoulderRoll: 0.3341, LElbowYaw: -0.9697, LElbowRoll: -0.0496, LWristYaw: 0.2121, LHipYawPitch: -0.0919, LHipRoll: 0.0525, LHipPitch: 0.4798, LKneePitch: 0.4636, LAnklePitch: -0.027, LAnkleRoll: 0.0138, RHipRoll: 0.0901, RHipPitch: 0.4848, RKneePitch: 0.5896, RAnklePitch: -0.0998, RAnkleRoll: 0.0059, RShoulderPitch: -0.732, RShoulderRoll: -0.0746, RElbowYaw: 0.9646, RElbowRoll: 0.0349, RWristYaw: -0.1647}
+  joints: {HeadYaw: -0.0078, HeadPitch: -0.0202, LShoulderPitch: -0.7395, LShoulderRoll: 0.36, LElbowYaw: -1.0163, LElbowRoll: -0.0573, LWristYaw: 0.2989, LHipYawPitch: -0.0571, LHipRoll: 0.0078, LHipPitch: 0.4747, LKneePitch: 0.6012, LAnklePitch: -0.0523, LAnkleRoll: 0.0852, RHipRoll: 0.0542, RHipPitch: 0.4853, RKneePitch: 0.5446, RAnklePitch: 0.0518, RAnkleRoll: 0.0531, RShoulderPitch: -0.7248, RShoulderRoll: -0.0954, RElbowYaw: 1.0471, RElbowRoll: 0.109, RWristYaw: -0.1628}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3395, AngleY: 0.0166}
+  imu: {AngleX: 1.3338, AngleY: 0.15}
 - name: LyingRight#15
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0389, HeadPitch: 0.1278, LShoulderPitch: -0.6609, LShoulderRoll: 0.4275, LElbowYaw: -1.1075, LElbowRoll: -0.0634, LWristYaw: 0.2147, LHipYawPitch: -0.0296, LHipRoll: -0.0146, LHipPitch: 0.4749, LKneePitch: 0.4989, LAnklePitch: -0.0957, LAnkleRoll: -0.0145, RHipRoll: 0.0843, RHipPitch: 0.4848, RKneePitch: 0.5746, RAnklePitch: 0.1097, RAnkleRoll: -0.0034, RShoulderPitch: -0.6837, RShoulderRoll: -0.0461, RElbowYaw: 0.9879, RElbowRoll: 0.0484, RWristYaw: -0.2194}
+  joints: {HeadYaw: -0.0802, HeadPitch: 0.036, LShoulderPitch: -0.7553, LShoulderRoll: 0.3439, LElbowYaw: -0.9739, LElbowRoll: -0.094, LWristYaw: 0.1771, LHipYawPitch: -0.0759, LHipRoll: -0.029, LHipPitch: 0.4748, LKneePitch: 0.562, LAnklePitch: -0.0807, LAnkleRoll: 0.1056, RHipRoll: 0.0777, RHipPitch: 0.4852, RKneePitch: 0.5317, RAnklePitch: -0.0279, RAnkleRoll: 0.0788, RShoulderPitch: -0.698, RShoulderRoll: -0.1276, RElbowYaw: 0.9728, RElbowRoll: 0.1279, RWristYaw: -0.152}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3362, AngleY: 0.0565}
+  imu: {AngleX: 1.3209, AngleY: 0.1381}
 - name: LyingRight#16
   class: lying on the side
   pose: Right
   family: LyingRight
-  joints: {HeadYaw: 0.0015, HeadPitch: 0.0026, LShoulderPitch: -0.7133, LShoulderRoll: 0.4115, LElbowYaw: -0.9929, LElbowRoll: -0.0367, LWristYaw: 0.2716, LHipYawPitch: -0.0575, LHipRoll: -0.1098, LHipPitch: 0.4732, LKneePitch: 0.4763, LAnklePitch: -0.108, LAnkleRoll: -0.0008, RHipRoll: 0.0404, RHipPitch: 0.4848, RKneePitch: 0.5503, RAnklePitch: 0.0583, RAnkleRoll: 0.0374, RShoulderPitch: -0.6756, RShoulderRoll: -0.0173, RElbowYaw: 0.9451, RElbowRoll: 0.0353, RWristYaw: -0.1735}
+  joints: {HeadYaw: 0.0062, HeadPitch: 0.0866, LShoulderPitch: -0.7243, LShoulderRoll: 0.3364, LElbowYaw: -1.06, LElbowRoll: -0.0364, LWristYaw: 0.1427, LHipYawPitch: 0.0069, LHipRoll: -0.1058, LHipPitch: 0.4707, LKneePitch: 0.5476, LAnklePitch: 0.0021, LAnkleRoll: -0.0633, RHipRoll: 0.0904, RHipPitch: 0.485, RKneePitch: 0.5912, RAnklePitch: 0.0003, RAnkleRoll: 0.0732, RShoulderPitch: -0.7337, RShoulderRoll: -0.0818, RElbowYaw: 1.0578, RElbowRoll: 0.0839, RWristYaw: -0.1158}
   contacts: {LFoot: false, RFoot: false}
-  imu: {AngleX: 1.3459, AngleY: 0.0707}
+  imu: {AngleX: 1.3381, AngleY: 0.1427}

@@ -125,7 +125,7 @@ def generate_mjcf(table: dict | None = None) -> str:
     w('  <sensor>')
     w('    <accelerometer name="accelerometer" site="Accelerometer"/>')
     w('    <gyro name="gyrometer" site="Gyrometer"/>')
-    w('    <framequat name="torso_quat" objtype="body" objname="Torso"/>')
+    w('    <framequat name="torso_quat" objtype="xbody" objname="Torso"/>')
     w('  </sensor>')
     w('</mujoco>')
     return "\n".join(lines) + "\n"

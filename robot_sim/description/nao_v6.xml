@@ -214,6 +214,6 @@
   <sensor>
     <accelerometer name="accelerometer" site="Accelerometer"/>
     <gyro name="gyrometer" site="Gyrometer"/>
-    <framequat name="torso_quat" objtype="body" objname="Torso"/>
+    <framequat name="torso_quat" objtype="xbody" objname="Torso"/>
   </sensor>
 </mujoco>
