@@ -55,6 +55,28 @@ def quat_from_rpy(roll: float, pitch: float, yaw: float = 0.0) -> np.ndarray:
     return q
 
 
+def lowest_point(m: mujoco.MjModel, d: mujoco.MjData, skip: tuple[int, ...] = ()) -> float:
+    """The lowest world z of the model's spheres, cylinders and boxes as posed in ``d``."""
+    low = np.inf
+    for g in range(m.ngeom):
+        if g in skip:
+            continue
+        pos, R, size = d.geom_xpos[g], d.geom_xmat[g].reshape(3, 3), m.geom_size[g]
+        t = m.geom_type[g]
+        if t == mujoco.mjtGeom.mjGEOM_SPHERE:
+            z = pos[2] - size[0]
+        elif t == mujoco.mjtGeom.mjGEOM_CYLINDER:
+            axis = R[:, 2]
+            radial = size[0] * np.sqrt(max(0.0, 1 - axis[2] ** 2))
+            z = pos[2] - abs(axis[2]) * size[1] - radial
+        elif t == mujoco.mjtGeom.mjGEOM_BOX:
+            z = pos[2] - np.abs(R[2, :]) @ size
+        else:
+            continue
+        low = min(low, z)
+    return float(low)
+
+
 class NaoSim:
     """One simulated NAO on a floor."""
 
@@ -244,25 +266,7 @@ class NaoSim:
 
     def lowest_point(self) -> float:
         """The lowest z of any robot collision geom (cylinders, spheres, boxes)."""
-        m, d = self.m, self.d
-        low = np.inf
-        for g in range(m.ngeom):
-            if g == self.floor:
-                continue
-            pos, R, size = d.geom_xpos[g], d.geom_xmat[g].reshape(3, 3), m.geom_size[g]
-            t = m.geom_type[g]
-            if t == mujoco.mjtGeom.mjGEOM_SPHERE:
-                z = pos[2] - size[0]
-            elif t == mujoco.mjtGeom.mjGEOM_CYLINDER:
-                axis = R[:, 2]
-                radial = size[0] * np.sqrt(max(0.0, 1 - axis[2] ** 2))
-                z = pos[2] - abs(axis[2]) * size[1] - radial
-            elif t == mujoco.mjtGeom.mjGEOM_BOX:
-                z = pos[2] - np.abs(R[2, :]) @ size
-            else:
-                continue
-            low = min(low, z)
-        return float(low)
+        return lowest_point(self.m, self.d, skip=(self.floor,))
 
     def set_posture(self, posture: str | Posture, settle: float = 1.5, stiffness: float = 1.0) -> None:
         """Put the robot in a named posture on the floor and let it come to rest."""

@@ -181,6 +181,8 @@ class ExtrapolatedComDetector(Detector):
             raise ValueError(f"xcom needs tau_ms >= 0 and gravity > 0, got {tau_ms}, {gravity}")
         self.margin_m, self.tau_ms, self.gravity = margin_m, tau_ms, gravity
         self.velocity = np.zeros(2)
+        #: the last extrapolated CoM in the ground frame (None while not tested)
+        self.point: np.ndarray | None = None
         self._last: tuple[float, np.ndarray, tuple[str, ...], np.ndarray] | None = None
 
     def raw(self, obs: Observation) -> Decision:
@@ -200,12 +202,14 @@ class ExtrapolatedComDetector(Detector):
             self.velocity = (1 - k) * self.velocity + k * (rel - last[1]) / (dt / 1000.0)
         self._last = (obs.time_ms, np.array(rel, float), feet, np.array(s.axis, float))
         w0 = np.sqrt(self.gravity / max(s.com_height, 0.05))
-        m, direction = locate(s.virtual_polygon, s.com + self.velocity / w0)
+        self.point = s.com + self.velocity / w0
+        m, direction = locate(s.virtual_polygon, self.point)
         return Decision(m > self.margin_m, direction, m)
 
     def reset(self) -> None:
         super().reset()
         self.velocity = np.zeros(2)
+        self.point = None
         self._last = None
 
 

@@ -83,6 +83,8 @@ class Support:
     #: the middle of both soles on the ground, in contact or not (xy): a point that does not jump
     #: when the feet in contact (the frame's origin) change; None without both feet's points
     feet_centre: np.ndarray | None = field(default=None, repr=False)
+    #: the ground frame in the torso frame (4x4, origin at ground level): ``p_torso = T @ [x, y, 0, 1]``
+    to_torso: np.ndarray | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict:
         return {"contactFeet": self.contact_feet, "firstPolygon": self.first_polygon.tolist(),
@@ -129,5 +131,7 @@ def analyse(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: n
     centre = None
     if "LFoot" in points and "RFoot" in points:
         centre = ground((np.mean(points["LFoot"], axis=0) + np.mean(points["RFoot"], axis=0)) / 2.0)[:2]
+    to_torso = np.eye(4)
+    to_torso[:3, :3], to_torso[:3, 3] = R, origin + R[:, 2] * level
     return Support(feet, first, virtual, cg[:2], float(cg[2] - level), heights, near,
-                   0.0, R[:, 2], centre)
+                   0.0, R[:, 2], centre, to_torso)
