@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 TESTSTAMP := $(VENV)/.installed-test
 
-.PHONY: run test bench clean system-deps container-deps image
+.PHONY: run test bench view clean system-deps container-deps browser-deps image
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
@@ -32,22 +32,35 @@ container-deps:
 	fi
 
 $(STAMP): pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e .
+	$(BIN)/pip install -q -e '.[view]'
 	touch $@
+
+# Chromium, headless, loads the live view's page in its test (tests/test_view.py)
+browser-deps:
+	@if ! command -v chromium >/dev/null && ! command -v chromium-browser >/dev/null; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing chromium (the view's browser test)"; \
+	    ($(APT_INSTALL) chromium >/dev/null 2>&1 || (apt-get update -qq && $(APT_INSTALL) chromium >/dev/null)); \
+	  else echo "warning: chromium not found; the view's browser tests will be skipped (apt-get install chromium)"; fi; \
+	fi
 
 $(TESTSTAMP): pyproject.toml $(STAMP)
 	$(BIN)/pip install -q -e '.[test]'
 	touch $@
 
 run: system-deps $(STAMP)
-	$(BIN)/python -m services.demo
+	$(BIN)/python -m services.demo $(if $(VIEW),--view)
 
-test: system-deps container-deps $(TESTSTAMP)
+test: system-deps container-deps browser-deps $(TESTSTAMP)
 	$(BIN)/python -m pytest
 
 # the container image, offline (docker/build.sh; `docker/build.sh --online` pulls python:3.11-slim)
 image: container-deps $(STAMP)
 	bash docker/build.sh
+
+# the live view of the stack `make run` starts (in another terminal): prints the page's address
+view: $(STAMP)
+	$(BIN)/python -m services.cli view
 
 bench: $(STAMP)
 	$(BIN)/python -m services.cli bench all

@@ -304,7 +304,7 @@ def _extend(sub: argparse._SubParsersAction) -> None:
     """Commands of the other packages (simulator, benchmarks) register here when present."""
     import importlib
     import importlib.util
-    for mod in ("robot_sim.cli", "services.bench"):
+    for mod in ("robot_sim.cli", "services.bench", "services.view.cli"):
         if importlib.util.find_spec(mod) is not None:
             importlib.import_module(mod).register(sub)
 

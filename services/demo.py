@@ -4,9 +4,15 @@ ALMemory, the DCM (MuJoCo backend, sim clock), ALRobotPose and ALMotion come up 
 processes; a client wakes the robot with ALMotion.wakeUp, reads its posture, support polygon
 and CoM, walks it 30 cm with moveTo, pushes it; the fall manager detects the fall, cuts the legs and takes the
 protective posture; the events are printed and a filmstrip is saved to ``out/``.
+
+``--view`` (``make run VIEW=1``) starts ``zenoqi view`` beside it: the page shows the run live,
+and keeps it to scrub through after the stack stops, until Ctrl-C. ``--screenshot PATH`` records
+the run (the DCM's MCAP log), opens it with ``zenoqi view --log`` up to 0.45 s after the push in a
+headless Chromium and saves the page: the README's picture.
 """
 from __future__ import annotations
 
+import argparse
 import shutil
 import sys
 import threading
@@ -26,13 +32,16 @@ from .runtime.launcher import Supervisor
 OUT = Path("out")
 
 
-def prepare_configs(dest: Path) -> Path:
-    """Copy configs/ and turn on the simulator's ground truth (for the pictures only)."""
+def prepare_configs(dest: Path, record: Path | None = None) -> Path:
+    """Copy configs/ and turn on the simulator's ground truth (for the pictures only) and,
+    given a path, the DCM's recording."""
     if dest.exists():
         shutil.rmtree(dest)
     shutil.copytree(config_dir(), dest)
     dcm = yaml.safe_load((dest / "dcm.yaml").read_text())
     dcm["publish_truth"] = True
+    if record is not None:
+        dcm["record"] = str(record.resolve())
     (dest / "dcm.yaml").write_text(yaml.safe_dump(dcm))
     return dest / "stack.yaml"
 
@@ -42,8 +51,13 @@ def wait_sim(dcm, until_ms: int) -> None:
         time.sleep(0.02)
 
 
-def main() -> int:
-    stack_path = prepare_configs(OUT / "demo-configs")
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="services.demo", description=__doc__.splitlines()[0])
+    ap.add_argument("--view", action="store_true", help="show the run live in the browser (zenoqi view)")
+    ap.add_argument("--screenshot", help="with a headless Chromium, save the view just after the push here")
+    args = ap.parse_args(argv)
+    record = OUT / "demo.mcap" if args.screenshot else None
+    stack_path = prepare_configs(OUT / "demo-configs", record)
     stack = load_model(stack_path, StackConfig)
     print("zenoqi demo: starting ALMemory, DCM (MuJoCo NAO V6, sim clock), ALRobotPose, ALMotion ...", flush=True)
     sup = Supervisor(stack_path, log_dir=OUT / "logs", restart=False)
@@ -53,6 +67,12 @@ def main() -> int:
         print(f"could not start the stack: {exc} (logs in {OUT / 'logs'})", file=sys.stderr)
         sup.stop()
         return 1
+    view = None
+    if args.view:
+        from .view.server import spawn  # the 'view' extra: imported only when asked for
+        view, url = spawn(stack_path)
+        print(f"the live view: open {url}", flush=True)
+    push_s = None
     s = Session(stack.client_zenoh().open(), timeout=10)
     snapshots: list[tuple[float, list[float]]] = []
     marks: list[int] = []  # snapshot indices where the walk and the push begin
@@ -98,6 +118,7 @@ def main() -> int:
         t = dcm.getTime()
         dcm.injectFault("push", {"direction": 0.0, "impulse": 3.0})
         print(f"push: 3 N*s forward on the torso at DCM time {t} ms")
+        push_s = t / 1000.0
         wait_sim(dcm, t + 2500)
         st = motion.getFallManagerState()
         legs = motion.getStiffnesses("LLeg")[1:] + motion.getStiffnesses("RLeg")[1:]
@@ -114,7 +135,33 @@ def main() -> int:
         s.close()
         sup.stop()
     _pictures(snapshots, marks)
+    if args.screenshot and push_s is not None:
+        screenshot(stack_path, record, push_s + 0.45, Path(args.screenshot))
+    if view is not None:
+        print(f"the view keeps the run at {url}: scrub the timeline at the bottom; Ctrl-C to stop")
+        try:
+            view.wait()
+        except KeyboardInterrupt:
+            view.terminate()
+            view.wait(timeout=30)
     return 0
+
+
+def screenshot(stack_path: Path, record: Path, until_s: float, dest: Path) -> None:
+    """The view of the recorded run up to ``until_s``, as a headless Chromium shows it."""
+    from .view.browser import HeadlessChromium, wait_for_entities
+    from .view.server import spawn
+    view, url = spawn(stack_path, "--log", str(record), "--until", f"{until_s:.3f}")
+    try:
+        with HeadlessChromium(1600, 900) as browser:
+            browser.open(url)
+            wait_for_entities(browser, ["/world/robot/Torso", "/world/ground/virtual_polygon", "/events"])
+            time.sleep(5.0)  # the viewer draws what it holds
+            browser.screenshot(dest)
+        print(f"picture: {dest} (the view of the run {until_s:.2f} s into it, just after the push)")
+    finally:
+        view.terminate()
+        view.wait(timeout=30)
 
 
 def _pictures(snapshots: list[tuple[float, list[float]]], marks: list[int]) -> None:

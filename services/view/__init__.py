@@ -1,0 +1,7 @@
+"""The live view (issue #21): the robot, its support polygons and its fall manager in a browser.
+
+``body`` poses the simulator's geometry from a frame (pure), ``scene`` says what is logged to
+Rerun, ``sources`` feeds it from a running stack or a DCM recording, ``server`` serves Rerun's
+web viewer, ``browser`` drives a headless Chromium (the test and the README's screenshot),
+``cli`` is ``zenoqi view``.
+"""
