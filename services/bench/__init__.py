@@ -15,6 +15,7 @@
     zenoqi bench soak       ten minutes under three clients (not in all)
     zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
     zenoqi bench lola       the DCM against `zenoqi sim lola`: cycle resampled vs locked to frames
+    zenoqi bench view       the cycles without and with `zenoqi view` and a browser watching
 
 One module per benchmark; ``rig`` is what they share (a temporary stack of real processes as
 a context manager, loading clients, printing), ``figures`` draws the pictures.
@@ -73,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
     if what == "lola":
         from .lola import bench_lola
         bench_lola()
+    if what == "view":  # the view's cost to the cycles (the 'view' extra): not part of "all"
+        from .view import bench_view
+        bench_view(args.seconds_per_phase, args.rate, args.browser == "on")
     if what == "chaos":  # minutes: not part of "all"
         from .chaos import bench_chaos
         bench_chaos(args.kills, args.seed, tuple(args.victims.split(",")), args.watchdog == "on")
@@ -81,17 +85,20 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
-    p.add_argument("--seconds-per-phase", type=float, default=60.0, help="bench timing: idle and loaded phases")
+    p.add_argument("--seconds-per-phase", type=float, default=60.0,
+                   help="bench timing: idle and loaded phases; bench view: without and with the view")
     p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",
                    help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
     p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
+    p.add_argument("--rate", type=float, default=30.0, help="bench view: frames the view draws per second")
+    p.add_argument("--browser", choices=["on", "off"], default="on", help="bench view: a headless Chromium shows the page")
     p.add_argument("--figures", default="out", help="where falls and timing draw their pictures "
                    "(docs/img: the ones docs/BENCHMARKS.md shows)")
     p.set_defaults(func=run)

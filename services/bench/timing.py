@@ -51,41 +51,49 @@ def bench_timing(seconds: float = 60.0, clients: int = 3, out_dir: str = "out") 
     bench_sim()
 
 
+def read_stats(st: Stack, names: list[str]) -> dict[str, dict]:
+    """Each service's cumulative CycleStats (counts, overruns, jitter histogram, exec times)."""
+    m = st.session.service("ALMemory")
+    time.sleep(1.2)  # one more statistics publication
+    return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
+                ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
+            for n in names}
+
+
 def _phases(st: Stack, names: list[str], seconds: float, clients: int) -> tuple[dict, dict, dict]:
-    s = st.session
-
-    def read() -> dict[str, dict]:
-        m = s.service("ALMemory")
-        time.sleep(1.2)  # one more statistics publication
-        return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
-                    ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
-                for n in names}
-
-    s.service("ALMotion").wakeUp()
-    r0 = read()
+    st.session.service("ALMotion").wakeUp()
+    r0 = read_stats(st, names)
     progress("timing, idle", seconds)
-    r1 = read()
+    r1 = read_stats(st, names)
     with Hammer(st, clients, "timing"):
         progress(f"timing, {clients} clients", seconds)
-        r2 = read()
+        r2 = read_stats(st, names)
     return r0, r1, r2
 
 
 def _report(names: list[str], r0: dict, r1: dict, r2: dict, seconds: float, clients: int,
             sched: str) -> dict[str, list[float]]:
-    """Print the table of a run; return its jitter samples per panel of the figure."""
+    """Print the table of a run, idle (r0 -> r1) then loaded (r1 -> r2); return its jitter
+    samples per panel of the figure."""
+    return report_phases(names, [("idle", r0, r1), (f"{clients} clients", r1, r2)], seconds, sched)
+
+
+def report_phases(names: list[str], phases: list[tuple[str, dict, dict]], seconds: float,
+                  sched: str) -> dict[str, list[float]]:
+    """Print each phase's cycles per service (``(name, stats before, stats after)``); return
+    the jitter samples per panel of the figure."""
     print(f"cycles (wall clock, {seconds:.0f} s per phase; exec over each service's last 10000 cycles)")
-    print(f"{'service':12s} {'phase':10s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
+    print(f"{'service':12s} {'phase':12s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
           f"{'exec p50':>9s} {'p99':>7s}")
     panels: dict[str, list[float]] = {}
     for n in names:
-        for label, a, b in (("idle", r0, r1), (f"{clients} clients", r1, r2)):
+        for label, a, b in phases:
             h = np.array(b[n]["JitterHistogram"]) - np.array(a[n]["JitterHistogram"])
             w = float(b[n]["JitterHistogramBinMs"])
             nz = np.nonzero(h)[0]
             top = (nz[-1] + 1) * w if len(nz) else 0.0
             over = b[n]["Overruns"] - a[n]["Overruns"]
-            print(f"{n:12s} {label:10s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
+            print(f"{n:12s} {label:12s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
                   f"{_hist_pct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
                   f"{b[n]['ExecP99Ms']:5.2f} ms")
             centres = (np.arange(len(h)) + 0.5) * w
