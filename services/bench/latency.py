@@ -1,4 +1,7 @@
-"""``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> leg stiffness cut at the DCM."""
+"""``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> leg stiffness cut at the DCM.
+
+Two figures per fall: the cut's arrival on the DCM's actuator topic, and the first DCM frame
+that reports the leg stiffness at 0 (the DCM has written it to the robot: its next write)."""
 from __future__ import annotations
 
 import threading
@@ -16,15 +19,23 @@ CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 
 def bench_latency(pushes: int = 10) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
-    the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both)."""
+    the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both),
+    and to the first frame in which the DCM reports it written."""
     with stack(FOUR, "wall") as st:
-        lat = _measure(st, pushes)
+        lat, written = _measure(st, pushes)
     if lat:
         print(f"fall latency (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness cut "
               f"on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
+    if written:
+        print(f"fall latency (same frame -> the first DCM frame reporting the leg stiffness at 0: written by the "
+              f"DCM), {len(written)} falls: {pct(written)}")
 
 
-def _measure(st: Stack, pushes: int) -> list[float]:
+def _cut_in(f: dict) -> bool:
+    return f["values"].get(K.joint_hardness_actuator("LKneePitch"), 1.0) == 0.0
+
+
+def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
     s = st.session
     lock = threading.Lock()
     frames: list[tuple[float, dict]] = []   # (arrival, frame)
@@ -45,6 +56,7 @@ def _measure(st: Stack, pushes: int) -> list[float]:
 
     subs = [s.subscribe(st.keys.sensors(), on_frame), s.subscribe(st.keys.actuators(), on_act)]
     lat: list[float] = []
+    written: list[float] = []
     try:
         motion, dcm, pose = s.service("ALMotion"), s.service("DCM"), s.service("ALRobotPose")
         for i in range(pushes):
@@ -60,7 +72,7 @@ def _measure(st: Stack, pushes: int) -> list[float]:
                 cuts.clear()
             recording.set()
             dcm.injectFault("push", {"direction": [0, 180, 90, -90][i % 4], "impulse": 3.0 if i % 4 < 2 else 6.0})
-            time.sleep(2.0)
+            time.sleep(1.2)
             recording.clear()
             with lock:
                 fr, cut = list(frames), list(cuts)
@@ -72,12 +84,17 @@ def _measure(st: Stack, pushes: int) -> list[float]:
                 if pipe.manager.detectors["virtual"].raw(obs).falling:
                     first = arrival
                     break
+            applied = next((arrival for arrival, f in fr if first is not None and arrival > first and _cut_in(f)), None)
             if first is not None and cut:
                 lat.append(cut[0] - first)
-                print(f"  [{i + 1}/{pushes}] {1e3 * lat[-1]:.1f} ms", flush=True)
+                if applied is not None:
+                    written.append(applied - first)
+                if pushes <= 20 or (i + 1) % 10 == 0:
+                    print(f"  [{i + 1}/{pushes}] {1e3 * lat[-1]:.1f} ms"
+                          + (f", written {1e3 * written[-1]:.1f} ms" if applied is not None else ""), flush=True)
             else:
                 print(f"  [{i + 1}/{pushes}] no fall condition or no cut seen", flush=True)
     finally:
         for sub in subs:
             sub.undeclare()
-    return lat
+    return lat, written

@@ -19,8 +19,11 @@ from .tasks import DONE, POSITION, Task, TaskArbiter
 class MotionBus:
     def __init__(self, send: Callable[[list], None], insert: Callable[[dict], None],
                  event: Callable[[str, Any], None], cond: threading.Condition, timeout_s: float,
-                 period_ms: float) -> None:
+                 period_ms: float, reflex_lock: threading.Lock | None = None) -> None:
         self.send_raw, self.insert, self.event = send, insert, event
+        #: held by the fall check while it decides and sends a reflex: no part's command can
+        #: slip in after the reflex's (a stiff leg after the cut) once the fall is decided
+        self.reflex_lock = reflex_lock or threading.Lock()
         self.cond = cond
         self.timeout_s = timeout_s
         self.period_ms = period_ms
@@ -65,8 +68,12 @@ class MotionBus:
 
     # -- commands and tasks -------------------------------------------------------------------
     def send(self, cmds: list) -> None:
+        """A part's commands; dropped while the fall manager's reflex runs (it owns the joints
+        from the frame it decided in, before the cycle has ended the parts' tasks)."""
         if cmds:
-            self.send_raw(cmds)
+            with self.reflex_lock:
+                if self.fall_state() != "Falling":
+                    self.send_raw(cmds)
 
     def publish_tasks(self) -> None:
         self.insert({K.MOTION_TASKS: self.tasks.rows()})

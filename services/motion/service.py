@@ -87,6 +87,12 @@ class ALMotion(Service):
         #: DCM time of the first frame until the fall manager has judged how it finds the robot
         self._judging_since: float | None = None
         self._judged = False
+        #: the fall check runs on each DCM frame as it arrives (on_frame_unlocked); this lock of
+        #: its own orders its reflex commands against every other command (MotionBus.send), and
+        #: the cycle picks up what it decided (the fall's start, its events, its cost)
+        self._fall_lock = threading.Lock()
+        self._fall_ns = 0
+        self._fall_seen = "Monitoring"
 
     @property
     def snap(self) -> Snapshot:
@@ -99,7 +105,8 @@ class ALMotion(Service):
         actuators = ctx.keys.actuators()
         self.notifications = True
         self.bus = bus = MotionBus(lambda cmds: ctx.command(actuators, cmds), ctx.memory_insert, self._event,
-                                   threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms)
+                                   threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms,
+                                   self._fall_lock)
         bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: self.fall.state), self._latest
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
@@ -167,6 +174,29 @@ class ALMotion(Service):
             self.frame, self.values = frame, values
             self._frame_wall = time.monotonic()
 
+    def on_frame_unlocked(self, frame: dict) -> None:
+        """The fall check, locked to the DCM's frames: each frame is judged as it arrives and a
+        reflex's commands leave at once, in time for the DCM's next write (ALMotion's 20 ms cycle
+        would add up to a period of sampling delay). Not before the robot is judged at start, nor
+        in the safe state: the cycle decides those."""
+        values = frame.get("values")
+        if not self._judged or self.blind is not None or self.bus is None or not isinstance(values, dict):
+            return
+        t0 = time.perf_counter_ns()
+        pose_state = self._pose
+        fresh = pose_state is not None and time.monotonic() - self._pose_wall <= self.config.fall_manager.pose_timeout_s
+        pose = pose_state["pose"] if fresh else None
+        if self.walk.active:  # ALMotion knows the robot is walking on its feet, whatever the
+            pose = "Stand"    # classifier makes of a stride: the pre-filter lets detection run
+        with self._fall_lock:
+            out = self.pipeline.step(values, float(frame["time"]) * 1000.0, pose, None,
+                                     pose_state.get("raw") if fresh else None)
+            if out.commands:
+                self.bus.send_raw(out.commands)
+        for name, value in out.events.items():
+            self._event(name, value)
+        self._fall_ns = time.perf_counter_ns() - t0
+
     # -- the cycle -----------------------------------------------------------------------
     def _latest(self) -> Snapshot:
         """The latest frame and pose as they are now (what a query about the present reads)."""
@@ -223,18 +253,15 @@ class ALMotion(Service):
                 return
         else:
             self._see_again()  # a tick came: the DCM is there
-        t0 = time.perf_counter_ns()
         snap = self._take_snapshot()
-        if not self._judged and not self._judge_start(snap):
-            return
-        was = self.fall.state
-        pose = snap.pose if snap.pose_fresh else None
-        if self.walk.active:  # ALMotion knows the robot is walking on its feet, whatever the
-            pose = "Stand"    # classifier makes of a stride: the pre-filter lets detection run
-        out = self.pipeline.step(snap.values, snap.time_ms, pose, snap.angles(sensors=False),
-                                 snap.raw_pose if snap.pose_fresh else None)
-        decide_ns = time.perf_counter_ns() - t0
-        self.bus.send(out.commands)
+        if not self._judged:
+            if not self._judge_start(snap):
+                return
+            self._fall_seen = self.fall.state
+        # the fall check ran on each frame since the last cycle (on_frame_unlocked): take up a
+        # fall it started
+        was, self._fall_seen = self._fall_seen, self.fall.state
+        decide_ns = self._fall_ns
         ended = self.bus.tasks.expire(snap.time_ms)
         if self.fall.state == "Falling" and was != "Falling":
             ended += self.bus.tasks.kill_all(PREEMPTED)  # the reflex owns the joints now
@@ -244,8 +271,6 @@ class ALMotion(Service):
         self.walk.cycle()
         self.idle.cycle()
         self.smart.cycle()
-        for name, value in out.events.items():
-            self._event(name, value)
         self._publish_keys(decide_ns)
         self.exec_ns.append(decide_ns)
         if len(self.exec_ns) > 2000:

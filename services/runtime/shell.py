@@ -133,6 +133,12 @@ class Service:
     def on_frame(self, frame: dict) -> None:
         self.frame = frame
 
+    def on_frame_unlocked(self, frame: dict) -> None:
+        """Each frame as it arrives, before :meth:`on_frame`, on the frame subscriber's thread and
+        outside the service's lock (so no RPC holding it can delay this), and, under the sim
+        clock, before the tick is acknowledged: work locked to the DCM's frames (ALMotion's fall
+        check). It may touch only what it owns or guards with a lock of its own."""
+
     def step(self, cycle: int, t: float) -> None:
         pass
 
@@ -184,6 +190,10 @@ class Shell:
         except (CodecError, KeyError, TypeError, ValueError) as exc:
             log.warning("%s: dropped a bad sensor frame: %s", self.service.name, exc)
             return
+        try:
+            self.service.on_frame_unlocked(frame)
+        except Exception:  # a bug in the hook must not take the frames away from the service
+            log.exception("%s: on_frame_unlocked failed", self.service.name)
         with self.lock:
             self.service.on_frame(frame)
         if isinstance(self.clock, SimClock):
