@@ -24,6 +24,7 @@ import zenoh
 from .codec import CodecError, decode, encode
 from .errors import (AccessDenied, BadPayloadError, CallTimeoutError, ServiceLostError, UnknownServiceError,
                      from_wire)
+from .frame import FrameError, FrameReader, follow_schemas
 from .identity import Identities, replier_of
 from .zconf import Keys, ZenohSettings, is_concrete
 
@@ -67,6 +68,8 @@ class Session:
         #: call that went unanswered because its service died from one nobody heard yet
         self._presence: dict[str, list] = {}
         self._presence_cond = threading.Condition()
+        self._frames: FrameReader | None = None
+        self._frames_sub = None
         self._presence_sub = zsession.liveliness().declare_subscriber(self.keys.alive_all(), self._on_alive,
                                                                       history=True)
         self._closed = False
@@ -212,14 +215,27 @@ class Session:
 
     # -- plain pub/sub ----------------------------------------------------------------------
     def subscribe(self, key_expr: str, callback: Callable[[str, Any], None]) -> zenoh.Subscriber:
-        """Subscribe to a raw Zenoh key; callback(key, decoded value)."""
+        """Subscribe to a raw Zenoh key; callback(key, decoded value). The DCM's sensor frames
+        come unpacked, as ``{"cycle", "time", "values"}`` (on the wire they are packed with a
+        key schema: shared_memory/frame.py)."""
+        frames = self._frame_reader() if key_expr == self.keys.sensors() else None
+
         def on_sample(sample: zenoh.Sample) -> None:
             try:
                 value = decode(sample.payload.to_bytes())
-            except CodecError:
+                if frames is not None:
+                    value = frames.read(value)
+            except (CodecError, FrameError):
                 return
             callback(str(sample.key_expr), value)
         return self.z.declare_subscriber(key_expr, on_sample)
+
+    def _frame_reader(self) -> FrameReader:
+        """One reader of the DCM's frame schema per session, set up at the first frame subscription."""
+        if self._frames is None:
+            self._frames = FrameReader()
+            self._frames_sub = follow_schemas(self.z, self.keys.frame_schema(), self._frames)
+        return self._frames
 
     def close(self) -> None:
         if self._closed:
@@ -228,10 +244,12 @@ class Session:
         _OPEN.discard(self)
         for p in self._proxies.values():
             p._close()
-        try:
-            self._presence_sub.undeclare()
-        except Exception:
-            pass
+        for sub in (self._presence_sub, self._frames_sub):
+            try:
+                if sub is not None:
+                    sub.undeclare()
+            except Exception:
+                pass
         if self._owns:
             self.z.close()
 

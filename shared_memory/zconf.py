@@ -112,6 +112,11 @@ class Keys:
     def sensors(self) -> str:
         return f"{self.ns}/DCM/sensors"
 
+    def frame_schema(self) -> str:
+        """The key schema of the packed sensor frames (``shared_memory/frame.py``): published by
+        the DCM when it changes and once a second, and answered as a query."""
+        return f"{self.ns}/DCM/schema"
+
     def actuators(self) -> str:
         return f"{self.ns}/DCM/actuators"
 

@@ -86,16 +86,18 @@ def test_raw_rpc_payloads_are_refused_cleanly(stack, payload, method):
             assert err["type"] != "RemoteException", err
 
 
-TOPICS = ["nao/DCM/actuators", "nao/ALMemory/insert", "nao/ALRobotPose/state", "nao/DCM/sensors",
+TOPICS = ["nao/DCM/actuators", "nao/ALMemory/insert", "nao/ALRobotPose/state", "nao/DCM/sensors", "nao/DCM/schema",
           "nao/ALMemory/event/fuzzEvent", "nao/ALMemory/data/fuzz/put", "nao/clock/done/ALMotion"]
 
 
 def hostile_frame():
-    # mostly well-formed headers, so that the junk gets past them to the values
-    return st.fixed_dictionaries({"cycle": st.integers(0, 10**6) | hostile, "time": st.floats(0, 1e4) | hostile,
-                                  "values": st.dictionaries(st.sampled_from(
-                                      ["Device/SubDeviceList/HeadYaw/Position/Sensor/Value",
-                                       "Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value"]), hostile)})
+    # mostly well-formed headers, so that the junk gets past them to the values (a map, or a
+    # packed array naming a schema: shared_memory/frame.py)
+    header = {"cycle": st.integers(0, 10**6) | hostile, "time": st.floats(0, 1e4) | hostile}
+    return st.fixed_dictionaries({**header, "values": st.dictionaries(st.sampled_from(
+        ["Device/SubDeviceList/HeadYaw/Position/Sensor/Value",
+         "Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value"]), hostile)}) | st.fixed_dictionaries(
+        {**header, "schema": st.integers(0, 2**64 - 1) | hostile, "packed": st.binary(max_size=64) | hostile})
 
 
 @RUN

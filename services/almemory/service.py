@@ -21,6 +21,7 @@ from pydantic import Field
 
 from shared_memory.codec import CodecError, decode, encode, type_name
 from shared_memory.errors import BadArgumentsError
+from shared_memory.frame import FrameReader, UnknownSchema, follow_schemas
 from shared_memory.store import KeyStore
 from shared_memory.zconf import refuse_wide
 
@@ -63,6 +64,8 @@ class ALMemory(Service):
         self._persist_timer: threading.Timer | None = None
         self._stopping = False
         self.journal: wal.Journal | None = None
+        #: the DCM's frames, packed with a key schema (shared_memory/frame.py)
+        self.frames = FrameReader()
 
     # -- shell hooks ---------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -74,6 +77,7 @@ class ALMemory(Service):
         z = ctx.z
         remote = zenoh.Locality.REMOTE
         self._decl += [
+            follow_schemas(z, k.frame_schema(), self.frames),
             z.declare_subscriber(k.sensors(), self._on_frame_sample),
             z.declare_subscriber(k.insert(), self._on_insert_sample),
             z.declare_subscriber(k.event("**"), self._on_event_sample, allowed_origin=remote),
@@ -192,13 +196,15 @@ class ALMemory(Service):
         try:
             if why := refuse_wide(str(sample.key_expr), self.ctx.keys.sensors()):
                 raise ValueError(why)
-            frame = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
+            frame = self.frames.read(decode(sample.payload.to_bytes(), self.config.max_payload_bytes))
             values = frame["values"]
             if not isinstance(values, dict):
                 raise TypeError("'values' is not a map")
             pairs = list(values.items())
             self._write(pairs)
             self._write([("DCM/Cycle", frame.get("cycle")), ("DCM/Time", frame.get("time"))])
+        except UnknownSchema:
+            return  # just started: the schema has been asked for
         except Exception as exc:
             self._bad_input("sensor frame rejected", exc)
 

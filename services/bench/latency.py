@@ -1,7 +1,8 @@
 """``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> leg stiffness cut at the DCM.
 
-Two figures per fall: the cut's arrival on the DCM's actuator topic, and the first DCM frame
-that reports the leg stiffness at 0 (the DCM has written it to the robot: its next write)."""
+Two figures per fall: the cut's arrival on the DCM's actuator topic, and its write to the
+robot by the DCM (the DCM's command trace, ``getCommandTrace``: CLOCK_MONOTONIC, the clock of
+every process of the host, as the tap's ``perf_counter`` is)."""
 from __future__ import annotations
 
 import threading
@@ -20,19 +21,24 @@ CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 def bench_latency(pushes: int = 10) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
     the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both),
-    and to the first frame in which the DCM reports it written."""
+    and to the DCM's write of it to the robot."""
     with stack(FOUR, "wall") as st:
         lat, written = _measure(st, pushes)
     if lat:
         print(f"fall latency (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness cut "
               f"on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
     if written:
-        print(f"fall latency (same frame -> the first DCM frame reporting the leg stiffness at 0: written by the "
-              f"DCM), {len(written)} falls: {pct(written)}")
+        print(f"fall latency (same frame -> the cut written to the robot by the DCM, its command trace), "
+              f"{len(written)} falls: {pct(written)}")
 
 
-def _cut_in(f: dict) -> bool:
-    return f["values"].get(K.joint_hardness_actuator("LKneePitch"), 1.0) == 0.0
+def _written(dcm, arrival: float) -> float | None:
+    """When the DCM wrote the leg cut that reached the tap at ``arrival`` (its trace entry that
+    arrived within 5 ms of it)."""
+    for key, came, wrote in reversed(dcm.getCommandTrace(1024)):
+        if key == CUT_KEY and wrote is not None and abs(came - arrival) < 0.005:
+            return wrote
+    return None
 
 
 def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
@@ -84,7 +90,7 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
                 if pipe.manager.detectors["virtual"].raw(obs).falling:
                     first = arrival
                     break
-            applied = next((arrival for arrival, f in fr if first is not None and arrival > first and _cut_in(f)), None)
+            applied = _written(dcm, cut[0]) if first is not None and cut else None
             if first is not None and cut:
                 lat.append(cut[0] - first)
                 if applied is not None:

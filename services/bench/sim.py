@@ -1,9 +1,11 @@
-"""``zenoqi bench sim``: simulator steps per second, real-time factor, cost of a DCM frame."""
+"""``zenoqi bench sim``: simulator steps per second, real-time factor, cost and size of a DCM frame."""
 from __future__ import annotations
 
 import time
 
 from robot_sim.sim import NaoSim
+from shared_memory.codec import encode
+from shared_memory.frame import Schema, pack_frame
 
 
 def bench_sim(seconds: float = 20.0) -> None:
@@ -18,3 +20,11 @@ def bench_sim(seconds: float = 20.0) -> None:
     for _ in range(500):
         s.read_sensors()
     print(f"sim: read_sensors (one DCM frame) {(time.perf_counter() - t) / 500 * 1e3:.3f} ms")
+    v = s.read_sensors()
+    schema = Schema.of(v)
+    packed, as_map = encode(pack_frame(1, 0.01, v, schema)), encode({"cycle": 1, "time": 0.01, "values": v})
+    t = time.perf_counter()
+    for _ in range(500):
+        encode(pack_frame(1, 0.01, v, schema))
+    print(f"sim: a DCM frame on the wire {len(packed)} bytes packed ({len(v)} values), {len(as_map)} bytes as a "
+          f"map of NAOqi keys ({len(as_map) / len(packed):.1f}x); packing {(time.perf_counter() - t) / 500 * 1e3:.3f} ms")

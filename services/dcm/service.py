@@ -22,6 +22,7 @@ from robot_sim.description.table import joint_limits as description_limits
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import BadArgumentsError
+from shared_memory.frame import Schema, pack_frame
 from shared_memory.zconf import Keys, is_concrete, refuse_wide
 
 from ..runtime.clock import Clock, FrameClock
@@ -99,6 +100,10 @@ class DCM(Service):
         self._decl: list = []
         self.last_frame: dict[str, Any] = {}
         self._last_bytes: bytes | None = None
+        #: the frames' key schema (shared_memory/frame.py), its wire bytes, when last published
+        self._schema: Schema | None = None
+        self._schema_bytes: bytes | None = None
+        self._schema_sent_ms = -float("inf")
         #: [actuator key, arrival, written to the backend] (monotonic s) of the latest commands
         self.trace: deque[list] = deque(maxlen=1024)
         self._unwritten: list[list] = []
@@ -130,6 +135,7 @@ class DCM(Service):
         self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
         self._decl.append(z.liveliness().declare_subscriber(k.alive_all(), self._on_alive, history=True))
         self._decl.append(z.declare_subscriber(k.heartbeat(self.config.watchdog.commander), self._on_heartbeat))
+        self._decl.append(z.declare_queryable(k.frame_schema(), self._on_schema_query))
         if self._lockstep is not None:
             self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
             self._wait_participants()
@@ -186,6 +192,23 @@ class DCM(Service):
             self.ctx.memory_insert({STATUS: status})
             if status != "ok":
                 self.ctx.raise_event(ERROR_EVENT, status)
+
+    # -- the frames' schema --------------------------------------------------------------------
+    def _publish_schema(self, values: dict[str, Any], now_ms: float) -> None:
+        """A new schema when the backend's keys change; published then and once a second (late
+        joiners), on the frames' publisher so it is not overtaken by the first frame using it."""
+        if self._schema is None or not self._schema.fits(values):
+            self._schema = Schema.of(values)
+            self._schema_bytes = encode(self._schema.to_wire())
+            self._schema_sent_ms = -float("inf")
+            log.info("sensor frame schema %d: %d keys", self._schema.id, len(self._schema.keys))
+        if now_ms - self._schema_sent_ms >= 1000.0:
+            self.ctx.publisher(self.ctx.keys.frame_schema(), "frame").put(self._schema_bytes)
+            self._schema_sent_ms = now_ms
+
+    def _on_schema_query(self, query: zenoh.Query) -> None:
+        if self._schema_bytes is not None:
+            query.reply(self.ctx.keys.frame_schema(), self._schema_bytes)
 
     # -- commands ------------------------------------------------------------------------
     def _resend(self) -> None:
@@ -458,8 +481,8 @@ class DCM(Service):
             values = self.backend.read()
             publish = self._faulted(values)
             if publish:
-                frame = {"cycle": cycle, "time": now_ms / 1000.0, "values": values}
-                self._last_bytes = encode(frame)
+                self._publish_schema(values, now_ms)
+                self._last_bytes = encode(pack_frame(cycle, now_ms / 1000.0, values, self._schema))
                 if self.recorder is not None:
                     self.recorder.frame(cycle, now_ms / 1000.0, values)
                 self.ctx.publisher(self.ctx.keys.sensors(), "frame").put(self._last_bytes)

@@ -25,8 +25,9 @@ log = logging.getLogger("zenoqi.gateway")
 
 
 def readable(ns: str, key: str) -> bool:
-    """Whether a query on ``key`` only reads: an ALMemory data read or a get* / read method."""
-    if key.startswith(f"{ns}/ALMemory/data/"):
+    """Whether a query on ``key`` only reads: an ALMemory data read, the frames' schema or a
+    get* / read method."""
+    if key.startswith(f"{ns}/ALMemory/data/") or key == Keys(ns).frame_schema():
         return True
     if not is_concrete(key):  # a call names one method; a wildcard would reach others
         return False

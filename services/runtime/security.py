@@ -96,24 +96,26 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
               [f"{ns}/**"], ["ingress", "egress"]),
         _rule("deliver", "allow", ["put", "delete", "query", "reply", "liveliness_token"], [f"{ns}/**"], ["egress"]),
         _rule("read-rpc", "allow", ["query"],
-              [f"{ns}/*/rpc/get$*", f"{ns}/ALMemory/data/**", *[f"{ns}/*/rpc/{m}" for m in READ_METHODS]],
+              [f"{ns}/*/rpc/get$*", f"{ns}/ALMemory/data/**", f"{ns}/DCM/schema",
+               *[f"{ns}/*/rpc/{m}" for m in READ_METHODS]],
               ["ingress"]),
         # what the services and operators may send
         _rule("write", "allow", ["put", "delete", "query", "reply", "declare_queryable", "liveliness_token"],
               [f"{ns}/**"], ["ingress", "egress"]),
         _rule("no-actuators", "deny", ["put", "delete"], [f"{ns}/DCM/actuators"], ["ingress"]),
         _rule("no-dcm-commands", "deny", ["query"], [f"{ns}/DCM/rpc/{m}" for m in DCM_COMMAND_METHODS], ["ingress"]),
-        _rule("no-sensors", "deny", ["put", "delete"], [f"{ns}/DCM/sensors"], ["ingress"]),
+        _rule("no-sensors", "deny", ["put", "delete"], [f"{ns}/DCM/sensors", f"{ns}/DCM/schema"], ["ingress"]),
     ]
     # only a service may be that service: its calls' queryable and replies, its alive and
     # identity tokens, and what it alone publishes, are its own login's
     owners = {s: s.lower() for s in services}
     if "ALMotion" in owners:
         owners["ALRobotPosture"] = owners["ALMotion"]  # answered by the ALMotion process
-    published = {"DCM": [f"{ns}/DCM/sensors", f"{ns}/sim/truth"], "ALRobotPose": [f"{ns}/ALRobotPose/**"],
+    published = {"DCM": [f"{ns}/DCM/sensors", f"{ns}/DCM/schema", f"{ns}/sim/truth"], "ALRobotPose": [f"{ns}/ALRobotPose/**"],
                  "ALMotion": [f"{ns}/heartbeat/ALMotion"]}  # a forged beat would hide a wedged ALMotion
     for s in owners:
-        own = [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"] + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else [])
+        own = [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"] + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else []) \
+            + ([f"{ns}/DCM/schema"] if s == "DCM" else [])
         rules.append(_rule(f"be-{s}", "deny", ["declare_queryable", "reply", "liveliness_token"], own, ["ingress"]))
         rules.append(_rule(f"publish-as-{s}", "deny", ["put", "delete"],
                            published.get(s, []) + [f"{ns}/clock/done/{s}"], ["ingress"]))

@@ -18,6 +18,7 @@ from typing import Any, ClassVar
 import zenoh
 
 from shared_memory.codec import CodecError, decode, encode
+from shared_memory.frame import FrameReader, UnknownSchema, follow_schemas
 from shared_memory.zconf import Keys, refuse_wide
 
 from .clock import Clock, SimClock, WallClock
@@ -164,6 +165,9 @@ class Shell:
         self.keys = Keys(self.stack.namespace)
         self.lock = threading.RLock()
         self._stopped = threading.Event()
+        #: the DCM's frames, packed with a key schema (shared_memory/frame.py)
+        self.frames = FrameReader()
+        self._unknown_said = False
         self.scheduler: Scheduler | None = None
         self.clock: Clock | None = None
         self.z: zenoh.Session | None = None
@@ -181,12 +185,17 @@ class Shell:
             log.warning("%s: dropped a sensor frame: %s", self.service.name, why)
             return
         try:
-            frame = decode(sample.payload.to_bytes(), self.service.config.max_payload_bytes)
+            frame = self.frames.read(decode(sample.payload.to_bytes(), self.service.config.max_payload_bytes))
             cycle, t = int(frame["cycle"]), float(frame["time"])
             values = frame["values"]
             if not isinstance(values, dict) or not all(
                     isinstance(v, (int, float)) and not isinstance(v, bool) for v in values.values()):
                 raise ValueError("'values' must map NAOqi keys to numbers")
+        except UnknownSchema as exc:  # just started, or the DCM's keys changed: asked for, said once
+            if not self._unknown_said:
+                log.info("%s: waiting for the frames' schema: %s", self.service.name, exc)
+                self._unknown_said = True
+            return
         except (CodecError, KeyError, TypeError, ValueError) as exc:
             log.warning("%s: dropped a bad sensor frame: %s", self.service.name, exc)
             return
@@ -209,6 +218,7 @@ class Shell:
         with self.lock:
             svc.start(Context(self.z, self.keys, svc.name, self.lock))
         if svc.wants_frames or isinstance(self.clock, SimClock):
+            self._decl.append(follow_schemas(self.z, self.keys.frame_schema(), self.frames))
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
         # the identity token before the queryable: a reply must never come before its proof
         self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
