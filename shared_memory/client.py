@@ -53,6 +53,16 @@ except (AttributeError, RuntimeError):  # not CPython >= 3.9, or already shuttin
     atexit.register(_close_all)
 
 
+class _Get:
+    """A plain get with a querier's face."""
+
+    def __init__(self, z: zenoh.Session, key: str, opts: dict) -> None:
+        self.z, self.key, self.opts = z, key, opts
+
+    def get(self, payload: bytes):
+        return self.z.get(self.key, payload=payload, **self.opts)
+
+
 class Session:
     """A connection to one robot's services over Zenoh."""
 
@@ -70,6 +80,9 @@ class Session:
         self._presence_cond = threading.Condition()
         self._frames: FrameReader | None = None
         self._frames_sub = None
+        #: (rpc key, timeout) -> its declared querier
+        self._queriers: dict[tuple[str, float], Any] = {}
+        self._queriers_lock = threading.Lock()
         self._presence_sub = zsession.liveliness().declare_subscriber(self.keys.alive_all(), self._on_alive,
                                                                       history=True)
         self._closed = False
@@ -154,12 +167,15 @@ class Session:
         payload = encode({"args": list(args), "kwargs": kwargs, "deadline": time.time() + timeout})
         key = self.keys.rpc(service, method)
         t0 = time.monotonic()
+        first = True
         while True:
-            left = max(0.01, timeout - (time.monotonic() - t0))
+            # the first try with the call's own timeout: the declared querier of that key
+            left = timeout if first else max(0.01, timeout - (time.monotonic() - t0))
+            declared, first = first, False
             sent = time.monotonic()
             with self._presence_cond:
                 before = list(self._presence.get(service, [False, 0]))
-            answered, value = self._ask(service, method, key, payload, left)
+            answered, value = self._ask(service, method, key, payload, left, declared)
             if answered:
                 return value
             waited = time.monotonic() - t0
@@ -179,13 +195,47 @@ class Session:
                                           f"(alive: {', '.join(self.services()) or 'none'})")
             raise CallTimeoutError(f"{service}.{method} did not answer within {waited:.1f} s")
 
-    def _ask(self, service: str, method: str, key: str, payload: bytes, timeout: float) -> tuple[bool, Any]:
+    def _querier(self, key: str, timeout: float, declared: bool):
+        """The declared querier of a method and timeout (Zenoh resolves its routes once, not at
+        every call); a plain get for a retry's remaining time, or past 512 of them."""
+        opts = {"target": zenoh.QueryTarget.ALL, "consolidation": zenoh.ConsolidationMode.NONE, "timeout": timeout}
+        if not declared:
+            return _Get(self.z, key, opts)
+        with self._queriers_lock:
+            q = self._queriers.get((key, timeout))
+            if q is None:
+                if len(self._queriers) >= 512:
+                    return _Get(self.z, key, opts)
+                q = self._queriers[(key, timeout)] = self.z.declare_querier(key, **opts)
+        return q
+
+    def read_data(self, key: str) -> tuple[bool, Any]:
+        """One ALMemory key through its data queryable, no RPC: (True, value), or (False, None)
+        when it did not answer with that key (not there, not a valid key expression, or no
+        ALMemory yet: the caller asks by RPC, which says why). Only ALMemory's own reply counts."""
+        data_key = self.keys.data(key)
+        if not is_concrete(data_key):
+            return False, None
+        try:
+            replies = self._querier(data_key, self.timeout, True).get(payload=None)
+        except zenoh.ZError:
+            return False, None
+        for reply in replies:
+            if (reply.ok is not None and str(reply.ok.key_expr) == data_key
+                    and self.identities.trusts("ALMemory", replier_of(reply))):
+                try:
+                    return True, decode(reply.ok.payload.to_bytes())
+                except CodecError:
+                    return False, None
+        return False, None
+
+    def _ask(self, service: str, method: str, key: str, payload: bytes, timeout: float,
+             declared: bool = False) -> tuple[bool, Any]:
         """One query: (True, value) on a trusted reply; raises its error; (False, None) when none came."""
         ignored: list[str] = []
         # every queryable on the key gets the call and no reply is merged away, so that an
         # impostor answering first cannot hide the service's own answer
-        for reply in self.z.get(key, payload=payload, timeout=timeout, target=zenoh.QueryTarget.ALL,
-                                consolidation=zenoh.ConsolidationMode.NONE):
+        for reply in self._querier(key, timeout, declared).get(payload=payload):
             who = replier_of(reply)
             if reply.ok is None and reply.err.payload.to_bytes() == ZENOH_TIMEOUT:
                 # Zenoh's own time-out (the services' errors are msgpack maps): not the service's error
@@ -244,7 +294,7 @@ class Session:
         _OPEN.discard(self)
         for p in self._proxies.values():
             p._close()
-        for sub in (self._presence_sub, self._frames_sub):
+        for sub in (self._presence_sub, self._frames_sub, *self._queriers.values()):
             try:
                 if sub is not None:
                     sub.undeclare()
@@ -459,6 +509,15 @@ class ALMemoryProxy(ServiceProxy):
 
     #: most keys one pipelined insertListData carries
     BATCH = 2000
+
+    def getData(self, key: str, *rest: Any) -> Any:
+        """NAOqi's getData: read through ALMemory's data queryable (one round trip, no RPC
+        dispatch); a key it does not answer for goes by RPC, for NAOqi's error."""
+        if not rest and isinstance(key, str) and key:
+            found, value = self._session.read_data(key)
+            if found:
+                return value
+        return self._session.call(self._name, "getData", key, *rest)
 
     def __init__(self, session: Session, name: str) -> None:
         super().__init__(session, name)

@@ -48,3 +48,24 @@ def test_an_impostor_is_ignored_beside_the_service_and_named_alone(plain):
         finally:
             for d in decls:
                 d.undeclare()
+
+
+def test_getdata_reads_the_data_queryable_and_trusts_only_almemory_there(plain):
+    """The proxy's getData goes by ALMemory's data queryable (no RPC dispatch): an impostor
+    answering that key is not believed, and a key ALMemory lacks still gets NAOqi's error."""
+    from shared_memory.errors import KeyNotFoundError
+    with Session(plain.client_zenoh().open(), timeout=3) as atk, Session(plain.client_zenoh().open(), timeout=3) as s:
+        mem = s.service("ALMemory")
+        mem.insertData("identity/data", [1, "two"])
+        assert s.read_data("identity/data") == (True, [1, "two"])
+        lie = encode("impostor")
+        decl = atk.z.declare_queryable("nao/ALMemory/data/identity/**", lambda q: q.reply(q.key_expr, lie))
+        try:
+            time.sleep(0.2)
+            assert {repr(mem.getData("identity/data")) for _ in range(5)} == {repr([1, "two"])}
+            assert s.read_data("identity/none") == (False, None)  # only the impostor answered
+            with pytest.raises(KeyNotFoundError, match="identity/none"):
+                mem.getData("identity/none")
+            assert s.read_data("bad key*") == (False, None)  # not a concrete key: by RPC
+        finally:
+            decl.undeclare()

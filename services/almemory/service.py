@@ -23,7 +23,7 @@ from shared_memory.codec import CodecError, decode, encode, type_name
 from shared_memory.errors import BadArgumentsError
 from shared_memory.frame import FrameReader, UnknownSchema, follow_schemas
 from shared_memory.store import KeyStore
-from shared_memory.zconf import refuse_wide
+from shared_memory.zconf import is_concrete, refuse_wide
 
 from ..runtime.config import ServiceConfig
 from ..runtime.rpc import rpc
@@ -243,6 +243,18 @@ class ALMemory(Service):
 
     def _on_data_query(self, query: zenoh.Query) -> None:
         qk = query.key_expr
+        key = self.ctx.keys.strip_data(str(qk))
+        if is_concrete(str(qk)) and self._keyexpr(key) is not None:  # one key (getData): a lookup
+            with self.store.lock:
+                found = key in self.store
+                value = self.store.get(key) if found else None
+            try:
+                if found:
+                    query.reply(qk, encode(value))
+            except CodecError:
+                pass
+            query.drop()
+            return
         with self.store.lock:
             items = [(k, e.value) for k, e in self.store.items()]
         for key, value in items:
