@@ -69,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     view = None
     if args.view:
-        from .view.server import spawn  # the 'view' extra: imported only when asked for
+        from .view.process import spawn  # (the view's own process needs the 'view' extra)
         view, url = spawn(stack_path)
         print(f"the live view: open {url}", flush=True)
     push_s = None
@@ -134,14 +134,18 @@ def main(argv: list[str] | None = None) -> int:
         truth.undeclare()
         s.close()
         sup.stop()
-    _pictures(snapshots, marks)
-    if args.screenshot and push_s is not None:
-        screenshot(stack_path, record, push_s + 0.45, Path(args.screenshot))
-    if view is not None:
-        print(f"the view keeps the run at {url}: scrub the timeline at the bottom; Ctrl-C to stop")
-        try:
-            view.wait()
-        except KeyboardInterrupt:
+    try:
+        _pictures(snapshots, marks)
+        if args.screenshot and push_s is not None:
+            screenshot(stack_path, record, push_s + 0.45, Path(args.screenshot))
+        if view is not None:
+            print(f"the view keeps the run at {url}: scrub the timeline at the bottom; Ctrl-C to stop", flush=True)
+            try:
+                view.wait()
+            except KeyboardInterrupt:
+                pass
+    finally:  # never leave the view behind, holding its ports
+        if view is not None and view.poll() is None:
             view.terminate()
             view.wait(timeout=30)
     return 0
@@ -150,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
 def screenshot(stack_path: Path, record: Path, until_s: float, dest: Path) -> None:
     """The view of the recorded run up to ``until_s``, as a headless Chromium shows it."""
     from .view.browser import HeadlessChromium, wait_for_entities
-    from .view.server import spawn
+    from .view.process import spawn
     view, url = spawn(stack_path, "--log", str(record), "--until", f"{until_s:.3f}")
     try:
         with HeadlessChromium(1600, 900) as browser:

@@ -19,7 +19,7 @@ pytest.importorskip("rerun")
 pytest.importorskip("websocket")
 from services.view.body import RobotBody, ground_to_world, rotation_rpy  # noqa: E402
 from services.view.browser import HeadlessChromium, find_chromium, wait_for_entities  # noqa: E402
-from services.view.server import spawn  # noqa: E402
+from services.view.process import spawn  # noqa: E402
 
 BODIES = ("Torso", "HeadPitch", "LKneePitch", "RKneePitch", "LAnkleRoll", "RAnkleRoll", "LElbowRoll", "RElbowRoll")
 GROUND = ("first_polygon", "virtual_polygon", "com")
@@ -138,3 +138,12 @@ def test_view_of_a_dcm_recording(tmp_path):
     log = subprocess.run([sys.executable, "-m", "rerun_cli", "rrd", "print", "-vvv", str(saved)],
                          capture_output=True, text=True, timeout=60).stdout
     assert "robotHasFallen (replayed)" in log and "stiffness -> 0" in log
+
+
+def test_spawning_the_view_imports_neither_rerun_nor_mujoco():
+    """The demo spawns the view and then renders with OSMesa: importing MuJoCo first (through
+    the view's modules) had it pick another GL backend, and the demo's pictures failed."""
+    code = ("import sys, services.view.process; "
+            "bad = [m for m in ('mujoco', 'rerun') if m in sys.modules]; sys.exit(bool(bad) and str(bad))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stdout + out.stderr

@@ -22,7 +22,7 @@ def bench_view(seconds: float = 60.0, rate_hz: float = 30.0, browser: bool = Tru
     """Three phases of ``seconds``: no view; ``zenoqi view`` subscribed; the view and a headless
     Chromium showing its page (the browser's loading is left out of the phases)."""
     from services.view.browser import HeadlessChromium, find_chromium, wait_for_entities
-    from services.view.server import spawn
+    from services.view.process import spawn
     names = FOUR[1:]
     browser = browser and find_chromium() is not None
     phases = []

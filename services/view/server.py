@@ -10,7 +10,6 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
-import threading
 import urllib.parse
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,21 +52,6 @@ def serve(web_port: int = 9090, grpc_port: int = 9876, save: str | Path | None =
     view = View(rec, web_port, grpc_port)
     rr.serve_web_viewer(web_port=web_port, open_browser=open_browser, connect_to=view.data_url)
     return view
-
-
-def spawn(stack_path: str | Path, *extra: str) -> tuple[subprocess.Popen, str]:
-    """``zenoqi view`` on a stack as its own process (``extra``: its options); returns the
-    process, once it serves, and the page's address. Its output is drained on a thread."""
-    view = subprocess.Popen([sys.executable, "-m", "services.cli", "--stack", str(stack_path), "view", *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    lines: list[str] = []
-    for line in view.stdout:
-        lines.append(line)
-        if "open http" in line:
-            view.lines = lines  # type: ignore[attr-defined]  (what it said, for the caller)
-            threading.Thread(target=lambda: lines.extend(view.stdout), daemon=True).start()
-            return view, line.split("open ", 1)[1].strip()
-    raise RuntimeError(f"zenoqi view exited with {view.wait()} before serving: {''.join(lines)[-600:]}")
 
 
 def entities(rrd: bytes) -> dict[str, set[str]]:
