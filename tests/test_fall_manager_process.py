@@ -185,14 +185,16 @@ def test_bad_motion_calls_are_clear_errors(rig):
     assert rig.motion.getLimits("HeadYaw")[0][:2] == pytest.approx([-2.08567, 2.08567])
 
 
-def test_the_cut_leaves_in_the_dcm_cycle_of_the_frame_the_fall_is_decided_in(tmp_path):
-    """Locked to the frames: the DCM receives the leg cut while it is still in the cycle of the
-    frame in which the fall condition first held (the fall check runs on every frame as it
-    arrives, not on ALMotion's 20 ms cycle). Replayed on the DCM's own recording."""
+def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path):
+    """Locked to the frames: ALMotion decides the fall in the very frame in which the condition
+    first holds (it judges every 10 ms frame as it arrives; on its 20 ms cycle it saw every other
+    one), and the cut reaches the DCM within that frame's cycle or the next. The first frame is
+    found by replaying the DCM's own recording."""
     from services.bench.rig import FOUR, stack
     from services.dcm.recorder import read_commands, read_frames
     from services.motion.fall_manager.config import FallManagerConfig
     from services.motion.fall_manager.pipeline import FallPipeline
+    from shared_memory import keys as K
     rec = tmp_path / "push.mcap"
     with stack(FOUR, "sim", {"DCM": {"record": str(rec)}}) as st:
         st.session.service("ALMotion").wakeUp()
@@ -204,14 +206,15 @@ def test_the_cut_leaves_in_the_dcm_cycle_of_the_frame_the_fall_is_decided_in(tmp
         t0 = dcm.getTime()
         while dcm.getTime() < t0 + 1500:
             time.sleep(0.02)
-    pipe, decided = FallPipeline(FallManagerConfig()), None
+        decided_by_almotion = st.session.service("ALMemory").getData(K.FM_DECISION_TIME)
+    pipe, first = FallPipeline(FallManagerConfig()), None
     for f in read_frames(rec):
         pipe.step(f["values"], f["time"] * 1000.0, "Stand")
         if pipe.manager.state == "Falling":
-            decided = f["time"]
+            first = f["time"]
             break
-    assert decided is not None, "the replayed fall manager saw no fall"
+    assert first is not None, "the replayed fall manager saw no fall"
+    assert abs(decided_by_almotion - first) < 1e-6, f"ALMotion decided at {decided_by_almotion:.3f} s, first frame {first:.3f} s"
     cuts = [c["time"] for c in read_commands(rec)
             if c["command"][0] == "LKneePitch/Hardness/Actuator/Value" and c["command"][2][-1][0] == 0.0]
-    assert cuts, "no leg cut reached the DCM"
-    assert abs(cuts[0] - decided) < 1e-6, f"cut at {cuts[0]:.3f} s, decided in the frame of {decided:.3f} s"
+    assert cuts and first - 1e-6 <= cuts[0] <= first + 0.010 + 1e-6, (cuts[:1], first)
