@@ -111,8 +111,7 @@ class ALMotion(Service):
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
-        kin = self.pipeline.kin
-        self.walk = WalkController(bus, cfg.walk, lambda: {f: kin.placement(f"{f[0]}AnkleRoll") for f in K.FEET},
+        self.walk = WalkController(bus, cfg.walk, self._feet_placements,
                                    self.goToPosture, cfg.blocking_timeout_s)
         self.cartesian = CartesianControl(bus, self.joints, self.walk.position)
         self.smart = SmartStiffness(bus)
@@ -135,6 +134,12 @@ class ALMotion(Service):
         if left:  # a previous ALMotion died in a motion: its callers and listeners are told it ended
             log.warning("a previous ALMotion ended during %s: reported as failed", ", ".join(left))
             self._event(K.EV_MOVE_FAILED, [f"ALMotion restarted during {', '.join(left)}", "Restarted"])
+
+    def _feet_placements(self) -> dict:
+        """The ankles' placements of the latest frame's kinematics, read under the fall check's
+        lock: the frame thread updates that model as frames arrive."""
+        with self._fall_lock:
+            return {f: self.pipeline.kin.placement(f"{f[0]}AnkleRoll") for f in K.FEET}
 
     def _left_running(self) -> list[str]:
         """What a previous ALMotion left running, as its keys in ALMemory say (the walk, tasks);

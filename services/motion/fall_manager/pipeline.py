@@ -52,14 +52,15 @@ class FallPipeline:
         allowed = pose is None or pose in fm.detection_poses
         tested = fm.extremities.get(pose or "default", fm.extremities["default"])
         ax, ay = float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0))
-        self.support = None
+        support = None  # built whole, then published: a reader on another thread never sees half of it
         if feet:
             foot = max(feet, key=lambda f: (weights[f], self._last_contact[f]))
             imu_up = imu_vertical(ax, ay) if fm.imu_correction else None
             axis, tilt = projection_axis(self.kin.sole_axis(foot), imu_up, fm.tilt_tolerance)
-            self.support = analyse(self.kin.points(), self.kin.radii(), self.com, feet, axis, tested, fm.h0)
-            self.support.tilt = tilt
-        return Observation(now_ms, self.support, ax, ay, allowed)
+            support = analyse(self.kin.points(), self.kin.radii(), self.com, feet, axis, tested, fm.h0)
+            support.tilt = tilt
+        self.support = support
+        return Observation(now_ms, support, ax, ay, allowed)
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
              commanded: Mapping[str, float] | None = None, raw_pose: str | None = None) -> FallEvent:
