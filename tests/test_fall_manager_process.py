@@ -188,8 +188,9 @@ def test_bad_motion_calls_are_clear_errors(rig):
 def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path):
     """Locked to the frames: ALMotion decides the fall in the very frame in which the condition
     first holds (it judges every 10 ms frame as it arrives; on its 20 ms cycle it saw every other
-    one), and the cut reaches the DCM within that frame's cycle or the next. The first frame is
-    found by replaying the DCM's own recording."""
+    one), and the DCM applies the cut in the very next cycle, exactly (its command inbox is drained
+    when a cycle starts; under the sim clock that cycle waits for ALMotion's ack, which follows
+    the cut). The first frame is found by replaying the DCM's own recording."""
     from services.bench.rig import FOUR, stack
     from services.dcm.recorder import read_commands, read_frames
     from services.motion.fall_manager.config import FallManagerConfig
@@ -217,4 +218,4 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path):
     assert abs(decided_by_almotion - first) < 1e-6, f"ALMotion decided at {decided_by_almotion:.3f} s, first frame {first:.3f} s"
     cuts = [c["time"] for c in read_commands(rec)
             if c["command"][0] == "LKneePitch/Hardness/Actuator/Value" and c["command"][2][-1][0] == 0.0]
-    assert cuts and first - 1e-6 <= cuts[0] <= first + 0.010 + 1e-6, (cuts[:1], first)
+    assert cuts and abs(cuts[0] - (first + 0.010)) < 1e-6, (cuts[:1], first)

@@ -153,3 +153,68 @@ def test_a_long_inverse_kinematics_call_does_not_stop_the_motion_cycle(tmp_path)
         slots = planning / 0.02
         assert planning > 0.3, f"planning took {planning * 1000:.0f} ms: too short to tell"
         assert skipped < 0.5 * slots, f"{skipped} of {slots:.0f} cycle slots skipped while planning"
+
+
+def test_a_flood_of_calls_does_not_delay_the_sim_clock(tmp_path):
+    """Three clients call ALMotion, the DCM and ALMemory as fast as they can (reads that take
+    ALMotion's lock, the DCM's trace, a 50-key getListData) while the robot stands under the
+    sim clock. The DCM may not wait more than 0.5 s for a tick's ack (5 s by default), so a call
+    that held a cycle for that long would show as a lockstep timeout and as cycles the others
+    skipped. Every DCM second keeps its 100 frames, consecutive, 10 ms apart, and no cycle
+    service misses a tick."""
+    import threading
+    keys50 = [f"Device/SubDeviceList/{j}/Position/Sensor/Value" for j in
+              ("HeadYaw", "HeadPitch", "LKneePitch", "RKneePitch", "LAnklePitch")] * 10
+    with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim",
+                       service_configs={"DCM": {"ack_timeout_s": 0.5, "stats_every_s": 0.2},
+                                        "ALMotion": {"stats_every_s": 0.2},
+                                        "ALRobotPose": {"stats_every_s": 0.2}}) as (cfg, _):
+        url = f"tcp/127.0.0.1:{cfg.ports['ALMemory']}"
+        frames: list[tuple[int, float]] = []
+        with connect(url) as s:
+            mem = s.service("ALMemory")
+            s.service("ALMotion").wakeUp()
+            sub = s.subscribe("nao/DCM/sensors", lambda _k, f: frames.append((f["cycle"], f["time"])))
+            stop, calls, errors = threading.Event(), [0, 0, 0], []
+
+            def client(i: int) -> None:
+                try:
+                    with connect(url) as c:
+                        m, dcm, cm = c.service("ALMotion"), c.service("DCM"), c.service("ALMemory")
+                        call = (lambda: (m.getAngles("Body", True), m.getRobotPosition(False)),
+                                lambda: (dcm.getCommandTrace(100), dcm.getStatus()),
+                                lambda: cm.getListData(keys50))[i]
+                        while not stop.is_set():
+                            call()
+                            calls[i] += 1
+                except Exception as exc:  # the assertion below names it
+                    errors.append(f"client {i}: {exc!r}")
+
+            def stat(service: str, field: str) -> int:
+                return mem.getData(f"{service}/CycleStats/{field}") or 0
+
+            time.sleep(1.0)
+            before = {sv: stat(sv, "Skipped") for sv in ("ALMotion", "ALRobotPose")}
+            threads = [threading.Thread(target=client, args=(i,)) for i in range(3)]
+            for t in threads:
+                t.start()
+            t0 = time.monotonic()
+            time.sleep(6.0)
+            stop.set()
+            for t in threads:
+                t.join(10)
+            wall = time.monotonic() - t0
+            time.sleep(0.5)  # the last stats
+            skipped = {sv: stat(sv, "Skipped") - n for sv, n in before.items()}
+            timeouts = mem.getData("DCM/LockstepTimeouts")
+            sub.undeclare()
+    assert not errors, errors
+    assert min(calls) > 50, f"the flood was too thin to tell: {calls} calls"
+    cycles = [c for c, _ in frames]
+    assert cycles == list(range(cycles[0], cycles[0] + len(cycles))), "a frame is missing or out of order"
+    assert all(abs(t - frames[0][1] - (c - cycles[0]) * 0.010) < 1e-9 for c, t in frames), "frames not 10 ms apart"
+    assert timeouts == 0, f"the DCM waited out {timeouts} acks: a call held a cycle for 0.5 s"
+    assert skipped == {"ALMotion": 0, "ALRobotPose": 0}, skipped
+    sim_s = (cycles[-1] - cycles[0]) * 0.010
+    assert sim_s > 0.1 * wall, f"only {sim_s:.2f} DCM seconds in {wall:.1f} s of wall clock under the flood"
+    print(f"flood: {calls} calls, {len(frames)} frames, {sim_s:.2f} DCM s in {wall:.1f} s of wall clock")

@@ -107,6 +107,8 @@ class DCM(Service):
         #: [actuator key, arrival, written to the backend] (monotonic s) of the latest commands
         self.trace: deque[list] = deque(maxlen=1024)
         self._unwritten: list[list] = []
+        #: (arrival, commands) from the actuator topic, drained at the start of each cycle
+        self._inbox: deque[tuple[float, list]] = deque()
         self.watchdog = Watchdog(config.watchdog)
         self._commander_alive = False
         self._commander_change_ms = 0.0  # DCM time the last liveliness change was seen
@@ -256,7 +258,13 @@ class DCM(Service):
     def _on_actuators(self, sample: zenoh.Sample) -> None:
         """Fire-and-forget commands: one ``set`` command or a list of them, on the concrete
         actuator key only (a put on a wider key such as ``nao/*/actuators`` escapes rules that
-        name the concrete one, so it is refused)."""
+        name the concrete one, so it is refused).
+
+        The callback only checks the payload's shape and hands it to the inbox, which the cycle
+        drains when it starts: it never waits for the cycle's lock (Zenoh's thread would stall
+        behind a whole cycle, and under the sim clock the tick's ack could overtake the command
+        on another thread), so a command that arrives between two cycles is written by the next
+        one, exactly."""
         try:
             if why := refuse_wide(str(sample.key_expr), self.ctx.keys.actuators()):
                 raise CommandError(why)
@@ -265,14 +273,26 @@ class DCM(Service):
                 cmds = [cmds]
             if not isinstance(cmds, list):
                 raise CommandError("actuator payload must be a set command or a list of them")
-            with self.ctx.lock:  # the scheduler's step holds it too: no command lands mid-cycle
-                for c in cmds:
-                    self.set(c)
+            self._inbox.append((time.monotonic(), cmds))  # deque.append: atomic, no lock
         except Exception as exc:
-            msg = f"actuator command rejected: {exc}"
-            log.warning(msg)
-            if self.ctx:
-                self.ctx.memory_insert({"DCM/LastError": msg})
+            self._command_rejected(exc)
+
+    def _command_rejected(self, exc: Exception) -> None:
+        msg = f"actuator command rejected: {exc}"
+        log.warning(msg)
+        if self.ctx:
+            self.ctx.memory_insert({"DCM/LastError": msg})
+
+    def _drain_inbox(self) -> None:
+        """Apply the commands that arrived since the last cycle, in their order of arrival; a
+        bad one is reported and the rest still apply."""
+        while self._inbox:
+            arrived, cmds = self._inbox.popleft()
+            for c in cmds:
+                try:
+                    self._set(c, arrived)
+                except Exception as exc:
+                    self._command_rejected(exc)
 
     def _resolve(self, name: Any) -> str:
         if not isinstance(name, str):
@@ -293,12 +313,12 @@ class DCM(Service):
             out.append((t, c))
         return out, notes
 
-    def _apply(self, key: str, update: str, cmds: list[tuple[float, float]]) -> list[str]:
+    def _apply(self, key: str, update: str, cmds: list[tuple[float, float]], arrived: float) -> list[str]:
         if self.status.startswith("error"):  # the safe state: the robot holds, nothing new is taken
             raise CommandError(f"DCM is in its error state ({self.status}): command refused")
         cmds, notes = self._clamp(key, cmds)
         self.timelines[key].add(update, cmds, self._now_ms)
-        entry = [key[len(PREFIX):], time.monotonic(), None]
+        entry = [key[len(PREFIX):], arrived, None]
         self.trace.append(entry)
         self._unwritten.append(entry)
         if self.recorder is not None:
@@ -314,6 +334,9 @@ class DCM(Service):
 
         Returns notes on values clamped to the joint limits (empty when none).
         """
+        return self._set(command, time.monotonic())
+
+    def _set(self, command: list[Any], arrived: float) -> list[str]:
         if not isinstance(command, list) or len(command) != 3:
             raise CommandError(f"set takes [name, updateType, [[value, time], ...]], got {command!r:.80}")
         name, update, raw = command
@@ -321,10 +344,10 @@ class DCM(Service):
             notes = []
             cmds = parse_commands(raw, name)
             for key in self.aliases[name]:
-                notes += self._apply(key, update, cmds)
+                notes += self._apply(key, update, cmds, arrived)
             return notes
         key = self._resolve(name)
-        return self._apply(key, update, parse_commands(raw, key))
+        return self._apply(key, update, parse_commands(raw, key), arrived)
 
     @rpc
     def createAlias(self, alias: list[Any]) -> list[Any]:
@@ -368,7 +391,7 @@ class DCM(Service):
             raise CommandError(f"unknown setAlias form {form!r}: 'time-mixed' or 'time-separate'")
         notes: list[str] = []
         for k, cmds in zip(keys, parsed):  # all parsed before any is applied
-            notes += self._apply(k, update, cmds)
+            notes += self._apply(k, update, cmds, time.monotonic())
         return notes
 
     @rpc
@@ -474,6 +497,7 @@ class DCM(Service):
         now_ms = self._base_ms + (t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0)
         cycle += self._base_cycle
         self._now_ms = now_ms
+        self._drain_inbox()
         if self.status.startswith("error"):
             self._try_recover()
             return
