@@ -1,9 +1,6 @@
 # ALMotion: motion and the fall manager, 20 ms.
 period_ms: 20
-# normal priority: ALMotion's RPCs do up to hundreds of milliseconds of Python work (inverse
-# kinematics, walk plans), and with its cycle thread under SCHED_FIFO that work starved the
-# threads bringing its frames (the safe state after 200-360 ms without one; docs/DEPLOYMENT.md)
-realtime: {policy: other, priority: 0, lock_memory: false}
+realtime: {policy: fifo, priority: 70, lock_memory: true}   # wall clock only; below the DCM (docs/DEPLOYMENT.md)
 wake_up_s: 0.5               # stiffness ramp of wakeUp
 wake_up_posture: StandInit
 rest_posture: Crouch

@@ -119,12 +119,13 @@ def test_commands_travel_first_and_undropped_frames_next(tmp_path):
 
 def test_a_long_inverse_kinematics_call_does_not_stop_the_motion_cycle(tmp_path):
     """A 20 s Cartesian path of both arms and the head is solved in 600 IK points before it
-    starts: most of a second of work. Run outside the service's lock, the 20 ms cycle goes on
-    meanwhile (it still loses some slots to the interpreter lock the IK thread holds, which is
-    why the IK should move out of the process); holding the lock, the cycle stops for the whole
-    plan. Frames may be apart by a second here, so that the safe state does not end the call."""
+    starts, and its 600 samples are checked for self-collision: most of a second of work. Run
+    outside the service's lock (the self-collision check too: it held the lock for 150-190 ms
+    and the frames waited behind it, long enough for the safe state), ALMotion's cycle, real-time
+    as shipped, goes on meanwhile and no frame is missed for 100 ms (the default
+    sensor_timeout_ms); holding the lock, the cycle stops for the whole plan."""
     with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="wall",
-                       service_configs={"ALMotion": {"stats_every_s": 0.2, "sensor_timeout_ms": 1000}}) as (cfg, _):
+                       service_configs={"ALMotion": {"stats_every_s": 0.2}}) as (cfg, _):
         with connect(f"tcp/127.0.0.1:{cfg.ports['ALMemory']}") as s:
             m, mem = s.service("ALMotion"), s.service("ALMemory")
             end = time.monotonic() + 15
@@ -137,6 +138,8 @@ def test_a_long_inverse_kinematics_call_does_not_stop_the_motion_cycle(tmp_path)
                 a = list(p)
                 a[2] += 0.01 if n != "Head" else 0.0
                 paths.append([a, list(p)])
+            safe: list[str] = []
+            mem.subscriber("ALMotion/SafeState").signal.connect(safe.append)
             time.sleep(0.5)
             before = mem.getData("ALMotion/CycleStats/Skipped")
             t = time.perf_counter()
@@ -152,7 +155,8 @@ def test_a_long_inverse_kinematics_call_does_not_stop_the_motion_cycle(tmp_path)
             skipped = mem.getData("ALMotion/CycleStats/Skipped") - before
         slots = planning / 0.02
         assert planning > 0.3, f"planning took {planning * 1000:.0f} ms: too short to tell"
-        assert skipped < 0.5 * slots, f"{skipped} of {slots:.0f} cycle slots skipped while planning"
+        assert not any(safe), f"the safe state during the plan: {safe}"
+        assert skipped <= 0.1 * slots, f"{skipped} of {slots:.0f} cycle slots skipped while planning"
 
 
 def test_a_flood_of_calls_does_not_delay_the_sim_clock(tmp_path):

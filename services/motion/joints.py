@@ -101,15 +101,30 @@ class JointControl:
 
     def interpolate(self, joints: list[str], angle_lists: list, time_lists: list, absolute: bool, what: str,
                     wait: bool) -> None:
+        """Plan the DCM commands, check them with the guard, then book the joints, send and
+        (``wait``) wait. The guard runs before the service's lock is taken when the caller holds
+        none: it tests every sample of the motion (the self-collision model: 150-190 ms for a
+        10 s Cartesian path), and the frames and the cycle need that lock. Booked under the
+        lock, the plan is made again from the snapshot of that moment (it starts at its DCM
+        time), and checked again only if someone moved these joints meanwhile."""
         snap = self.bus.snapshot
         cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, absolute,
                                       snap.angles(sensors=False), snap.time_ms, what)
         if self.guard is not None:
             self.guard(cmds, snap.angles(sensors=False), what)
-        task = self.bus.start(what, resources(joints, POSITION), end_ms=end)
-        self.bus.send(cmds)
-        if wait:
-            self.bus.wait(task, end + self.bus.period_ms, what)
+        with self.bus.cond:
+            now = self.bus.snapshot
+            if now is not snap:
+                cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, absolute,
+                                              now.angles(sensors=False), now.time_ms, what)
+                before, after = snap.angles(sensors=False), now.angles(sensors=False)
+                if self.guard is not None and any(before[j] != after[j] for j in joints):
+                    self.guard(cmds, after, what)
+            self.bus.check_joint_command(what)
+            task = self.bus.start(what, resources(joints, POSITION), end_ms=end)
+            self.bus.send(cmds)
+            if wait:
+                self.bus.wait(task, end + self.bus.period_ms, what)
 
     def angle_interpolation_bezier(self, joint_names: Any, times: Any, control_points: Any) -> None:
         joints = names(joint_names)

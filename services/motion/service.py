@@ -358,28 +358,28 @@ class ALMotion(Service):
         self.joints.stiffness_interpolation(names, stiffnessLists, timeLists)
 
     # -- joints ----------------------------------------------------------------------------
-    @rpc
+    @rpc_unlocked
     def setAngles(self, names: str | list[str], angles: float | list[float], fractionMaxSpeed: float) -> None:
         """Non-blocking: each joint to its angle at ``fractionMaxSpeed`` of its maximum speed."""
         self.joints.set_angles(names, angles, fractionMaxSpeed, True, "setAngles")
 
-    @rpc
+    @rpc_unlocked
     def changeAngles(self, names: str | list[str], changes: float | list[float], fractionMaxSpeed: float) -> None:
         """Non-blocking: add ``changes`` to the current commanded angles."""
         self.joints.set_angles(names, changes, fractionMaxSpeed, False, "changeAngles")
 
-    @rpc
+    @rpc_unlocked
     def angleInterpolation(self, names: str | list[str], angleLists: Any, timeLists: Any, isAbsolute: bool = True) -> None:
         """Blocking: joint trajectories through ``angleLists`` at ``timeLists`` [s]."""
         self.joints.angle_interpolation(names, angleLists, timeLists, isAbsolute)
 
-    @rpc
+    @rpc_unlocked
     def angleInterpolationWithSpeed(self, names: str | list[str], targetAngles: float | list[float],
                                     maxSpeedFraction: float) -> None:
         """Blocking setAngles."""
         self.joints.set_angles(names, targetAngles, maxSpeedFraction, True, "angleInterpolationWithSpeed", wait=True)
 
-    @rpc
+    @rpc_unlocked
     def angleInterpolationBezier(self, jointNames: str | list[str], times: Any, controlPoints: Any) -> None:
         """Blocking: joint trajectories as Choregraphe's Bezier keys ([angle, handle in, handle out])."""
         self.joints.angle_interpolation_bezier(jointNames, times, controlPoints)

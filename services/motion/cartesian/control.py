@@ -159,10 +159,9 @@ class CartesianControl:
         with self.model_lock:
             angle_lists, time_lists = self._sample(effs, spaces, path_l, time_l, masks, what, relative)
         joints = list(angle_lists)
-        with self.bus.cond:  # the service's lock: book, send, and wait (the wait releases it)
-            self.bus.check_joint_command(what)
-            self.joints.interpolate(joints, [angle_lists[j] for j in joints], [time_lists[j] for j in joints],
-                                    True, what, wait=True)
+        self.bus.check_joint_command(what)  # and again when booked, under the service's lock
+        self.joints.interpolate(joints, [angle_lists[j] for j in joints], [time_lists[j] for j in joints],
+                                True, what, wait=True)
 
     def _sample(self, effs: list[str], spaces: Any, path_l: list, time_l: list, masks: Any, what: str,
                 relative: bool) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
