@@ -32,15 +32,17 @@ def test_the_rig_runs_a_stack_and_stops_it_even_on_an_error():
 def test_histogram_percentiles_and_the_timing_report(tmp_path, capsys):
     assert _hist_pct(np.array([0, 10, 0, 0]), 0.1, 0.5) == pytest.approx(0.2)  # the upper edge of the bin holding it
     assert _hist_pct(np.array([98, 0, 0, 2]), 0.1, 0.99) == pytest.approx(0.4)
-    stats = lambda count, over, hist: {"Count": count, "Overruns": over, "JitterHistogram": hist,  # noqa: E731
-                                       "JitterHistogramBinMs": 0.1, "ExecP50Ms": 0.5, "ExecP99Ms": 1.0}
+    stats = lambda count, over, hist: {"Count": count, "Overruns": over, "Skipped": 2 * over,  # noqa: E731
+                                       "JitterHistogram": hist, "JitterHistogramBinMs": 0.1,
+                                       "ExecP50Ms": 0.5, "ExecP99Ms": 1.0}
     r0 = {"DCM": stats(0, 0, [0, 0, 0, 0])}
     r1 = {"DCM": stats(100, 1, [90, 10, 0, 0])}
     r2 = {"DCM": stats(250, 4, [120, 20, 5, 5])}
     panels = _report(["DCM"], r0, r1, r2, 1.0, 3, "realtime")
     out = capsys.readouterr().out
     idle, loaded = [line for line in out.splitlines() if line.startswith("DCM")]
-    assert idle.split()[2:4] == ["100", "1"] and loaded.split()[3:5] == ["150", "3"]
+    assert idle.split()[2:5] == ["100", "1", "2"] and loaded.split()[3:6] == ["150", "3", "6"]
+    assert loaded.split()[10] == "0.40+ms"  # the max: the top bin's edge, + when cycles reached the last bin
     assert set(panels) == {"DCM, idle, realtime", "DCM, 3 clients, realtime"}
     assert len(panels["DCM, 3 clients, realtime"]) == 50  # the histogram counts the phase added
 

@@ -70,7 +70,8 @@ def run(args: argparse.Namespace) -> int:
         from .timing import bench_timing
         bench_timing(args.seconds_per_phase, out_dir=args.figures)
     if what == "soak":  # ten minutes: not part of "all"
-        bench_soak(args.minutes)
+        bench_soak(args.minutes, idle_minutes=args.idle_minutes, out_dir=args.figures,
+                   schedules=("normal", "realtime") if args.sched == "both" else (args.sched,))
     if what == "lola":
         from .lola import bench_lola
         bench_lola()
@@ -88,7 +89,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
-    p.add_argument("--minutes", type=float, default=10.0, help="length of the soak run")
+    p.add_argument("--minutes", type=float, default=10.0, help="bench soak: length of the loaded phase")
+    p.add_argument("--idle-minutes", type=float, default=1.0, help="bench soak: length of the idle phase before it")
+    p.add_argument("--sched", choices=["both", "normal", "realtime"], default="both",
+                   help="bench soak: every cycle at normal priority, the configs' real-time scheduling, or both in turn")
     p.add_argument("--seconds-per-phase", type=float, default=60.0,
                    help="bench timing: idle and loaded phases; bench view: without and with the view")
     p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",

@@ -1,4 +1,6 @@
-"""``zenoqi bench soak``: the four services for minutes under remote clients: memory, overruns, frames lost."""
+"""``zenoqi bench soak``: the four services for minutes under remote clients, with real-time
+scheduling off and then as configured: cycles (overruns, skipped, start jitter) against the
+targets of issue #17, memory, frames lost."""
 from __future__ import annotations
 
 import sys
@@ -6,7 +8,15 @@ import threading
 import time
 from pathlib import Path
 
-from .rig import FOUR, STANDING, Hammer, Stack, stack
+from .figures import histograms
+from .rig import FOUR, STANDING, Hammer, Stack, progress, stack
+from .timing import NO_REALTIME, phase_figures, read_stats, report_phases
+
+#: issue #17's targets under the 3-client load: DCM overruns, and per cycle service the p99
+#: and the max of the start jitter [ms]
+TARGET_DCM_OVERRUNS, TARGET_P99_MS, TARGET_MAX_MS = 0, 0.5, 2.0
+CYCLES = FOUR[1:]
+SCHEDULES = {"normal": NO_REALTIME, "realtime": {}}
 
 
 def _rss_mb(pid: int | None) -> float:
@@ -19,18 +29,60 @@ def _rss_mb(pid: int | None) -> float:
     return float("nan")
 
 
-def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0) -> None:
-    """Wall clock, the four services with the MuJoCo NAO standing, ``clients`` remote clients
-    hammering ALMemory (insert then read back) and one counting every sensor frame. Every
-    ``sample_s``: each service's resident memory and overruns; at the end: frames seen against
-    frames published, inserts lost, growth between the first and the last samples."""
-    names = FOUR
-    with stack(names, "wall", STANDING, timeout=10) as st, Hammer(st, clients, "soak") as hammer:
-        samples, seen, published, skipped = _soak(st, hammer, names, minutes, sample_s)
-    _report(samples, seen, published, skipped, names, minutes, clients)
+def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0, idle_minutes: float = 1.0,
+               schedules: tuple[str, ...] = ("normal", "realtime"), out_dir: str = "out") -> None:
+    """Wall clock, the four services with the MuJoCo NAO standing and awake, once per scheduling
+    (every cycle at normal priority, then the configs' real-time scheduling): ``idle_minutes``
+    idle, then ``minutes`` with ``clients`` remote clients hammering ALMemory (insert then read
+    back) and one counting every sensor frame. Every ``sample_s``: each service's resident
+    memory and overruns. At the end of each: the cycles' table, the frames seen against those
+    published, inserts lost, growth; then the targets, and a jitter histogram per service."""
+    panels: dict[str, list[float]] = {}
+    verdicts: list[str] = []
+    for label in schedules:
+        overrides = SCHEDULES[label]
+        configs = {n: {**STANDING.get(n, {}), **overrides.get(n, {})} for n in set(STANDING) | set(overrides)}
+        with stack(FOUR, "wall", configs, timeout=10) as st:
+            st.session.service("ALMotion").wakeUp()
+            r0 = read_stats(st, CYCLES)
+            progress(f"soak {label}, idle", idle_minutes * 60, every=30.0)
+            r1 = read_stats(st, CYCLES)
+            with Hammer(st, clients, "soak") as hammer:
+                samples, seen, published, skipped = _soak(st, hammer, FOUR, minutes, sample_s, label)
+            r2 = read_stats(st, CYCLES)
+            sched = {n: st.session.service("ALMemory").getData(f"{n}/CycleStats/SchedPolicy") for n in CYCLES}
+        print(f"\n-- scheduling: {label} ({', '.join(f'{n} {sched[n]}' for n in CYCLES)})")
+        panels.update(report_phases(CYCLES, [("idle", r0, r1), (f"{clients} clients", r1, r2)],
+                                    f"{idle_minutes:g} min idle, then {minutes:g} min loaded", label))
+        _report(samples, seen, published, skipped, FOUR, minutes, clients)
+        verdicts.append(_targets(label, {n: phase_figures(r1[n], r2[n]) for n in CYCLES}, minutes, clients))
+    print()
+    for v in verdicts:
+        print(v)
+    p = histograms(panels, Path(out_dir) / "bench_soak_jitter.png",
+                   f"Cycle start jitter, {idle_minutes:g} min idle and {minutes:g} min under {clients} clients, "
+                   "normal and real-time scheduling", "start jitter [ms] (last bin: beyond)", bins=50,
+                   xrange=(0.0, 5.0), marks={"p99 target 0.5 ms": TARGET_P99_MS, "max target 2 ms": TARGET_MAX_MS})
+    print(f"figure: {p}")
 
 
-def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s: float):
+def _targets(label: str, loaded: dict[str, dict], minutes: float, clients: int) -> str:
+    """One line per scheduling: each target and whether it was met."""
+    parts, ok = [], True
+    over = loaded["DCM"]["overruns"]
+    ok &= over <= TARGET_DCM_OVERRUNS
+    parts.append(f"DCM overruns {over}")
+    for n in CYCLES:
+        f = loaded[n]
+        met = f["p99"] <= TARGET_P99_MS and f["max"] <= TARGET_MAX_MS and not f["beyond"]
+        ok &= met
+        parts.append(f"{n} p99 {f['p99']:.2f} ms max {f['max']:.2f}{'+' if f['beyond'] else ''} ms"
+                     f"{'' if met else ' (missed)'}")
+    return (f"targets ({clients} clients, {minutes:g} min, {label}: DCM overruns {TARGET_DCM_OVERRUNS}, jitter p99 <= "
+            f"{TARGET_P99_MS} ms, max <= {TARGET_MAX_MS} ms): {'met' if ok else 'NOT met'}; " + "; ".join(parts))
+
+
+def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s: float, label: str):
     lock = threading.Lock()
     counts = {"frames": 0}
     frames_seen: list[int] = []
@@ -46,7 +98,6 @@ def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s:
     samples: list[dict] = []
     t0 = time.monotonic()
     try:
-        s.service("ALMotion").wakeUp()
         while True:
             time.sleep(max(0.0, min(sample_s, minutes * 60 - (time.monotonic() - t0))))
             left = minutes * 60 - (time.monotonic() - t0)
@@ -59,7 +110,7 @@ def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s:
             with lock, hammer.lock:
                 row.update(counts, **hammer.counts)
             samples.append(row)
-            print(f"  soak {row['t'] / 60:5.1f} / {minutes:g} min: rss MB " +
+            print(f"  soak {label} {row['t'] / 60:5.1f} / {minutes:g} min: rss MB " +
                   " ".join(f"{n} {row[f'rss:{n}']:.0f}" for n in names) +
                   f"; overruns {[row[f'over:{n}'] for n in names[1:]]}; calls {row['calls']}, frames {row['frames']}",
                   file=sys.stderr, flush=True)

@@ -56,7 +56,7 @@ def read_stats(st: Stack, names: list[str]) -> dict[str, dict]:
     m = st.session.service("ALMemory")
     time.sleep(1.2)  # one more statistics publication
     return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
-                ("Count", "Overruns", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
+                ("Count", "Overruns", "Skipped", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
             for n in names}
 
 
@@ -78,24 +78,33 @@ def _report(names: list[str], r0: dict, r1: dict, r2: dict, seconds: float, clie
     return report_phases(names, [("idle", r0, r1), (f"{clients} clients", r1, r2)], seconds, sched)
 
 
-def report_phases(names: list[str], phases: list[tuple[str, dict, dict]], seconds: float,
+def phase_figures(a: dict, b: dict) -> dict[str, float]:
+    """One service's figures between two reads of its CycleStats: cycles, overruns, skipped,
+    start jitter p50 / p99 / max [ms] from the histogram (max: the top bin's edge; ``beyond``
+    when cycles landed in the last bin, "later than 5 ms")."""
+    h = np.array(b["JitterHistogram"]) - np.array(a["JitterHistogram"])
+    w = float(b["JitterHistogramBinMs"])
+    nz = np.nonzero(h)[0]
+    return {"cycles": b["Count"] - a["Count"], "overruns": b["Overruns"] - a["Overruns"],
+            "skipped": b["Skipped"] - a["Skipped"], "p50": _hist_pct(h, w, 0.5), "p99": _hist_pct(h, w, 0.99),
+            "max": (nz[-1] + 1) * w if len(nz) else 0.0, "beyond": bool(h[-1]), "hist": h, "bin": w}
+
+
+def report_phases(names: list[str], phases: list[tuple[str, dict, dict]], seconds: float | str,
                   sched: str) -> dict[str, list[float]]:
     """Print each phase's cycles per service (``(name, stats before, stats after)``); return
-    the jitter samples per panel of the figure."""
-    print(f"cycles (wall clock, {seconds:.0f} s per phase; exec over each service's last 10000 cycles)")
-    print(f"{'service':12s} {'phase':12s} {'cycles':>7s} {'overruns':>9s} {'jitter p50':>11s} {'p99':>8s} {'max bin':>8s} "
-          f"{'exec p50':>9s} {'p99':>7s}")
+    the jitter samples per panel of the figure. ``seconds``: each phase's length, or words."""
+    span = f"{seconds:.0f} s per phase" if isinstance(seconds, (int, float)) else seconds
+    print(f"cycles (wall clock, {span}; exec over each service's last 10000 cycles)")
+    print(f"{'service':12s} {'phase':12s} {'cycles':>7s} {'overruns':>9s} {'skipped':>8s} {'jitter p50':>11s} {'p99':>8s} "
+          f"{'max bin':>8s} {'exec p50':>9s} {'p99':>7s}")
     panels: dict[str, list[float]] = {}
     for n in names:
         for label, a, b in phases:
-            h = np.array(b[n]["JitterHistogram"]) - np.array(a[n]["JitterHistogram"])
-            w = float(b[n]["JitterHistogramBinMs"])
-            nz = np.nonzero(h)[0]
-            top = (nz[-1] + 1) * w if len(nz) else 0.0
-            over = b[n]["Overruns"] - a[n]["Overruns"]
-            print(f"{n:12s} {label:12s} {b[n]['Count'] - a[n]['Count']:7d} {over:9d} {_hist_pct(h, w, 0.5):8.2f} ms "
-                  f"{_hist_pct(h, w, 0.99):5.2f} ms {top:5.2f}{'+' if h[-1] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
+            f = phase_figures(a[n], b[n])
+            print(f"{n:12s} {label:12s} {f['cycles']:7d} {f['overruns']:9d} {f['skipped']:8d} {f['p50']:8.2f} ms "
+                  f"{f['p99']:5.2f} ms {f['max']:5.2f}{'+' if f['beyond'] else ' '}ms {b[n]['ExecP50Ms']:6.2f} ms "
                   f"{b[n]['ExecP99Ms']:5.2f} ms")
-            centres = (np.arange(len(h)) + 0.5) * w
-            panels[f"{n}, {label}, {sched}"] = np.repeat(centres, h).tolist()
+            centres = (np.arange(len(f["hist"])) + 0.5) * f["bin"]
+            panels[f"{n}, {label}, {sched}"] = np.repeat(centres, f["hist"]).tolist()
     return panels
