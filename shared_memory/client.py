@@ -396,6 +396,8 @@ class ServiceProxy:
         self._name = name
         self._tasks: dict[int, _Task] = {}
         self._next_id = 1
+        #: how many tasks there may be before the next post scans for finished ones
+        self._scan_at = 0
 
     @property
     def post(self) -> _Post:
@@ -412,10 +414,16 @@ class ServiceProxy:
                                                                 _timeout=self.POST_TIMEOUT_S, **kwargs))
         return task_id
 
-    def _prune(self) -> None:
+    def _prune(self, force: bool = False) -> None:
+        """Forget the oldest finished tasks beyond ``KEEP_DONE``. A post scans only once
+        ``KEEP_DONE`` tasks more have been started since the last scan (a scan per post made
+        thousands of pipelined inserts quadratic); ``wait`` always scans."""
+        if not force and len(self._tasks) < self._scan_at:
+            return
         done = [i for i, t in list(self._tasks.items()) if t.done.is_set()]
         for i in done[: max(0, len(done) - self.KEEP_DONE)]:
             self._tasks.pop(i, None)
+        self._scan_at = len(self._tasks) + self.KEEP_DONE
 
     def _task(self, task_id: int) -> _Task:
         try:
@@ -426,7 +434,7 @@ class ServiceProxy:
     def wait(self, task_id: int, timeout_ms: int = 0) -> bool:
         """True once the posted call has ended; ``timeout_ms`` 0 waits for ever (NAOqi)."""
         ended = self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
-        self._prune()
+        self._prune(force=True)
         return ended
 
     def isRunning(self, task_id: int) -> bool:
