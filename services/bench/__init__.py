@@ -72,6 +72,9 @@ def run(args: argparse.Namespace) -> int:
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes, idle_minutes=args.idle_minutes, out_dir=args.figures,
                    schedules=("normal", "realtime") if args.sched == "both" else (args.sched,))
+    if what == "getup":  # minutes: not part of "all"
+        from .getup import bench_getup
+        bench_getup(args.runs, args.seed)
     if what == "lola":
         from .lola import bench_lola
         bench_lola()
@@ -86,7 +89,7 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="bench soak: length of the loaded phase")
@@ -98,7 +101,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",
                    help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
-    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments")
+    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments; bench getup: of the pushes")
+    p.add_argument("--runs", type=int, default=40, help="bench getup: how many seeded pushes")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
     p.add_argument("--falls", type=int, default=10, help="bench latency: how many pushed falls (a p99 wants 200)")
