@@ -179,3 +179,21 @@ def test_standing_up_from_the_belly_ends_in_a_crouch_on_the_feet_only():
     # the forehead is a point of support while the hips go up (about 20 N), then leaves the floor
     assert head_last[0] < 1.0
     assert float(np.linalg.norm(sim.d.qvel[:6])) < 0.05  # at rest
+
+
+@pytest.mark.parametrize("name", ["RollOntoBackFromLeft", "RollOntoBackFromRight"])
+def test_from_a_side_straightening_the_body_rolls_it_onto_its_back(name):
+    sim, first, peak, roll, pitch = _play(name)
+    assert pitch < -1.3  # on the back
+    assert float(np.linalg.norm(sim.d.qvel[:6])) < 0.05
+
+
+def test_the_sides_are_where_plans_start_not_where_goToPosture_goes():
+    left, right = G.group_of["LyingLeft"], G.group_of["LyingRight"]
+    assert _plan(left, "Stand")[:2] == [("interpolate", "LyingLeft", None),
+                                        ("keyframes", "LyingBack", "RollOntoBackFromLeft")]
+    assert _plan(right, "Stand")[1] == ("keyframes", "LyingBack", "RollOntoBackFromRight")
+    assert _plan(right, "Stand")[-1] == ("interpolate", "Stand", None)
+    assert "LyingLeft" not in G.postures and "LyingRight" not in G.postures and len(G.postures) == 8
+    with pytest.raises(ValueError, match="start-only posture 'Knee' is in no group"):
+        PostureGraph([["Stand"]], [], start_only=["Knee"])

@@ -54,6 +54,8 @@ def test_trunk_tilt_and_lying_pose():
     assert lying_pose(0.0, -1.5) == "Back" and lying_pose(0.1, 1.4) == "Belly"
     assert lying_pose(-1.85, -0.59) == "Back"  # on its side, rolled back
     assert lying_pose(0.2, 0.3) is None and lying_pose(0.0, 0.8) is None
+    assert lying_pose(-1.54, -0.28) == "Left" and lying_pose(1.54, -0.28) == "Right"  # on a side
+    assert lying_pose(-0.6, 0.1) is None  # leaning, not lying
 
 
 @pytest.mark.parametrize("pose,tilt,waited,verdict", [

@@ -1,6 +1,8 @@
 """Named postures: joint angles (left side given, right mirrored) and a torso attitude."""
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -99,8 +101,12 @@ LIMP_ARMS: dict[str, float] = both_sides({"LShoulderPitch": 1.5, "LShoulderRoll"
 
 def lying_pose(angle_x: float, angle_y: float) -> str | None:
     """``Back`` or ``Belly`` for a trunk lying that way by the inertial unit alone (pitch
-    beyond 0.5 rad, back when negative), None otherwise: a get-up's start when the pose
-    classifier, thrown by where the limbs came to rest, says Unknown."""
-    if abs(angle_y) < 0.5 or (abs(angle_x) < 1.0 and abs(angle_y) < 1.0):
-        return None
-    return "Back" if angle_y < 0 else "Belly"
+    beyond 0.5 rad, back when negative), else ``Left`` or ``Right`` for a trunk on its side
+    (its left or right axis within 45 degrees of straight down), None otherwise: a get-up's
+    start when the pose classifier, thrown by where the limbs came to rest, says Unknown."""
+    if abs(angle_y) >= 0.5 and (abs(angle_x) >= 1.0 or abs(angle_y) >= 1.0):
+        return "Back" if angle_y < 0 else "Belly"
+    side = math.sin(angle_x) * math.cos(angle_y)  # the trunk's left axis, down when negative
+    if abs(side) >= math.sqrt(0.5):
+        return "Left" if side < 0 else "Right"
+    return None

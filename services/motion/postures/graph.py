@@ -64,7 +64,9 @@ class PostureGraph:
     """The postures, their groups and the transitions between them (validated on load)."""
 
     def __init__(self, groups: list[list[str]], transitions: list[Transition],
-                 limits: dict[str, tuple[float, float]] | None = None) -> None:
+                 limits: dict[str, tuple[float, float]] | None = None, start_only: list[str] | None = None) -> None:
+        """``start_only``: postures a plan may start from but goToPosture does not offer (a
+        robot on its side: NAOqi's list has the eight others)."""
         known = postures()
         self.group_of: dict[str, int] = {}
         for i, g in enumerate(groups):
@@ -75,6 +77,10 @@ class PostureGraph:
                     raise ValueError(f"posture graph: posture {p!r} is in two groups")
                 self.group_of[p] = i
         self.groups = [list(g) for g in groups]
+        self.start_only = list(start_only or [])
+        for p in self.start_only:
+            if p not in self.group_of:
+                raise ValueError(f"posture graph: start-only posture {p!r} is in no group")
         self.transitions = list(transitions)
         for t in self.transitions:
             for end in (t.source, t.target):
@@ -92,7 +98,8 @@ class PostureGraph:
 
     @property
     def postures(self) -> list[str]:
-        return [p for g in self.groups for p in g]
+        """The postures goToPosture reaches (the start-only ones left out)."""
+        return [p for g in self.groups for p in g if p not in self.start_only]
 
     def plan(self, start_group: int, target: str) -> list[Step]:
         """The steps from anywhere in group ``start_group`` to posture ``target``.
@@ -171,7 +178,7 @@ def load(path: Path = PATH, limits: dict[str, tuple[float, float]] | None = None
         if not kfs:
             raise ValueError(f"posture graph: transition {name} has no keyframes")
         transitions.append(Transition(name, t["from"], t["to"], kfs))
-    return PostureGraph(raw["interpolate"], transitions, limits)
+    return PostureGraph(raw["interpolate"], transitions, limits, raw.get("start_only"))
 
 
 @lru_cache(maxsize=1)

@@ -46,7 +46,7 @@ class PostureRunner:
         """Blocking: to ``posture`` from where ALRobotPose sees the robot; see the module."""
         g = self.graph
         what = f"goToPosture({posture})"
-        if posture not in g.group_of:
+        if posture not in g.postures:
             raise BadArgumentsError(f"ALMotion.goToPosture: unknown posture {posture!r}; known: {', '.join(g.postures)}")
         if not 0.0 < speed <= 1.0:
             raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {speed}")
@@ -99,7 +99,7 @@ class PostureRunner:
     def apply(self, posture: str, speed: float) -> bool:
         """applyPosture: straight to the posture's angles at ``speed``, within the robot's pose."""
         g, what = self.graph, f"applyPosture({posture})"
-        if posture not in g.group_of:
+        if posture not in g.postures:
             raise BadArgumentsError(f"ALRobotPosture.applyPosture: unknown posture {posture!r}; known: "
                                     f"{', '.join(g.postures)}")
         if not 0.0 < speed <= 1.0:

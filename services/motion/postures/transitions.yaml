@@ -13,6 +13,10 @@ interpolate:
   - [SitRelax]
   - [LyingBack]
   - [LyingBelly]
+  - [LyingLeft]
+  - [LyingRight]
+# where a plan may start but goToPosture does not go (NAOqi offers the eight others)
+start_only: [LyingLeft, LyingRight]
 
 transitions:
   - name: SitDown
@@ -111,3 +115,20 @@ transitions:
       - {t: 2.4, joints: {LHipPitch: -0.3, LShoulderRoll: 0.2, LElbowRoll: -0.9, LKneePitch: 0.0}}
       - {t: 1.8, posture: LyingBack, joints: {HeadPitch: 0.51}}
       - {t: 1.5, joints: {HeadPitch: 0.0}}
+
+  - name: RollOntoBackFromLeft
+    from: LyingLeft
+    to: LyingBack
+    # From a side, straightening the body is enough: with the limbs along it the robot cannot
+    # stay on its side and rolls onto its back (tried on the simulator from both sides; onto
+    # the belly it never went), from where RollOntoBelly and StandUpFromBelly take over.
+    keyframes:
+      - {t: 1.5, posture: LyingBack}
+      - {t: 0.8, joints: {}}
+
+  - name: RollOntoBackFromRight
+    from: LyingRight
+    to: LyingBack
+    keyframes:
+      - {t: 1.5, posture: LyingBack}
+      - {t: 0.8, joints: {}}
