@@ -3,6 +3,10 @@ scheduling off and then as configured: cycles (overruns, skipped, start jitter) 
 targets of issue #17, memory, frames lost."""
 from __future__ import annotations
 
+import os
+import re
+import shutil
+import subprocess
 import sys
 import threading
 import time
@@ -47,6 +51,7 @@ def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0, 
             r0 = read_stats(st, CYCLES)
             progress(f"soak {label}, idle", idle_minutes * 60, every=30.0)
             r1 = read_stats(st, CYCLES)
+            floor = Cyclictest(minutes * 60)
             with Hammer(st, clients, "soak") as hammer:
                 samples, seen, published, skipped = _soak(st, hammer, FOUR, minutes, sample_s, label)
             r2 = read_stats(st, CYCLES)
@@ -55,6 +60,7 @@ def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0, 
         panels.update(report_phases(CYCLES, [("idle", r0, r1), (f"{clients} clients", r1, r2)],
                                     f"{idle_minutes:g} min idle, then {minutes:g} min loaded", label))
         _report(samples, seen, published, skipped, FOUR, minutes, clients)
+        print(f"    the machine itself: {floor.result()}")
         verdicts.append(_targets(label, {n: phase_figures(r1[n], r2[n]) for n in CYCLES}, minutes, clients))
     print()
     for v in verdicts:
@@ -64,6 +70,39 @@ def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0, 
                    "normal and real-time scheduling", "start jitter [ms] (last bin: beyond)", bins=50,
                    xrange=(0.0, 5.0), marks={"p99 target 0.5 ms": TARGET_P99_MS, "max target 2 ms": TARGET_MAX_MS})
     print(f"figure: {p}")
+
+
+class Cyclictest:
+    """The machine's own wake-up latency beside the load: rt-tests' ``cyclictest`` (C, one
+    thread at SCHED_FIFO 99, memory locked, a 1 ms interval), when it is installed and we may
+    run it real-time. What no cycle of ours can beat: a VM that stalls shows here too."""
+
+    def __init__(self, seconds: float) -> None:
+        self.proc = None
+        self.why = ""
+        exe = shutil.which("cyclictest")
+        if exe is None:
+            self.why = "cyclictest not installed (Debian: apt install rt-tests)"
+        elif os.geteuid() != 0:
+            self.why = "cyclictest needs root for SCHED_FIFO 99"
+        else:
+            self.proc = subprocess.Popen([exe, "-m", "-p", "99", "-t", "1", "-i", "1000", "-D", f"{int(seconds)}", "-q"],
+                                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    def result(self) -> str:
+        if self.proc is None:
+            return self.why
+        try:
+            out, _ = self.proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            return "cyclictest did not end"
+        m = re.search(r"C:\s*(\d+).*Avg:\s*(\d+)\s+Max:\s*(\d+)", out)
+        if m is None:
+            return f"cyclictest said: {out.strip()[-200:]}"
+        n, avg, top = map(int, m.groups())
+        return (f"cyclictest (C, SCHED_FIFO 99, 1 ms) over the same minutes: {n} wake-ups, "
+                f"latency avg {avg / 1000:.3f} ms, max {top / 1000:.2f} ms")
 
 
 def _targets(label: str, loaded: dict[str, dict], minutes: float, clients: int) -> str:
