@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     if what in ("pose", "all"):
         bench_pose()
     if what in ("latency", "all"):
-        bench_latency(args.falls if what == "latency" else 10)
+        bench_latency(args.falls if what == "latency" else 10, args.flood if what == "latency" else 0)
     if what in ("set", "all"):
         bench_set()
     if what in ("walk", "all"):
@@ -105,6 +105,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--runs", type=int, default=40, help="bench getup: how many seeded pushes")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
+    p.add_argument("--flood", type=int, default=0,
+                   help="bench latency: as many falls again while this many clients flood ALMemory with telemetry")
     p.add_argument("--falls", type=int, default=10, help="bench latency: how many pushed falls (a p99 wants 200)")
     p.add_argument("--rate", type=float, default=30.0, help="bench view: frames the view draws per second")
     p.add_argument("--browser", choices=["on", "off"], default="on", help="bench view: a headless Chromium shows the page")

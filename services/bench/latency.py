@@ -12,24 +12,33 @@ from services.motion.fall_manager.config import FallManagerConfig
 from services.motion.fall_manager.pipeline import FallPipeline
 from shared_memory import keys as K
 
-from .rig import FOUR, Stack, pct, stack
+from .rig import FOUR, Flood, Stack, pct, stack
 
 #: the leg stiffness cut, as the DCM receives it
 CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 
 
-def bench_latency(pushes: int = 10) -> None:
+def bench_latency(pushes: int = 10, flood: int = 0) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
     the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both),
-    and to the DCM's write of it to the robot."""
+    and to the DCM's write of it to the robot. ``flood``: as many more falls again, on the same
+    stack, while that many clients flood ALMemory with telemetry (:class:`.rig.Flood`)."""
     with stack(FOUR, "wall") as st:
-        lat, written = _measure(st, pushes)
-    if lat:
-        print(f"fall latency (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness cut "
-              f"on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
-    if written:
-        print(f"fall latency (same frame -> the cut written to the robot by the DCM, its command trace), "
-              f"{len(written)} falls: {pct(written)}")
+        runs = [("", *_measure(st, pushes))]
+        if flood:
+            with Flood(st, flood) as f:
+                runs.append((" under a telemetry flood", *_measure(st, pushes)))
+                load = f.rate()
+    for label, lat, written, missed in runs:
+        if label:
+            print(f"the flood: {flood} clients putting 32 KB ALMemory inserts at data priority, {load}")
+        if lat:
+            print(f"fall latency{label} (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness "
+                  f"cut on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
+        if written:
+            print(f"fall latency{label} (same frame -> the cut written to the robot by the DCM, its command trace), "
+                  f"{len(written)} falls: {pct(written)}")
+        print(f"falls{label} with a fall condition and no cut seen: {missed}")
 
 
 def _written(dcm, arrival: float) -> float | None:
@@ -41,7 +50,7 @@ def _written(dcm, arrival: float) -> float | None:
     return None
 
 
-def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
+def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
     s = st.session
     lock = threading.Lock()
     frames: list[tuple[float, dict]] = []   # (arrival, frame)
@@ -63,6 +72,7 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
     subs = [s.subscribe(st.keys.sensors(), on_frame), s.subscribe(st.keys.actuators(), on_act)]
     lat: list[float] = []
     written: list[float] = []
+    missed = 0
     try:
         motion, dcm, pose = s.service("ALMotion"), s.service("DCM"), s.service("ALRobotPose")
         for i in range(pushes):
@@ -99,8 +109,9 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float]]:
                     print(f"  [{i + 1}/{pushes}] {1e3 * lat[-1]:.1f} ms"
                           + (f", written {1e3 * written[-1]:.1f} ms" if applied is not None else ""), flush=True)
             else:
-                print(f"  [{i + 1}/{pushes}] no fall condition or no cut seen", flush=True)
+                missed += first is not None
+                print(f"  [{i + 1}/{pushes}] {'no cut seen' if first is not None else 'no fall condition'}", flush=True)
     finally:
         for sub in subs:
             sub.undeclare()
-    return lat, written
+    return lat, written, missed

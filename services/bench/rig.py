@@ -94,6 +94,48 @@ class Stack:
         return Session(self.config.client_zenoh().open(), timeout=timeout)
 
 
+class Flood:
+    """``clients`` sessions, each putting telemetry as fast as it can: ``size``-byte ALMemory
+    inserts on the insert topic at Zenoh's data priority (what the services' own telemetry
+    uses), every one decoded and stored by ALMemory. The load the reflex must cut through."""
+
+    def __init__(self, st: "Stack", clients: int, size: int = 32768) -> None:
+        self.st, self.size = st, size
+        self.stop_event = threading.Event()
+        self.sent = [0] * clients
+        self.threads = [threading.Thread(target=self._run, args=(i,), daemon=True) for i in range(clients)]
+        self.t0 = time.monotonic()
+
+    def __enter__(self) -> "Flood":
+        self.t0 = time.monotonic()
+        for t in self.threads:
+            t.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop_event.set()
+        for t in self.threads:
+            t.join(10)
+
+    def _run(self, i: int) -> None:
+        import zenoh
+
+        from shared_memory.codec import encode
+        payload = encode({f"flood/client{i}": "x" * self.size})
+        with self.st.client() as c:
+            pub = c.z.declare_publisher(self.st.keys.insert(), priority=zenoh.Priority.DATA)
+            try:
+                while not self.stop_event.is_set():
+                    pub.put(payload)
+                    self.sent[i] += 1
+            finally:
+                pub.undeclare()
+
+    def rate(self) -> str:
+        n, el = sum(self.sent), max(1e-9, time.monotonic() - self.t0)
+        return f"{n / el:.0f} puts/s, {n * self.size / el / 1e6:.0f} MB/s"
+
+
 @contextmanager
 def stack(services: list[str], clock: str, configs: dict[str, dict] | None = None,
           timeout: float = 30.0, start_timeout: float = 60.0, restart: bool = False) -> Iterator[Stack]:
