@@ -58,19 +58,28 @@ def test_apply_changes_the_calling_thread_only():
 
 
 def test_each_cycle_service_reports_its_scheduling(tmp_path):
-    with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose"], clock="wall",
-                       service_configs={"DCM": {"stats_every_s": 0.2}, "ALRobotPose": {"stats_every_s": 0.2}}) as (cfg, _):
+    cycles = ("DCM", "ALMotion", "ALRobotPose")  # in the order of their priorities
+    with running_stack(tmp_path, ["ALMemory", *cycles], clock="wall",
+                       service_configs={n: {"stats_every_s": 0.2} for n in cycles}) as (cfg, _):
         url = f"tcp/127.0.0.1:{cfg.ports['ALMemory']}"
         with connect(url) as s:
             mem = s.service("ALMemory")
             end = time.monotonic() + 15
-            while time.monotonic() < end and not {"DCM/CycleStats/SchedPolicy", "ALRobotPose/CycleStats/SchedPolicy"} \
+            while time.monotonic() < end and not {f"{n}/CycleStats/SchedPolicy" for n in cycles} \
                     <= set(mem.getDataList("SchedPolicy")):
                 time.sleep(0.1)
-            dcm, pose = mem.getData("DCM/CycleStats/SchedPolicy"), mem.getData("ALRobotPose/CycleStats/SchedPolicy")
+            policies = [mem.getData(f"{n}/CycleStats/SchedPolicy") for n in cycles]
+            dcm = policies[0]
             if can_fifo():
-                assert (dcm, pose) == ("SCHED_FIFO", "SCHED_FIFO")
-                assert mem.getData("DCM/CycleStats/SchedPriority") > mem.getData("ALRobotPose/CycleStats/SchedPriority")
+                assert policies == ["SCHED_FIFO"] * 3
+                prio = [mem.getData(f"{n}/CycleStats/SchedPriority") for n in cycles]
+                assert prio[0] > prio[1] > prio[2], prio
+                # and Zenoh's transport threads (rx-N, tx-N) that carry frames and commands
+                end = time.monotonic() + 5
+                while time.monotonic() < end and not all(
+                        mem.getData(f"{n}/CycleStats/TransportThreadsRealtime") for n in cycles):
+                    time.sleep(0.1)
+                assert all(mem.getData(f"{n}/CycleStats/TransportThreadsRealtime") >= 2 for n in cycles)
                 assert mem.getData("DCM/CycleStats/MemoryLocked") is True
             else:
                 assert dcm == "SCHED_OTHER" and "CAP_SYS_NICE" in mem.getData("DCM/CycleStats/RealtimeRefused")
@@ -79,6 +88,8 @@ def test_each_cycle_service_reports_its_scheduling(tmp_path):
         assert r.returncode == 0, r.stderr
         line = next(l for l in r.stdout.splitlines() if l.startswith("DCM"))
         assert ("SCHED_FIFO 80, memory locked" in line) if can_fifo() else ("refused" in line), r.stdout
+        motion = next(l for l in r.stdout.splitlines() if l.startswith("ALMotion"))
+        assert ("SCHED_FIFO 70, memory locked" in motion) if can_fifo() else ("refused" in motion), r.stdout
         assert json.loads(cli("--json", "services", stack=stack).stdout)["ALMemory"] == {}
 
 

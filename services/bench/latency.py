@@ -75,11 +75,15 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
     missed = 0
     try:
         motion, dcm, pose = s.service("ALMotion"), s.service("DCM"), s.service("ALRobotPose")
+        mem = s.service("ALMemory")
         for i in range(pushes):
+            # the placement settles the simulator inside one DCM cycle (1.5 s of physics): on a
+            # loaded machine the frames stop long enough for ALMotion's safe state, which ends
+            # when they are back
             dcm.injectFault("posture", {"name": "StandInit"})
             end = time.monotonic() + 10
-            while (motion.getFallManagerState()["state"] != "Monitoring" or pose.getPosture() != "Stand") \
-                    and time.monotonic() < end:
+            while (motion.getFallManagerState()["state"] != "Monitoring" or pose.getPosture() != "Stand"
+                   or mem.getData(K.MOTION_SAFE_STATE)) and time.monotonic() < end:
                 time.sleep(0.05)
             motion.wakeUp()
             time.sleep(0.5)

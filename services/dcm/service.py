@@ -205,8 +205,14 @@ class DCM(Service):
             self._schema_sent_ms = -float("inf")
             log.info("sensor frame schema %d: %d keys", self._schema.id, len(self._schema.keys))
         if now_ms - self._schema_sent_ms >= 1000.0:
-            self.ctx.publisher(self.ctx.keys.frame_schema(), "frame").put(self._schema_bytes)
+            self.ctx.publisher(self.ctx.keys.frame_schema(), self._frame_kind).put(self._schema_bytes)
             self._schema_sent_ms = now_ms
+
+    @property
+    def _frame_kind(self) -> str:
+        """Frames and their schema: never dropped under the sim clock (a frame is the tick);
+        on the wall clock never waited for (runtime/shell.py, QOS)."""
+        return "frame" if self._lockstep is not None else "frame_live"
 
     def _on_schema_query(self, query: zenoh.Query) -> None:
         if self._schema_bytes is not None:
@@ -509,7 +515,7 @@ class DCM(Service):
                 self._last_bytes = encode(pack_frame(cycle, now_ms / 1000.0, values, self._schema))
                 if self.recorder is not None:
                     self.recorder.frame(cycle, now_ms / 1000.0, values)
-                self.ctx.publisher(self.ctx.keys.sensors(), "frame").put(self._last_bytes)
+                self.ctx.publisher(self.ctx.keys.sensors(), self._frame_kind).put(self._last_bytes)
                 self.last_frame = values
             if self.config.publish_truth:
                 gt = self.backend.ground_truth()

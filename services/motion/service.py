@@ -161,6 +161,7 @@ class ALMotion(Service):
                 pass
 
     def _on_pose(self, sample: zenoh.Sample) -> None:
+        self.ctx.promote_thread()  # the fall check's pre-filter waits on the pose
         try:
             if why := refuse_wide(str(sample.key_expr), self.ctx.keys.pose()):
                 raise CodecError(why)

@@ -83,3 +83,72 @@ def apply(cfg: RealtimeConfig, who: str = "") -> RealtimeState:
         log.info("%s: cycle thread under %s priority %d%s%s", who or "cycle", state.policy, state.priority,
                  ", memory locked" if locked else "", f", on cpu {cpu}" if cpu is not None else "")
     return state
+
+
+def promote_caller(cfg: RealtimeConfig, below: int = 1) -> str:
+    """Put the calling thread (one of Zenoh's, delivering the sensor frames) under ``cfg``'s
+    policy, ``below`` steps under the cycle's priority: frames must reach a real-time cycle
+    however busy the normal-priority rest of the machine is (a telemetry flood starved them for
+    over 100 ms). "" when done, else why not (no real-time policy asked, or refused)."""
+    if cfg.policy == "other":
+        return "no real-time policy"
+    try:
+        os.sched_setscheduler(0, POLICIES[cfg.policy], os.sched_param(max(1, cfg.priority - below)))
+    except OSError as exc:
+        return f"{exc.strerror or exc}"
+    return ""
+
+
+class CallbackThreads:
+    """Puts each thread that calls it (Zenoh's, delivering what a real-time cycle needs: the
+    frames, the pose) under the cycle's policy once, ``below`` steps under the cycle. A
+    normal-priority thread holding the interpreter lock while the machine is saturated
+    otherwise holds up the real-time ones behind it (priority inversion through the GIL)."""
+
+    def __init__(self, cfg: RealtimeConfig, who: str, enabled: bool, below: int = 1) -> None:
+        self.cfg, self.who, self.enabled, self.below = cfg, who, enabled and cfg.policy != "other", below
+        self._seen: set[int] = set()
+
+    def __call__(self) -> None:
+        if not self.enabled:
+            return
+        import threading
+        me = threading.get_ident()
+        if me in self._seen:
+            return
+        self._seen.add(me)
+        why = promote_caller(self.cfg, self.below)
+        if why:
+            log.info("%s: callback thread stays at normal priority: %s", self.who, why)
+        else:
+            log.info("%s: callback thread %d real-time, %d below the cycle", self.who, me, self.below)
+
+
+#: Zenoh's transport threads (its runtime names them rx-N and tx-N): they carry the frames and
+#: the commands between the cycles
+TRANSPORT = __import__("re").compile(r"^(rx|tx)-\d+$")
+
+
+def promote_transport(cfg: RealtimeConfig, done: set[int], below: int = 1) -> int:
+    """Put Zenoh's transport threads of this process under ``cfg``'s policy, ``below`` steps
+    under the cycle (a frame written by the real-time DCM waited in a normal-priority TX thread
+    while a telemetry flood held both cores). Threads already in ``done`` are skipped; returns
+    how many are real-time now. Our own RPC workers and Zenoh's other runtimes stay normal."""
+    if cfg.policy == "other":
+        return 0
+    for tid in os.listdir("/proc/self/task"):
+        t = int(tid)
+        if t in done:
+            continue
+        try:
+            with open(f"/proc/self/task/{tid}/comm") as f:
+                name = f.read().strip()
+        except OSError:
+            continue
+        if TRANSPORT.match(name):
+            try:
+                os.sched_setscheduler(t, POLICIES[cfg.policy], os.sched_param(max(1, cfg.priority - below)))
+                done.add(t)
+            except OSError:
+                pass
+    return len(done)

@@ -13,6 +13,7 @@ import signal
 import sys
 import threading
 from pathlib import Path
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 import zenoh
@@ -32,13 +33,19 @@ log = logging.getLogger("zenoqi")
 
 
 #: how each kind of message travels. A command (the fall reflex's stiffness cut among them) goes
-#: first and is never dropped; a sensor frame next (never dropped: under the sim clock it is
-#: the tick); events before plain telemetry, which may be dropped when the link is congested.
+#: first and is never dropped; a sensor frame next (never dropped under the sim clock, where it
+#: is the tick; on the wall clock dropped for a subscriber whose link is congested); events
+#: before plain telemetry, which may be dropped when the link is congested.
 QOS: dict[str, dict[str, Any]] = {
     "command": {"priority": zenoh.Priority.REAL_TIME, "express": True,
                 "congestion_control": zenoh.CongestionControl.BLOCK},
     "frame": {"priority": zenoh.Priority.INTERACTIVE_HIGH, "express": True,
               "congestion_control": zenoh.CongestionControl.BLOCK},
+    # on the wall clock the DCM never waits for a subscriber: one that cannot keep up (an
+    # ALMemory flooded with telemetry, a busy viewer) loses frames on its own link, and the
+    # robot's cycle and the other subscribers' frames go on (BLOCK stalled the DCM's put)
+    "frame_live": {"priority": zenoh.Priority.INTERACTIVE_HIGH, "express": True,
+                   "congestion_control": zenoh.CongestionControl.DROP},
     "event": {"priority": zenoh.Priority.DATA_HIGH, "congestion_control": zenoh.CongestionControl.BLOCK},
     "telemetry": {"priority": zenoh.Priority.DATA, "congestion_control": zenoh.CongestionControl.DROP},
 }
@@ -57,8 +64,11 @@ class _Put:
 class Context:
     """What a running service may do to the outside world (given by the shell)."""
 
-    def __init__(self, z: zenoh.Session, keys: Keys, name: str, lock: threading.RLock | None = None) -> None:
+    def __init__(self, z: zenoh.Session, keys: Keys, name: str, lock: threading.RLock | None = None,
+                 callback_threads: Callable[[], None] | None = None) -> None:
         self.z = z
+        #: call first in a Zenoh callback that a real-time cycle waits on (runtime/realtime.py)
+        self.promote_thread = callback_threads or (lambda: None)
         self.keys = keys
         self.name = name
         #: the lock the shell holds around step, on_frame and RPC calls (for Conditions)
@@ -123,6 +133,8 @@ class Service:
         self.frame: dict | None = None
         #: the cycle thread's scheduling, as the shell got it (reported with the CycleStats)
         self.realtime_state: realtime.RealtimeState | None = None
+        #: how many of Zenoh's transport threads run real-time (runtime/realtime.py)
+        self.transport_threads = 0
 
     # lifecycle hooks -------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -153,6 +165,7 @@ class Service:
             summary = stats.summary()
             if self.realtime_state is not None:
                 summary.update(self.realtime_state.keys())
+                summary["TransportThreadsRealtime"] = self.transport_threads
             self.ctx.memory_insert({f"{self.name}/CycleStats/{k}": v for k, v in summary.items()})
 
 
@@ -168,6 +181,11 @@ class Shell:
         #: the DCM's frames, packed with a key schema (shared_memory/frame.py)
         self.frames = FrameReader()
         self._unknown_said = False
+        cfg = service.config
+        #: Zenoh's threads delivering the frames (and what else a cycle needs), real-time under
+        #: the cycle's priority on the wall clock
+        self.callback_threads = realtime.CallbackThreads(cfg.realtime, service.name,
+                                                         self.stack.clock == "wall" and cfg.period_ms is not None)
         self.scheduler: Scheduler | None = None
         self.clock: Clock | None = None
         self.z: zenoh.Session | None = None
@@ -181,6 +199,7 @@ class Shell:
         return WallClock()
 
     def _on_frame(self, sample: zenoh.Sample) -> None:
+        self.callback_threads()
         if why := refuse_wide(str(sample.key_expr), self.keys.sensors()):
             log.warning("%s: dropped a sensor frame: %s", self.service.name, why)
             return
@@ -216,7 +235,7 @@ class Shell:
             self.clock = svc.make_clock(self.z, self.keys) or self._make_clock()
             self.scheduler = Scheduler(cfg.period_ms / 1000.0, self.clock)
         with self.lock:
-            svc.start(Context(self.z, self.keys, svc.name, self.lock))
+            svc.start(Context(self.z, self.keys, svc.name, self.lock, self.callback_threads))
         if svc.wants_frames or isinstance(self.clock, SimClock):
             self._decl.append(follow_schemas(self.z, self.keys.frame_schema(), self.frames))
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
@@ -252,10 +271,15 @@ class Shell:
             with self.lock:
                 svc.step(k, t)
 
+        transport: set[int] = set()
+        promote = self.stack.clock == "wall" and svc.config.realtime.policy != "other"
+
         def after(stats: CycleStats) -> None:
             if gc.get_count()[0] > young:
                 gc.collect(2 if stats.count % 4096 == 0 else 1 if stats.count % 64 == 0 else 0)
             if stats.count % every == 0:
+                if promote:  # Zenoh starts its transport threads as links come: looked for again
+                    svc.transport_threads = realtime.promote_transport(svc.config.realtime, transport)
                 svc.on_stats(stats)
 
         try:
