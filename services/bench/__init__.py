@@ -12,7 +12,9 @@
     zenoqi bench all        all of the above
     zenoqi bench falls      the evaluation suite (minutes; not in all)
     zenoqi bench timing     every service's cycle idle and loaded (not in all)
-    zenoqi bench soak       ten minutes under three clients (not in all)
+    zenoqi bench soak       ten minutes under three clients, normal then real-time (not in all)
+    zenoqi bench getup      goToPosture("Stand") after 40 seeded falls (not in all)
+    zenoqi bench flood      the cycles and ALMotion's frames under a telemetry flood (not in all)
     zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
     zenoqi bench lola       the DCM against `zenoqi sim lola`: cycle resampled vs locked to frames
     zenoqi bench view       the cycles without and with `zenoqi view` and a browser watching
@@ -72,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
     if what == "soak":  # ten minutes: not part of "all"
         bench_soak(args.minutes, idle_minutes=args.idle_minutes, out_dir=args.figures,
                    schedules=("normal", "realtime") if args.sched == "both" else (args.sched,))
+    if what == "flood":
+        from .latency import bench_flood
+        bench_flood(args.seconds_per_phase, args.flood or 2)
     if what == "getup":  # minutes: not part of "all"
         from .getup import bench_getup
         bench_getup(args.runs, args.seed)
@@ -89,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "flood", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="bench soak: length of the loaded phase")
