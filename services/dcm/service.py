@@ -108,7 +108,7 @@ class DCM(Service):
         self.trace: deque[list] = deque(maxlen=1024)
         self._unwritten: list[list] = []
         #: (arrival, commands) from the actuator topic, drained at the start of each cycle
-        self._inbox: deque[tuple[float, list]] = deque()
+        self._inbox: deque[tuple[float, float, list]] = deque()
         self.watchdog = Watchdog(config.watchdog)
         self._commander_alive = False
         self._commander_change_ms = 0.0  # DCM time the last liveliness change was seen
@@ -279,7 +279,8 @@ class DCM(Service):
                 cmds = [cmds]
             if not isinstance(cmds, list):
                 raise CommandError("actuator payload must be a set command or a list of them")
-            self._inbox.append((time.monotonic(), cmds))  # deque.append: atomic, no lock
+            # with the DCM time it came at: its timeline starts there, as if applied on arrival
+            self._inbox.append((time.monotonic(), self._now_ms, cmds))  # deque.append: atomic, no lock
         except Exception as exc:
             self._command_rejected(exc)
 
@@ -293,10 +294,10 @@ class DCM(Service):
         """Apply the commands that arrived since the last cycle, in their order of arrival; a
         bad one is reported and the rest still apply."""
         while self._inbox:
-            arrived, cmds = self._inbox.popleft()
+            arrived, at_ms, cmds = self._inbox.popleft()
             for c in cmds:
                 try:
-                    self._set(c, arrived)
+                    self._set(c, arrived, at_ms)
                 except Exception as exc:
                     self._command_rejected(exc)
 
@@ -319,11 +320,13 @@ class DCM(Service):
             out.append((t, c))
         return out, notes
 
-    def _apply(self, key: str, update: str, cmds: list[tuple[float, float]], arrived: float) -> list[str]:
+    def _apply(self, key: str, update: str, cmds: list[tuple[float, float]], arrived: float,
+               at_ms: float | None = None) -> list[str]:
+        """Add timed commands to ``key``'s timeline as of DCM time ``at_ms`` (now by default)."""
         if self.status.startswith("error"):  # the safe state: the robot holds, nothing new is taken
             raise CommandError(f"DCM is in its error state ({self.status}): command refused")
         cmds, notes = self._clamp(key, cmds)
-        self.timelines[key].add(update, cmds, self._now_ms)
+        self.timelines[key].add(update, cmds, self._now_ms if at_ms is None else at_ms)
         entry = [key[len(PREFIX):], arrived, None]
         self.trace.append(entry)
         self._unwritten.append(entry)
@@ -342,7 +345,7 @@ class DCM(Service):
         """
         return self._set(command, time.monotonic())
 
-    def _set(self, command: list[Any], arrived: float) -> list[str]:
+    def _set(self, command: list[Any], arrived: float, at_ms: float | None = None) -> list[str]:
         if not isinstance(command, list) or len(command) != 3:
             raise CommandError(f"set takes [name, updateType, [[value, time], ...]], got {command!r:.80}")
         name, update, raw = command
@@ -350,10 +353,10 @@ class DCM(Service):
             notes = []
             cmds = parse_commands(raw, name)
             for key in self.aliases[name]:
-                notes += self._apply(key, update, cmds, arrived)
+                notes += self._apply(key, update, cmds, arrived, at_ms)
             return notes
         key = self._resolve(name)
-        return self._apply(key, update, parse_commands(raw, key), arrived)
+        return self._apply(key, update, parse_commands(raw, key), arrived, at_ms)
 
     @rpc
     def createAlias(self, alias: list[Any]) -> list[Any]:
