@@ -75,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
         bench_soak(args.minutes, idle_minutes=args.idle_minutes, out_dir=args.figures,
                    schedules=("normal", "realtime") if args.sched == "both" else (args.sched,))
     if what == "flood":
-        from .latency import bench_flood
+        from .flood import bench_flood
         bench_flood(args.seconds_per_phase, args.flood or 2)
     if what == "getup":  # minutes: not part of "all"
         from .getup import bench_getup

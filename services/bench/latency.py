@@ -120,26 +120,3 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
             sub.undeclare()
     return lat, written, missed
 
-
-def bench_flood(seconds: float = 20.0, clients: int = 2) -> None:
-    """Wall clock, four processes, the robot standing awake: ``seconds`` of a telemetry flood
-    (:class:`.rig.Flood`); each cycle service's overruns, skipped cycles and jitter over it, and
-    every time ALMotion lost its frames long enough for the safe state."""
-    from .timing import phase_figures, read_stats
-    names = FOUR[1:]
-    with stack(FOUR, "wall") as st:
-        mem = st.session.service("ALMemory")
-        lost: list[str] = []
-        mem.subscriber(K.MOTION_SAFE_STATE).signal.connect(lambda why: why and lost.append(why))
-        st.session.service("ALMotion").wakeUp()
-        before = read_stats(st, names)
-        with Flood(st, clients) as f:
-            time.sleep(seconds)
-            load = f.rate()
-        after = read_stats(st, names)
-    print(f"flood ({seconds:g} s, {clients} clients putting 32 KB ALMemory inserts at data priority, {load} offered):")
-    for n in names:
-        x = phase_figures(before[n], after[n])
-        print(f"    {n:12s} {x['cycles']:6d} cycles, {x['overruns']} overruns, {x['skipped']} skipped, "
-              f"jitter p99 {x['p99']:.2f} ms, max {x['max']:.2f}{'+' if x['beyond'] else ''} ms")
-    print(f"    ALMotion's safe state (frames lost): {len(lost)} times" + (f": {'; '.join(lost)}" if lost else ""))
