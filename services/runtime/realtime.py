@@ -14,6 +14,8 @@ import ctypes
 import ctypes.util
 import logging
 import os
+import re
+import threading
 from dataclasses import dataclass
 
 from .config import RealtimeConfig
@@ -112,7 +114,6 @@ class CallbackThreads:
     def __call__(self) -> None:
         if not self.enabled:
             return
-        import threading
         me = threading.get_ident()
         if me in self._seen:
             return
@@ -126,7 +127,7 @@ class CallbackThreads:
 
 #: Zenoh's transport threads (its runtime names them rx-N and tx-N): they carry the frames and
 #: the commands between the cycles
-TRANSPORT = __import__("re").compile(r"^(rx|tx)-\d+$")
+TRANSPORT = re.compile(r"^(rx|tx)-\d+$")
 
 
 def promote_transport(cfg: RealtimeConfig, done: set[int], below: int = 1) -> int:
