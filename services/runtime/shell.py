@@ -12,8 +12,8 @@ import logging
 import signal
 import sys
 import threading
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, ClassVar
 
 import zenoh
@@ -272,13 +272,16 @@ class Shell:
                 svc.step(k, t)
 
         transport: set[int] = set()
-        promote = self.stack.clock == "wall" and svc.config.realtime.policy != "other"
+        #: stats publications left to look for Zenoh's transport threads in /proc (they start
+        #: with the links, within the first seconds; after that no file is read between cycles)
+        scans = [10 if self.stack.clock == "wall" and svc.config.realtime.policy != "other" else 0]
 
         def after(stats: CycleStats) -> None:
             if gc.get_count()[0] > young:
                 gc.collect(2 if stats.count % 4096 == 0 else 1 if stats.count % 64 == 0 else 0)
             if stats.count % every == 0:
-                if promote:  # Zenoh starts its transport threads as links come: looked for again
+                if scans[0] > 0:  # Zenoh starts its transport threads as links come: looked for again
+                    scans[0] -= 1
                     svc.transport_threads = realtime.promote_transport(svc.config.realtime, transport)
                 svc.on_stats(stats)
 
