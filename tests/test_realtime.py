@@ -25,6 +25,24 @@ def can_fifo() -> bool:
     return r.returncode == 0
 
 
+def zenoh_threads(stack_dir: Path, module: str) -> dict[str, int]:
+    """The scheduling policy of each of Zenoh's runtime threads (rx-N, tx-N, net-N, app-N, ...)
+    in the process that runs ``services.<module>`` for the stack in ``stack_dir``."""
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if f"services.{module}".encode() in cmd and any(str(stack_dir).encode() in a for a in cmd):
+            found = {}
+            for tid in os.listdir(f"/proc/{pid}/task"):
+                name = Path(f"/proc/{pid}/task/{tid}/comm").read_text().strip()
+                if name.split("-")[0] in ("rx", "tx", "net", "app", "acc") and name.split("-")[-1].isdigit():
+                    found[name] = os.sched_getscheduler(int(tid))
+            return found
+    raise AssertionError(f"no process runs services.{module} for {stack_dir}")
+
+
 def test_the_config_is_validated():
     assert RealtimeConfig().policy == "other"
     with pytest.raises(ValidationError, match="needs a priority in 1..99"):
@@ -74,12 +92,18 @@ def test_each_cycle_service_reports_its_scheduling(tmp_path):
                 assert policies == ["SCHED_FIFO"] * 3
                 prio = [mem.getData(f"{n}/CycleStats/SchedPriority") for n in cycles]
                 assert prio[0] > prio[1] > prio[2], prio
-                # and Zenoh's transport threads (rx-N, tx-N) that carry frames and commands
+                # and Zenoh's transport threads (rx-N, tx-N, net-N) that carry frames and commands
                 end = time.monotonic() + 5
                 while time.monotonic() < end and not all(
                         mem.getData(f"{n}/CycleStats/TransportThreadsRealtime") for n in cycles):
                     time.sleep(0.1)
-                assert all(mem.getData(f"{n}/CycleStats/TransportThreadsRealtime") >= 2 for n in cycles)
+                assert all(mem.getData(f"{n}/CycleStats/TransportThreadsRealtime") >= 3 for n in cycles)
+                # net-N among them: left normal, a telemetry flood held the frames there
+                for module in ("dcm", "motion", "robotpose"):
+                    threads = zenoh_threads(tmp_path, module)
+                    carry = {k: v for k, v in threads.items() if k.split("-")[0] in ("rx", "tx", "net")}
+                    assert {"rx", "tx", "net"} <= {k.split("-")[0] for k in carry}, threads
+                    assert set(carry.values()) == {os.SCHED_FIFO}, (module, threads)
                 assert mem.getData("DCM/CycleStats/MemoryLocked") is True
             else:
                 assert dcm == "SCHED_OTHER" and "CAP_SYS_NICE" in mem.getData("DCM/CycleStats/RealtimeRefused")

@@ -125,16 +125,18 @@ class CallbackThreads:
             log.info("%s: callback thread %d real-time, %d below the cycle", self.who, me, self.below)
 
 
-#: Zenoh's transport threads (its runtime names them rx-N and tx-N): they carry the frames and
-#: the commands between the cycles
-TRANSPORT = re.compile(r"^(rx|tx)-\d+$")
+#: Zenoh's transport threads (its runtimes name them rx-N, tx-N and net-N): they carry the frames
+#: and the commands between the cycles. With net-N left at normal priority, a telemetry flood held
+#: frames on ALMotion's side for 40-180 ms though the DCM had sent them on time (tcpdump showed)
+TRANSPORT = re.compile(r"^(rx|tx|net)-\d+$")
 
 
 def promote_transport(cfg: RealtimeConfig, done: set[int], below: int = 1) -> int:
     """Put Zenoh's transport threads of this process under ``cfg``'s policy, ``below`` steps
     under the cycle (a frame written by the real-time DCM waited in a normal-priority TX thread
     while a telemetry flood held both cores). Threads already in ``done`` are skipped; returns
-    how many are real-time now. Our own RPC workers and Zenoh's other runtimes stay normal."""
+    how many are real-time now. Our own RPC workers and Zenoh's other runtimes (app, acc) stay
+    normal."""
     if cfg.policy == "other":
         return 0
     for tid in os.listdir("/proc/self/task"):
