@@ -195,3 +195,52 @@ def wait_for_frames(frames, timeout=20.0):
     while time.monotonic() < end and not frames:
         time.sleep(0.02)
     return bool(frames)
+
+
+def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_next_cycle(tmp_path):
+    """A sim participant (this test) answers each tick with a command, then its ack, as ALMotion
+    sends the fall's cut and then acknowledges: the DCM applies every command in the cycle right
+    after that tick, never later. The command and the ack come over one link in that order, and
+    the DCM takes both on the thread that reads the link (with a Python thread per subscriber,
+    the ack could be counted first and the command wait a cycle or more: seen under a flood)."""
+    import zenoh
+
+    from conftest import running_stack
+    from services.dcm.recorder import read_commands
+    from shared_memory.codec import decode, encode
+    from shared_memory.zconf import Keys
+    rec, n = tmp_path / "rec.mcap", 300
+    with running_stack(tmp_path, ["DCM"], clock="sim", overrides={"sim_participants": ["Tester"]},
+                       service_configs={"DCM": {"backend": "mock", "backend_params": {}, "record": str(rec),
+                                                "watchdog": {"enabled": False}, "ack_timeout_s": 2.0,
+                                                # it starts before this test's participant is up
+                                                "wait_participants_s": 0.5}}) as (cfg, _):
+        k = Keys(cfg.namespace)
+        z = cfg.client_zenoh().open()
+        try:
+            token = z.liveliness().declare_token(k.alive("Tester"))
+            ticks: dict[int, float] = {}
+            done = __import__("threading").Event()
+
+            def on_frame(sample):  # on Zenoh's thread, as fast as the DCM ticks
+                f = decode(sample.payload.to_bytes())
+                c = int(f["cycle"])
+                if c in ticks or done.is_set():
+                    return
+                ticks[c] = float(f["time"])
+                z.put(k.actuators(), encode(["HeadYaw/Position/Actuator/Value", "ClearAll", [[c * 1e-4, 0]]]),
+                      priority=zenoh.Priority.REAL_TIME, express=True, congestion_control=zenoh.CongestionControl.BLOCK)
+                z.put(k.tick_done("Tester"), encode(c))
+                if len(ticks) >= n:
+                    done.set()
+
+            sub = z.declare_subscriber(k.sensors(), zenoh.handlers.Callback(on_frame, indirect=False))
+            assert done.wait(60), f"only {len(ticks)} ticks"
+            sub.undeclare()
+            token.undeclare()
+        finally:
+            z.close()
+    applied = {round(c["command"][2][0][0] * 1e4): c["time"] for c in read_commands(rec)
+               if c["command"][0] == "HeadYaw/Position/Actuator/Value"}
+    late = {c: round((applied[c] - t) * 1000) for c, t in ticks.items() if c in applied and abs(applied[c] - (t + 0.010)) > 1e-6}
+    assert len(applied) >= n - 1 and not late, f"{len(late)} of {len(ticks)} commands applied late (cycle: ms after its tick): {dict(list(late.items())[:10])}"

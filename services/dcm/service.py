@@ -134,12 +134,16 @@ class DCM(Service):
         self.backend.activate()
         self._sync_timelines()
         z, k = ctx.z, ctx.keys
-        self._decl.append(z.declare_subscriber(k.actuators(), self._on_actuators))
+        # the commands and the ticks' acks are taken on the thread that reads their link, in the
+        # order they came: a participant's command sent before its ack is in the inbox before the
+        # ack lets the next cycle start (a Python thread per subscriber could reorder them)
+        in_order = lambda f: zenoh.handlers.Callback(f, indirect=False)  # noqa: E731
+        self._decl.append(z.declare_subscriber(k.actuators(), in_order(self._on_actuators)))
         self._decl.append(z.liveliness().declare_subscriber(k.alive_all(), self._on_alive, history=True))
         self._decl.append(z.declare_subscriber(k.heartbeat(self.config.watchdog.commander), self._on_heartbeat))
         self._decl.append(z.declare_queryable(k.frame_schema(), self._on_schema_query))
         if self._lockstep is not None:
-            self._decl.append(z.declare_subscriber(k.tick_done("*"), self._on_ack))
+            self._decl.append(z.declare_subscriber(k.tick_done("*"), in_order(self._on_ack)))
             self._wait_participants()
         self._set_status("ok")
 
@@ -267,10 +271,10 @@ class DCM(Service):
         name the concrete one, so it is refused).
 
         The callback only checks the payload's shape and hands it to the inbox, which the cycle
-        drains when it starts: it never waits for the cycle's lock (Zenoh's thread would stall
-        behind a whole cycle, and under the sim clock the tick's ack could overtake the command
-        on another thread), so a command that arrives between two cycles is written by the next
-        one, exactly."""
+        drains when it starts: it never waits for the cycle's lock (Zenoh's thread that reads the
+        link runs it, and would stall behind a whole cycle), so a command that arrives between
+        two cycles is written by the next one, exactly; under the sim clock, also when the tick's
+        ack follows it at once (both are taken on that thread, in order)."""
         try:
             if why := refuse_wide(str(sample.key_expr), self.ctx.keys.actuators()):
                 raise CommandError(why)
