@@ -28,3 +28,17 @@ def test_preview_gains_validate_and_the_window_is_checked():
     pc = PreviewController(preview_gains(0.01, 0.26, 50), np.zeros(2))
     with pytest.raises(ValueError, match=r"\(50, 2\)"):
         pc.step(np.zeros((10, 2)))
+
+
+def test_shared_gains_are_computed_once_per_millimetre_of_height_and_read_only():
+    from services.motion.walk.lipm import shared_gains
+    a, b = shared_gains(0.01, 0.2601, 100), shared_gains(0.01, 0.2604, 100)
+    assert a is b  # the same height to the millimetre: no second Riccati iteration
+    exact = preview_gains(0.01, 0.2604, 100)
+    assert np.allclose(a.Gd, exact.Gd, rtol=0, atol=2e-3 * np.max(np.abs(exact.Gd)))
+    assert np.allclose(a.Gx, exact.Gx, rtol=2e-3) and abs(a.Gi - exact.Gi) < 2e-3 * abs(exact.Gi)
+    assert shared_gains(0.01, 0.262, 100) is not a
+    with pytest.raises(ValueError, match="read-only"):
+        a.Gd[0] = 0.0
+    with pytest.raises(ValueError, match="zc > 0"):
+        shared_gains(0.01, -0.1, 100)

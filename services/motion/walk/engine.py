@@ -31,7 +31,7 @@ from robot_sim.description.table import load_table, sole_box
 
 from .compliance import static_torques
 from .legik import LegIK
-from .lipm import PreviewController, preview_gains
+from .lipm import PreviewController, shared_gains
 
 
 class MoveConfig(BaseModel):
@@ -165,7 +165,7 @@ class WalkEngine:
         # that standing still asks for no motion at all
         self.zmp_offset = float(com[0] - mid[0])
         self.zc = self.torso_z + float(com[2])
-        gains = preview_gains(self.dt, self.zc, int(round(self.cfg.preview_s / self.dt)))
+        gains = shared_gains(self.dt, self.zc, int(round(self.cfg.preview_s / self.dt)))
         com_w = compose(self.odometry, np.array([*com[:2], 0.0]))[:2]
         self.pc = PreviewController(gains, com_w)
         self.t = 0.0

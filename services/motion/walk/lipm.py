@@ -19,6 +19,7 @@ ahead:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -69,6 +70,27 @@ def preview_gains(dt: float, zc: float, horizon: int, Qe: float = 1.0, R: float 
         Gd[j] = (Bt.T @ X).item() / S
         X = Ac.T @ X
     return PreviewGains(float(K[0, 0]), K[0, 1:].copy(), Gd, A, B, C)
+
+
+#: the CoM heights :func:`shared_gains` rounds to [m]: a walk's gains at a height 0.5 mm off
+#: differ by under 0.2 % (the standing height varies by less between two walks' starts)
+ZC_STEP = 0.001
+
+
+@lru_cache(maxsize=16)
+def _gains_at(dt: float, zc_steps: int, horizon: int) -> PreviewGains:
+    g = preview_gains(dt, zc_steps * ZC_STEP, horizon)
+    for a in (g.Gx, g.Gd, g.A, g.B, g.C):
+        a.setflags(write=False)  # shared by every walk that starts at this height
+    return g
+
+
+def shared_gains(dt: float, zc: float, horizon: int) -> PreviewGains:
+    """:func:`preview_gains` at ``zc`` rounded to :data:`ZC_STEP`, computed once per height
+    (the Riccati iteration takes some 2-5 ms: a walk starts under ALMotion's lock)."""
+    if zc <= 0:
+        raise ValueError(f"preview control needs zc > 0 (got {zc})")
+    return _gains_at(dt, max(1, round(zc / ZC_STEP)), horizon)
 
 
 class PreviewController:
