@@ -68,6 +68,23 @@ def test_the_extrapolated_com_calls_a_fast_com_early_and_a_still_one_never():
         ExtrapolatedComDetector(tau_ms=-1)
 
 
+def test_the_extrapolated_com_sees_a_rigid_tip_from_its_first_frame():
+    """A body tipping over its sole's edge as one piece: the joints do not move, so the CoM
+    stands still in the sole's frame until the tilt passes claim 7's tolerance, while along the
+    inertial vertical it moves at once (here 0.5 m/s forward). The inertial velocity (default)
+    sees it and calls the fall; the polygons' frame (``velocity_from="support"``) does not."""
+    def tipping(k):
+        s = Support(["LFoot"], SQ, WIDE, np.array([0.07, 0.0]), 0.3, {}, [], 0.0, np.array([0, 0, 1.0]))
+        s.com_inertial = np.array([0.07 + 0.005 * k, 0.0])  # against the middle of both soles
+        return Observation(10.0 * k, s, 0.0, 0.0, True)
+    inertial, support = ExtrapolatedComDetector(tau_ms=0.0), ExtrapolatedComDetector(tau_ms=0.0, velocity_from="support")
+    got = [(inertial.decide(tipping(k)).falling, support.decide(tipping(k)).falling) for k in range(5)]
+    assert inertial.velocity == pytest.approx([0.5, 0.0]) and got[-1] == (True, False)
+    assert support.velocity == pytest.approx([0.0, 0.0])
+    with pytest.raises(ValueError, match="velocity_from must be 'inertial' or 'support'"):
+        ExtrapolatedComDetector(velocity_from="gyro")
+
+
 def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
     """The walk engine on the simulated NAO (encoder and FSR noise), the pipeline in shadow
     mode: the XCoM never leaves the virtual polygon (its worst margin stays inside)."""
@@ -180,7 +197,8 @@ def test_pipeline_on_the_simulator_standing_is_quiet_and_push_is_caught():
         sim.step(0.01)
     assert abs(first["virtual"][1]) < 60  # forward
     assert first["virtual"][0] <= first["tilt"][0]  # the polygon sees it before the tilt does
-    assert first["xcom"][0] <= first["virtual"][0] and abs(first["xcom"][1]) < 60  # the CoM's motion: earlier
+    # the CoM's motion, along the inertial vertical: earlier by 50 ms at least (here 120)
+    assert first["xcom"][0] + 5 <= first["virtual"][0] and abs(first["xcom"][1]) < 60, first
 
 
 def _push_frames(unload_from: int | None = None) -> list[tuple[float, dict]]:

@@ -185,13 +185,18 @@ def test_bad_motion_calls_are_clear_errors(rig):
     assert rig.motion.getLimits("HeadYaw")[0][:2] == pytest.approx([-2.08567, 2.08567])
 
 
-def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path):
+@pytest.mark.parametrize("flood", [0, 2], ids=["quiet", "telemetry flood"])
+def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path, flood):
     """Locked to the frames: ALMotion decides the fall in the very frame in which the condition
     first holds (it judges every 10 ms frame as it arrives; on its 20 ms cycle it saw every other
     one), and the DCM applies the cut in the very next cycle, exactly (its command inbox is drained
     when a cycle starts; under the sim clock that cycle waits for ALMotion's ack, which follows
-    the cut). The first frame is found by replaying the DCM's own recording."""
-    from services.bench.rig import FOUR, stack
+    the cut). The first frame is found by replaying the DCM's own recording. The same while
+    ``flood`` clients put 32 KB ALMemory inserts as fast as they can (``bench flood``'s load):
+    the cut is neither delayed nor lost behind the telemetry."""
+    from contextlib import nullcontext
+
+    from services.bench.rig import FOUR, Flood, stack
     from services.dcm.recorder import read_commands, read_frames
     from services.motion.fall_manager.config import FallManagerConfig
     from services.motion.fall_manager.pipeline import FallPipeline
@@ -200,12 +205,16 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path):
     with stack(FOUR, "sim", {"DCM": {"record": str(rec)}}) as st:
         st.session.service("ALMotion").wakeUp()
         dcm = st.session.service("DCM")
+        with Flood(st, flood) if flood else nullcontext():
+            t0 = dcm.getTime()
+            while dcm.getTime() < t0 + 1500:  # standing still, pose Stand reported and debounced
+                time.sleep(0.02)
+            dcm.injectFault("push", {"direction": 0.0, "impulse": 3.0})
+            t0 = dcm.getTime()
+            while dcm.getTime() < t0 + 1500:
+                time.sleep(0.02)
         t0 = dcm.getTime()
-        while dcm.getTime() < t0 + 1500:  # standing still, pose Stand reported and debounced
-            time.sleep(0.02)
-        dcm.injectFault("push", {"direction": 0.0, "impulse": 3.0})
-        t0 = dcm.getTime()
-        while dcm.getTime() < t0 + 1500:
+        while dcm.getTime() < t0 + 200:  # ALMotion's keys again, past any insert the flood made it drop
             time.sleep(0.02)
         decided_by_almotion = st.session.service("ALMemory").getData(K.FM_DECISION_TIME)
     pipe, first = FallPipeline(FallManagerConfig()), None

@@ -35,6 +35,9 @@ class FallManagerConfig(Strict):
     #: the extrapolated-CoM detector: the velocity filter's time constant [ms] and its margin [m]
     xcom_tau_ms: float = Field(default=30.0, ge=0, le=500)
     xcom_margin_m: float = Field(default=0.0, ge=-0.05, le=0.2)
+    #: the CoM's velocity along the inertial vertical (the tipping shows at once) or in the
+    #: polygons' ground frame (the sole's normal until the tilt tolerance is passed)
+    xcom_velocity: Literal["inertial", "support"] = "inertial"
     #: baseline: inertial tilt threshold [rad]
     tilt_threshold: float = Field(default=0.6, gt=0, lt=1.5)
     #: the posture pre-filter: poses (ALRobotPose) in which detection runs

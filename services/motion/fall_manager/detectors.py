@@ -165,21 +165,26 @@ class ExtrapolatedComDetector(Detector):
     with :math:`c` the CoM projection on the ground (along the inertial vertical when the foot
     is not flat, claim 7), :math:`z` the CoM's height over the ground and :math:`\dot c` its
     velocity: the projection's frame-to-frame difference, low-passed with time constant
-    ``tau_ms``. It covers both the joints' motion and the whole body tipping over a sole edge
-    (the inertial vertical turns the ground frame). The ground frame's origin is under the feet
-    in contact, so the CoM is differenced against the middle of both soles, which moves with the
-    robot but not with the contact set; its vertical switches between the sole's normal and the
-    inertial one (claim 7): then the velocity is kept, not differenced across the jump.
+    ``tau_ms``. It covers both the joints' motion and the whole body tipping over a sole edge.
+    The CoM is differenced against the middle of both soles, which moves with the robot but not
+    with the feet in contact (the ground frame's origin). ``velocity_from="inertial"``: along the
+    inertial vertical throughout (:attr:`Support.com_inertial`), so the tipping shows from its
+    first frame; ``"support"``: in the polygons' own ground frame, whose vertical is the sole's
+    normal until the tilt passes claim 7's tolerance (then the velocity is kept, not differenced
+    across the jump), so a body tipping rigidly shows no velocity before that.
     """
 
     name = "xcom"
 
     def __init__(self, margin_m: float = 0.0, confirm_cycles: int = 1, tau_ms: float = 30.0,
-                 gravity: float = 9.81) -> None:
+                 gravity: float = 9.81, velocity_from: str = "inertial") -> None:
         super().__init__(confirm_cycles)
         if tau_ms < 0 or gravity <= 0:
             raise ValueError(f"xcom needs tau_ms >= 0 and gravity > 0, got {tau_ms}, {gravity}")
+        if velocity_from not in ("inertial", "support"):
+            raise ValueError(f"xcom: velocity_from must be 'inertial' or 'support', got {velocity_from!r}")
         self.margin_m, self.tau_ms, self.gravity = margin_m, tau_ms, gravity
+        self.velocity_from = velocity_from
         self.velocity = np.zeros(2)
         #: the last extrapolated CoM in the ground frame (None while not tested)
         self.point: np.ndarray | None = None
@@ -192,10 +197,14 @@ class ExtrapolatedComDetector(Detector):
             return Decision(False)
         # the CoM against the feet's middle: differenced, that does not jump when the feet in
         # contact (the ground frame's origin) change; without it, the contact set must not change
-        rel = s.com - s.feet_centre if s.feet_centre is not None else s.com
-        feet = () if s.feet_centre is not None else tuple(s.contact_feet)
         last = self._last
-        same_frame = last is not None and last[2] == feet and float(np.dot(last[3], s.axis)) > np.cos(0.01)
+        if self.velocity_from == "inertial" and s.com_inertial is not None:
+            rel, feet = s.com_inertial, ("inertial",)  # one frame throughout: nothing jumps
+            same_frame = last is not None and last[2] == feet
+        else:
+            rel = s.com - s.feet_centre if s.feet_centre is not None else s.com
+            feet = () if s.feet_centre is not None else tuple(s.contact_feet)
+            same_frame = last is not None and last[2] == feet and float(np.dot(last[3], s.axis)) > np.cos(0.01)
         if same_frame and obs.time_ms > last[0]:
             dt = obs.time_ms - last[0]
             k = dt / (self.tau_ms + dt)

@@ -16,7 +16,7 @@ from .config import FallManagerConfig
 from .detectors import (DEFAULT_REFLEXES, ExtrapolatedComDetector, FallEvent, FallManager, FootContact,
                         Observation, PriorArtDetector, TiltDetector, VirtualPolygonDetector)
 from .kinematics import Kinematics
-from .support import FEET, Support, analyse, imu_vertical, projection_axis
+from .support import FEET, Support, analyse, imu_vertical, inertial_offset, projection_axis
 
 
 class FallPipeline:
@@ -30,7 +30,8 @@ class FallPipeline:
         self.manager = FallManager(
             [VirtualPolygonDetector(fm.margin_m, fm.confirm_cycles), PriorArtDetector(fm.margin_m, fm.confirm_cycles),
              TiltDetector(fm.tilt_threshold, fm.confirm_cycles),
-             ExtrapolatedComDetector(fm.xcom_margin_m, fm.confirm_cycles, fm.xcom_tau_ms)],
+             ExtrapolatedComDetector(fm.xcom_margin_m, fm.confirm_cycles, fm.xcom_tau_ms,
+                                     velocity_from=fm.xcom_velocity)],
             fm.acting, fm.move_ms, fm.settle_ms, fm.sectors, reflexes)
         self.manager.enabled = fm.enabled
         self.support: Support | None = None
@@ -57,8 +58,10 @@ class FallPipeline:
             foot = max(feet, key=lambda f: (weights[f], self._last_contact[f]))
             imu_up = imu_vertical(ax, ay) if fm.imu_correction else None
             axis, tilt = projection_axis(self.kin.sole_axis(foot), imu_up, fm.tilt_tolerance)
-            support = analyse(self.kin.points(), self.kin.radii(), self.com, feet, axis, tested, fm.h0)
+            points = self.kin.points()
+            support = analyse(points, self.kin.radii(), self.com, feet, axis, tested, fm.h0)
             support.tilt = tilt
+            support.com_inertial = inertial_offset(self.com, points, imu_up)
         self.support = support
         return Observation(now_ms, support, ax, ay, allowed)
 

@@ -67,6 +67,16 @@ def ground_rotation(up: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
+def inertial_offset(com: np.ndarray, points: Mapping[str, np.ndarray], up: np.ndarray | None) -> np.ndarray | None:
+    """The CoM less the middle of both soles (torso frame), on the ground along the inertial
+    vertical ``up``: :math:`(R_g^T (c - m))_{xy}` with :math:`R_g` = :func:`ground_rotation` of
+    ``up``. None without ``up`` or either foot's points."""
+    if up is None or "LFoot" not in points or "RFoot" not in points:
+        return None
+    centre = (np.mean(points["LFoot"], axis=0) + np.mean(points["RFoot"], axis=0)) / 2.0
+    return ((np.asarray(com, float) - centre) @ ground_rotation(up))[:2]
+
+
 @dataclass
 class Support:
     """One cycle's support geometry, in the ground frame (metres)."""
@@ -85,6 +95,10 @@ class Support:
     feet_centre: np.ndarray | None = field(default=None, repr=False)
     #: the ground frame in the torso frame (4x4, origin at ground level): ``p_torso = T @ [x, y, 0, 1]``
     to_torso: np.ndarray | None = field(default=None, repr=False)
+    #: the CoM less the middle of both soles along the inertial vertical (xy; None without an
+    #: inertial unit): it moves as soon as the body tips over a sole's edge, which the sole's own
+    #: frame shows only once the tilt passes the tolerance of claim 7
+    com_inertial: np.ndarray | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict:
         return {"contactFeet": self.contact_feet, "firstPolygon": self.first_polygon.tolist(),
