@@ -205,7 +205,7 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path, flood):
     with stack(FOUR, "sim", {"DCM": {"record": str(rec)}}) as st:
         st.session.service("ALMotion").wakeUp()
         dcm = st.session.service("DCM")
-        with Flood(st, flood) if flood else nullcontext():
+        with Flood(st, flood) if flood else nullcontext() as load:
             t0 = dcm.getTime()
             while dcm.getTime() < t0 + 1500:  # standing still, pose Stand reported and debounced
                 time.sleep(0.02)
@@ -213,6 +213,7 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path, flood):
             t0 = dcm.getTime()
             while dcm.getTime() < t0 + 1500:
                 time.sleep(0.02)
+        assert not flood or load.sent.value > 10000, "the flood did not run"
         t0 = dcm.getTime()
         while dcm.getTime() < t0 + 200:  # ALMotion's keys again, past any insert the flood made it drop
             time.sleep(0.02)

@@ -15,6 +15,7 @@
     zenoqi bench soak       ten minutes under three clients, normal then real-time (not in all)
     zenoqi bench getup      goToPosture("Stand") after 40 seeded falls (not in all)
     zenoqi bench flood      the cycles and ALMotion's frames under a telemetry flood (not in all)
+    zenoqi bench protect    the protective movement alone, in one process: the head into the floor
     zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
     zenoqi bench lola       the DCM against `zenoqi sim lola`: cycle resampled vs locked to frames
     zenoqi bench view       the cycles without and with `zenoqi view` and a browser watching
@@ -77,6 +78,9 @@ def run(args: argparse.Namespace) -> int:
     if what == "flood":
         from .flood import bench_flood
         bench_flood(args.seconds_per_phase, args.flood or 2)
+    if what == "protect":  # the fall reflex alone, in one process (bench falls: through the processes)
+        from .protect import bench_protect
+        bench_protect(args.seed)
     if what == "getup":  # minutes: not part of "all"
         from .getup import bench_getup
         bench_getup(args.runs, args.seed)
@@ -94,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "flood", "all"])
+    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "flood", "protect", "all"])
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="bench soak: length of the loaded phase")
@@ -106,7 +110,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",
                    help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
-    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments; bench getup: of the pushes")
+    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes")
     p.add_argument("--runs", type=int, default=40, help="bench getup: how many seeded pushes")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")

@@ -12,6 +12,9 @@ from services.motion.fall_manager.config import FallManagerConfig
 from services.motion.fall_manager.pipeline import FallPipeline
 from shared_memory import keys as K
 
+from ..runtime.config import RealtimeConfig
+from ..runtime.realtime import CallbackThreads, promote_transport
+
 from .rig import FOUR, Flood, Stack, pct, stack
 
 #: the leg stiffness cut, as the DCM receives it
@@ -41,29 +44,38 @@ def bench_latency(pushes: int = 10, flood: int = 0) -> None:
         print(f"falls{label} with a fall condition and no cut seen: {missed}")
 
 
-def _written(dcm, arrival: float) -> float | None:
-    """When the DCM wrote the leg cut that reached the tap at ``arrival`` (its trace entry that
-    arrived within 5 ms of it)."""
-    for key, came, wrote in reversed(dcm.getCommandTrace(1024)):
+def _written(trace: list, arrival: float) -> float | None:
+    """When the DCM wrote the leg cut that reached the tap at ``arrival`` (the entry of its
+    command trace that arrived within 5 ms of it)."""
+    for key, came, wrote in reversed(trace):
         if key == CUT_KEY and wrote is not None and abs(came - arrival) < 0.005:
             return wrote
     return None
 
 
+#: the tap's threads, real-time where the machine allows (below the DCM and ALMotion): it must
+#: time the frames and the cut however busy the rest of the machine is
+TAP = RealtimeConfig(policy="fifo", priority=60)
+
+
 def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
     s = st.session
+    promote = CallbackThreads(TAP, "bench latency's tap", True, below=0)
+    promote_transport(TAP, set(), below=0)
     lock = threading.Lock()
     frames: list[tuple[float, dict]] = []   # (arrival, frame)
     cuts: list[float] = []                  # arrival of a LKneePitch hardness-0 command
     recording = threading.Event()
 
     def on_frame(_k, f):
+        promote()
         if recording.is_set():
             with lock:
                 frames.append((time.perf_counter(), f))
 
     def on_act(_k, cmds):
         t = time.perf_counter()
+        promote()
         if isinstance(cmds, list) and any(isinstance(c, list) and c and c[0] == CUT_KEY
                                           and c[2][-1][0] == 0.0 for c in cmds):
             with lock:
@@ -92,7 +104,14 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
                 cuts.clear()
             recording.set()
             dcm.injectFault("push", {"direction": [0, 180, 90, -90][i % 4], "impulse": 3.0 if i % 4 < 2 else 6.0})
-            time.sleep(1.2)
+            end = time.monotonic() + 1.2
+            while not cuts and time.monotonic() < end:
+                time.sleep(0.01)
+            # the trace holds the last 1024 commands, some 0.8 s of ALMotion's: read it while
+            # the cut is in it (read at the end, under a flood's slower calls it had gone by)
+            time.sleep(0.05)
+            trace = dcm.getCommandTrace(1024)
+            time.sleep(max(0.0, end - time.monotonic()))
             recording.clear()
             with lock:
                 fr, cut = list(frames), list(cuts)
@@ -104,7 +123,7 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
                 if pipe.manager.detectors["virtual"].raw(obs).falling:
                     first = arrival
                     break
-            applied = _written(dcm, cut[0]) if first is not None and cut else None
+            applied = _written(trace, cut[0]) if first is not None and cut else None
             if first is not None and cut:
                 lat.append(cut[0] - first)
                 if applied is not None:

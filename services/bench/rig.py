@@ -97,43 +97,73 @@ class Stack:
 class Flood:
     """``clients`` sessions, each putting telemetry as fast as it can: ``size``-byte ALMemory
     inserts on the insert topic at Zenoh's data priority (what the services' own telemetry
-    uses), every one decoded and stored by ALMemory. The load the reflex must cut through."""
+    uses), every one decoded and stored by ALMemory. The load the reflex must cut through.
+
+    The clients run in a process of their own: in the benchmark's process their threads held
+    Python's interpreter lock against the tap that times the frames and the cut, and the tap
+    measured its own delays (a cut seen 64 ms "before" its frame, p99 25 ms)."""
 
     def __init__(self, st: "Stack", clients: int, size: int = 32768) -> None:
-        self.st, self.size = st, size
-        self.stop_event = threading.Event()
-        self.sent = [0] * clients
-        self.threads = [threading.Thread(target=self._run, args=(i,), daemon=True) for i in range(clients)]
+        import multiprocessing as mp
+        self.st, self.size, self.clients = st, size, clients
+        ctx = mp.get_context("spawn")
+        self.stop_event = ctx.Event()
+        self.sent = ctx.Value("q", 0)
+        self.proc = ctx.Process(target=_flood, args=(str(st.dir / "stack.yaml"), clients, size, self.stop_event,
+                                                     self.sent), daemon=True)
         self.t0 = time.monotonic()
 
     def __enter__(self) -> "Flood":
+        """Returns once the flood runs (its process takes a second or two to start)."""
+        self.proc.start()
+        end = time.monotonic() + 60
+        while self.sent.value == 0:
+            if not self.proc.is_alive() or time.monotonic() > end:
+                self.proc.kill()
+                raise RuntimeError(f"the flood's process did not start putting (exit code {self.proc.exitcode})")
+            time.sleep(0.01)
         self.t0 = time.monotonic()
-        for t in self.threads:
-            t.start()
         return self
 
     def __exit__(self, *exc) -> None:
         self.stop_event.set()
-        for t in self.threads:
-            t.join(10)
+        self.proc.join(10)
+        if self.proc.is_alive():
+            self.proc.kill()
 
-    def _run(self, i: int) -> None:
-        import zenoh
+    def rate(self) -> str:
+        n, el = self.sent.value, max(1e-9, time.monotonic() - self.t0)
+        return f"{n / el:.0f} puts/s, {n * self.size / el / 1e6:.0f} MB/s"
 
-        from shared_memory.codec import encode
-        payload = encode({f"flood/client{i}": "x" * self.size})
-        with self.st.client() as c:
-            pub = c.z.declare_publisher(self.st.keys.insert(), priority=zenoh.Priority.DATA)
+
+def _flood(stack_file: str, clients: int, size: int, stop, sent) -> None:
+    """The flood's process: ``clients`` threads, a session each, putting until ``stop``."""
+    import zenoh
+
+    from shared_memory.codec import encode
+    cfg = load_model(Path(stack_file), StackConfig)
+    key = Keys(cfg.namespace).insert()
+
+    def run(i: int) -> None:
+        payload = encode({f"flood/client{i}": "x" * size})
+        with Session(cfg.client_zenoh().open()) as c:
+            pub = c.z.declare_publisher(key, priority=zenoh.Priority.DATA)
+            n = 0
             try:
-                while not self.stop_event.is_set():
+                while not stop.is_set():
                     pub.put(payload)
-                    self.sent[i] += 1
+                    n += 1
+                    if n % 64 == 0:
+                        with sent.get_lock():
+                            sent.value += 64
             finally:
                 pub.undeclare()
 
-    def rate(self) -> str:
-        n, el = sum(self.sent), max(1e-9, time.monotonic() - self.t0)
-        return f"{n / el:.0f} puts/s, {n * self.size / el / 1e6:.0f} MB/s"
+    threads = [threading.Thread(target=run, args=(i,), daemon=True) for i in range(clients)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
 
 
 @contextmanager
