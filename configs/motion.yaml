@@ -7,7 +7,7 @@ rest_posture: Crouch
 posture_speed_fraction: 0.5
 fall_manager:
   enabled: true
-  acting: virtual            # virtual (the patent) | prior_art (feet polygon) | tilt (IMU threshold)
+  acting: xcom               # xcom (extrapolated CoM vs the virtual polygon) | virtual (the patent's CoM test) | prior_art (feet polygon) | tilt (IMU threshold)
   h0: 0.045                  # near-contact height [m]: see docs/FALL_MANAGER.md
   contact_on_kg: 0.3         # foot contact from its 4 FSRs, with hysteresis
   contact_off_kg: 0.15

@@ -73,16 +73,21 @@ def test_the_extrapolated_com_sees_a_rigid_tip_from_its_first_frame():
     stands still in the sole's frame until the tilt passes claim 7's tolerance, while along the
     inertial vertical it moves at once (here 0.5 m/s forward). The inertial velocity (default)
     sees it and calls the fall; the polygons' frame (``velocity_from="support"``) does not."""
-    def tipping(k):
+    def tipping(k, t=None):
         s = Support(["LFoot"], SQ, WIDE, np.array([0.07, 0.0]), 0.3, {}, [], 0.0, np.array([0, 0, 1.0]))
         s.com_inertial = np.array([0.07 + 0.005 * k, 0.0])  # against the middle of both soles
-        return Observation(10.0 * k, s, 0.0, 0.0, True)
+        return Observation(10.0 * k if t is None else t, s, 0.0, 0.0, True)
     inertial, support = ExtrapolatedComDetector(tau_ms=0.0), ExtrapolatedComDetector(tau_ms=0.0, velocity_from="support")
     got = [(inertial.decide(tipping(k)).falling, support.decide(tipping(k)).falling) for k in range(5)]
     assert inertial.velocity == pytest.approx([0.5, 0.0]) and got[-1] == (True, False)
     assert support.velocity == pytest.approx([0.0, 0.0])
     with pytest.raises(ValueError, match="velocity_from must be 'inertial' or 'support'"):
         ExtrapolatedComDetector(velocity_from="gyro")
+    # a reading that jumps (the robot placed kneeling: 13 m/s in one frame in the simulator)
+    # is no motion: not differenced, no alarm
+    placed = ExtrapolatedComDetector(tau_ms=0.0)
+    placed.decide(tipping(0))
+    assert not placed.decide(tipping(20, t=10.0)).falling and placed.velocity == pytest.approx([0.0, 0.0])
 
 
 def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
@@ -118,17 +123,33 @@ def test_reflex_sequence_legs_first_then_upper_body():
     assert fm.state == "Falling" and fm.fall_sector == "Back"
     assert "ALMotion/RobotIsFalling" in out.events
     limp = {c[0].split("/")[0] for c in out.commands if "/Hardness/" in c[0] and c[2][-1][0] == 0.0}
-    assert limp == set(LEG_JOINTS) and "LHipYawPitch" not in limp
+    squat = {f"{s}{j}" for s in "LR" for j in ("KneePitch", "HipPitch", "AnklePitch")}
+    # backwards, the legs squat (the robot sits down before it rolls back); the rolls go limp
+    assert limp == set(LEG_JOINTS) - squat and "LHipYawPitch" not in limp
     moves = {c[0].split("/")[0]: c[2][-1] for c in out.commands if "/Position/" in c[0]}
     assert moves["LShoulderPitch"] == [2.0, 320.0] and moves["HeadPitch"][0] > 0  # arms back, head forward
-    assert fm.step(obs([-0.05, 0], t=200), {}).commands == []
-    out = fm.step(obs([-0.05, 0], t=320), {})
-    assert {c[0].split("/")[0] for c in out.commands} == set(UPPER_JOINTS) | {"LHipYawPitch"}
-    out = fm.step(obs([-0.05, 0], t=520), {})
+    assert moves["LKneePitch"] == [1.6, 320.0] and moves["RHipPitch"][0] < 0
+    assert fm.step(obs([-0.05, 0], t=320), {}).commands == []  # reached at 320, held 100 ms more
+    out = fm.step(obs([-0.05, 0], t=420), {})  # the movement done: everything but the head limp
+    assert {c[0].split("/")[0] for c in out.commands} == set(UPPER_JOINTS) | {"LHipYawPitch"} | squat
+    assert all(c[2][-1][0] == 0.0 for c in out.commands)
+    assert fm.step(obs([-0.05, 0], t=600), {}).commands == []
+    out = fm.step(obs([-0.05, 0], t=620), {})  # landed: the head, held till now, goes limp too
     assert fm.state == "Fallen" and "robotHasFallen" in out.events
-    assert fm.step(obs([-0.05, 0], t=540), {}).commands == []  # no second reflex
+    assert {c[0].split("/")[0] for c in out.commands} == {"HeadYaw", "HeadPitch"}
+    assert fm.step(obs([-0.05, 0], t=640), {}).commands == []  # no second reflex
     fm.rearm()
     assert fm.state == "Monitoring"
+
+
+def test_forwards_every_leg_joint_goes_limp_at_once():
+    """The patent's cut: a fall in a sector whose reflex names no leg joint."""
+    fm = FallManager([VirtualPolygonDetector()], "virtual")
+    fm.step(obs([0.05, 0.0], t=0), {})
+    out = fm.step(obs([0.15, 0.05], t=20), {})
+    assert fm.fall_sector == "Forward"
+    limp = {c[0].split("/")[0] for c in out.commands if "/Hardness/" in c[0] and c[2][-1][0] == 0.0}
+    assert limp == set(LEG_JOINTS)
 
 
 def test_disabled_fall_manager_does_nothing_but_still_decides():
@@ -150,6 +171,10 @@ def test_bad_fall_manager_configs():
         FallManagerConfig(sectors={"Forward": [-60, 60], "Back": [120, -120]})
     with pytest.raises(ValueError, match="unknown joint 'Nose'"):
         FallManagerConfig(reflexes={"Forward": {"Nose": 1.0}})
+    with pytest.raises(ValueError, match="reflex_timing.Up: not a sector"):
+        FallManagerConfig(reflex_timing={"Up": (200, 0)})
+    with pytest.raises(ValueError, match=r"reflex_timing.Back: \(move_ms, hold_ms\) need 0 < move_ms"):
+        FallManagerConfig(reflex_timing={"Back": (0, 100)})
 
 
 def test_foot_contact_hysteresis():

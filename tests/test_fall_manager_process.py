@@ -128,7 +128,8 @@ def test_push_is_caught_before_impact_in_its_sector_and_legs_go_limp(rig, direct
     legs = rig.motion.getStiffnesses("LLeg") + rig.motion.getStiffnesses("RLeg")
     assert max(legs[1:6] + legs[7:]) == 0.0  # every leg joint but the pelvis
     cut = [c for batch in rig.actuator_cmds for c in batch if "/Hardness/" in c[0] and c[0].startswith("LKneePitch")]
-    assert cut and cut[0][2][-1][0] == 0.0
+    # cut at once (the patent), but for a backward fall: the legs squat first, then go limp
+    assert cut and [c[2][-1][0] for c in cut][:2] == ([1.0, 0.0] if sector == "Back" else [0.0]), cut
     rig.motion.setAngles("HeadYaw", 0.3, 0.1)  # as NAOqi: a joint command after a fall is taken (limp: no move)
     with pytest.raises(MotionRefused, match="fall manager"):
         rig.motion.move(0.1, 0.0, 0.0)  # walking while fallen is not

@@ -100,8 +100,8 @@ def test_from_either_side_it_rolls_onto_its_back_and_gets_up(rig):
     assert rig.s.call("ALMotion", "goToPosture", "Stand", 0.8, _timeout=120) is True
     _settled(rig, "Stand")
     assert rig.torso_z > 0.28
-    rig.reset(True)
-    rig.dcm.injectFault("posture", {"name": "LyingRight"})
+    rig.reset(False)  # placed, not fallen: no reflex (the acting XCoM saw the placement's drop
+    rig.dcm.injectFault("posture", {"name": "LyingRight"})  # as a backward fall, and squatted)
     rig.wait(1000)
     assert lying_pose(rig.values[K.inertial("AngleX")], rig.values[K.inertial("AngleY")]) == "Right"
     assert rig.s.call("ALMotion", "goToPosture", "Stand", 0.8, _timeout=120) is True

@@ -25,6 +25,7 @@ import numpy as np
 
 from robot_sim.description.geometry import signed_distance
 from robot_sim.description.postures import POSES
+from services.motion.fall_manager.config import FallManagerConfig
 from services.motion.fall_manager.sectors import sector
 from shared_memory import keys as K
 
@@ -32,6 +33,8 @@ from .figures import histograms, timeseries
 from .rig import FOUR, stack
 
 DETECTORS = ("virtual", "prior_art", "tilt", "xcom")
+#: the detector ALMotion acts on as shipped (its decision comes with its exact DCM time)
+ACTING = FallManagerConfig().acting
 SECTORS = ("Forward", "Right", "Back", "Left")
 #: bodies whose floor contact is not an impact: the soles and the hands
 SUPPORT_BODIES = {"LAnkleRoll", "RAnkleRoll", "LWristYaw", "RWristYaw"}
@@ -248,7 +251,7 @@ class Rig:
                 d = batch.get(K.fm_detector(det))
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
                     fresh = isinstance(exact, (int, float)) and exact * 1000.0 >= self.run_start  # not the last fall's
-                    t = exact * 1000.0 if det == "virtual" and fresh else self.now_ms
+                    t = exact * 1000.0 if det == ACTING and fresh else self.now_ms
                     self.first[det] = (t, d.get("direction"))
 
     def _on_act(self, _k, cmds) -> None:
@@ -340,7 +343,7 @@ def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
                 run.result["head_speed_off"], run.result["head_speed"] = r["head_speed"], on["head_speed"]
                 if run.name == FILM_RUN:
                     run.result["protected"] = on
-                run.result["cut"] = on["cut"] - on["first"]["virtual"][0] if on["cut"] is not None and "virtual" in on["first"] else None
+                run.result["cut"] = on["cut"] - on["first"][ACTING][0] if on["cut"] is not None and ACTING in on["first"] else None
                 run.result["limp"] = on["limp"] - on["cut"] if on["limp"] is not None and on["cut"] is not None else None
                 print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
                       f"(off {r['head_speed_off'] or 0:.2f})", file=sys.stderr, flush=True)
@@ -419,10 +422,10 @@ def report(suite: list[Run], out: Path) -> None:
         p50, p5 = (np.median(arr), np.percentile(arr, 5)) if ls else (np.nan, np.nan)
         print(f"{det:10s} {len(ls):4d}/{len(real):<3d} {len(real) - len(ls):7d} {p50:7.0f} ms "
               f"{p5:6.0f} ms {100 * np.mean(arr >= 200) if ls else 0:6.0f} % {right:5d}/{judged:<3d}")
-    print("\ndirection sectors of the acting (virtual) detector, rows: the push, columns: its decision")
+    print(f"\ndirection sectors of the acting ({ACTING}) detector, rows: the push, columns: its decision")
     M = np.zeros((4, 5), int)
     for r in real:
-        f = r.result["first"].get("virtual")
+        f = r.result["first"].get(ACTING)
         if r.push_deg is None:
             continue
         M[SECTORS.index(sector_of(r.push_deg)), SECTORS.index(sector_of(f[1])) if f and f[1] is not None else 4] += 1
@@ -437,12 +440,14 @@ def report(suite: list[Run], out: Path) -> None:
     if limps:
         print(f"the cut at the DCM -> the first frame of the robot's with the legs limp: p50 {np.median(limps):.0f} ms, "
               f"max {np.max(limps):.0f} ms over {len(limps)} falls")
-    on = [r.result["head_speed"] for r in real if r.result.get("head_speed") is not None]
-    off = [r.result["head_speed_off"] for r in real if r.result.get("head_speed_off") is not None]
-    if on or off:
-        print(f"head speed into the floor (m/s; runs where the head touched): fall manager on "
-              f"{len(on)} runs, median {np.median(on) if on else float('nan'):.2f}; off {len(off)} runs, "
-              f"median {np.median(off) if off else float('nan'):.2f}")
+    # a head that never touches the floor comes into it at 0 m/s: counted so (the median of the
+    # touching runs alone rewards nothing the protection does best)
+    on = [r.result.get("head_speed") or 0.0 for r in real]
+    off = [r.result.get("head_speed_off") or 0.0 for r in real]
+    if real:
+        print(f"head speed into the floor over the {len(real)} falls (m/s, 0 where the head never touched): "
+              f"fall manager on: median {np.median(on):.2f} (touched in {sum(v > 0 for v in on)}); off: median "
+              f"{np.median(off):.2f} (touched in {sum(v > 0 for v in off)}); {np.median(on) / max(np.median(off), 1e-9) * 100:.0f} %")
     confusion(suite)
     p = histograms({d: leads[d] for d in DETECTORS}, out / "bench_falls_lead.png",
                    "Lead time: impact minus detection, per detector (falls that hit the floor)",

@@ -1,4 +1,4 @@
-"""``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> leg stiffness cut at the DCM.
+"""``zenoqi bench latency``: wall clock, fall condition in a DCM frame -> the reflex's leg command at the DCM.
 
 Two figures per fall: the cut's arrival on the DCM's actuator topic, and its write to the
 robot by the DCM (the DCM's command trace, ``getCommandTrace``: CLOCK_MONOTONIC, the clock of
@@ -17,13 +17,14 @@ from ..runtime.realtime import CallbackThreads, promote_transport
 
 from .rig import FOUR, Flood, Stack, pct, stack
 
-#: the leg stiffness cut, as the DCM receives it
+#: the reflex's leg command, as the DCM receives it: the stiffness cut (to 0), or for a backward
+#: fall the squat (stiff, cut 400 ms later); either is the reflex reaching the legs
 CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 
 
 def bench_latency(pushes: int = 10, flood: int = 0) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
-    the leg stiffness cut arriving on the DCM's actuator topic (a tap beside the DCM sees both),
+    the reflex's leg command (the stiffness cut; a backward fall's squat) arriving on the DCM's actuator topic (a tap beside the DCM sees both),
     and to the DCM's write of it to the robot. ``flood``: as many more falls again, on the same
     stack, while that many clients flood ALMemory with telemetry (:class:`.rig.Flood`)."""
     with stack(FOUR, "wall") as st:
@@ -36,10 +37,10 @@ def bench_latency(pushes: int = 10, flood: int = 0) -> None:
         if label:
             print(f"the flood: {flood} clients putting 32 KB ALMemory inserts at data priority, {load}")
         if lat:
-            print(f"fall latency{label} (wall, frame where the CoM first leaves the virtual polygon -> leg stiffness "
-                  f"cut on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
+            print(f"fall latency{label} (wall, frame where the acting detector's condition first holds -> the "
+                  f"reflex's leg command on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
         if written:
-            print(f"fall latency{label} (same frame -> the cut written to the robot by the DCM, its command trace), "
+            print(f"fall latency{label} (same frame -> that command written to the robot by the DCM, its command trace), "
                   f"{len(written)} falls: {pct(written)}")
         print(f"falls{label} with a fall condition and no cut seen: {missed}")
 
@@ -73,11 +74,10 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
             with lock:
                 frames.append((time.perf_counter(), f))
 
-    def on_act(_k, cmds):
+    def on_act(_k, cmds):  # the reflex's first command to the knee: the cut, or a backward fall's squat
         t = time.perf_counter()
         promote()
-        if isinstance(cmds, list) and any(isinstance(c, list) and c and c[0] == CUT_KEY
-                                          and c[2][-1][0] == 0.0 for c in cmds):
+        if isinstance(cmds, list) and any(isinstance(c, list) and c and c[0] == CUT_KEY for c in cmds):
             with lock:
                 cuts.append(t)
 
@@ -117,10 +117,11 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
                 fr, cut = list(frames), list(cuts)
             # the first frame in which the acting detector's condition holds, on every 10 ms frame
             pipe = FallPipeline(FallManagerConfig())
+            acting = pipe.manager.detectors[pipe.manager.acting]
             first = None
             for arrival, f in fr:
                 obs = pipe.observe(f["values"], f["time"] * 1000.0, "Stand")
-                if pipe.manager.detectors["virtual"].raw(obs).falling:
+                if acting.raw(obs).falling:
                     first = arrival
                     break
             applied = _written(trace, cut[0]) if first is not None and cut else None

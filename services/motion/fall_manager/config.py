@@ -9,6 +9,7 @@ from shared_memory.keys import BODY_JOINTS
 
 from ...runtime.config import Strict
 from .kinematics import default_extremities
+from .detectors import DEFAULT_TIMING
 from .sectors import DEFAULT_SECTORS, validate_sectors
 
 _ALL_TESTED = ["LFoot", "RFoot", "LHand", "RHand", "LFingers", "RFingers", "LElbow", "RElbow",
@@ -18,7 +19,9 @@ _ALL_TESTED = ["LFoot", "RFoot", "LHand", "RHand", "LFingers", "RFingers", "LElb
 class FallManagerConfig(Strict):
     enabled: bool = True
     #: which detector acts; the others run in shadow mode and publish their decisions
-    acting: Literal["virtual", "prior_art", "tilt", "xcom"] = "virtual"
+    #: (xcom since 2026-12-16: the same catches and silences as the patent's virtual polygon,
+    #: decided earlier, lead p50 460 against 340 ms in bench falls; docs/FALL_MANAGER.md)
+    acting: Literal["virtual", "prior_art", "tilt", "xcom"] = "xcom"
     #: near-contact height [m]: an extremity lower than this joins the virtual polygon
     h0: float = Field(default=0.045, gt=0, le=0.3)
     contact_on_kg: float = Field(default=0.3, ge=0)
@@ -33,8 +36,9 @@ class FallManagerConfig(Strict):
     margin_m: float = Field(default=0.0, ge=-0.05, le=0.2)
     confirm_cycles: int = Field(default=1, ge=1, le=50)
     #: the extrapolated-CoM detector: the velocity filter's time constant [ms] and its margin [m]
+    #: (1 cm: at 0 it alarmed on 4 of the 47 runs without a fall in bench falls, at 1 cm on none)
     xcom_tau_ms: float = Field(default=30.0, ge=0, le=500)
-    xcom_margin_m: float = Field(default=0.0, ge=-0.05, le=0.2)
+    xcom_margin_m: float = Field(default=0.01, ge=-0.05, le=0.2)
     #: the CoM's velocity along the inertial vertical (the tipping shows at once) or in the
     #: polygons' ground frame (the sole's normal until the tilt tolerance is passed)
     xcom_velocity: Literal["inertial", "support"] = "inertial"
@@ -52,6 +56,9 @@ class FallManagerConfig(Strict):
     #: a fallen robot seen upright (raw pose in detection_poses) this long re-arms [ms]
     rearm_ms: float = Field(default=1000.0, ge=0, le=60000)
     move_ms: float = Field(default=300.0, gt=0, le=5000)
+    #: per sector: (how long the protective movement takes, how long it holds the posture once
+    #: reached) [ms]; a sector not named moves for ``move_ms`` and does not hold
+    reflex_timing: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_TIMING))
     settle_ms: float = Field(default=200.0, ge=0, le=5000)
 
     @field_validator("sectors")
@@ -88,4 +95,10 @@ class FallManagerConfig(Strict):
         missing = set(self.sectors) - set(self.reflexes) - {"Forward", "Back", "Left", "Right"}
         if missing:
             raise ValueError(f"no protective posture (reflexes) for sector(s) {sorted(missing)}")
+        for sec, (move, hold) in self.reflex_timing.items():
+            if sec not in self.sectors:
+                raise ValueError(f"reflex_timing.{sec}: not a sector; sectors: {', '.join(self.sectors)}")
+            if not 0 < move <= 5000 or not 0 <= hold <= 5000:
+                raise ValueError(f"reflex_timing.{sec}: (move_ms, hold_ms) need 0 < move_ms <= 5000 and "
+                                 f"0 <= hold_ms <= 5000, got ({move}, {hold})")
         return self

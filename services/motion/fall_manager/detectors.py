@@ -34,23 +34,40 @@ from .support import Support
 LEG_JOINTS = tuple(j for s in "LR" for j in (f"{s}HipRoll", f"{s}HipPitch", f"{s}KneePitch",
                                                f"{s}AnklePitch", f"{s}AnkleRoll"))
 #: cut when the protective movement is done
-UPPER_JOINTS = tuple(j for c in ("Head", "LArm", "RArm") for j in K.CHAINS[c] if j not in ("LHand", "RHand"))
+UPPER_JOINTS = tuple(j for c in ("LArm", "RArm") for j in K.CHAINS[c] if j not in ("LHand", "RHand"))
 PELVIS = ("LHipYawPitch",)
+#: per sector, how long the protective movement takes and how long it then holds the posture,
+#: stiff, before the arms go limp [ms] (other sectors: ``move_ms``, no hold). With the early
+#: (XCoM) decision the limbs went limp before the robot reached the floor: forward, the arms now
+#: reach quickly and stay to take the landing; backward, the squat holds a little longer
+DEFAULT_TIMING: dict[str, tuple[float, float]] = {"Forward": (200.0, 200.0), "Back": (300.0, 100.0)}
+#: the head keeps its posture (back on a forward fall, chin to chest on a backward one) until the
+#: robot has landed, then goes limp too: limp with the arms, it met the floor more often
+HEAD_JOINTS = tuple(K.CHAINS["Head"])
 
-#: Protective postures per sector [rad]; arms symmetric unless a side is named.
+#: Protective postures per sector [rad]; arms symmetric unless a side is named. A leg joint a
+#: sector names moves there, stiff, during the movement instead of going limp at once; every
+#: joint goes limp when the movement is done.
 DEFAULT_REFLEXES: dict[str, dict[str, float]] = {
     # head back, arms forward, pelvis closed
     "Forward": {"HeadPitch": -0.6, "LShoulderPitch": -0.2, "RShoulderPitch": -0.2, "LShoulderRoll": 0.1,
                 "RShoulderRoll": -0.1, "LElbowRoll": -0.3, "RElbowRoll": 0.3, "LElbowYaw": -1.5,
                 "RElbowYaw": 1.5, "LHipYawPitch": 0.0},
-    # head forward, arms back, pelvis closed
+    # head forward, arms back, pelvis closed; the legs squat before they go limp, so that the
+    # robot sits down and then rolls back (legs limp at once, it fell straight back and its head
+    # came down faster than with no reflex at all: bench protect)
     "Back": {"HeadPitch": 0.5, "LShoulderPitch": 2.0, "RShoulderPitch": 2.0, "LShoulderRoll": 0.3,
-             "RShoulderRoll": -0.3, "LElbowRoll": -0.1, "RElbowRoll": 0.1, "LHipYawPitch": 0.0},
-    # head forward, arms against the body, pelvis open
-    "Left": {"HeadPitch": 0.5, "LShoulderPitch": 1.6, "RShoulderPitch": 1.6, "LShoulderRoll": 0.0,
-             "RShoulderRoll": 0.0, "LElbowRoll": -0.05, "RElbowRoll": 0.05, "LHipYawPitch": -0.6},
-    "Right": {"HeadPitch": 0.5, "LShoulderPitch": 1.6, "RShoulderPitch": 1.6, "LShoulderRoll": 0.0,
-              "RShoulderRoll": 0.0, "LElbowRoll": -0.05, "RElbowRoll": 0.05, "LHipYawPitch": -0.6},
+             "RShoulderRoll": -0.3, "LElbowRoll": -0.1, "RElbowRoll": 0.1, "LHipYawPitch": 0.0,
+             "LKneePitch": 1.6, "RKneePitch": 1.6, "LHipPitch": -0.9, "RHipPitch": -0.9,
+             "LAnklePitch": -0.7, "RAnklePitch": -0.7},
+    # head forward, the arms held as they stand (down, elbows bent: the shoulder and the upper arm
+    # land first; tucked against the body, they let the head reach the floor faster), pelvis closed
+    "Left": {"HeadPitch": 0.5, "LShoulderPitch": 1.4, "RShoulderPitch": 1.4, "LShoulderRoll": 0.25,
+             "RShoulderRoll": -0.25, "LElbowRoll": -1.0, "RElbowRoll": 1.0, "LElbowYaw": -1.39,
+             "RElbowYaw": 1.39, "LHipYawPitch": 0.0},
+    "Right": {"HeadPitch": 0.5, "LShoulderPitch": 1.4, "RShoulderPitch": 1.4, "LShoulderRoll": 0.25,
+              "RShoulderRoll": -0.25, "LElbowRoll": -1.0, "RElbowRoll": 1.0, "LElbowYaw": -1.39,
+              "RElbowYaw": 1.39, "LHipYawPitch": 0.0},
 }
 
 
@@ -171,20 +188,23 @@ class ExtrapolatedComDetector(Detector):
     inertial vertical throughout (:attr:`Support.com_inertial`), so the tipping shows from its
     first frame; ``"support"``: in the polygons' own ground frame, whose vertical is the sole's
     normal until the tilt passes claim 7's tolerance (then the velocity is kept, not differenced
-    across the jump), so a body tipping rigidly shows no velocity before that.
+    across the jump), so a body tipping rigidly shows no velocity before that. A reading that
+    moves faster than ``max_speed`` [m/s] is no motion of the body but a jump (the robot placed
+    by hand or by the simulator, an encoder's jump; a 6 N*s push gives the CoM about 1.1 m/s):
+    the velocity is kept, not differenced across it.
     """
 
     name = "xcom"
 
     def __init__(self, margin_m: float = 0.0, confirm_cycles: int = 1, tau_ms: float = 30.0,
-                 gravity: float = 9.81, velocity_from: str = "inertial") -> None:
+                 gravity: float = 9.81, velocity_from: str = "inertial", max_speed: float = 3.0) -> None:
         super().__init__(confirm_cycles)
-        if tau_ms < 0 or gravity <= 0:
-            raise ValueError(f"xcom needs tau_ms >= 0 and gravity > 0, got {tau_ms}, {gravity}")
+        if tau_ms < 0 or gravity <= 0 or max_speed <= 0:
+            raise ValueError(f"xcom needs tau_ms >= 0, gravity > 0 and max_speed > 0, got {tau_ms}, {gravity}, {max_speed}")
         if velocity_from not in ("inertial", "support"):
             raise ValueError(f"xcom: velocity_from must be 'inertial' or 'support', got {velocity_from!r}")
         self.margin_m, self.tau_ms, self.gravity = margin_m, tau_ms, gravity
-        self.velocity_from = velocity_from
+        self.velocity_from, self.max_speed = velocity_from, max_speed
         self.velocity = np.zeros(2)
         #: the last extrapolated CoM in the ground frame (None while not tested)
         self.point: np.ndarray | None = None
@@ -207,8 +227,10 @@ class ExtrapolatedComDetector(Detector):
             same_frame = last is not None and last[2] == feet and float(np.dot(last[3], s.axis)) > np.cos(0.01)
         if same_frame and obs.time_ms > last[0]:
             dt = obs.time_ms - last[0]
-            k = dt / (self.tau_ms + dt)
-            self.velocity = (1 - k) * self.velocity + k * (rel - last[1]) / (dt / 1000.0)
+            step = (rel - last[1]) / (dt / 1000.0)
+            if float(np.linalg.norm(step)) <= self.max_speed:
+                k = dt / (self.tau_ms + dt)
+                self.velocity = (1 - k) * self.velocity + k * step
         self._last = (obs.time_ms, np.array(rel, float), feet, np.array(s.axis, float))
         w0 = np.sqrt(self.gravity / max(s.com_height, 0.05))
         self.point = s.com + self.velocity / w0
@@ -256,7 +278,8 @@ class FallManager:
 
     def __init__(self, detectors: Sequence[Detector], acting: str, move_ms: float = 300.0,
                  settle_ms: float = 200.0, sectors: Mapping[str, tuple[float, float]] = DEFAULT_SECTORS,
-                 reflexes: Mapping[str, Mapping[str, float]] = DEFAULT_REFLEXES) -> None:
+                 reflexes: Mapping[str, Mapping[str, float]] = DEFAULT_REFLEXES,
+                 timing: Mapping[str, tuple[float, float]] | None = None) -> None:
         self.detectors = {d.name: d for d in detectors}
         if acting not in self.detectors:
             raise ValueError(f"acting detector {acting!r} is not one of {sorted(self.detectors)}")
@@ -265,8 +288,14 @@ class FallManager:
             raise ValueError(f"no protective posture for sector(s) {sorted(missing)}")
         if move_ms <= 0 or settle_ms < 0:
             raise ValueError("move_ms must be > 0 and settle_ms >= 0")
+        timing = dict(DEFAULT_TIMING if timing is None else timing)
+        for name, (move, hold) in timing.items():
+            if name not in sectors or move <= 0 or hold < 0:
+                raise ValueError(f"reflex timing of {name!r}: a sector's (move_ms > 0, hold_ms >= 0), got {(move, hold)}")
         self.acting = acting
-        self.move_ms, self.settle_ms = move_ms, settle_ms
+        self.move_ms, self.settle_ms, self.timing = move_ms, settle_ms, timing
+        #: this fall's protective movement: how long it moves, then holds, before the limbs go limp [ms]
+        self._move, self._hold = move_ms, 0.0
         self.sectors, self.reflexes = dict(sectors), {k: dict(v) for k, v in reflexes.items()}
         self.enabled = True
         self.state = "Monitoring"
@@ -281,7 +310,7 @@ class FallManager:
         self.state, self._phase = "Fallen", 0
         self.fall_time_ms, self.fall_direction, self.fall_sector = now_ms, None, None
         out = FallEvent()
-        out.commands += dcm.stiffness(LEG_JOINTS + UPPER_JOINTS + PELVIS, 0.0, now_ms)
+        out.commands += dcm.stiffness(LEG_JOINTS + UPPER_JOINTS + PELVIS + HEAD_JOINTS, 0.0, now_ms)
         out.events[K.EV_ROBOT_HAS_FALLEN] = {"sector": None, "time": now_ms / 1000.0, "found": "at start"}
         return out
 
@@ -305,18 +334,21 @@ class FallManager:
                 self.state, self._phase = "Falling", 1
                 self.fall_time_ms, self.fall_direction = now, d.direction
                 self.fall_sector = sector(d.direction if d.direction is not None else 0.0, self.sectors)
-                out.commands += dcm.stiffness(LEG_JOINTS, 0.0, now)
                 targets = self.reflexes[self.fall_sector]
+                out.commands += dcm.stiffness([j for j in LEG_JOINTS if j not in targets], 0.0, now)
                 out.commands += dcm.stiffness(list(targets), 1.0, now)
-                out.commands += dcm.ramp(targets, now, now + self.move_ms, current)
+                self._move, self._hold = self.timing.get(self.fall_sector, (self.move_ms, 0.0))
+                out.commands += dcm.ramp(targets, now, now + self._move, current)
                 out.events[K.EV_ROBOT_IS_FALLING] = {"direction": d.direction, "sector": self.fall_sector,
                                                          "detector": self.acting, "time": now / 1000.0}
         elif self.state == "Falling":
             t = now - self.fall_time_ms
-            if self._phase == 1 and t >= self.move_ms:
+            if self._phase == 1 and t >= self._move + self._hold:
                 self._phase = 2
-                out.commands += dcm.stiffness(UPPER_JOINTS + PELVIS, 0.0, now)
-            if self._phase == 2 and t >= self.move_ms + self.settle_ms:
+                braced = tuple(j for j in LEG_JOINTS if j in self.reflexes[self.fall_sector])
+                out.commands += dcm.stiffness(UPPER_JOINTS + PELVIS + braced, 0.0, now)
+            if self._phase == 2 and t >= self._move + self._hold + self.settle_ms:
                 self.state = "Fallen"
+                out.commands += dcm.stiffness(HEAD_JOINTS, 0.0, now)
                 out.events[K.EV_ROBOT_HAS_FALLEN] = {"sector": self.fall_sector, "time": now / 1000.0}
         return out

@@ -32,7 +32,7 @@ class FallPipeline:
              TiltDetector(fm.tilt_threshold, fm.confirm_cycles),
              ExtrapolatedComDetector(fm.xcom_margin_m, fm.confirm_cycles, fm.xcom_tau_ms,
                                      velocity_from=fm.xcom_velocity)],
-            fm.acting, fm.move_ms, fm.settle_ms, fm.sectors, reflexes)
+            fm.acting, fm.move_ms, fm.settle_ms, fm.sectors, reflexes, fm.reflex_timing)
         self.manager.enabled = fm.enabled
         self.support: Support | None = None
         self.com = np.zeros(3)
