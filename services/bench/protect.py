@@ -25,8 +25,8 @@ from shared_memory import keys as K
 
 HEAD_BODIES = {"HeadPitch", "HeadYaw"}
 NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
-#: the pushes: every 45 degrees, two strengths that fell in ``bench falls`` with the reflex off
-PUSHES = [(float(d), imp) for d in range(-135, 181, 45) for imp in (3.0, 6.0)]
+#: the pushes: every 22.5 degrees, 3, 4.5 and 6 N*s (46 of the 48 fall with no fall manager)
+PUSHES = [(22.5 * d, imp) for d in range(-7, 9) for imp in (3.0, 4.5, 6.0)]
 
 
 @dataclass
