@@ -260,3 +260,62 @@ def test_a_robot_knocked_off_its_feet_is_judged_on_the_feet_it_just_stood_on():
     frames = _push_frames(unload_from=int(t_loaded / 10) - 6)
     assert _first_virtual(frames, 0.0) is None  # without the memory: no support, no decision
     assert _first_virtual(frames, 150.0) == pytest.approx(t_loaded, abs=20.0)
+
+
+def _recorded(tmp_path, name, frames):
+    """``frames`` written by the DCM's recorder, read back through the replay backend."""
+    from services.dcm.backends import create
+    from services.dcm.recorder import Recorder
+    rec = Recorder(tmp_path / f"{name}.mcap")
+    for k, v in enumerate(frames):
+        rec.frame(k, k * 0.01, v)
+    rec.close()
+    b = create("replay")
+    b.configure({"path": str(tmp_path / f"{name}.mcap")})
+    b.activate()
+    out = [b.read()]
+    for _ in range(len(frames) - 1):
+        b.step(0.01)
+        out.append(b.read())
+    return out
+
+
+def test_on_recorded_frames_the_xcom_fires_on_a_push_before_the_virtual_polygon_and_never_on_a_walk(tmp_path):
+    """The push and the walk recorded as the DCM records them, replayed by the replay backend,
+    judged frame by frame by the pipeline ALMotion runs (every detector in shadow mode)."""
+    from robot_sim.description.postures import get
+    from services.motion.walk.engine import WalkEngine
+    sim = NaoSim(seed=2, encoder_noise=0.002, fsr_noise=0.02)
+    sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
+    push = []
+    for k in range(150):
+        if k == 30:
+            sim.push(180.0, 3.0)
+        push.append(dict(sim.read_sensors()))
+        sim.step(0.01)
+    sim = NaoSim(seed=2, encoder_noise=0.002, fsr_noise=0.02)
+    sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
+    eng, walk = WalkEngine(), []
+    prev = dict(get("StandInit").angles)
+    eng.start(prev)
+    eng.set_velocity(np.array([0.06, 0.0, 0.0]))
+    for _ in range(500):
+        v = sim.read_sensors()
+        walk.append(dict(v))
+        a = eng.advance((v[K.inertial("GyroscopeX")], v[K.inertial("GyroscopeY")])) if eng.active else prev
+        sim.set_targets(prev)
+        prev = a
+        sim.step(0.01)
+    assert sim.d.qpos[0] > 0.1  # it walked
+
+    def first(frames):
+        pipe, seen = FallPipeline(FallManagerConfig()), {}
+        for k, v in enumerate(frames):
+            obs = pipe.observe(v, k * 10.0, "Stand")
+            for n, d in pipe.manager.detectors.items():
+                if d.decide(obs).falling:
+                    seen.setdefault(n, k * 10.0)
+        return seen
+    pushed, walked = first(_recorded(tmp_path, "push", push)), first(_recorded(tmp_path, "walk", walk))
+    assert "xcom" in pushed and pushed["xcom"] + 50 <= pushed["virtual"], pushed
+    assert "xcom" not in walked and "virtual" not in walked, walked

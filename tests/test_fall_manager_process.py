@@ -130,6 +130,11 @@ def test_push_is_caught_before_impact_in_its_sector_and_legs_go_limp(rig, direct
     cut = [c for batch in rig.actuator_cmds for c in batch if "/Hardness/" in c[0] and c[0].startswith("LKneePitch")]
     # cut at once (the patent), but for a backward fall: the legs squat first, then go limp
     assert cut and [c[2][-1][0] for c in cut][:2] == ([1.0, 0.0] if sector == "Back" else [0.0]), cut
+    # the sector's protective movement, every joint of it commanded to its posture
+    from services.motion.fall_manager.detectors import DEFAULT_REFLEXES
+    moved = {c[0].split("/")[0]: c[2][-1][0] for batch in rig.actuator_cmds for c in batch if "/Position/" in c[0]}
+    posture = DEFAULT_REFLEXES[sector]
+    assert {j: moved.get(j) for j in posture} == pytest.approx(posture), (sector, moved)
     rig.motion.setAngles("HeadYaw", 0.3, 0.1)  # as NAOqi: a joint command after a fall is taken (limp: no move)
     with pytest.raises(MotionRefused, match="fall manager"):
         rig.motion.move(0.1, 0.0, 0.0)  # walking while fallen is not
