@@ -24,25 +24,26 @@ CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 
 def bench_latency(pushes: int = 10, flood: int = 0) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
-    the reflex's leg command (the stiffness cut; a backward fall's squat) arriving on the DCM's actuator topic (a tap beside the DCM sees both),
-    and to the DCM's write of it to the robot. ``flood``: as many more falls again, on the same
+    the reflex's leg command (the stiffness cut; a backward fall's squat) arriving on the DCM's
+    actuator topic (a tap beside the DCM sees both), and to the DCM's write of it to the robot. ``flood``: as many more falls again, on the same
     stack, while that many clients flood ALMemory with telemetry (:class:`.rig.Flood`)."""
     with stack(FOUR, "wall") as st:
-        runs = [("", *_measure(st, pushes))]
+        _report("", *_measure(st, pushes))  # said at once: a long run's first half is never lost
         if flood:
             with Flood(st, flood) as f:
-                runs.append((" under a telemetry flood", *_measure(st, pushes)))
-                load = f.rate()
-    for label, lat, written, missed in runs:
-        if label:
-            print(f"the flood: {flood} clients putting 32 KB ALMemory inserts at data priority, {load}")
-        if lat:
-            print(f"fall latency{label} (wall, frame where the acting detector's condition first holds -> the "
-                  f"reflex's leg command on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
-        if written:
-            print(f"fall latency{label} (same frame -> that command written to the robot by the DCM, its command trace), "
-                  f"{len(written)} falls: {pct(written)}")
-        print(f"falls{label} with a fall condition and no cut seen: {missed}")
+                half = _measure(st, pushes)
+                print(f"the flood: {flood} clients putting 32 KB ALMemory inserts at data priority, {f.rate()}")
+            _report(" under a telemetry flood", *half)
+
+
+def _report(label: str, lat: list[float], written: list[float], missed: int) -> None:
+    if lat:
+        print(f"fall latency{label} (wall, frame where the acting detector's condition first holds -> the "
+              f"reflex's leg command on the DCM's actuator topic), {len(lat)} falls: {pct(lat)}")
+    if written:
+        print(f"fall latency{label} (same frame -> that command written to the robot by the DCM, its command trace), "
+              f"{len(written)} falls: {pct(written)}")
+    print(f"falls{label} with a fall condition and no cut seen: {missed}")
 
 
 def _written(trace: list, arrival: float) -> float | None:
@@ -57,6 +58,20 @@ def _written(trace: list, arrival: float) -> float | None:
 #: the tap's threads, real-time where the machine allows (below the DCM and ALMotion): it must
 #: time the frames and the cut however busy the rest of the machine is
 TAP = RealtimeConfig(policy="fifo", priority=60)
+
+
+def _wake(motion, until: float) -> bool:
+    """wakeUp, again while ALMotion refuses it for its safe state (under a flood, ALMemory's copy
+    of the safe-state key may lag ALMotion's own); False if it still refuses at ``until``."""
+    from shared_memory.errors import MotionRefused
+    while True:
+        try:
+            motion.wakeUp()
+            return True
+        except MotionRefused as exc:
+            if "safe state" not in str(exc) or time.monotonic() > until:
+                return False
+            time.sleep(0.2)
 
 
 def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
@@ -97,7 +112,9 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
             while (motion.getFallManagerState()["state"] != "Monitoring" or pose.getPosture() != "Stand"
                    or mem.getData(K.MOTION_SAFE_STATE)) and time.monotonic() < end:
                 time.sleep(0.05)
-            motion.wakeUp()
+            if not _wake(motion, end + 10):
+                print(f"  [{i + 1}/{pushes}] skipped: ALMotion stayed in its safe state after the placement", flush=True)
+                continue
             time.sleep(0.5)
             with lock:
                 frames.clear()
