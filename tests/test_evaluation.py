@@ -16,15 +16,16 @@ def test_benign_run_is_silent_and_a_push_is_caught_in_its_sector(rig, tmp_path):
     suite = {r.name: r for r in ev.runs()}
     calm, push = suite["light push, survived"], suite["push +0 deg 6 N*s"]
     calm.result = ev.play(rig, calm)
-    assert not calm.result["fell"] and "virtual" not in calm.result["first"]
+    assert not calm.result["fell"] and not {"virtual", ev.ACTING} & set(calm.result["first"])
     push.result = ev.play(rig, push, fall_manager=False)  # the natural fall, detectors in shadow mode
     r = push.result
     assert r["fell"] and r["impact"] is not None and r["cut"] is None  # no reflex: nothing cut
     t, direction = r["first"]["virtual"]
     assert t < r["impact"] and ev.sector_of(direction) == "Forward"
     on = ev.play(rig, push, fall_manager=True)
-    assert on["cut"] is not None and 0 <= on["cut"] - on["first"]["virtual"][0] <= 40  # within two cycles
-    push.result.update(cut=on["cut"] - on["first"]["virtual"][0], head_speed_off=r["head_speed"],
+    act = on["first"][ev.ACTING][0]  # the acting detector's decision: the cut follows it
+    assert on["cut"] is not None and 0 <= on["cut"] - act <= 40  # within two cycles
+    push.result.update(cut=on["cut"] - act, head_speed_off=r["head_speed"],
                        head_speed=on["head_speed"], protected=on)
     # the CoM projection leaves the first polygon, then the virtual one, before the impact
     m = ev.margins(r["trace"], r["t0"])

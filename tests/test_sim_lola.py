@@ -125,6 +125,9 @@ class LolaStack:
         self.lock = threading.Lock()
         self.events: list[tuple[str, object]] = []
         self.legs_limp_at: float | None = None
+        #: the reflex reaching the legs: their rolls are cut at once in every sector (a backward
+        #: fall's knees, hips and ankles squat first and go limp 400 ms later)
+        self.rolls_cut_at: float | None = None
         self.impact_at: float | None = None
         self.torso: list[float] = [0.0, 0.0, 1.0]
         self.now = self.yaw = 0.0
@@ -136,6 +139,9 @@ class LolaStack:
         self.yaw = f["values"][K.inertial("AngleZ")]
         if self.legs_limp_at is None and max(f["values"][K.joint_hardness_actuator(j)] for j in LEGS) == 0.0:
             self.legs_limp_at = f["time"]
+        if self.rolls_cut_at is None and max(f["values"][K.joint_hardness_actuator(j)]
+                                             for j in ("LHipRoll", "RHipRoll", "LAnkleRoll", "RAnkleRoll")) == 0.0:
+            self.rolls_cut_at = f["time"]
 
     def _truth(self, _k, gt) -> None:
         self.torso = gt["torso_pos"]
@@ -164,7 +170,7 @@ def test_through_lola_the_robot_wakes_stands_walks_and_a_push_is_caught(sim_lola
         assert motion.moveTo(0.0, 0.0, 1.0) is True  # a turn ends: LoLA has no yaw, the backend integrates it
         assert abs(st.yaw - yaw0 - 1.0) < 0.25, f"AngleZ turned {st.yaw - yaw0:.2f} rad of 1.0"
         assert [e for e, _ in st.events if e == "ALMotion/RobotIsFalling"] == []  # no false alarm walking
-        st.legs_limp_at = None
+        st.legs_limp_at = st.rolls_cut_at = None
         # from the front, against the robot's heading (pushes are in the world's frame, clockwise)
         back = 180.0 - math.degrees(st.yaw)
         dcm.injectFault("push", {"direction": back, "impulse": 6.0})  # through the control channel
@@ -172,7 +178,8 @@ def test_through_lola_the_robot_wakes_stands_walks_and_a_push_is_caught(sim_lola
         falling = [v for e, v in st.events if e == "ALMotion/RobotIsFalling"]
         assert len(falling) == 1 and falling[0]["sector"] == "Back"
         assert wait_for(lambda: st.impact_at is not None, 5)
-        assert st.legs_limp_at is not None and st.legs_limp_at < st.impact_at, "legs not limp before impact"
+        assert st.rolls_cut_at is not None and st.rolls_cut_at < st.impact_at, "the reflex reached the legs after impact"
+        assert wait_for(lambda: st.legs_limp_at is not None, 5), "the legs never went limp"
         stats = dcm.getStatus()["backend_stats"]
         assert stats["frames"] > 500 and stats["frames"] - 1 <= stats["replies"] <= stats["frames"]  # one may be in flight
     finally:
