@@ -225,7 +225,10 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
             def on_frame(sample):  # on Zenoh's thread, as fast as the DCM ticks
                 f = decode(sample.payload.to_bytes())
                 c = int(f["cycle"])
-                if c in ticks or done.is_set():
+                if done.is_set():  # acked on, so that the DCM writes the last command before it stops
+                    z.put(k.tick_done("Tester"), encode(c))
+                    return
+                if c in ticks:
                     return
                 ticks[c] = float(f["time"])
                 z.put(k.actuators(), encode(["HeadYaw/Position/Actuator/Value", "ClearAll", [[c * 1e-4, 0]]]),
@@ -236,6 +239,7 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
 
             sub = z.declare_subscriber(k.sensors(), zenoh.handlers.Callback(on_frame, indirect=False))
             assert done.wait(60), f"only {len(ticks)} ticks"
+            time.sleep(0.2)  # a few more ticks: the last command's cycle is recorded
             sub.undeclare()
             token.undeclare()
         finally:

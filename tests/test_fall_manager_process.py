@@ -67,9 +67,20 @@ class Rig:
             time.sleep(0.02)
 
     def standing(self):
-        self.dcm.injectFault("posture", {"name": "StandInit"})
-        self.wait_for(lambda: self.motion.getFallManagerState()["state"] == "Monitoring"
-                      and self.pose.getPosture() == "Stand", 8000, "re-arm standing")
+        up = lambda: self.motion.getFallManagerState()["state"] == "Monitoring" and self.pose.getPosture() == "Stand"  # noqa: E731
+        for _ in range(2):
+            self.dcm.injectFault("posture", {"name": "StandInit"})
+            try:
+                self.wait_for(up, 8000, "re-arm standing")
+                break
+            except AssertionError:
+                # placed with its legs limp from the last fall, the robot folded: stiffen, place again
+                try:
+                    self.motion.wakeUp()
+                except Exception:
+                    pass
+        else:
+            self.wait_for(up, 100, "re-arm standing")
         self.motion.wakeUp()
         self.wait(300)
         with self.lock:
