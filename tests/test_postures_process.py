@@ -85,16 +85,16 @@ def _up_again(rig):
 
 
 def test_from_either_side_it_rolls_onto_its_back_and_gets_up(rig):
-    """A push that leaves the robot on its left side (found by `bench getup`, seed 0), and the
-    robot placed on its right side: the pose classifier says Unknown or a side, the trunk says
+    """The robot placed on its left side, then on its right side (a push of -100.6 degrees,
+    7.3 N*s, left it on its left side in `bench getup` before the protection's redesign): the pose classifier says Unknown or a side, the trunk says
     which side; goToPosture("Stand") straightens the body, which rolls it onto its back, then
     rolls onto the belly and stands up (before the side transitions it was refused: no plan
     from Unknown)."""
     from robot_sim.description.postures import lying_pose
     from shared_memory import keys as K
-    rig.reset(True)
-    rig.dcm.injectFault("push", {"direction": -100.6, "impulse": 7.3})
-    rig.wait(3000)
+    rig.reset(False)  # placed on a side: where a push lands depends on the reflex of the day
+    rig.dcm.injectFault("posture", {"name": "LyingLeft"})
+    rig.wait(1000)
     assert rig.torso_z < 0.2
     assert lying_pose(rig.values[K.inertial("AngleX")], rig.values[K.inertial("AngleY")]) == "Left"
     assert rig.s.call("ALMotion", "goToPosture", "Stand", 0.8, _timeout=120) is True
