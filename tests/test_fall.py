@@ -95,6 +95,7 @@ def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
     mode: the XCoM never leaves the virtual polygon (its worst margin stays inside)."""
     from robot_sim.description.postures import get
     from services.motion.walk.engine import WalkEngine
+    from services.motion.walk.feedback import Sensed
     sim = NaoSim(seed=1, encoder_noise=0.002, fsr_noise=0.02)
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     eng = WalkEngine()
@@ -105,7 +106,7 @@ def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
     worst = -1.0
     for k in range(450):
         v = sim.read_sensors()
-        a = eng.advance((v[K.inertial("GyroscopeX")], v[K.inertial("GyroscopeY")])) if eng.active else prev
+        a = eng.advance(Sensed.from_values(v.__getitem__)) if eng.active else prev
         sim.set_targets(prev)
         prev = a
         sim.step(0.01)
@@ -113,7 +114,7 @@ def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
             d = pipe.manager.detectors["xcom"].decide(pipe.observe(v, k * 10.0, "Stand"))
             assert not d.falling, f"xcom alarm at {k * 10} ms"
             worst = max(worst, d.margin if d.margin is not None else -1.0)
-    assert sim.d.qpos[2] > 0.28 and -0.05 < worst < 0.0  # it did walk, and came near the edge
+    assert sim.d.qpos[2] > 0.28 and -0.07 < worst < 0.0  # it did walk, and came within 7 cm of the edge
 
 
 def test_reflex_sequence_legs_first_then_upper_body():
@@ -285,6 +286,7 @@ def test_on_recorded_frames_the_xcom_fires_on_a_push_before_the_virtual_polygon_
     judged frame by frame by the pipeline ALMotion runs (every detector in shadow mode)."""
     from robot_sim.description.postures import get
     from services.motion.walk.engine import WalkEngine
+    from services.motion.walk.feedback import Sensed
     sim = NaoSim(seed=2, encoder_noise=0.002, fsr_noise=0.02)
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     push = []
@@ -302,7 +304,7 @@ def test_on_recorded_frames_the_xcom_fires_on_a_push_before_the_virtual_polygon_
     for _ in range(500):
         v = sim.read_sensors()
         walk.append(dict(v))
-        a = eng.advance((v[K.inertial("GyroscopeX")], v[K.inertial("GyroscopeY")])) if eng.active else prev
+        a = eng.advance(Sensed.from_values(v.__getitem__)) if eng.active else prev
         sim.set_targets(prev)
         prev = a
         sim.step(0.01)

@@ -24,7 +24,7 @@ def test_rows_report_defaults_and_the_real_bounds():
 def test_apply_changes_a_copy_and_keeps_the_rest():
     c = apply(BASE, [["MaxStepX", 0.02], ["StepHeight", 0.015]], "move")
     assert (c.MaxStepX, c.StepHeight, c.MaxStepY) == (0.02, 0.015, BASE.MaxStepY)
-    assert BASE.MaxStepX == 0.04  # the defaults untouched
+    assert BASE.MaxStepX == MoveConfig().MaxStepX  # the defaults untouched
     assert apply(BASE, {"MaxStepTheta": 0.2}, "moveTo").MaxStepTheta == 0.2
     assert apply(BASE, None, "move") is BASE
     assert apply(BASE, [["Frequency", 0.0]], "moveToward", frequency=True).MaxStepFrequency == 0.5

@@ -23,6 +23,7 @@ from ..bus import MotionBus
 from ..tasks import POSITION, STIFFNESS, Task, resources
 from . import move_config
 from .engine import MoveConfig, WalkEngine, compose, relative_pose
+from .feedback import Sensed
 from .legik import LEG_UNKNOWNS
 from .odometry import LegOdometry
 
@@ -109,9 +110,9 @@ class WalkController:
             return
         if self._target is not None:
             self._steer()
-        gyro = (snap.value(K.inertial("GyroscopeX")), snap.value(K.inertial("GyroscopeY")))
-        a1 = w.advance(gyro)
-        a2 = w.advance(gyro) if w.active else a1
+        sensed = Sensed.from_values(snap.value)
+        a1 = w.advance(sensed)
+        a2 = w.advance(sensed) if w.active else a1
         now = snap.time_ms
         self.bus.send([K.position_command(j, [[a1[j], now + 10.0], [a2[j], now + 20.0]]) for j in LEG_UNKNOWNS])
         if not w.active:

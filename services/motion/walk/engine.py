@@ -21,54 +21,26 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
-from pydantic import BaseModel, ConfigDict, Field
 
 from robot_sim.description.table import load_table, sole_box
 
 from .compliance import static_torques
+from .feedback import Balance, Sensed
 from .legik import LegIK
 from .lipm import PreviewController, shared_gains
+from .move_config import MoveConfig
 
 
-class MoveConfig(BaseModel):
-    """NAOqi's move config names (getMoveConfig), with NAO-like defaults."""
-
-    model_config = ConfigDict(extra="forbid")
-    MaxStepX: float = Field(default=0.04, gt=0, le=0.08)       # m, forward per step
-    MaxStepY: float = Field(default=0.14, gt=0.09, le=0.2)     # m, foot separation at most
-    MaxStepTheta: float = Field(default=0.35, gt=0, le=0.5)    # rad per step
-    MaxStepFrequency: float = Field(default=1.0, ge=0.5, le=1.0)  # 1: the shortest step period, 0.5: twice it
-    StepHeight: float = Field(default=0.025, gt=0.005, le=0.04)  # m
-    #: step period at MaxStepFrequency 1 [s] and its double-support share
-    step_period_s: float = Field(default=0.4, ge=0.2, le=1.0)
-    double_support: float = Field(default=0.25, gt=0.05, lt=0.6)
-    #: sideways and turning steps are slower and longer in double support: the weight must be
-    #: wholly on the support foot before the other one moves aside or turns
-    side_step_period_s: float = Field(default=0.5, ge=0.2, le=1.0)
-    side_double_support: float = Field(default=0.4, gt=0.05, lt=0.6)
-    #: preview horizon [s]
-    preview_s: float = Field(default=1.0, ge=0.3, le=2.0)
-    #: the servos' stiffness at Hardness 1 [N*m/rad], to command each joint past its target by
-    #: its static load / stiffness (:mod:`.compliance`); 0 for stiff servos (a real NAO)
-    servo_stiffness: float = Field(default=30.0, ge=0.0)
-    #: gyro balance: ankle pitch / roll offsets per rad/s of torso rotation (damps the sway)
-    gyro_pitch_gain: float = Field(default=0.1, ge=0.0, le=0.5)
-    gyro_roll_gain: float = Field(default=0.1, ge=0.0, le=0.5)
-    #: sensor odometry heading from the inertial yaw (AngleZ); off: through the legs (LoLA)
-    imu_heading: bool = True
-
-    def period(self) -> float:
-        return self.step_period_s / self.MaxStepFrequency
-
-    def timing(self, velocity: np.ndarray) -> tuple[float, float]:
-        """(step period [s], double-support share) for a commanded velocity."""
-        if abs(velocity[1]) > 0.01 or abs(velocity[2]) > 0.05:  # not for small corrections
-            return self.side_step_period_s / self.MaxStepFrequency, self.side_double_support
-        return self.period(), self.double_support
+#: the capture point's running mean (the gait's own) over [s]
+CP_MEAN_S = 0.6
+#: the feet's centres never closer sideways than this [m] (NAO's feet are 9 cm wide)
+MIN_SEPARATION = 0.09
+#: a heading correction turns a step by at most this [rad]
+HEADING_FIX_MAX = 0.1
 
 
 def compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -89,18 +61,21 @@ def _wrap(a: float) -> float:
 
 
 def next_footstep(support: np.ndarray, swing_side: int, velocity: np.ndarray, cfg: MoveConfig,
-                  separation: float, stop: bool = False) -> np.ndarray:
-    """Where the swing foot (side +1 left, -1 right) lands, from the support foot's pose."""
+                  separation: float, stop: bool = False, turn: float = 0.0) -> np.ndarray:
+    """Where the swing foot (side +1 left, -1 right) lands, from the support foot's pose;
+    ``turn`` [rad]: a heading correction added to a walking step (the stop's puts the feet
+    together, as planned)."""
     if stop:
         return compose(support, np.array([0.0, swing_side * separation, 0.0]))
+    turn = float(np.clip(turn, -HEADING_FIX_MAX, HEADING_FIX_MAX))
     T = cfg.timing(velocity)[0]
     vx, vy, vt = velocity
     reach = cfg.MaxStepX * (0.5 if T != cfg.period() else 1.0)  # half steps forward while side-stepping
-    dx = float(np.clip(vx * T, -reach * 0.6, reach))  # backwards shorter, as NAO
+    dx = float(np.clip(vx * T, -reach * cfg.back_share, reach))  # backwards shorter, as NAO
     extra_y = 2 * vy * T if vy * swing_side > 0 else 0.0
     dy = swing_side * float(np.clip(separation + abs(extra_y), separation, cfg.MaxStepY))
     dth = float(np.clip(2 * vt * T, -cfg.MaxStepTheta, cfg.MaxStepTheta)) if vt * swing_side > 0 else 0.0
-    return compose(support, np.array([dx, dy, dth]))
+    return compose(support, np.array([dx, dy, float(np.clip(dth + turn, -cfg.MaxStepTheta, cfg.MaxStepTheta))]))
 
 
 @dataclass
@@ -111,9 +86,30 @@ class Step:
     swing_from: np.ndarray
     swing_to: np.ndarray
     t0: float
-    t_ds: float         # end of double support
-    t1: float
+    t_ds: float         # end of double support: the swing foot lifts (held back by the FSRs)
+    t1: float           # the swing foot lands (held back by the FSRs)
     height: float = 0.025  # the swing foot's lift [m], fixed when planned (a new config never jerks it)
+    #: the walk's velocity this step was planned for (the ramp goes on from it)
+    v: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    #: when the ZMP reference reaches the support foot (the planned end of double support;
+    #: the FSR holds move t_ds, not this)
+    t_zmp: float = math.nan
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.t_zmp):
+            self.t_zmp = self.t_ds
+
+    #: how long the FSRs have held this step's lift-off and landing back [s]
+    held_lift: float = 0.0
+    held_land: float = 0.0
+    #: the step adjustment's move of the landing so far [m, support frame]
+    nudge: np.ndarray = field(default_factory=lambda: np.zeros(2))
+
+    def shift(self, dt: float) -> None:
+        self.t0 += dt
+        self.t_zmp += dt
+        self.t_ds += dt
+        self.t1 += dt
 
 
 def _smooth(s: np.ndarray | float):
@@ -176,6 +172,10 @@ class WalkEngine:
         self.stopping = False
         self.active = True
         self.finished_at: float | None = None
+        self.balance = Balance(self.dt)
+        self.yaw0 = float(self.odometry[2])
+        self._fix = 0.0
+        self._cp_mean: np.ndarray | None = None
 
     def _ankle_height(self) -> float:
         centre, half = sole_box(load_table(), "L")
@@ -210,8 +210,16 @@ class WalkEngine:
         self.velocity = np.zeros(3)
         self.stopping = True  # once the queue is walked: feet together, then rest
 
+    def _ramp(self, last: Step | None) -> np.ndarray:
+        """The next step's velocity: from the last planned step's towards the command (zero
+        when stopping), by at most the ramp per step."""
+        c = self.cfg
+        prev = last.v if last is not None else np.zeros(3)
+        goal = np.zeros(3) if self.stopping else self.velocity
+        dv = np.array([c.ramp_x, c.ramp_y, c.ramp_theta])
+        return prev + np.clip(goal - prev, -dv, dv)
+
     def _plan(self, until: float) -> None:
-        T, ds = self.cfg.timing(self.velocity)
         queue = self.queue
         while True:
             last = self.steps[-1] if self.steps else None
@@ -230,7 +238,7 @@ class WalkEngine:
                 feet = {last.swing: last.swing_to, OTHER[last.swing]: last.support_pose}
                 swing = OTHER[last.swing]
                 zmp_from = self._zp(last.support_pose)
-                if self.stopping and not queue and self._together(feet):
+                if self.stopping and not queue and self._together(feet) and not np.any(last.v):
                     return
             if queue:  # an explicit footstep: its foot, where it lands, how long it takes
                 swing, rel, Tq = queue.pop(0)
@@ -239,9 +247,27 @@ class WalkEngine:
                                        t0, t0 + self.cfg.double_support * Tq, t0 + Tq, self.cfg.StepHeight))
                 continue
             support = feet[OTHER[swing]]
-            to = next_footstep(support, SIDE[swing], self.velocity, self.cfg, self.separation, self.stopping)
+            v = self._ramp(last)
+            T, ds = self.cfg.timing(v)
+            halt = self.stopping and not np.any(np.abs(v) > 1e-9)
+            to = next_footstep(support, SIDE[swing], v, self.cfg, self.separation, halt, self._heading_fix())
             self.steps.append(Step(swing, support.copy(), zmp_from, feet[swing].copy(), to, t0, t0 + ds * T, t0 + T,
-                                   self.cfg.StepHeight))
+                                   self.cfg.StepHeight, v))
+
+    def _heading_fix(self) -> float:
+        """The turn the next step adds to bring the gyro's heading back to the plan's: once per
+        step (:meth:`_replan_heading`), ``heading_gain`` of the error."""
+        fix, self._fix = self._fix, 0.0
+        return fix
+
+    def _replan_heading(self) -> None:
+        """At each step's start: the heading error now, for the first step planned from here
+        (the steps not begun yet are planned again)."""
+        if self.cfg.heading_gain <= 0 or self.balance.tilt_ref is None or self.queue:
+            return
+        err = _wrap(float(self.odometry[2]) - self.yaw0 - self.balance.yaw)
+        self._fix = self.cfg.heading_gain * err
+        self.steps = [s for s in self.steps if s.t0 <= self.t]
 
     def _together(self, feet: dict[str, np.ndarray]) -> bool:
         rel = relative_pose(feet["RFoot"], feet["LFoot"])
@@ -264,15 +290,15 @@ class WalkEngine:
         if self.steps:
             out[times < first] = self.steps[0].zmp_from
         for s in self.steps:
-            m = (times >= s.t0) & (times < s.t_ds)
+            m = (times >= s.t0) & (times < s.t_zmp)
             if m.any():
-                a = ((times[m] - s.t0) / (s.t_ds - s.t0))[:, None]
+                a = ((times[m] - s.t0) / (s.t_zmp - s.t0))[:, None]
                 out[m] = (1 - a) * s.zmp_from + a * self._zp(s.support_pose)
-            m = (times >= s.t_ds) & (times < s.t1)
+            m = (times >= s.t_zmp) & (times < s.t1)
             out[m] = self._zp(s.support_pose)
         if self.steps:  # after the last step: back to the middle of the feet over a double support
             s = self.steps[-1]
-            ds = s.t_ds - s.t0
+            ds = s.t_zmp - s.t0
             m = (times >= s.t1) & (times < s.t1 + ds)
             if m.any():
                 a = ((times[m] - s.t1) / ds)[:, None]
@@ -280,13 +306,17 @@ class WalkEngine:
         return out
 
     # -- the cycle ---------------------------------------------------------------------------
-    def advance(self, gyro: tuple[float, float] | None = None) -> dict[str, float]:
-        """One ``dt``: the joint angles for the end of it. ``gyro`` (rad/s about the torso's
-        x and y, NAOqi's GyroscopeX/Y) feeds the ankle balance."""
+    def advance(self, sensed: Sensed | None = None) -> dict[str, float]:
+        """One ``dt``: the joint angles for the end of it. ``sensed`` (the latest frame) closes
+        the loop: the FSRs hold a step's lift-off and landing back (:meth:`_hold`), the inertial
+        unit and the FSRs steer the ankles (:class:`.feedback.Balance`)."""
         if not self.active:
             raise RuntimeError("the walk is not active: call start() first")
         n = self.pc.horizon
         self._plan(self.t + n * self.dt)
+        if sensed is not None:
+            self._hold(sensed)
+            self._adjust(sensed)
         times = self.t + self.dt * np.arange(1, n + 1)
         com = self.pc.step(self._zmp_ref(times))
         self.t += self.dt
@@ -295,11 +325,14 @@ class WalkEngine:
         while self.steps and self.steps[0].t1 <= t - 1e-9:
             s = self.steps.pop(0)
             self.feet[s.swing] = s.swing_to.copy()
+            self._replan_heading()
         feet3 = {f: (p, 0.0) for f, p in self.feet.items()}
+        swing = None
         if self.steps and self.steps[0].t0 <= t:
             s = self.steps[0]
             if t > s.t_ds:
-                u = min(1.0, (t - s.t_ds) / (s.t1 - s.t_ds))
+                swing = s.swing
+                u = min(1.0, (t - s.t_ds) / ((s.t1 - s.t_ds) * self.cfg.swing_share))
                 k = _smooth(u)
                 p = (1 - k) * s.swing_from + k * s.swing_to
                 p[2] = s.swing_from[2] + k * _wrap(s.swing_to[2] - s.swing_from[2])
@@ -313,15 +346,12 @@ class WalkEngine:
         for f, (p, lift) in feet3.items():
             M = pin.SE3(pin.utils.rpyToMatrix(0, 0, p[2]), np.array([p[0], p[1], self.ankle_h + lift]))
             targets[f] = M_torso.actInv(M)
-        legs = self.ik.solve(targets)
+        legs = self.balance.lead(self.ik.solve(targets), swing, self.cfg)
         self.com_offset = (self.tilt @ self._model_com())[:2]
         if self.cfg.servo_stiffness > 0:
             legs = self._compensate(legs, M_torso.rotation, feet3)
-        if gyro is not None:
-            gx, gy = gyro
-            for side in "LR":
-                legs[f"{side}AnklePitch"] += self.cfg.gyro_pitch_gain * gy
-                legs[f"{side}AnkleRoll"] += self.cfg.gyro_roll_gain * gx
+        if sensed is not None:
+            self.balance.apply(legs, sensed, self.zmp_offset, self.cfg)
         if not self.steps and self.stopping:
             if self.finished_at is None:
                 self.finished_at = t
@@ -329,6 +359,59 @@ class WalkEngine:
                 self.active = False  # the CoM has settled between the feet
         return {**self.fixed, **legs}
 
+    def _adjust(self, sensed: Sensed) -> None:
+        """Step adjustment: while the swing foot is in the first part of its swing (or about to
+        lift), its landing moves with the capture point's offset; the steps after it are planned
+        again from where it will land. The feet never come closer than :data:`MIN_SEPARATION`."""
+        c = self.cfg
+        off = self.balance.capture_offset(sensed, self.zc)
+        # the gait's own sway is a few cm forward (the walk leans into its speed) and about
+        # 1.5 cm sideways: only what lies past it, against the stride's mean, is a push
+        mean = self._cp_mean = off if self._cp_mean is None else self._cp_mean + (off - self._cp_mean) * (self.dt / CP_MEAN_S)
+        dev = off - mean
+        if c.push_gain <= 0 or not self.steps or self.steps[0].t0 > self.t or self.queue:
+            return
+        s = self.steps[0]
+        if (self.t - s.t_ds) / max(1e-6, s.t1 - s.t_ds) > 0.6:  # too late in the swing to move it
+            return
+        dead = np.array([c.push_threshold_m * 4, c.push_threshold_m])
+        goal = c.push_gain * np.sign(dev) * np.maximum(0.0, np.abs(dev) - dead)
+        goal = np.clip(goal, -c.push_max_m, c.push_max_m)
+        if not goal.any() and not s.nudge.any():
+            return
+        step = np.clip(goal - s.nudge, -c.push_rate_m, c.push_rate_m)
+        # the goal is in the support foot's frame (the torso's, near enough); keep the feet apart
+        rel = relative_pose(s.support_pose, s.swing_to)
+        side = SIDE[s.swing]
+        y = rel[1] + step[1]
+        if side * y < MIN_SEPARATION:
+            step[1] = side * MIN_SEPARATION - rel[1]
+        rel[:2] += step
+        s.nudge = s.nudge + step
+        s.swing_to = compose(s.support_pose, rel)
+        self.steps = [x for x in self.steps if x.t0 <= self.t]  # the rest planned from the new landing
+
+    def _hold(self, sensed: Sensed) -> None:
+        """Step switching on the FSRs: the swing foot lifts only once the support foot carries
+        ``switch_share`` of the weight, and a step ends only once the swing foot has touched
+        (``touch_kg``); each waits at most ``switch_wait_s``, the steps after it moving later."""
+        c = self.cfg
+        if not self.steps or c.switch_wait_s <= 0 or self.steps[0].t0 > self.t:
+            return
+        s, t1 = self.steps[0], self.t + self.dt
+        support = OTHER[s.swing]
+        later = self.steps[1:]
+        if self.t < s.t_ds <= t1 + 1e-9 and s.held_lift < c.switch_wait_s and sensed.share(support) < c.switch_share:
+            s.held_lift += self.dt
+            s.t_ds += self.dt
+            s.t1 += self.dt
+        elif self.t < s.t1 <= t1 + 1e-9 and s.held_land < c.switch_wait_s and sensed.feet[s.swing][0] < c.touch_kg:
+            s.held_land += self.dt
+            s.t1 += self.dt
+        else:
+            return
+        for x in later:
+            x.shift(self.dt)
 
     def _compensate(self, legs: dict[str, float], R_torso: np.ndarray, feet3: dict) -> dict[str, float]:
         """Each leg joint commanded past its target by its static load over the servo stiffness."""

@@ -2,7 +2,7 @@
 
 A move config is a list of ``[name, value]`` pairs (or a map) of NAOqi's names; a call without
 one walks with the configured defaults, as in NAOqi. Each value must lie in the range that
-``getMoveConfig("Min")`` / ``("Max")`` report: the bounds of :class:`.engine.MoveConfig`'s
+``getMoveConfig("Min")`` / ``("Max")`` report: the bounds of :class:`MoveConfig`'s
 fields. ``Frequency`` (moveToward's normalised step frequency, 0 slowest, 1 fastest) sets
 ``MaxStepFrequency`` to ``0.5 + 0.5 * Frequency``: at 0 a step takes twice its shortest time.
 """
@@ -12,10 +12,90 @@ import math
 from typing import Any
 
 import annotated_types as at
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
 
 from shared_memory.errors import BadArgumentsError
 
-from .engine import MoveConfig
+
+class MoveConfig(BaseModel):
+    """NAOqi's move config names (getMoveConfig), with NAO-like defaults."""
+
+    model_config = ConfigDict(extra="forbid")
+    MaxStepX: float = Field(default=0.08, gt=0, le=0.08)       # m, forward per step
+    MaxStepY: float = Field(default=0.17, gt=0.09, le=0.2)     # m, foot separation at most
+    MaxStepTheta: float = Field(default=0.5, gt=0, le=0.5)    # rad per step
+    MaxStepFrequency: float = Field(default=1.0, ge=0.5, le=1.0)  # 1: the shortest step period, 0.5: twice it
+    StepHeight: float = Field(default=0.025, gt=0.005, le=0.04)  # m
+    #: step period at MaxStepFrequency 1 [s] and its double-support share
+    step_period_s: float = Field(default=0.3, ge=0.2, le=1.0)
+    double_support: float = Field(default=0.15, gt=0.05, lt=0.6)
+    #: sideways and turning steps are slower and longer in double support: the weight must be
+    #: wholly on the support foot before the other one moves aside or turns
+    side_step_period_s: float = Field(default=0.31, ge=0.2, le=1.0)
+    side_double_support: float = Field(default=0.35, gt=0.05, lt=0.6)
+    #: the swing foot's path is played over this share of the single support, then waits at its
+    #: landing place: compliant servos lag their targets (~60 ms in the simulator), and a foot
+    #: still travelling when it touches lands short
+    swing_share: float = Field(default=1.0, gt=0.3, le=1.0)
+    #: servo lag compensation: each leg joint commanded ``lead_s`` times its planned velocity
+    #: ahead of its planned angle (a first-order servo of time constant lead_s then tracks it)
+    lead_s: float = Field(default=0.0, ge=0.0, le=0.1)
+    lead_support_s: float = Field(default=0.0, ge=0.0, le=0.1)
+    #: FSR step switching: the swing foot lifts once the support foot carries this share of the
+    #: weight, and a step ends once the swing foot carries touch_kg; each waits at most
+    #: switch_wait_s (0: on the clock only)
+    switch_share: float = Field(default=0.6, ge=0.5, le=1.0)
+    touch_kg: float = Field(default=0.3, ge=0.0, le=3.0)
+    switch_wait_s: float = Field(default=0.04, ge=0.0, le=0.2)
+    #: step adjustment: the swing foot's landing moves by push_gain times the capture point's
+    #: offset from the plan (:meth:`.feedback.Balance.capture_offset`) once it passes
+    #: push_threshold_m sideways (four times that forward, where the gait sways more), by at
+    #: most push_max_m and push_rate_m per 10 ms (0: off)
+    push_gain: float = Field(default=0.0, ge=0.0, le=3.0)
+    push_threshold_m: float = Field(default=0.015, ge=0.0, le=0.1)
+    push_max_m: float = Field(default=0.04, ge=0.0, le=0.08)
+    push_rate_m: float = Field(default=0.004, gt=0.0, le=0.05)
+    #: heading hold: each step turns by this share of the heading error the gyro measures
+    #: (the feet turn on the floor: a sideways walk otherwise spins slowly)
+    heading_gain: float = Field(default=0.0, ge=0.0, le=1.0)
+    #: the walk's velocity changes by at most this much per step [m/s, m/s, rad/s]: any command
+    #: (a reversal, the stop) is reached over steps, each planned from the one before
+    ramp_x: float = Field(default=0.08, gt=0.0, le=1.0)
+    ramp_y: float = Field(default=0.05, gt=0.0, le=1.0)
+    ramp_theta: float = Field(default=0.2, gt=0.0, le=5.0)
+    #: backward steps at most this share of MaxStepX
+    back_share: float = Field(default=0.6, gt=0.1, le=1.0)
+    #: preview horizon [s]
+    preview_s: float = Field(default=1.0, ge=0.3, le=2.0)
+    #: the servos' stiffness at Hardness 1 [N*m/rad], to command each joint past its target by
+    #: its static load / stiffness (:mod:`.compliance`); 0 for stiff servos (a real NAO)
+    servo_stiffness: float = Field(default=45.0, ge=0.0)
+    #: gyro balance: ankle pitch / roll offsets per rad/s of torso rotation (damps the sway)
+    gyro_pitch_gain: float = Field(default=0.1, ge=0.0, le=0.5)
+    gyro_roll_gain: float = Field(default=0.1, ge=0.0, le=0.5)
+    #: tilt balance: ankle pitch / roll offsets per rad of the torso's tilt away from where it
+    #: stood when the walk started (the compliant ankles let the body rock on its feet)
+    tilt_pitch_gain: float = Field(default=0.2, ge=0.0, le=2.0)
+    tilt_roll_gain: float = Field(default=0.1, ge=0.0, le=2.0)
+    tilt_hip_gain: float = Field(default=0.0, ge=-2.0, le=2.0)
+    #: foot damping control: each loaded foot's ankle turns with its centre of pressure's offset
+    #: from where the plan puts it [rad/s per m], decaying back over cop_decay_s
+    cop_roll_gain: float = Field(default=50.0, ge=-100.0, le=100.0)
+    cop_pitch_gain: float = Field(default=0.0, ge=-100.0, le=100.0)
+    cop_decay_s: float = Field(default=0.2, gt=0.0, le=2.0)
+    #: sensor odometry heading from the inertial yaw (AngleZ); off: through the legs (LoLA)
+    imu_heading: bool = True
+
+    def period(self) -> float:
+        return self.step_period_s / self.MaxStepFrequency
+
+    def timing(self, velocity: np.ndarray) -> tuple[float, float]:
+        """(step period [s], double-support share) for a commanded velocity."""
+        if abs(velocity[1]) > 0.01 or abs(velocity[2]) > 0.05:  # not for small corrections
+            return self.side_step_period_s / self.MaxStepFrequency, self.side_double_support
+        return self.period(), self.double_support
+
 
 #: NAOqi's names, in getMoveConfig's order
 NAMES = ("MaxStepX", "MaxStepY", "MaxStepTheta", "MaxStepFrequency", "StepHeight", "TorsoWx", "TorsoWy")

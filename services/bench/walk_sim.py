@@ -1,0 +1,118 @@
+"""The walk engine on the simulated NAO in one process, timed as through ALMotion and the DCM.
+
+Every 20 ms the engine reads one frame of the simulator's sensors and makes two 10 ms points;
+the DCM plays each point in the cycle after the one it was made for (the 10 ms the processes
+take), as :mod:`services.motion.walk.controller` and the DCM do. No Zenoh, no services: what
+the walk's own tests and its tuning need, many runs a minute. ``bench walk`` measures the walk
+through the real processes.
+
+``python -m services.bench.walk_sim`` prints the robustness table the defaults were tuned on.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from robot_sim.description.postures import get
+from robot_sim.sim import NaoSim, rpy_from_quat
+from services.motion.walk.engine import WalkEngine
+from services.motion.walk.feedback import Sensed
+from services.motion.walk.move_config import MoveConfig
+
+#: the torso below this height [m] is a fall (standing: about 0.33)
+FALLEN_Z = 0.25
+
+
+@dataclass
+class Run:
+    """What a walk did: when it fell (None: it did not), and the torso's track, one row per
+    10 ms: (time [s], x, y, heading unwrapped) in the world."""
+    fell: float | None
+    track: np.ndarray
+    engine: WalkEngine = field(repr=False)
+
+    def speed(self, t0: float, t1: float, axis: int) -> float:
+        """Mean speed over [t0, t1] along the robot's x (0), y (1) at t0, or turning (2)."""
+        a = self.track[np.searchsorted(self.track[:, 0], t0)]
+        b = self.track[np.searchsorted(self.track[:, 0], t1)]
+        if axis == 2:
+            return float((b[3] - a[3]) / (t1 - t0))
+        c, s = math.cos(a[3]), math.sin(a[3])
+        d = b[1:3] - a[1:3]
+        return float([c * d[0] + s * d[1], -s * d[0] + c * d[1]][axis] / (t1 - t0))
+
+
+def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float, float]]],
+         pushes: list[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5) -> Run:
+    """From StandInit, the velocities of ``schedule`` ((time [s], (vx, vy, vtheta)), the last
+    one's time ends the walk's commands) and ``pushes`` ((time [s], direction [deg], impulse
+    [N*s])); runs ``settle`` s past the last command, or until the robot falls."""
+    sim = NaoSim(seed=seed)
+    sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
+    eng = WalkEngine(cfg or MoveConfig())
+    start = dict(get("StandInit").angles)
+    eng.start(start)
+    held, nxt = start, start
+    todo, kicks = sorted(schedule), sorted(pushes)
+    last = rpy_from_quat(sim.d.xquat[sim.torso])[2]
+    track, turned = [], last
+    for k in range(int((todo[-1][0] + settle) / 0.01)):
+        t = k * 0.01
+        while todo and todo[0][0] <= t + 1e-9:
+            eng.set_velocity(np.array(todo.pop(0)[1], float))
+        while kicks and kicks[0][0] <= t + 1e-9:
+            _, d, imp = kicks.pop(0)
+            sim.push(d, imp)
+        if k % 2 == 0:  # ALMotion's cycle: one frame, two points
+            sensed = Sensed.from_values(sim.read_sensors().__getitem__)
+            first = eng.advance(sensed) if eng.active else held
+            second = eng.advance(sensed) if eng.active else first
+            sim.set_targets(held)
+            held, nxt = second, first
+        else:
+            sim.set_targets(nxt)
+        sim.step(0.01)
+        yaw = rpy_from_quat(sim.d.xquat[sim.torso])[2]
+        turned += math.remainder(yaw - last, 2 * math.pi)
+        last = yaw
+        track.append((t + 0.01, *sim.d.xpos[sim.torso][:2], turned))
+        if sim.d.xpos[sim.torso][2] < FALLEN_Z:
+            return Run(t, np.array(track), eng)
+    return Run(None, np.array(track), eng)
+
+
+#: the directions at full speed (the move config's fastest) [m/s, m/s, rad/s]
+DIRECTIONS = {"forward": (0.3, 0, 0, 0), "backward": (-0.15, 0, 0, 0), "left": (0, 0.12, 0, 1),
+              "right": (0, -0.12, 0, 1), "turn left": (0, 0, 0.8, 2), "turn right": (0, 0, -0.8, 2)}
+LEVELS = (0.25, 0.5, 0.75, 1.0)
+#: a scripted sequence: reversals, a combined move, a stop and a restart
+SEQUENCE = [(0, (0.3, 0, 0)), (2.0, (-0.2, 0, 0)), (4.0, (0.1, 0.15, 0.4)), (6.0, (0.2, -0.1, -0.5)),
+            (7.5, (0, 0, 0)), (8.3, (0.25, 0, 0)), (9.0, (0, 0, 0)), (10.5, (0, 0, 0))]
+
+
+def robustness(cfg: MoveConfig | None = None, seconds: float = 7.0, out=sys.stdout) -> dict:
+    """Each direction at a quarter, half, three quarters and all of full speed for ``seconds``
+    (the speed over its last 5 s), the sequence, and 1 N*s pushes from 8 directions while
+    walking 0.15 m/s forward: what the defaults were tuned on."""
+    res: dict = {}
+    for name, (*v, axis) in DIRECTIONS.items():
+        row = []
+        for lv in LEVELS:
+            r = walk(cfg, [(0.0, tuple(lv * np.array(v))), (seconds, (0, 0, 0))])
+            row.append(None if r.fell is not None else r.speed(2.0, seconds, axis))
+        res[name] = row
+        print(f"{name:10s} " + " ".join("  fell " if s is None else f"{s:+.3f}" for s in row), file=out, flush=True)
+    res["sequence"] = walk(cfg, SEQUENCE).fell is None
+    res["pushes"] = [walk(cfg, [(0.0, (0.15, 0, 0)), (6.0, (0, 0, 0))], [(3.0, float(d), 1.0)]).fell is None
+                     for d in range(0, 360, 45)]
+    print(f"sequence {'up' if res['sequence'] else 'FELL'}; 1 N*s pushes while walking: "
+          f"{sum(res['pushes'])}/8 up", file=out, flush=True)
+    return res
+
+
+if __name__ == "__main__":
+    print(f"speeds reached at {', '.join(f'{lv:g}' for lv in LEVELS)} of full speed (m/s; rad/s turning):")
+    robustness()
