@@ -200,6 +200,8 @@ EV_ROBOT_IS_FALLING = "ALMotion/RobotIsFalling"
 EV_ROBOT_HAS_FALLEN = "robotHasFallen"
 EV_ROBOT_IS_WAKE_UP = "robotIsWakeUp"
 EV_MOVE_FAILED = "ALMotion/MoveFailed"
+#: zenoqi's: a keyframed posture move stopped because a phase ended elsewhere than planned
+EV_POSTURE_PHASE_FAILED = "ALMotion/PostureMoveFailed"
 EV_SENSOR_FRAMES_LOST = "ALMotion/SensorFramesLost"
 EV_SENSOR_FRAMES_RESUMED = "ALMotion/SensorFramesResumed"
 #: NAOqi's notification event (ALNotificationManager's): what ALMotion tells a person

@@ -321,3 +321,20 @@ def test_on_recorded_frames_the_xcom_fires_on_a_push_before_the_virtual_polygon_
     pushed, walked = first(_recorded(tmp_path, "push", push)), first(_recorded(tmp_path, "walk", walk))
     assert "xcom" in pushed and pushed["xcom"] + 50 <= pushed["virtual"], pushed
     assert "xcom" not in walked and "virtual" not in walked, walked
+
+
+def test_a_step_under_way_counts_where_it_will_land():
+    """While walking, the swing foot's planned landing joins the virtual polygon (within h0 of
+    the ground, as an extremity): a push the next step will catch is not a fall."""
+    sim = NaoSim(seed=1)
+    sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
+    v = sim.read_sensors()
+    pipe = FallPipeline(FallManagerConfig())
+    plain = pipe.observe(v, 0.0, "Stand").support
+    landing = pipe.kin.points()["LFoot"] + np.array([0.0, 0.08, 0.0])  # 8 cm further left, on the floor
+    stepping = pipe.observe(v, 10.0, "Stand", landing).support
+    assert "Landing" in stepping.near
+    assert stepping.virtual_polygon[:, 1].max() > plain.virtual_polygon[:, 1].max() + 0.07
+    up = pipe.observe(v, 20.0, "Stand", landing + np.array([0.0, 0.0, 0.1])).support  # 10 cm up: not yet
+    assert "Landing" not in up.near
+    assert up.virtual_polygon[:, 1].max() == pytest.approx(plain.virtual_polygon[:, 1].max(), abs=1e-6)

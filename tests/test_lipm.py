@@ -22,6 +22,18 @@ def test_com_follows_a_zmp_step_and_anticipates_it():
     assert np.abs(zmp[200:, 0] - 0.05).max() < 0.003  # tracks once there
 
 
+def test_the_same_step_far_from_the_origin_gives_the_same_motion():
+    """A walk's odometry goes on across walks: 50 m out, the CoM must move as at the origin."""
+    g = preview_gains(0.01, 0.26, 100)
+    ref = np.zeros((400, 2))
+    ref[150:, 0] = 0.05
+    runs = []
+    for origin in (np.zeros(2), np.array([50.0, -20.0])):
+        pc = PreviewController(g, origin)
+        runs.append(np.array([pc.step(ref[k:k + 100] + origin) - origin for k in range(300)]))
+    assert np.abs(runs[0] - runs[1]).max() < 1e-9
+
+
 def test_preview_gains_validate_and_the_window_is_checked():
     with pytest.raises(ValueError, match="zc > 0"):
         preview_gains(0.01, 0.0, 100)

@@ -5,7 +5,7 @@ import pytest
 
 from robot_sim.description.postures import both_sides
 from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.postures.graph import (Keyframe, PostureGraph, Transition, default_graph,
+from services.motion.postures.graph import (Expect, Keyframe, PostureGraph, Transition, default_graph, expectations,
                                            keyframe_trajectory, load, run_open_loop)
 
 G = default_graph()
@@ -97,6 +97,35 @@ def test_a_bad_keyframe_file_names_the_transition_and_keyframe(tmp_path):
                  "  - {name: X, from: Crouch, to: Sit, keyframes: [{t: 1.0, speed: 2}]}\n")
     with pytest.raises(ValueError, match=r"X keyframe 0: unknown fields \['speed'\]"):
         load(p)
+
+
+def test_a_keyframe_knows_where_it_should_leave_the_robot():
+    upright = Expect((0.0, 0.0), feet=True)
+    assert upright.deviation(0.05, -0.1, 5.0) is None
+    assert "feet carry 0.4 kg" in upright.deviation(0.05, -0.1, 0.4)
+    assert "from where it should be" in upright.deviation(0.0, 1.4, 5.0)  # on its belly
+    belly = Expect((-3.14, 1.39))  # roll flips near a pitch of 90 degrees: the attitude does not
+    assert belly.deviation(3.12, 1.35, 0.0) is None
+    assert belly.deviation(0.0, -1.4, 0.0) is not None  # on its back
+
+
+def test_every_get_up_keyframe_is_checked_and_a_bad_expect_is_named(tmp_path):
+    for name in ("StandUpFromBelly", "RollOntoBelly", "RollOntoBackFromLeft", "RollOntoBackFromRight"):
+        t = next(t for t in G.transitions if t.name == name)
+        assert all(k.expect is not None for k in t.keyframes), name
+    t = next(t for t in G.transitions if t.name == "StandUpFromBelly")
+    assert t.keyframes[-1].expect.feet and t.keyframes[0].expect.feet is False  # standing at the end only
+    p = tmp_path / "t.yaml"
+    p.write_text("interpolate: [[Crouch], [Sit]]\ntransitions:\n"
+                 "  - {name: X, from: Crouch, to: Sit, keyframes: [{t: 1.0, expect: {trunk: [0, 0], hands: 1}}]}\n")
+    with pytest.raises(ValueError, match="X keyframe 0: expect is"):
+        load(p)
+
+
+def test_the_recorded_expectations_are_where_the_roll_leaves_the_robot():
+    t = next(t for t in G.transitions if t.name == "RollOntoBackFromLeft")
+    got = expectations("RollOntoBackFromLeft")
+    assert [e.deviation(*k.expect.trunk, 0.0) for e, k in zip(got, t.keyframes)] == [None, None]
 
 
 def _play(name):

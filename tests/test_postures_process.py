@@ -9,6 +9,7 @@ for a fall. (What silences the acting one here is the pre-filter: see docs/POSTU
 import pytest
 
 from services.bench.falls import Rig
+from shared_memory import keys as K
 
 
 @pytest.fixture(scope="module")
@@ -105,5 +106,23 @@ def test_from_either_side_it_rolls_onto_its_back_and_gets_up(rig):
     rig.wait(1000)
     assert lying_pose(rig.values[K.inertial("AngleX")], rig.values[K.inertial("AngleY")]) == "Right"
     assert rig.s.call("ALMotion", "goToPosture", "Stand", 0.8, _timeout=120) is True
+    _settled(rig, "Stand")
+    assert rig.torso_z > 0.28
+
+
+def test_a_get_up_phase_that_ends_elsewhere_is_stopped_and_the_next_try_gets_up(rig):
+    """The inertial unit reads the robot on its back for the first second of StandUpFromBelly:
+    the first keyframe's check stops the move, says why, and the next try stands it up."""
+    rig.reset(True)
+    stopped = []
+    sub = rig.s.subscribe(rig.stack.keys.event(K.EV_POSTURE_PHASE_FAILED), lambda _k, v: stopped.append(v))
+    try:
+        assert rig.motion.goToPosture("LyingBelly", 0.8) is True
+        _settled(rig, "Belly")
+        rig.dcm.injectFault("inertial_spike", {"sensor": "AngleY", "value": -1.5, "cycles": 100})
+        assert rig.motion.goToPosture("Stand", 0.8) is True
+    finally:
+        sub.undeclare()
+    assert stopped and stopped[0][:2] == ["StandUpFromBelly", 0] and "from where it should be" in stopped[0][2]
     _settled(rig, "Stand")
     assert rig.torso_z > 0.28

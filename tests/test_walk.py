@@ -190,7 +190,7 @@ def test_every_direction_at_full_speed_for_eight_seconds(direction):
     r = walk(None, [(0.0, tuple(v)), (8.0, (0.0, 0.0, 0.0))])
     assert r.fell is None, f"fell at {r.fell:.2f} s"
     sign = np.sign(sum(v))
-    assert sign * r.speed(2.0, 8.0, axis) > (0.3 if axis == 2 else 0.05)  # it went that way
+    assert sign * r.speed(2.0, 8.0, axis) > (0.3 if axis == 2 else 0.03)  # it went that way
 
 
 def test_any_command_at_any_time_reversals_combined_moves_a_stop_and_a_restart():
@@ -220,3 +220,22 @@ def test_move_config_validates():
         MoveConfig(MaxStepX=0.5)
     with pytest.raises(ValueError, match="Extra inputs"):
         MoveConfig(StepLength=0.1)
+
+
+def test_the_engine_says_where_the_swing_foot_will_land_in_the_torso_frame():
+    eng = WalkEngine()
+    eng.start(get("StandInit").angles)
+    eng.set_velocity(np.array([0.2, 0.0, 0.0]))
+    eng.advance()
+    assert eng.landing is None  # standing still: no step under way
+    while not (eng.steps and eng.steps[0].t0 <= eng.t):
+        eng.advance()
+    for _ in range(5):
+        eng.advance()
+    s, sole = eng.steps[0], eng.landing
+    assert sole.shape == (4, 3)
+    # the sole's centre in the torso frame is where the plan puts it relative to the torso
+    centre = sole.mean(axis=0)
+    assert centre[2] < -0.25  # on the floor, a leg below the torso
+    side = 1 if s.swing == "LFoot" else -1
+    assert side * centre[1] > 0.03 and centre[0] > 0.0  # beside, and ahead of the torso

@@ -8,7 +8,7 @@
     zenoqi bench pose       ALRobotPose confusion matrix over perturbed postures, cost per cycle
     zenoqi bench latency    wall clock: fall condition in a DCM frame -> leg stiffness cut at the DCM
     zenoqi bench set        client ``set`` -> the DCM's write to the backend, by RPC and by topic
-    zenoqi bench walk       walks through the processes: speed, odometry, detectors
+    zenoqi bench walk       the walk through the processes: speeds, odometry, robustness, get-ups
     zenoqi bench all        all of the above
     zenoqi bench falls      the evaluation suite (minutes; not in all)
     zenoqi bench timing     every service's cycle idle and loaded (not in all)
@@ -64,8 +64,8 @@ def run(args: argparse.Namespace) -> int:
         bench_latency(args.falls if what == "latency" else 10, args.flood if what == "latency" else 0)
     if what in ("set", "all"):
         bench_set()
-    if what in ("walk", "all"):
-        bench_walk()
+    if what in ("walk", "all"):  # with bench getup's seeded falls after it (--runs; 0 in "all")
+        bench_walk(args.runs if what == "walk" else 0, args.seed, args.figures)
     if what == "falls":  # the evaluation suite (minutes): not part of "all"
         from .falls import bench_falls
         bench_falls(args.figures if args.backend == "mujoco" else str(Path(args.figures) / args.backend), args.backend)
@@ -111,7 +111,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
     p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes")
-    p.add_argument("--runs", type=int, default=40, help="bench getup: how many seeded pushes")
+    p.add_argument("--runs", type=int, default=40, help="bench getup and walk: how many seeded pushes to get up from")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
     p.add_argument("--flood", type=int, default=0,

@@ -186,6 +186,8 @@ class Rig:
         self.lock = threading.Lock()
         self.now_ms = 0.0
         self.values: dict[str, float] = {}
+        #: the simulator's torso (x, y, yaw) in the world, whether recording or not
+        self.torso_pose = (0.0, 0.0, 0.0)
         self.run_start = 0.0
         self.recording = False
         self.clear()
@@ -218,6 +220,10 @@ class Rig:
             self.limp_ms = self.now_ms  # the robot's own frame says the legs are limp
 
     def _on_truth(self, _k, gt) -> None:
+        q = gt["torso_quat"]  # w, x, y, z: the heading about the vertical, unwrapped (turns add up)
+        yaw = math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] ** 2 + q[3] ** 2))
+        turned = self.torso_pose[2] + math.remainder(yaw - self.torso_pose[2], 2 * math.pi)
+        self.torso_pose = (gt["torso_pos"][0], gt["torso_pos"][1], turned)
         if not self.recording:
             return
         with self.lock:

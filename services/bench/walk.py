@@ -1,87 +1,267 @@
-"""``zenoqi bench walk``: walks through the four processes: speed, truth against both odometries, detectors."""
+"""``zenoqi bench walk``: the walk through the four processes, driven as a NAOqi script drives it.
+
+Three parts, each run from the robot placed standing (``bench falls``' rig, sim clock, the
+simulator deciding everything):
+
+1. **Speeds**: ``moveToward`` at full speed in each direction for :data:`SPEED_S`; the speed
+   the simulator's torso reached over the last 8 s (in the robot's frame when the window
+   began), and the error of both odometries (``getRobotPosition(True)``, measured legs, and
+   ``(False)``, the commanded feet) over the same window, as a share of the distance walked.
+2. **Robustness**: scripted velocity sequences, reversals, ``moveTo`` with a turn, ``stopMove``
+   in each quarter of a step, and pushes of 0.5 / 1.0 / 1.5 N*s from 8 directions (in the
+   robot's frame) while walking; for each, whether the robot stayed up and whether the fall
+   manager stayed silent; each push is played again with the fall manager off (did the walk
+   alone stay up?).
+3. **Getting up** (``--runs``, 0 to skip): ``bench getup``'s seeded falls and one
+   ``goToPosture("Stand")`` each.
+
+Prints the tables and draws ``bench_walk.png`` (speeds against the targets, the push grid).
+"""
 from __future__ import annotations
 
 import math
-import threading
+import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from robot_sim.sim import rpy_from_quat
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.pipeline import FallPipeline
 from services.motion.walk.engine import MoveConfig
-from shared_memory import keys as K
 
-from .rig import FOUR, Stack, stack
+from .falls import ACTING, Rig
+
+#: how long each speed run walks [DCM ms], and the window its speed is taken over
+SPEED_S = 10.0
+WINDOW_FROM_S = 2.0
+#: the issue's targets: forward, backward, sideways [m/s], turning [rad/s]
+TARGETS = {"forward": 0.25, "backward": 0.1, "left": 0.1, "right": 0.1, "turn left": 0.5, "turn right": 0.5}
+DIRECTIONS = {"forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0), "left": (0.0, 1.0, 0.0),
+              "right": (0.0, -1.0, 0.0), "turn left": (0.0, 0.0, 1.0), "turn right": (0.0, 0.0, -1.0)}
+PUSHES = (0.5, 1.0, 1.5)
+PUSH_DIRECTIONS = tuple(range(0, 360, 45))
+#: the walk the pushes hit [m/s forward]
+PUSH_WALK = 0.15
 
 
-def bench_walk() -> None:
-    """The walk through the four processes (sim clock): per case the speed reached, where the
-    robot really went (simulator truth) against both odometries, and how often each fall
-    detector's condition held on the walk's frames (the acting virtual polygon must stay
-    silent; the prior-art feet polygon is what the patent improves on)."""
-    with stack(FOUR, "sim", {"DCM": {"publish_truth": True}}) as st:
-        _walks(st)
+def in_frame(start: tuple[float, float, float], end: tuple[float, float, float]) -> np.ndarray:
+    """``end`` seen from ``start`` (x, y, yaw): the move in the frame the robot had at the start."""
+    c, s = math.cos(start[2]), math.sin(start[2])
+    dx, dy = end[0] - start[0], end[1] - start[1]
+    return np.array([c * dx + s * dy, -s * dx + c * dy, end[2] - start[2]])  # headings unwrapped
 
 
-def _walks(st: Stack) -> None:
-    s = st.session
-    lock = threading.Lock()
-    frames: list[dict] = []
-    truth: dict = {}
-    alarms: list = []
+def odometry_error(true: np.ndarray, odo: np.ndarray, turning: bool) -> float:
+    """The odometry's error over a run as a share of what was walked: the distance between the
+    two moves over the true distance, or for a turn the heading's error over the true turn."""
+    if turning:
+        return abs(odo[2] - true[2]) / max(1e-6, abs(true[2]))
+    return float(np.hypot(*(odo[:2] - true[:2])) / max(1e-6, np.hypot(*true[:2])))
 
-    def on_truth(_k, gt):
-        with lock:
-            truth["p"], truth["yaw"], truth["t"] = np.array(gt["torso_pos"]), rpy_from_quat(np.array(gt["torso_quat"]))[2], gt["time"]
 
-    subs = [s.subscribe(st.keys.truth(), on_truth),
-            s.subscribe(st.keys.sensors(), lambda _k, f: frames.append(f)),
-            s.subscribe(st.keys.event(K.EV_ROBOT_IS_FALLING), lambda _k, v: alarms.append(v))]
-    motion, cfg = s.service("ALMotion"), FallManagerConfig()
-    period = MoveConfig().period()  # steps counted at the forward period: a rough count sideways
-    cases = [("moveTo 1 m forward", (1.0, 0.0, 0.0)), ("moveTo 0.5 m left", (0.0, 0.5, 0.0)),
-             ("moveTo 90 deg turn", (0.0, 0.0, math.pi / 2)), ("moveTo 0.5 m right", (0.0, -0.5, 0.0)),
-             ("moveTo 1 m, 0.3 m left, 45 deg", (1.0, 0.3, math.pi / 4))]
-    print("case                         ok   time   true (x, y, yaw)        sensor odom err  commanded odom err   speed    "
-          "prior-art fires / steps   virtual fires")
+@dataclass
+class Case:
+    name: str
+    kind: str
+    act: Callable[[Rig], None]
+    seconds: float = 3.0  # after the act, before the verdict
+
+
+def _walk_and_unwind(rig: Rig, ms: float) -> None:
+    rig.wait(ms)
+    rig.motion.stopMove()
+    rig.wait_for(lambda: not rig.motion.moveIsActive(), 8000)
+
+
+def _script(steps: list[tuple[float, tuple[float, float, float]]]) -> Callable[[Rig], None]:
+    """move() calls, each held for its time [ms], then stopMove."""
+    def act(rig: Rig) -> None:
+        for ms, v in steps:
+            rig.motion.move(*v)
+            rig.wait(ms)
+        _walk_and_unwind(rig, 0.0)
+    return act
+
+
+def _moveto(x: float, y: float, th: float) -> Callable[[Rig], None]:
+    def act(rig: Rig) -> None:
+        rig.s.call("ALMotion", "moveTo", x, y, th, _timeout=300)
+    return act
+
+
+def _stop_at(phase: float) -> Callable[[Rig], None]:
+    period = MoveConfig().period()
+
+    def act(rig: Rig) -> None:
+        rig.motion.moveToward(1.0, 0.0, 0.0)
+        _walk_and_unwind(rig, 2500.0 + phase * period * 1000.0)
+    return act
+
+
+def _push(direction: float, impulse: float) -> Callable[[Rig], None]:
+    """``direction``: in the robot's frame, clockwise from its front (the simulator's push is
+    in the world's: the robot is placed with the heading it had)."""
+    def act(rig: Rig) -> None:
+        rig.motion.move(PUSH_WALK, 0.0, 0.0)
+        rig.wait(2500)
+        world = direction - math.degrees(rig.torso_pose[2])
+        rig.dcm.injectFault("push", {"direction": math.remainder(world, 360.0), "impulse": impulse})
+        _walk_and_unwind(rig, 2500.0)
+    return act
+
+
+def cases() -> list[Case]:
+    out = [
+        Case("sequence: fwd, back, left+turn, right+fwd", "sequence",
+             _script([(2000, (0.2, 0.0, 0.0)), (2000, (-0.1, 0.0, 0.0)), (2000, (0.05, 0.08, 0.3)),
+                      (2000, (0.15, -0.06, -0.4))])),
+        Case("sequence: start, stop, start again", "sequence",
+             _script([(1500, (0.25, 0.0, 0.0)), (600, (0.0, 0.0, 0.0)), (2000, (0.1, 0.05, 0.2))])),
+        Case("reversal: full forward -> full backward", "reversal",
+             _script([(3000, (1.0, 0.0, 0.0)), (3000, (-1.0, 0.0, 0.0))])),
+        Case("reversal: full left -> full right", "reversal",
+             _script([(3000, (0.0, 1.0, 0.0)), (3000, (0.0, -1.0, 0.0))])),
+        Case("reversal: turn left -> turn right", "reversal",
+             _script([(3000, (0.0, 0.0, 1.0)), (3000, (0.0, 0.0, -1.0))])),
+        Case("moveTo 0.6 m, 0.3 m left, 90 deg", "moveTo", _moveto(0.6, 0.3, math.pi / 2)),
+        Case("moveTo 0.3 m back, 45 deg right", "moveTo", _moveto(-0.3, 0.0, -math.pi / 4)),
+    ]
+    out += [Case(f"stopMove at {q}/4 of a step", "stop", _stop_at(q / 4)) for q in range(4)]
+    out += [Case(f"push {imp} N*s from {d} deg", f"push {imp}", _push(float(d), imp))
+            for imp in PUSHES for d in PUSH_DIRECTIONS]
+    return out
+
+
+def _odometries(rig: Rig) -> tuple[list[float], list[float]]:
+    return rig.motion.getRobotPosition(True), rig.motion.getRobotPosition(False)
+
+
+def _follow(rig: Rig, ms: float, every_ms: float = 250.0) -> tuple[list[float], list[float]]:
+    """Both odometries after ``ms``, their headings unwrapped (read every ``every_ms``: a turn
+    of several radians adds up)."""
+    last = [list(o) for o in _odometries(rig)]
+    t0 = rig.dcm.getTime()
+    while rig.dcm.getTime() < t0 + ms:
+        rig.wait(every_ms)
+        for keep, now in zip(last, _odometries(rig)):
+            keep[2] += math.remainder(now[2] - keep[2], 2 * math.pi)
+            keep[0], keep[1] = now[0], now[1]
+    return last[0], last[1]
+
+
+def speeds(rig: Rig) -> list[dict]:
+    out = []
+    for name, frac in DIRECTIONS.items():
+        rig.reset(fall_manager=True)
+        rig.motion.moveToward(*frac)
+        rig.wait(WINDOW_FROM_S * 1000.0)
+        p0 = rig.torso_pose
+        s0, c0, (s1, c1) = *_odometries(rig), _follow(rig, (SPEED_S - WINDOW_FROM_S) * 1000.0)
+        p1 = rig.torso_pose
+        fell = rig.torso_z < 0.2
+        _walk_and_unwind(rig, 0.0)
+        rig.wait(1000)
+        fell_stopping = not fell and rig.torso_z < 0.2
+        true, sensor, planned = in_frame(p0, p1), in_frame(s0, s1), in_frame(c0, c1)
+        turning = name.startswith("turn")
+        axis = 2 if turning else (0 if name in ("forward", "backward") else 1)
+        dt = SPEED_S - WINDOW_FROM_S
+        out.append({"name": name, "fell": fell, "speed": abs(true[axis]) / dt, "true": true,
+                    "sensor": odometry_error(true, sensor, turning), "planned": odometry_error(true, planned, turning),
+                    "silent": ACTING not in rig.first, "fell_stopping": fell_stopping})
+        r = out[-1]
+        print(f"  {name:11s} {'FELL' if fell else ('up, fell stopping' if fell_stopping else 'up'):4s} {r['speed']:.3f} {'rad' if turning else 'm'}/s "
+              f"(target {TARGETS[name]}) true ({true[0]:+.2f}, {true[1]:+.2f}, {true[2]:+.2f}); odometry error: "
+              f"sensor {100 * r['sensor']:.1f} %, commanded {100 * r['planned']:.1f} %", file=sys.stderr, flush=True)
+    return out
+
+
+def _play(rig: Rig, c: Case, fall_manager: bool) -> tuple[bool, bool, str | None]:
+    """(stayed up, the fall manager silent, the refusal if a call was refused)."""
+    rig.reset(fall_manager=fall_manager)
     try:
-        motion.wakeUp()
-        for name, (x, y, th) in cases:
-            time.sleep(0.5)
-            with lock:
-                p0, y0, t0 = truth["p"].copy(), truth["yaw"], truth["t"]
-                frames.clear()
-            odo0, cmd0 = motion.getRobotPosition(True), motion.getRobotPosition(False)
-            ok = s.call("ALMotion", "moveTo", x, y, th, _timeout=300)
-            with lock:
-                p1, y1, t1, fr = truth["p"].copy(), truth["yaw"], truth["t"], list(frames)
-            c, sn = math.cos(-y0), math.sin(-y0)
-            d = p1 - p0
-            true = np.array([c * d[0] - sn * d[1], sn * d[0] + c * d[1], math.remainder(y1 - y0, 2 * math.pi)])
-            def rel(a, b):  # b seen from a: the move in the robot's frame at the start
-                ca, sa = math.cos(-a[2]), math.sin(-a[2])
-                dx, dy = b[0] - a[0], b[1] - a[1]
-                return np.array([ca * dx - sa * dy, sa * dx + ca * dy, math.remainder(b[2] - a[2], 2 * math.pi)])
-            so, co = rel(odo0, motion.getRobotPosition(True)), rel(cmd0, motion.getRobotPosition(False))
-            pipe = FallPipeline(cfg)
-            fires = {"virtual": 0, "prior_art": 0}
-            prev = {k: False for k in fires}
-            for f in fr:
-                obs = pipe.observe(f["values"], f["time"] * 1000.0, "Stand")
-                for k in fires:
-                    now = pipe.manager.detectors[k].raw(obs).falling
-                    fires[k] += int(now and not prev[k])  # episodes, not frames
-                    prev[k] = now
-            steps = max(1, round((t1 - t0) / period))
-            dist = max(1e-6, float(np.hypot(true[0], true[1])))
-            speed = dist / max(1e-6, t1 - t0)
-            print(f"{name:28s} {str(ok):5s} {t1 - t0:5.1f}s  ({true[0]:+.3f}, {true[1]:+.3f}, {true[2]:+.2f})  "
-                  f"{np.hypot(*(so[:2] - true[:2])):.3f} m {abs(so[2] - true[2]):.2f} rad  "
-                  f"{np.hypot(*(co[:2] - true[:2])):.3f} m {abs(co[2] - true[2]):.2f} rad  {speed:.3f} m/s  "
-                  f"{fires['prior_art']:3d} / {steps:3d}               {fires['virtual']}", flush=True)
-        print(f"RobotIsFalling raised during the walks: {len(alarms)}")
+        c.act(rig)
+        err = None
+    except Exception as exc:  # a refused call is a result
+        err = f"{type(exc).__name__}: {exc}"
+    rig.wait(c.seconds * 1000.0)
+    return rig.torso_z > 0.2 and err is None, ACTING not in rig.first, err
+
+
+def robustness(rig: Rig) -> list[dict]:
+    """Each case with the fall manager on; a push also with it off (``alone``: whether the walk
+    alone stays up, so that a reflex on a push the walk would have caught shows)."""
+    out = []
+    suite = cases()
+    for i, c in enumerate(suite, 1):
+        up, silent, err = _play(rig, c, True)
+        alone = _play(rig, c, False)[0] if c.kind.startswith("push") else None
+        out.append({"name": c.name, "kind": c.kind, "up": up, "silent": silent, "error": err, "alone": alone})
+        print(f"  [{i}/{len(suite)}] {c.name}: {'up' if up else 'DOWN'}"
+              f"{'' if silent else ', the fall manager acted'}{', ' + err if err else ''}"
+              + ("" if alone is None else f"; without the fall manager {'up' if alone else 'DOWN'}"),
+              file=sys.stderr, flush=True)
+    return out
+
+
+def picture(speed_rows: list[dict], rows: list[dict], path: Path) -> Path:
+    from .figures import plt, _save
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 3.8), layout="constrained",
+                               gridspec_kw={"width_ratios": [1.1, 1]})
+    names = [r["name"] for r in speed_rows]
+    got = [0.0 if r["fell"] else r["speed"] for r in speed_rows]
+    x = np.arange(len(names))
+    a.bar(x, got, color=["#2e86c1" if g >= TARGETS[n] else "#e67e22" for g, n in zip(got, names)])
+    a.scatter(x, [TARGETS[n] for n in names], marker="_", s=900, color="#c0392b", label="target", zorder=3)
+    a.set_xticks(x, names, rotation=20)
+    a.set_ylabel("speed reached (m/s; rad/s turning)")
+    a.set_title("moveToward at full speed, 8 s window")
+    a.legend(loc="upper right")
+    grid = np.full((len(PUSHES), len(PUSH_DIRECTIONS)), np.nan)
+    for r in rows:
+        if r["kind"].startswith("push"):
+            imp = float(r["kind"].split()[1])
+            d = int(r["name"].split("from ")[1].split()[0])
+            grid[PUSHES.index(imp), PUSH_DIRECTIONS.index(d)] = 2 if r["up"] and r["silent"] else (1 if r["up"] else 0)
+    b.imshow(grid, cmap=plt.matplotlib.colors.ListedColormap(["#c0392b", "#f5b041", "#27ae60"]), vmin=0, vmax=2,
+             aspect="auto")
+    b.set_xticks(range(len(PUSH_DIRECTIONS)), [f"{d}" for d in PUSH_DIRECTIONS])
+    b.set_yticks(range(len(PUSHES)), [f"{p} N*s" for p in PUSHES])
+    b.set_xlabel("push direction (deg: 0 towards the front, 90 towards the right)")
+    b.set_title(f"pushed while walking {PUSH_WALK} m/s: green up, amber up after the reflex, red down")
+    return _save(fig, path)
+
+
+def bench_walk(runs: int = 10, seed: int = 0, out_dir: str = "out") -> None:
+    t_wall = time.monotonic()
+    rig = Rig()
+    try:
+        print("walk: speeds (moveToward at full speed)", file=sys.stderr, flush=True)
+        speed_rows = speeds(rig)
+        print("walk: robustness", file=sys.stderr, flush=True)
+        rows = robustness(rig)
     finally:
-        for sub in subs:
-            sub.undeclare()
+        rig.close()
+    print(f"walk (four processes, sim clock, {time.monotonic() - t_wall:.0f} s)")
+    print(f"{'direction':11s} {'stayed up':>9s} {'speed':>7s} {'target':>6s} {'sensor odom err':>15s} "
+          f"{'commanded odom err':>18s} {'fall manager silent':>19s}")
+    for r in speed_rows:
+        print(f"{r['name']:11s} {'yes' if not r['fell'] else 'NO':>9s} {r['speed']:7.3f} {TARGETS[r['name']]:6.2f} "
+              f"{100 * r['sensor']:14.1f}% {100 * r['planned']:17.1f}% {'yes' if r['silent'] else 'no':>19s}")
+    print(f"{'case':42s} {'stayed up':>9s} {'fall manager silent':>19s} {'without it, stayed up':>21s}")
+    for r in rows:
+        print(f"{r['name']:42s} {'yes' if r['up'] else 'NO':>9s} {'yes' if r['silent'] else 'no':>19s} "
+              f"{'-' if r['alone'] is None else ('yes' if r['alone'] else 'NO'):>21s}"
+              + (f"  ({r['error']})" if r["error"] else ""))
+    kinds = sorted({r["kind"] for r in rows}, key=[r["kind"] for r in rows].index)
+    print("summary: " + ", ".join(f"{k} {sum(r['up'] for r in rows if r['kind'] == k)}/"
+                                  f"{sum(1 for r in rows if r['kind'] == k)} up" for k in kinds)
+          + f"; the fall manager acted on {sum(1 for r in rows if r['up'] and not r['silent'])} of the runs that stayed up"
+          + f"; pushes the walk alone stayed up from but not with the reflex: "
+          f"{sum(1 for r in rows if r['alone'] and not r['up'])}")
+    path = picture(speed_rows, rows, Path(out_dir) / "bench_walk.png")
+    print(f"picture: {path}")
+    if runs > 0:
+        from .getup import bench_getup
+        bench_getup(runs, seed)

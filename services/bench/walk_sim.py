@@ -22,6 +22,8 @@ from services.motion.walk.engine import WalkEngine
 from services.motion.walk.feedback import Sensed
 from services.motion.walk.move_config import MoveConfig
 
+#: the sensor noise of ``bench falls``' and ``bench walk``'s robot
+NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
 #: the torso below this height [m] is a fall (standing: about 0.33)
 FALLEN_Z = 0.25
 
@@ -46,11 +48,15 @@ class Run:
 
 
 def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float, float]]],
-         pushes: list[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5) -> Run:
+         pushes: list[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5,
+         noise: dict[str, float] | None = None, frame_age: int = 0) -> Run:
     """From StandInit, the velocities of ``schedule`` ((time [s], (vx, vy, vtheta)), the last
     one's time ends the walk's commands) and ``pushes`` ((time [s], direction [deg], impulse
-    [N*s])); runs ``settle`` s past the last command, or until the robot falls."""
-    sim = NaoSim(seed=seed)
+    [N*s])); runs ``settle`` s past the last command, or until the robot falls. ``noise``:
+    NaoSim's encoder_noise and fsr_noise (``NOISE``: what ``bench falls``' robot has).
+    ``frame_age``: the engine reads the frame this many 10 ms cycles old (through the processes
+    a frame may reach ALMotion after the tick it belongs to)."""
+    sim = NaoSim(seed=seed, **(noise or {}))
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     eng = WalkEngine(cfg or MoveConfig())
     start = dict(get("StandInit").angles)
@@ -59,6 +65,7 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
     todo, kicks = sorted(schedule), sorted(pushes)
     last = rpy_from_quat(sim.d.xquat[sim.torso])[2]
     track, turned = [], last
+    frames = [sim.read_sensors()] * (frame_age + 1)
     for k in range(int((todo[-1][0] + settle) / 0.01)):
         t = k * 0.01
         while todo and todo[0][0] <= t + 1e-9:
@@ -66,8 +73,9 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
         while kicks and kicks[0][0] <= t + 1e-9:
             _, d, imp = kicks.pop(0)
             sim.push(d, imp)
+        frames = frames[1:] + [sim.read_sensors()]
         if k % 2 == 0:  # ALMotion's cycle: one frame, two points
-            sensed = Sensed.from_values(sim.read_sensors().__getitem__)
+            sensed = Sensed.from_values(frames[0].__getitem__)
             first = eng.advance(sensed) if eng.active else held
             second = eng.advance(sensed) if eng.active else first
             sim.set_targets(held)

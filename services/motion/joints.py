@@ -137,12 +137,18 @@ class JointControl:
 
     def play_under(self, task: Task, joints: list[str], angle_lists: list, time_lists: list, what: str) -> float:
         """Send an interpolation inside ``task`` and wait for it; returns its end [DCM ms]."""
+        _, end = self.send_under(task, joints, angle_lists, time_lists, what)
+        self.bus.wait(task, end + 2 * self.bus.period_ms, what)
+        return end
+
+    def send_under(self, task: Task, joints: list[str], angle_lists: list, time_lists: list,
+                   what: str) -> tuple[float, float]:
+        """Send an interpolation inside ``task`` without waiting; its (start, end) [DCM ms]."""
         snap = self.bus.snapshot
         cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, True,
                                       snap.angles(sensors=False), snap.time_ms, what)
         self.bus.send(cmds)
-        self.bus.wait(task, end + 2 * self.bus.period_ms, what)
-        return end
+        return snap.time_ms, end
 
     def get_angles(self, joint_names: Any, use_sensors: bool) -> list[float]:
         a = self.bus.snapshot.angles(sensors=bool(use_sensors))

@@ -18,6 +18,9 @@ from .detectors import (DEFAULT_REFLEXES, ExtrapolatedComDetector, FallEvent, Fa
 from .kinematics import Kinematics
 from .support import FEET, Support, analyse, imu_vertical, inertial_offset, projection_axis
 
+#: the extremity name of a step under way (the walk's planned landing)
+LANDING = "Landing"
+
 
 class FallPipeline:
     """FK + CoM + contacts + polygons + detectors + reflex, for one robot."""
@@ -39,8 +42,12 @@ class FallPipeline:
         self._upright_since: float | None = None
         self._last_contact: dict[str, float] = {}
 
-    def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None) -> Observation:
-        """Geometry of one frame; ``pose`` None means no pre-filter is available (detect)."""
+    def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
+                landing: np.ndarray | None = None) -> Observation:
+        """Geometry of one frame; ``pose`` None means no pre-filter is available (detect).
+        ``landing``: while walking, the swing foot's sole corners where the walk will put it
+        ((k, 3), torso frame): a step under way is support to come, tested as an extremity
+        (within h0 of the ground it joins the virtual polygon)."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
@@ -58,18 +65,21 @@ class FallPipeline:
             foot = max(feet, key=lambda f: (weights[f], self._last_contact[f]))
             imu_up = imu_vertical(ax, ay) if fm.imu_correction else None
             axis, tilt = projection_axis(self.kin.sole_axis(foot), imu_up, fm.tilt_tolerance)
-            points = self.kin.points()
-            support = analyse(points, self.kin.radii(), self.com, feet, axis, tested, fm.h0)
+            points, radii = self.kin.points(), self.kin.radii()
+            if landing is not None:
+                points, radii, tested = {**points, LANDING: landing}, {**radii, LANDING: 0.0}, [*tested, LANDING]
+            support = analyse(points, radii, self.com, feet, axis, tested, fm.h0)
             support.tilt = tilt
             support.com_inertial = inertial_offset(self.com, points, imu_up)
         self.support = support
         return Observation(now_ms, support, ax, ay, allowed)
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
-             commanded: Mapping[str, float] | None = None, raw_pose: str | None = None) -> FallEvent:
+             commanded: Mapping[str, float] | None = None, raw_pose: str | None = None,
+             landing: np.ndarray | None = None) -> FallEvent:
         """One cycle. ``raw_pose``: ALRobotPose's undebounced pose; a fallen robot re-arms once
         it has been seen in a detection pose for ``rearm_ms`` (put back on its feet)."""
-        obs = self.observe(values, now_ms, pose)
+        obs = self.observe(values, now_ms, pose, landing)
         m = self.manager
         if m.state == "Fallen":
             if raw_pose in self.cfg.detection_poses:

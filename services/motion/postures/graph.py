@@ -22,7 +22,7 @@ from collections import deque
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 import yaml
@@ -34,9 +34,43 @@ PATH = Path(__file__).resolve().parent / "transitions.yaml"
 
 
 @dataclass(frozen=True)
+class Expect:
+    """Where the robot is when a keyframe ends, as its tuning run left it: the trunk's
+    (AngleX, AngleY) [rad] and whether the feet carry the robot (FSRs)."""
+
+    trunk: tuple[float, float]
+    feet: bool | None = None
+
+    def deviation(self, angle_x: float, angle_y: float, feet_kg: float) -> str | None:
+        """Why the robot is not where this keyframe should leave it (None: it is). The trunk is
+        compared by where the vertical points in it (roll and pitch are singular lying down)."""
+        off = float(np.arccos(np.clip(np.dot(_up(angle_x, angle_y), _up(*self.trunk)), -1.0, 1.0)))
+        if off > TRUNK_TOLERANCE:
+            return (f"the trunk is {off:.2f} rad from where it should be (AngleX, AngleY ({angle_x:+.2f}, "
+                    f"{angle_y:+.2f}), expected ({self.trunk[0]:+.2f}, {self.trunk[1]:+.2f}))")
+        if self.feet and feet_kg < FEET_KG:
+            return f"the feet carry {feet_kg:.1f} kg, expected the robot on them"
+        return None
+
+
+def _up(angle_x: float, angle_y: float) -> np.ndarray:
+    """The vertical in the trunk's axes, from the inertial roll and pitch."""
+    return np.array([-np.sin(angle_y), np.sin(angle_x) * np.cos(angle_y), np.cos(angle_x) * np.cos(angle_y)])
+
+
+#: how far the trunk may be from a keyframe's expected attitude [rad], and what the feet must
+#: carry when they are expected to carry the robot [kg] (it weighs 5.5)
+TRUNK_TOLERANCE = 0.7
+FEET_KG = 2.5
+#: the tuning run expects the feet to carry the robot where they carried this much [kg]
+FEET_ALL_KG = 4.0
+
+
+@dataclass(frozen=True)
 class Keyframe:
     duration: float            # s
     targets: dict[str, float]  # the joints that move in this keyframe (both sides)
+    expect: Expect | None = None  # checked when it ends (IMU and FSRs)
 
 
 @dataclass(frozen=True)
@@ -152,8 +186,15 @@ def keyframe_trajectory(start: dict[str, float], transition: Transition,
     return angles, times
 
 
+def _expect(raw: Any) -> Expect:
+    if not isinstance(raw, dict) or set(raw) - {"trunk", "feet"} or "trunk" not in raw:
+        raise ValueError(f"expect is {{trunk: [AngleX, AngleY], feet: true|false}}, got {raw!r}")
+    tx, ty = (float(v) for v in raw["trunk"])
+    return Expect((tx, ty), None if raw.get("feet") is None else bool(raw["feet"]))
+
+
 def _keyframe(name: str, i: int, raw: dict) -> Keyframe:
-    extra = set(raw) - {"t", "joints", "posture"}
+    extra = set(raw) - {"t", "joints", "posture", "expect"}
     if extra:
         raise ValueError(f"posture graph: {name} keyframe {i}: unknown fields {sorted(extra)}")
     targets: dict[str, float] = {}
@@ -164,7 +205,7 @@ def _keyframe(name: str, i: int, raw: dict) -> Keyframe:
         targets.update(p.angles)
     try:
         targets.update(both_sides(raw.get("joints") or {}))
-        return Keyframe(float(raw["t"]), targets)
+        return Keyframe(float(raw["t"]), targets, _expect(raw["expect"]) if "expect" in raw else None)
     except (KeyError, TypeError, ValueError) as exc:
         raise ValueError(f"posture graph: {name} keyframe {i}: {exc}") from None
 
@@ -227,14 +268,42 @@ def film(name: str, out: str, every: float = 0.25) -> Path:
     return save_png(filmstrip(frames, columns=8), out)
 
 
+def expectations(name: str) -> list[Expect]:
+    """Play one transition open-loop on the simulator from its start posture; where each
+    keyframe leaves the robot (what its ``expect`` records)."""
+    from robot_sim.sim import NaoSim
+    from shared_memory import keys as K
+    t = next((t for t in default_graph().transitions if t.name == name), None)
+    if t is None:
+        raise SystemExit(f"unknown transition {name!r}")
+    sim = NaoSim()
+    sim.set_posture(t.source)
+    ends = np.cumsum([k.duration for k in t.keyframes])
+    out: list[Expect] = []
+
+    def look(s) -> None:
+        if len(out) < len(ends) and s.time >= ends[len(out)] - 1e-6:
+            v = s.read_sensors()
+            kg = v[K.fsr_total("LFoot")] + v[K.fsr_total("RFoot")]
+            out.append(Expect((round(v[K.inertial("AngleX")], 2), round(v[K.inertial("AngleY")], 2)), kg >= FEET_ALL_KG))
+
+    run_open_loop(sim, t, after=0.0, on_step=look)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--film", metavar="TRANSITION", help="render this transition to a PNG filmstrip")
+    ap.add_argument("--expect", metavar="TRANSITION", help="print where each keyframe leaves the robot (its expect)")
     ap.add_argument("--out", default=None, help="PNG path (default out/transition_<name>.png)")
     a = ap.parse_args()
     g = default_graph()
     if a.film:
         print(film(a.film, a.out or f"out/transition_{a.film}.png"))
+        return
+    if a.expect:
+        for i, e in enumerate(expectations(a.expect)):
+            print(f"keyframe {i}: expect: {{trunk: [{e.trunk[0]}, {e.trunk[1]}], feet: {str(e.feet).lower()}}}")
         return
     for i, grp in enumerate(g.groups):
         print(f"group {i}: {', '.join(grp)}")

@@ -25,6 +25,8 @@ from ..tasks import POSITION, STIFFNESS, Task, resources
 from .graph import PostureGraph, Step, default_graph, keyframe_trajectory
 
 log = logging.getLogger("zenoqi.motion.postures")
+#: a move stopped mid-way goes to where the robot is over [s]
+HOLD_S = 0.3
 #: the joints a posture move commands (the hands and the slaved RHipYawPitch are not)
 POSTURE_JOINTS = [j for j in K.BODY_JOINTS if j not in ("LHand", "RHand", "RHipYawPitch")]
 
@@ -132,12 +134,42 @@ class PostureRunner:
                 dur = max(0.5, max(lim.duration(j, cur[j], lim.clamp(j, target[j]), frac) for j in joints))
                 angles, times = [[target[j]] for j in joints], [[dur]] * len(joints)
                 what = f"goToPosture({posture})"
-            end = self.joints.play_under(task, joints, angles, times, what)
+            if step.kind == "keyframes" and any(k.expect for k in step.transition.keyframes):
+                end = self._watched(task, joints, angles, times, step, what)
+                if end is None:
+                    return False
+            else:
+                end = self.joints.play_under(task, joints, angles, times, what)
             if step.kind == "keyframes" and not self._landed(step.posture, end):
                 log.warning("goToPosture(%s): %s ended in pose %s, not %s", posture, step.transition.name,
                             self.bus.latest().raw_pose, step.posture)
                 return False
         return True
+
+    def _watched(self, task: Task, joints: list[str], angles: list, times: list, step: Step, what: str) -> float | None:
+        """Play a keyframed move, checking the inertial unit and the FSRs as each keyframe ends
+        against where it should leave the robot (its ``expect``). A phase that ends elsewhere
+        stops the move where the robot is (None: the plan goes on from there, the next try
+        starts from the pose the robot is in); else the move's end [DCM ms]."""
+        start, end = self.joints.send_under(task, joints, angles, times, what)
+        at = start
+        for i, k in enumerate(step.transition.keyframes):
+            at += k.duration * 1000.0
+            if k.expect is None:
+                continue
+            self.bus.wait(task, at, what)
+            snap = self.bus.snapshot
+            why = k.expect.deviation(snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")),
+                                     sum(snap.value(K.fsr_total(f)) for f in K.FEET))
+            if why is not None:
+                log.warning("goToPosture: %s, keyframe %d of %d: %s; stopping there", step.transition.name, i + 1,
+                            len(step.transition.keyframes), why)
+                self.bus.event(K.EV_POSTURE_PHASE_FAILED, [step.transition.name, i, why])
+                here = snap.angles(sensors=True)
+                self.joints.play_under(task, joints, [[here[j]] for j in joints], [[HOLD_S]] * len(joints), what)
+                return None
+        self.bus.wait(task, end + 2 * self.bus.period_ms, what)
+        return end
 
     def _landed(self, posture: str, end_ms: float) -> bool:
         """Whether ALRobotPose's raw pose is that of a posture in ``posture``'s group within 2 s of ``end_ms``."""

@@ -90,6 +90,13 @@ class WalkController:
     def active(self) -> bool:
         return bool(self.walker.active)
 
+    def landing(self) -> np.ndarray | None:
+        """The swing foot's sole where the walk will put it (torso frame), None when no step is
+        under way: the fall manager counts it as support to come. Read from the frame's thread:
+        one attribute, replaced whole by the cycle."""
+        w = self.walker
+        return w.landing if w.active else None
+
     # -- the cycle ----------------------------------------------------------------------------
     def cycle(self) -> None:
         w, snap = self.walker, self.bus.snapshot

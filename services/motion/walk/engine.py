@@ -150,6 +150,9 @@ class WalkEngine:
         self.tilt = ank["LFoot"].rotation.T
         level = {f: self.tilt @ ank[f].translation for f in ank}
         self.ankle_h = self._ankle_height()
+        self._sole = self._sole_corners()
+        #: the swing foot's sole where it will land (:meth:`_landing_sole`), for the fall manager
+        self.landing: np.ndarray | None = None
         self.torso_z = self.ankle_h - float(np.mean([p[2] for p in level.values()]))
         mid = np.mean([p[:2] for p in level.values()], axis=0)
         self.mid0 = mid.copy()  # the feet's midpoint from the torso: odometry is that point, moved back
@@ -176,6 +179,14 @@ class WalkEngine:
         self.yaw0 = float(self.odometry[2])
         self._fix = 0.0
         self._cp_mean: np.ndarray | None = None
+
+    def _sole_corners(self) -> dict[str, np.ndarray]:
+        """Each sole's four bottom corners in its ankle frame."""
+        out = {}
+        for side in "LR":
+            c, h = sole_box(load_table(), side)
+            out[side] = np.array([[c[0] + sx * h[0], c[1] + sy * h[1], c[2] - h[2]] for sx in (-1, 1) for sy in (-1, 1)])
+        return out
 
     def _ankle_height(self) -> float:
         centre, half = sole_box(load_table(), "L")
@@ -346,6 +357,7 @@ class WalkEngine:
         for f, (p, lift) in feet3.items():
             M = pin.SE3(pin.utils.rpyToMatrix(0, 0, p[2]), np.array([p[0], p[1], self.ankle_h + lift]))
             targets[f] = M_torso.actInv(M)
+        self.landing = self._landing_sole(M_torso)
         legs = self.balance.lead(self.ik.solve(targets), swing, self.cfg)
         self.com_offset = (self.tilt @ self._model_com())[:2]
         if self.cfg.servo_stiffness > 0:
@@ -390,6 +402,16 @@ class WalkEngine:
         s.nudge = s.nudge + step
         s.swing_to = compose(s.support_pose, rel)
         self.steps = [x for x in self.steps if x.t0 <= self.t]  # the rest planned from the new landing
+
+    def _landing_sole(self, M_torso: pin.SE3) -> np.ndarray | None:
+        """The swing foot's sole corners where it will land, (4, 3) in the planned torso frame
+        (None in double support and standing): the fall manager counts a step under way."""
+        if not self.steps or self.steps[0].t0 > self.t:
+            return None
+        s = self.steps[0]
+        p = s.swing_to
+        ankle = M_torso.actInv(pin.SE3(pin.utils.rpyToMatrix(0, 0, p[2]), np.array([p[0], p[1], self.ankle_h])))
+        return self._sole[s.swing[0]] @ ankle.rotation.T + ankle.translation
 
     def _hold(self, sensed: Sensed) -> None:
         """Step switching on the FSRs: the swing foot lifts only once the support foot carries

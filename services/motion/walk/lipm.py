@@ -115,6 +115,13 @@ class PreviewController:
             raise ValueError(f"zmp_ref must be ({self.horizon}, 2), got {zmp_ref.shape}")
         g = self.g
         self.err_sum += self.zmp() - zmp_ref[0]
-        u = -g.Gi * self.err_sum - g.Gx @ self.state - g.Gd @ zmp_ref
+        # in coordinates centred on the CoM: the law is translation invariant only if
+        # Gx[0] = -sum(Gd), which a finite preview misses by a little; far from the origin (a
+        # walk's odometry goes on across walks) that little times the distance was a jerk that
+        # threw the robot (15 m out, the walk fell within 1.1 s)
+        c0 = self.state[0].copy()
+        rel = self.state.copy()
+        rel[0] -= c0
+        u = -g.Gi * self.err_sum - g.Gx @ rel - g.Gd @ (zmp_ref - c0)
         self.state = g.A @ self.state + g.B @ u[None, :]
         return self.state[0].copy()

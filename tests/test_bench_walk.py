@@ -1,0 +1,36 @@
+"""bench walk's arithmetic and its picture (the runs themselves go through the processes)."""
+import math
+
+import numpy as np
+import pytest
+
+from services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, odometry_error, picture
+
+
+def test_a_move_is_seen_from_where_the_robot_stood_and_turns_add_up():
+    start = (1.0, 2.0, math.pi / 2)  # facing +y
+    assert in_frame(start, (1.0, 3.0, math.pi / 2)) == pytest.approx([1.0, 0.0, 0.0])  # 1 m forward
+    assert in_frame(start, (0.0, 2.0, math.pi / 2)) == pytest.approx([0.0, 1.0, 0.0])  # 1 m to its left
+    assert in_frame((0, 0, 0), (0, 0, 5.0))[2] == pytest.approx(5.0)  # unwrapped headings stay so
+
+
+def test_odometry_error_is_a_share_of_what_was_walked():
+    true = np.array([1.0, 0.0, 0.0])
+    assert odometry_error(true, np.array([0.96, 0.03, 0.0]), False) == pytest.approx(0.05)
+    assert odometry_error(np.array([0, 0, 4.0]), np.array([0, 0, 3.8]), True) == pytest.approx(0.05)
+
+
+def test_the_suite_has_every_case_the_issue_asks_for():
+    kinds = [c.kind for c in cases()]
+    assert {"sequence", "reversal", "moveTo", "stop"} <= set(kinds)
+    assert kinds.count("stop") == 4
+    for imp in PUSHES:
+        assert kinds.count(f"push {imp}") == len(PUSH_DIRECTIONS) == 8
+
+
+def test_the_picture_is_drawn(tmp_path):
+    speeds = [{"name": n, "fell": False, "speed": t * 1.1} for n, t in TARGETS.items()]
+    rows = [{"name": f"push {imp} N*s from {d} deg", "kind": f"push {imp}", "up": d != 90, "silent": True}
+            for imp in PUSHES for d in PUSH_DIRECTIONS]
+    path = picture(speeds, rows, tmp_path / "walk.png")
+    assert path.exists() and path.stat().st_size > 10_000
