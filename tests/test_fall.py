@@ -338,3 +338,14 @@ def test_a_step_under_way_counts_where_it_will_land():
     up = pipe.observe(v, 20.0, "Stand", landing + np.array([0.0, 0.0, 0.1])).support  # 10 cm up: not yet
     assert "Landing" not in up.near
     assert up.virtual_polygon[:, 1].max() == pytest.approx(plain.virtual_polygon[:, 1].max(), abs=1e-6)
+
+
+def test_while_walking_the_xcom_has_its_walking_margin():
+    """A fast gait's XCoM leads its CoM by centimetres: 2 cm past the polygon is a fall standing,
+    not while ALMotion walks (3 cm), and 4 cm past is one either way."""
+    x = ExtrapolatedComDetector(margin_m=0.01, tau_ms=0.0, walk_margin_m=0.03)
+    edge = float(WIDE[:, 0].max())
+    for past, standing, walking in ((0.02, True, False), (0.04, True, True)):
+        o = obs([edge + past, 0.0])
+        assert x.raw(o).falling is standing
+        assert x.raw(Observation(o.time_ms, o.support, 0.0, 0.0, True, walking=True)).falling is walking

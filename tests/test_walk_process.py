@@ -179,6 +179,56 @@ def test_stop_on_request_mid_walk_ends_standing(rig):
     no_alarm(rig)
 
 
+def _truth_in_start_frame(rig, p0, yaw0):
+    p1, yaw1 = rig.where()
+    c, s = math.cos(-yaw0), math.sin(-yaw0)
+    d = p1 - p0
+    return np.array([c * d[0] - s * d[1], s * d[0] + c * d[1]])
+
+
+def test_a_full_reversal_while_walking_is_walked_through(rig):
+    """Full speed forward, then at once full speed backward, then stopMove: the engine plans
+    each step from the one under way (the ramp), the robot goes forward, then back, and stays up."""
+    p0, yaw0 = rig.where()
+    rig.motion.moveToward(1.0, 0.0, 0.0)
+    rig.wait(3000)
+    ahead = _truth_in_start_frame(rig, p0, yaw0)[0]
+    rig.motion.moveToward(-1.0, 0.0, 0.0)
+    rig.wait(2500)  # slowing down over steps, then backwards
+    turned = _truth_in_start_frame(rig, p0, yaw0)[0]
+    rig.wait(2500)
+    back = _truth_in_start_frame(rig, p0, yaw0)[0]
+    rig.motion.stopMove()
+    rig.motion.waitUntilMoveIsFinished()
+    assert ahead > 0.3 and back < turned - 0.15, (ahead, turned, back)  # 2.5 s backwards: over 6 cm/s
+    assert rig.pose_truth[0][2] > 0.28
+    no_alarm(rig)
+
+
+@pytest.mark.parametrize("phase", [0.25, 0.75])
+def test_stop_move_in_either_half_of_a_step_at_full_speed_ends_standing(rig, phase):
+    rig.motion.moveToward(1.0, 0.0, 0.0)
+    rig.wait(2500 + phase * 300)
+    rig.motion.stopMove()
+    rig.motion.waitUntilMoveIsFinished()
+    rig.wait(1000)
+    assert rig.pose_truth[0][2] > 0.28 and rig.pose.getPosture() == "Stand"
+    no_alarm(rig)
+
+
+def test_a_push_while_walking_is_walked_off_with_the_fall_manager_silent(rig):
+    """1 N*s from the robot's left while it walks 0.15 m/s: the walk catches it."""
+    rig.motion.move(0.15, 0.0, 0.0)
+    rig.wait(2500)
+    rig.dcm.injectFault("push", {"direction": 90.0 - math.degrees(rig.where()[1]), "impulse": 1.0})
+    rig.wait(2500)
+    rig.motion.stopMove()
+    rig.motion.waitUntilMoveIsFinished()
+    rig.wait(1000)
+    assert rig.pose_truth[0][2] > 0.28
+    no_alarm(rig)
+
+
 def test_the_walk_owns_the_legs_a_leg_command_is_refused_and_killTask_ends_it(rig):
     """Joint claims: a leg setAngles or setStiffnesses while walking is refused, naming the walk's
     task; the arms stay free; getTaskList shows the walk and killTask stops it standing."""

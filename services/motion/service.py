@@ -196,7 +196,7 @@ class ALMotion(Service):
             pose = "Stand"    # classifier makes of a stride: the pre-filter lets detection run
         with self._fall_lock:
             out = self.pipeline.step(values, float(frame["time"]) * 1000.0, pose, None,
-                                     pose_state.get("raw") if fresh else None, self.walk.landing())
+                                     pose_state.get("raw") if fresh else None, self.walk.landing(), self.walk.active)
             if out.commands:
                 self.bus.send_raw(out.commands)
         for name, value in out.events.items():

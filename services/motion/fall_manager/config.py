@@ -39,6 +39,10 @@ class FallManagerConfig(Strict):
     #: (1 cm: at 0 it alarmed on 4 of the 47 runs without a fall in bench falls, at 1 cm on none)
     xcom_tau_ms: float = Field(default=30.0, ge=0, le=500)
     xcom_margin_m: float = Field(default=0.01, ge=-0.05, le=0.2)
+    #: ... while ALMotion walks: a fast gait's XCoM leads its CoM by 4-5 cm and came within
+    #: 1.2 cm of the polygon at 0.27 m/s in one process, and over the 1 cm through the processes
+    #: (a moveTo of 1 m cut by the reflex, the walk alone walking it)
+    xcom_walk_margin_m: float = Field(default=0.03, ge=-0.05, le=0.2)
     #: the CoM's velocity along the inertial vertical (the tipping shows at once) or in the
     #: polygons' ground frame (the sole's normal until the tilt tolerance is passed)
     xcom_velocity: Literal["inertial", "support"] = "inertial"

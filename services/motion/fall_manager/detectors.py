@@ -97,6 +97,7 @@ class Observation:
     angle_x: float               # inertial roll [rad]
     angle_y: float               # inertial pitch [rad]
     detection_allowed: bool      # the posture pre-filter (claim 6)
+    walking: bool = False        # ALMotion walks (a step under way may be support to come)
 
 
 @dataclass
@@ -197,7 +198,8 @@ class ExtrapolatedComDetector(Detector):
     name = "xcom"
 
     def __init__(self, margin_m: float = 0.0, confirm_cycles: int = 1, tau_ms: float = 30.0,
-                 gravity: float = 9.81, velocity_from: str = "inertial", max_speed: float = 3.0) -> None:
+                 gravity: float = 9.81, velocity_from: str = "inertial", max_speed: float = 3.0,
+                 walk_margin_m: float | None = None) -> None:
         super().__init__(confirm_cycles)
         if tau_ms < 0 or gravity <= 0 or max_speed <= 0:
             raise ValueError(f"xcom needs tau_ms >= 0, gravity > 0 and max_speed > 0, got {tau_ms}, {gravity}, {max_speed}")
@@ -205,6 +207,8 @@ class ExtrapolatedComDetector(Detector):
             raise ValueError(f"xcom: velocity_from must be 'inertial' or 'support', got {velocity_from!r}")
         self.margin_m, self.tau_ms, self.gravity = margin_m, tau_ms, gravity
         self.velocity_from, self.max_speed = velocity_from, max_speed
+        #: the margin while the robot walks (None: the same)
+        self.walk_margin_m = margin_m if walk_margin_m is None else walk_margin_m
         self.velocity = np.zeros(2)
         #: the last extrapolated CoM in the ground frame (None while not tested)
         self.point: np.ndarray | None = None
@@ -235,7 +239,7 @@ class ExtrapolatedComDetector(Detector):
         w0 = np.sqrt(self.gravity / max(s.com_height, 0.05))
         self.point = s.com + self.velocity / w0
         m, direction = locate(s.virtual_polygon, self.point)
-        return Decision(m > self.margin_m, direction, m)
+        return Decision(m > (self.walk_margin_m if obs.walking else self.margin_m), direction, m)
 
     def reset(self) -> None:
         super().reset()

@@ -34,7 +34,7 @@ class FallPipeline:
             [VirtualPolygonDetector(fm.margin_m, fm.confirm_cycles), PriorArtDetector(fm.margin_m, fm.confirm_cycles),
              TiltDetector(fm.tilt_threshold, fm.confirm_cycles),
              ExtrapolatedComDetector(fm.xcom_margin_m, fm.confirm_cycles, fm.xcom_tau_ms,
-                                     velocity_from=fm.xcom_velocity)],
+                                     velocity_from=fm.xcom_velocity, walk_margin_m=fm.xcom_walk_margin_m)],
             fm.acting, fm.move_ms, fm.settle_ms, fm.sectors, reflexes, fm.reflex_timing)
         self.manager.enabled = fm.enabled
         self.support: Support | None = None
@@ -43,11 +43,12 @@ class FallPipeline:
         self._last_contact: dict[str, float] = {}
 
     def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
-                landing: np.ndarray | None = None) -> Observation:
+                landing: np.ndarray | None = None, walking: bool | None = None) -> Observation:
         """Geometry of one frame; ``pose`` None means no pre-filter is available (detect).
         ``landing``: while walking, the swing foot's sole corners where the walk will put it
         ((k, 3), torso frame): a step under way is support to come, tested as an extremity
-        (within h0 of the ground it joins the virtual polygon)."""
+        (within h0 of the ground it joins the virtual polygon). ``walking`` (default: a landing
+        given): the XCoM's walking margin applies."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
@@ -72,14 +73,14 @@ class FallPipeline:
             support.tilt = tilt
             support.com_inertial = inertial_offset(self.com, points, imu_up)
         self.support = support
-        return Observation(now_ms, support, ax, ay, allowed)
+        return Observation(now_ms, support, ax, ay, allowed, landing is not None if walking is None else walking)
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
              commanded: Mapping[str, float] | None = None, raw_pose: str | None = None,
-             landing: np.ndarray | None = None) -> FallEvent:
+             landing: np.ndarray | None = None, walking: bool | None = None) -> FallEvent:
         """One cycle. ``raw_pose``: ALRobotPose's undebounced pose; a fallen robot re-arms once
         it has been seen in a detection pose for ``rearm_ms`` (put back on its feet)."""
-        obs = self.observe(values, now_ms, pose, landing)
+        obs = self.observe(values, now_ms, pose, landing, walking)
         m = self.manager
         if m.state == "Fallen":
             if raw_pose in self.cfg.detection_poses:

@@ -28,6 +28,9 @@ from .legik import LEG_UNKNOWNS
 from .odometry import LegOdometry
 
 log = logging.getLogger("zenoqi.motion.walk")
+#: moveTo walks at most this share of the walk's top speed: at full speed its sensor odometry
+#: (slip unseen) ended a metre up to 18 cm short, and the reflex cut 2 of 6 such walks
+MOVE_TO_SHARE = 0.6
 #: moveTo is done when the odometry is this close to the target [m], [rad]
 REACHED_M, REACHED_RAD = 0.03, 0.08
 WALK_POSTURE = "StandInit"
@@ -181,8 +184,9 @@ class WalkController:
         if far:
             err = err * np.array([1.0, 0.0 if abs(err[1]) < 0.05 else 1.0, 0.0 if abs(err[2]) < 0.15 else 1.0])
         T = self.config.timing(err)[0]
-        v = np.clip(err / (2 * T), -self.max_speed, self.max_speed)  # about two steps to close the gap
-        floor = 0.3 * self.max_speed  # not ever smaller steps: the stop's last step closes the gap
+        top = MOVE_TO_SHARE * self.max_speed
+        v = np.clip(err / (2 * T), -top, top)  # about two steps to close the gap
+        floor = 0.3 * top  # not ever smaller steps: the stop's last step closes the gap
         v = np.where((np.abs(v) < floor) & (np.abs(err) > [REACHED_M, REACHED_M, REACHED_RAD]),
                      np.sign(v) * floor, v)
         self.walker.set_velocity(v)

@@ -39,6 +39,8 @@ from .move_config import MoveConfig
 CP_MEAN_S = 0.6
 #: the feet's centres never closer sideways than this [m] (NAO's feet are 9 cm wide)
 MIN_SEPARATION = 0.09
+#: the side and turning speeds from which forward steps are halved [m/s], [rad/s]
+SIDE_FULL_MS, TURN_FULL_RADS = 0.05, 0.3
 #: a heading correction turns a step by at most this [rad]
 HEADING_FIX_MAX = 0.1
 
@@ -70,7 +72,11 @@ def next_footstep(support: np.ndarray, swing_side: int, velocity: np.ndarray, cf
     turn = float(np.clip(turn, -HEADING_FIX_MAX, HEADING_FIX_MAX))
     T = cfg.timing(velocity)[0]
     vx, vy, vt = velocity
-    reach = cfg.MaxStepX * (0.5 if T != cfg.period() else 1.0)  # half steps forward while side-stepping
+    # shorter steps forward while side-stepping or turning, down to half at full side or turning
+    # speed: a step that turns must land where the other leg can follow; graded, so that a
+    # turn begun at full speed forward (moveTo correcting its heading) is no sudden brake
+    side = min(1.0, max(abs(vy) / SIDE_FULL_MS, abs(vt) / TURN_FULL_RADS)) if T != cfg.period() else 0.0
+    reach = cfg.MaxStepX * (1.0 - 0.5 * side)
     dx = float(np.clip(vx * T, -reach * cfg.back_share, reach))  # backwards shorter, as NAO
     extra_y = 2 * vy * T if vy * swing_side > 0 else 0.0
     dy = swing_side * float(np.clip(separation + abs(extra_y), separation, cfg.MaxStepY))
