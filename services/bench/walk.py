@@ -217,7 +217,7 @@ def picture(speed_rows: list[dict], rows: list[dict], path: Path) -> Path:
     a.set_xticks(x, names, rotation=20)
     a.set_ylabel("speed reached (m/s; rad/s turning)")
     a.set_title("moveToward at full speed, 8 s window")
-    a.legend(loc="upper right")
+    a.legend(loc="upper left")
     grid = np.full((len(PUSHES), len(PUSH_DIRECTIONS)), np.nan)
     for r in rows:
         if r["kind"].startswith("push"):
@@ -226,10 +226,18 @@ def picture(speed_rows: list[dict], rows: list[dict], path: Path) -> Path:
             grid[PUSHES.index(imp), PUSH_DIRECTIONS.index(d)] = 2 if r["up"] and r["silent"] else (1 if r["up"] else 0)
     b.imshow(grid, cmap=plt.matplotlib.colors.ListedColormap(["#c0392b", "#f5b041", "#27ae60"]), vmin=0, vmax=2,
              aspect="auto")
+    words = {0: "down", 1: "up*", 2: "up"}
+    for (i, j), v in np.ndenumerate(grid):
+        if not np.isnan(v):
+            b.text(j, i, words[int(v)], ha="center", va="center", color="white", fontsize=9)
+    b.set_xticks(np.arange(len(PUSH_DIRECTIONS) + 1) - 0.5, minor=True)
+    b.set_yticks(np.arange(len(PUSHES) + 1) - 0.5, minor=True)
+    b.grid(which="minor", color="white", linewidth=2)
+    b.tick_params(which="minor", length=0)
     b.set_xticks(range(len(PUSH_DIRECTIONS)), [f"{d}" for d in PUSH_DIRECTIONS])
     b.set_yticks(range(len(PUSHES)), [f"{p} N*s" for p in PUSHES])
     b.set_xlabel("push direction (deg: 0 towards the front, 90 towards the right)")
-    b.set_title(f"pushed while walking {PUSH_WALK} m/s: green up, amber up after the reflex, red down")
+    b.set_title(f"pushed while walking {PUSH_WALK} m/s\n(up*: up, but the fall manager acted)")
     return _save(fig, path)
 
 

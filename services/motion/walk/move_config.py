@@ -19,7 +19,8 @@ from shared_memory.errors import BadArgumentsError
 
 
 class MoveConfig(BaseModel):
-    """NAOqi's move config names (getMoveConfig), with NAO-like defaults."""
+    """NAOqi's move config names (getMoveConfig), then the gait's own parameters; the
+    defaults are the fastest gait tuned on the simulator (docs/WALK.md: how)."""
 
     model_config = ConfigDict(extra="forbid")
     MaxStepX: float = Field(default=0.08, gt=0, le=0.08)       # m, forward per step
