@@ -49,13 +49,11 @@ class Run:
 
 def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float, float]]],
          pushes: list[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5,
-         noise: dict[str, float] | None = None, frame_age: int = 0) -> Run:
+         noise: dict[str, float] | None = None) -> Run:
     """From StandInit, the velocities of ``schedule`` ((time [s], (vx, vy, vtheta)), the last
     one's time ends the walk's commands) and ``pushes`` ((time [s], direction [deg], impulse
     [N*s])); runs ``settle`` s past the last command, or until the robot falls. ``noise``:
-    NaoSim's encoder_noise and fsr_noise (``NOISE``: what ``bench falls``' robot has).
-    ``frame_age``: the engine reads the frame this many 10 ms cycles old (through the processes
-    a frame may reach ALMotion after the tick it belongs to)."""
+    NaoSim's encoder_noise and fsr_noise (``NOISE``: what ``bench falls``' robot has)."""
     sim = NaoSim(seed=seed, **(noise or {}))
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     eng = WalkEngine(cfg or MoveConfig())
@@ -65,7 +63,6 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
     todo, kicks = sorted(schedule), sorted(pushes)
     last = rpy_from_quat(sim.d.xquat[sim.torso])[2]
     track, turned = [], last
-    frames = [sim.read_sensors()] * (frame_age + 1)
     for k in range(int((todo[-1][0] + settle) / 0.01)):
         t = k * 0.01
         while todo and todo[0][0] <= t + 1e-9:
@@ -73,9 +70,8 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
         while kicks and kicks[0][0] <= t + 1e-9:
             _, d, imp = kicks.pop(0)
             sim.push(d, imp)
-        frames = frames[1:] + [sim.read_sensors()]
         if k % 2 == 0:  # ALMotion's cycle: one frame, two points
-            sensed = Sensed.from_values(frames[0].__getitem__)
+            sensed = Sensed.from_values(sim.read_sensors().__getitem__)
             first = eng.advance(sensed) if eng.active else held
             second = eng.advance(sensed) if eng.active else first
             sim.set_targets(held)
