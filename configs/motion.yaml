@@ -30,24 +30,24 @@ fall_manager:
   rearm_ms: 1000             # a fallen robot seen upright this long is monitored again
 walk:                        # NAOqi's move config names, then the gait's own (docs/WALK.md)
   MaxStepX: 0.08             # m per step
-  MaxStepY: 0.17             # m, widest foot separation
+  MaxStepY: 0.185            # m, widest foot separation
   MaxStepTheta: 0.5          # rad per step
   MaxStepFrequency: 1.0
   StepHeight: 0.025          # m
-  step_period_s: 0.3         # at MaxStepFrequency 1
-  double_support: 0.15
-  side_step_period_s: 0.31   # sideways and turning: longer double support
-  side_double_support: 0.35
+  step_period_s: 0.27        # at MaxStepFrequency 1
+  double_support: 0.14
+  side_step_period_s: 0.265   # sideways and turning: longer double support
+  side_double_support: 0.2
   ramp_x: 0.08               # velocity change per step [m/s, m/s, rad/s]
   ramp_y: 0.05
   ramp_theta: 0.2
   switch_share: 0.6          # FSR step switching: the support foot's share before the lift
   switch_wait_s: 0.04        # longest hold of a lift-off or a landing; 0: on the clock only
   preview_s: 1.0             # ZMP preview horizon
-  servo_stiffness: 45.0      # N*m/rad: load compensation for compliant servos; 0 on a real NAO
-  gyro_pitch_gain: 0.1
-  gyro_roll_gain: 0.1
-  tilt_pitch_gain: 0.2       # ankle offset per rad of trunk tilt since the walk began
-  tilt_roll_gain: 0.1
-  cop_roll_gain: 50.0        # foot damping on the FSRs' centre of pressure
+  servo_stiffness: 42.0      # N*m/rad: load compensation for compliant servos; 0 on a real NAO
+  gyro_pitch_gain: 0.06
+  gyro_roll_gain: 0.12
+  tilt_pitch_gain: 0.25      # ankle offset per rad of trunk tilt since the walk began
+  tilt_roll_gain: 0.25
+  cop_roll_gain: 60.0        # foot damping on the FSRs' centre of pressure
   imu_heading: true          # sensor odometry heading from AngleZ (false on LoLA: no yaw)

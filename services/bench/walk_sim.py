@@ -26,6 +26,10 @@ from services.motion.walk.move_config import MoveConfig
 NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
 #: the torso below this height [m] is a fall (standing: about 0.33)
 FALLEN_Z = 0.25
+#: the robot placed in StandInit rocks on its compliant joints for about 1.5 s: a walk started
+#: sooner begins from a tilt it will not have again (0.134 rad at 1 s, 0.161 at rest), unlike
+#: through the processes, where the robot has stood a while when ``move`` comes
+START_SETTLE_S = 3.0
 
 
 @dataclass
@@ -55,7 +59,7 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
     [N*s])); runs ``settle`` s past the last command, or until the robot falls. ``noise``:
     NaoSim's encoder_noise and fsr_noise (``NOISE``: what ``bench falls``' robot has)."""
     sim = NaoSim(seed=seed, **(noise or {}))
-    sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
+    sim.set_posture("StandInit", settle=START_SETTLE_S, stiffness=1.0)
     eng = WalkEngine(cfg or MoveConfig())
     start = dict(get("StandInit").angles)
     eng.start(start)

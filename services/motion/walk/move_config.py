@@ -24,17 +24,17 @@ class MoveConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     MaxStepX: float = Field(default=0.08, gt=0, le=0.08)       # m, forward per step
-    MaxStepY: float = Field(default=0.17, gt=0.09, le=0.2)     # m, foot separation at most
+    MaxStepY: float = Field(default=0.185, gt=0.09, le=0.2)     # m, foot separation at most
     MaxStepTheta: float = Field(default=0.5, gt=0, le=0.5)    # rad per step
     MaxStepFrequency: float = Field(default=1.0, ge=0.5, le=1.0)  # 1: the shortest step period, 0.5: twice it
     StepHeight: float = Field(default=0.025, gt=0.005, le=0.04)  # m
     #: step period at MaxStepFrequency 1 [s] and its double-support share
-    step_period_s: float = Field(default=0.3, ge=0.2, le=1.0)
-    double_support: float = Field(default=0.15, gt=0.05, lt=0.6)
+    step_period_s: float = Field(default=0.27, ge=0.2, le=1.0)
+    double_support: float = Field(default=0.14, gt=0.05, lt=0.6)
     #: sideways and turning steps are slower and longer in double support: the weight must be
     #: wholly on the support foot before the other one moves aside or turns
-    side_step_period_s: float = Field(default=0.31, ge=0.2, le=1.0)
-    side_double_support: float = Field(default=0.35, gt=0.05, lt=0.6)
+    side_step_period_s: float = Field(default=0.265, ge=0.2, le=1.0)
+    side_double_support: float = Field(default=0.2, gt=0.05, lt=0.6)
     #: the swing foot's path is played over this share of the single support, then waits at its
     #: landing place: compliant servos lag their targets (~60 ms in the simulator), and a foot
     #: still travelling when it touches lands short
@@ -71,18 +71,18 @@ class MoveConfig(BaseModel):
     preview_s: float = Field(default=1.0, ge=0.3, le=2.0)
     #: the servos' stiffness at Hardness 1 [N*m/rad], to command each joint past its target by
     #: its static load / stiffness (:mod:`.compliance`); 0 for stiff servos (a real NAO)
-    servo_stiffness: float = Field(default=45.0, ge=0.0)
+    servo_stiffness: float = Field(default=42.0, ge=0.0)
     #: gyro balance: ankle pitch / roll offsets per rad/s of torso rotation (damps the sway)
-    gyro_pitch_gain: float = Field(default=0.1, ge=0.0, le=0.5)
-    gyro_roll_gain: float = Field(default=0.1, ge=0.0, le=0.5)
+    gyro_pitch_gain: float = Field(default=0.06, ge=0.0, le=0.5)
+    gyro_roll_gain: float = Field(default=0.12, ge=0.0, le=0.5)
     #: tilt balance: ankle pitch / roll offsets per rad of the torso's tilt away from where it
     #: stood when the walk started (the compliant ankles let the body rock on its feet)
-    tilt_pitch_gain: float = Field(default=0.2, ge=0.0, le=2.0)
-    tilt_roll_gain: float = Field(default=0.1, ge=0.0, le=2.0)
+    tilt_pitch_gain: float = Field(default=0.25, ge=0.0, le=2.0)
+    tilt_roll_gain: float = Field(default=0.25, ge=0.0, le=2.0)
     tilt_hip_gain: float = Field(default=0.0, ge=-2.0, le=2.0)
     #: foot damping control: each loaded foot's ankle turns with its centre of pressure's offset
     #: from where the plan puts it [rad/s per m], decaying back over cop_decay_s
-    cop_roll_gain: float = Field(default=50.0, ge=-100.0, le=100.0)
+    cop_roll_gain: float = Field(default=60.0, ge=-100.0, le=100.0)
     cop_pitch_gain: float = Field(default=0.0, ge=-100.0, le=100.0)
     cop_decay_s: float = Field(default=0.2, gt=0.0, le=2.0)
     #: sensor odometry heading from the inertial yaw (AngleZ); off: through the legs (LoLA)
