@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, odometry_error, picture
+from services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, picture
+from services.bench.walk_sim import odometry_error
 
 
 def test_a_move_is_seen_from_where_the_robot_stood_and_turns_add_up():
@@ -14,10 +15,16 @@ def test_a_move_is_seen_from_where_the_robot_stood_and_turns_add_up():
     assert in_frame((0, 0, 0), (0, 0, 5.0))[2] == pytest.approx(5.0)  # unwrapped headings stay so
 
 
-def test_odometry_error_is_a_share_of_what_was_walked():
-    true = np.array([1.0, 0.0, 0.0])
-    assert odometry_error(true, np.array([0.96, 0.03, 0.0]), False) == pytest.approx(0.05)
-    assert odometry_error(np.array([0, 0, 4.0]), np.array([0, 0, 3.8]), True) == pytest.approx(0.05)
+def test_odometry_error_is_a_share_of_what_was_walked_in_the_world_lined_up_at_the_start():
+    # the odometry's world is turned 90 degrees from the simulator's: lined up where the robot stood
+    start_true, start_odo = (5.0, 5.0, math.pi / 2), (0.0, 0.0, 0.0)
+    walked = ((5.0, 6.0, math.pi / 2), (5.0, 7.0, math.pi / 2))  # 1 m along the world's +y
+    assert odometry_error(start_true, start_odo, *walked, (1.0, 0.0, 0.0), (1.96, 0.03, 0.0)) == pytest.approx(0.05)
+    # a heading the odometry lost before the window counts: it saw the same metre 0.1 rad off
+    off = (math.cos(0.1), math.sin(0.1), 0.0)
+    assert odometry_error(start_true, start_odo, *walked, (0.0, 0.0, 0.0), off) == pytest.approx(0.1, rel=0.01)
+    # a turn: the heading's error over the true turn
+    assert odometry_error((0, 0, 0), (0, 0, 0), (0, 0, 0), (0, 0, 4.0), (0, 0, 0), (0, 0, 3.8)) == pytest.approx(0.05)
 
 
 def test_the_suite_has_every_case_the_issue_asks_for():

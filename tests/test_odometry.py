@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from services.motion.walk.odometry import LegOdometry
+from services.motion.walk.odometry import LegOdometry, support_foot
 
 
 def H(x, y, yaw=0.0, z=-0.3):
@@ -35,3 +35,10 @@ def test_heading_from_the_imu_or_through_the_legs():
     legs.update(feet, 0, 0, 0.3, "LFoot")
     turned = {"LFoot": H(0.0, 0.05, -0.1), "RFoot": H(0.0, -0.05, -0.1)}  # torso turned +0.1 over the foot
     assert legs.update(turned, 0, 0, 0.3, "LFoot")[2] == pytest.approx(0.5)  # feet unmoved: robot frame too
+
+
+def test_the_anchor_moves_only_once_the_other_foot_carries_most_of_the_weight():
+    assert support_foot(None, {"LFoot": 1.0, "RFoot": 2.0}) == "RFoot"
+    assert support_foot("RFoot", {"LFoot": 2.0, "RFoot": 1.0}) == "RFoot"  # landing, not yet loaded
+    assert support_foot("RFoot", {"LFoot": 2.5, "RFoot": 0.5}) == "LFoot"  # 83 % on the left
+    assert support_foot("LFoot", {"LFoot": 0.0, "RFoot": 0.0}) == "LFoot"  # off the ground: kept

@@ -191,6 +191,8 @@ def test_every_direction_at_full_speed_for_eight_seconds(direction):
     assert r.fell is None, f"fell at {r.fell:.2f} s"
     sign = np.sign(sum(v))
     assert sign * r.speed(2.0, 8.0, axis) > (0.3 if axis == 2 else 0.03)  # it went that way
+    # the sensor odometry (ALMotion's, on the same frames) kept within 5 % of the robot frame
+    assert r.odometry_error(2.0, 8.0) < 0.05
 
 
 def test_any_command_at_any_time_reversals_combined_moves_a_stop_and_a_restart():

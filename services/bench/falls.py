@@ -188,6 +188,8 @@ class Rig:
         self.values: dict[str, float] = {}
         #: the simulator's torso (x, y, yaw) in the world, whether recording or not
         self.torso_pose = (0.0, 0.0, 0.0)
+        #: the ankles' midpoint (x, y) with the torso's heading: the robot frame the odometry reports
+        self.feet_pose = (0.0, 0.0, 0.0)
         self.run_start = 0.0
         self.recording = False
         self.clear()
@@ -224,6 +226,8 @@ class Rig:
         yaw = math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] ** 2 + q[3] ** 2))
         turned = self.torso_pose[2] + math.remainder(yaw - self.torso_pose[2], 2 * math.pi)
         self.torso_pose = (gt["torso_pos"][0], gt["torso_pos"][1], turned)
+        feet = [gt["bodies"][f"{side}AnkleRoll"] for side in "LR"]
+        self.feet_pose = ((feet[0][0] + feet[1][0]) / 2, (feet[0][1] + feet[1][1]) / 2, turned)
         if not self.recording:
             return
         with self.lock:

@@ -6,7 +6,9 @@ simulator deciding everything):
 1. **Speeds**: ``moveToward`` at full speed in each direction for :data:`SPEED_S`; the speed
    the simulator's torso reached over the last 8 s (in the robot's frame when the window
    began), and the error of both odometries (``getRobotPosition(True)``, measured legs, and
-   ``(False)``, the commanded feet) over the same window, as a share of the distance walked.
+   ``(False)``, the commanded feet) over the same window, as a share of the distance walked:
+   against the robot frame they report (the simulator's ankles' midpoint), each odometry lined
+   up with the world where the robot stood before the walk (``walk_sim.odometry_error``).
 2. **Robustness**: scripted velocity sequences, reversals, ``moveTo`` with a turn, ``stopMove``
    in each quarter of a step, and pushes of 0.5 / 1.0 / 1.5 N*s from 8 directions (in the
    robot's frame) while walking; for each, whether the robot stayed up and whether the fall
@@ -31,6 +33,7 @@ import numpy as np
 from services.motion.walk.engine import MoveConfig
 
 from .falls import ACTING, Rig
+from .walk_sim import odometry_error
 
 #: how long each speed run walks [DCM ms], and the window its speed is taken over
 SPEED_S = 10.0
@@ -50,14 +53,6 @@ def in_frame(start: tuple[float, float, float], end: tuple[float, float, float])
     c, s = math.cos(start[2]), math.sin(start[2])
     dx, dy = end[0] - start[0], end[1] - start[1]
     return np.array([c * dx + s * dy, -s * dx + c * dy, end[2] - start[2]])  # headings unwrapped
-
-
-def odometry_error(true: np.ndarray, odo: np.ndarray, turning: bool) -> float:
-    """The odometry's error over a run as a share of what was walked: the distance between the
-    two moves over the true distance, or for a turn the heading's error over the true turn."""
-    if turning:
-        return abs(odo[2] - true[2]) / max(1e-6, abs(true[2]))
-    return float(np.hypot(*(odo[:2] - true[:2])) / max(1e-6, np.hypot(*true[:2])))
 
 
 @dataclass
@@ -154,21 +149,24 @@ def speeds(rig: Rig) -> list[dict]:
     out = []
     for name, frac in DIRECTIONS.items():
         rig.reset(fall_manager=True)
+        # the robot frame (the ankles' midpoint) and both odometries standing: their worlds lined up
+        f_start, (s_start, c_start) = rig.feet_pose, _odometries(rig)
         rig.motion.moveToward(*frac)
         rig.wait(WINDOW_FROM_S * 1000.0)
-        p0 = rig.torso_pose
+        p0, f0 = rig.torso_pose, rig.feet_pose
         s0, c0, (s1, c1) = *_odometries(rig), _follow(rig, (SPEED_S - WINDOW_FROM_S) * 1000.0)
-        p1 = rig.torso_pose
+        p1, f1 = rig.torso_pose, rig.feet_pose
         fell = rig.torso_z < 0.2
         _walk_and_unwind(rig, 0.0)
         rig.wait(1000)
         fell_stopping = not fell and rig.torso_z < 0.2
-        true, sensor, planned = in_frame(p0, p1), in_frame(s0, s1), in_frame(c0, c1)
+        true = in_frame(p0, p1)
         turning = name.startswith("turn")
         axis = 2 if turning else (0 if name in ("forward", "backward") else 1)
         dt = SPEED_S - WINDOW_FROM_S
         out.append({"name": name, "fell": fell, "speed": abs(true[axis]) / dt, "true": true,
-                    "sensor": odometry_error(true, sensor, turning), "planned": odometry_error(true, planned, turning),
+                    "sensor": odometry_error(f_start, s_start, f0, f1, s0, s1),
+                    "planned": odometry_error(f_start, c_start, f0, f1, c0, c1),
                     "silent": ACTING not in rig.first, "fell_stopping": fell_stopping})
         r = out[-1]
         print(f"  {name:11s} {'FELL' if fell else ('up, fell stopping' if fell_stopping else 'up'):4s} {r['speed']:.3f} {'rad' if turning else 'm'}/s "

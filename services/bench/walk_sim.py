@@ -18,9 +18,12 @@ import numpy as np
 
 from robot_sim.description.postures import get
 from robot_sim.sim import NaoSim, rpy_from_quat
+from services.motion.fall_manager.kinematics import Kinematics
 from services.motion.walk.engine import WalkEngine
 from services.motion.walk.feedback import Sensed
 from services.motion.walk.move_config import MoveConfig
+from services.motion.walk.odometry import LegOdometry, support_foot
+from shared_memory import keys as K
 
 #: the sensor noise of ``bench falls``' and ``bench walk``'s robot
 NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
@@ -34,21 +37,54 @@ START_SETTLE_S = 3.0
 
 @dataclass
 class Run:
-    """What a walk did: when it fell (None: it did not), and the torso's track, one row per
-    10 ms: (time [s], x, y, heading unwrapped) in the world."""
+    """What a walk did: when it fell (None: it did not), the torso's track, one row per
+    10 ms: (time [s], x, y, heading unwrapped, then the ankles' midpoint x, y) in the world, and
+    the sensor odometry's, one row per 20 ms cycle while walking (time, x, y, heading unwrapped:
+    ALMotion's :class:`.odometry.LegOdometry` on the frame)."""
     fell: float | None
     track: np.ndarray
     engine: WalkEngine = field(repr=False)
+    odometry: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)), repr=False)
+
+    def move(self, t0: float, t1: float, of: str = "torso") -> np.ndarray:
+        """(x, y, turn) from t0 to t1 in the frame the robot had at t0: of the torso, or of the
+        sensor odometry ("odometry")."""
+        tr = self.odometry if of == "odometry" else self.track
+        a, b = tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t0))], tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t1))]
+        c, s = math.cos(a[3]), math.sin(a[3])
+        d = b[1:3] - a[1:3]
+        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], b[3] - a[3]])
 
     def speed(self, t0: float, t1: float, axis: int) -> float:
         """Mean speed over [t0, t1] along the robot's x (0), y (1) at t0, or turning (2)."""
-        a = self.track[np.searchsorted(self.track[:, 0], t0)]
-        b = self.track[np.searchsorted(self.track[:, 0], t1)]
-        if axis == 2:
-            return float((b[3] - a[3]) / (t1 - t0))
-        c, s = math.cos(a[3]), math.sin(a[3])
-        d = b[1:3] - a[1:3]
-        return float([c * d[0] + s * d[1], -s * d[0] + c * d[1]][axis] / (t1 - t0))
+        return float(self.move(t0, t1)[axis] / (t1 - t0))
+
+    def odometry_error(self, t0: float, t1: float) -> float:
+        """The sensor odometry's error over [t0, t1] as a share of the distance walked (of the
+        turn when it turned more than it walked, at 1 rad a metre): :func:`odometry_error` on
+        the ankles' midpoint (the robot frame) and the odometry, aligned where the walk began."""
+        def at(tr: np.ndarray, t: float) -> np.ndarray:
+            return tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t))]
+        truth = self.track[:, [0, 4, 5, 3]]
+        return odometry_error(truth[0, 1:], self.odometry[0, 1:], at(truth, t0)[1:], at(truth, t1)[1:],
+                              at(self.odometry, t0)[1:], at(self.odometry, t1)[1:])
+
+
+def odometry_error(true_start, odo_start, true0, true1, odo0, odo1) -> float:
+    """How far the odometry's move from ``odo0`` to ``odo1`` (x, y, heading unwrapped) is from
+    the true one, ``true0`` to ``true1``, over the true distance (the heading's error over the
+    true turn when the robot turned more radians than it walked metres). The two worlds are
+    aligned where the walk began (``true_start``, ``odo_start``: the robot standing, as a user
+    lines the odometry up with the room), so a heading the odometry lost before the window
+    counts too."""
+    true0, true1, odo0, odo1 = (np.asarray(p, float) for p in (true0, true1, odo0, odo1))
+    t, o = true1 - true0, odo1 - odo0
+    if abs(t[2]) > np.hypot(*t[:2]):
+        return float(abs(o[2] - t[2]) / abs(t[2]))
+    a = float(true_start[2] - odo_start[2])
+    c, s = math.cos(a), math.sin(a)
+    o_world = np.array([c * o[0] - s * o[1], s * o[0] + c * o[1]])
+    return float(np.hypot(*(o_world - t[:2])) / max(1e-6, np.hypot(*t[:2])))
 
 
 def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float, float]]],
@@ -67,6 +103,7 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
     todo, kicks = sorted(schedule), sorted(pushes)
     last = rpy_from_quat(sim.d.xquat[sim.torso])[2]
     track, turned = [], last
+    kin, odo, odo_track = Kinematics(), LegOdometry(np.zeros(3)), []
     for k in range(int((todo[-1][0] + settle) / 0.01)):
         t = k * 0.01
         while todo and todo[0][0] <= t + 1e-9:
@@ -75,7 +112,10 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
             _, d, imp = kicks.pop(0)
             sim.push(d, imp)
         if k % 2 == 0:  # ALMotion's cycle: one frame, two points
-            sensed = Sensed.from_values(sim.read_sensors().__getitem__)
+            values = sim.read_sensors()
+            sensed = Sensed.from_values(values.__getitem__)
+            if eng.active:
+                odo_track.append((t, *_odometry(kin, odo, values)))
             first = eng.advance(sensed) if eng.active else held
             second = eng.advance(sensed) if eng.active else first
             sim.set_targets(held)
@@ -86,15 +126,32 @@ def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float,
         yaw = rpy_from_quat(sim.d.xquat[sim.torso])[2]
         turned += math.remainder(yaw - last, 2 * math.pi)
         last = yaw
-        track.append((t + 0.01, *sim.d.xpos[sim.torso][:2], turned))
+        mid = (sim.d.xpos[sim.foot_body["LFoot"]][:2] + sim.d.xpos[sim.foot_body["RFoot"]][:2]) / 2
+        track.append((t + 0.01, *sim.d.xpos[sim.torso][:2], turned, *mid))
         if sim.d.xpos[sim.torso][2] < FALLEN_Z:
-            return Run(t, np.array(track), eng)
-    return Run(None, np.array(track), eng)
+            return Run(t, np.array(track), eng, _unwrapped(odo_track))
+    return Run(None, np.array(track), eng, _unwrapped(odo_track))
 
 
-#: the directions at full speed (the move config's fastest) [m/s, m/s, rad/s]
-DIRECTIONS = {"forward": (0.3, 0, 0, 0), "backward": (-0.15, 0, 0, 0), "left": (0, 0.12, 0, 1),
-              "right": (0, -0.12, 0, 1), "turn left": (0, 0, 0.8, 2), "turn right": (0, 0, -0.8, 2)}
+def _odometry(kin: Kinematics, odo: LegOdometry, values: dict) -> np.ndarray:
+    """ALMotion's sensor odometry on one frame (the controller's ``_measure``)."""
+    kin.update_from_frame(values)
+    ankles = {f: kin.placement(f"{f[0]}AnkleRoll") for f in K.FEET}
+    return odo.update(ankles, values[K.inertial("AngleX")], values[K.inertial("AngleY")], values[K.inertial("AngleZ")],
+                      support_foot(odo.support, {f: values[K.fsr_total(f)] for f in K.FEET}))
+
+
+def _unwrapped(rows: list) -> np.ndarray:
+    out = np.array(rows, float).reshape(-1, 4)
+    if len(out):
+        out[:, 3] = np.unwrap(out[:, 3])
+    return out
+
+
+#: the directions at full speed (about the move config's fastest; the footsteps are clipped to
+#: it) [m/s, m/s, rad/s], and the axis each is measured on
+DIRECTIONS = {"forward": (0.3, 0, 0, 0), "backward": (-0.18, 0, 0, 0), "left": (0, 0.16, 0, 1),
+              "right": (0, -0.16, 0, 1), "turn left": (0, 0, 0.95, 2), "turn right": (0, 0, -0.95, 2)}
 LEVELS = (0.25, 0.5, 0.75, 1.0)
 #: a scripted sequence: reversals, a combined move, a stop and a restart
 SEQUENCE = [(0, (0.3, 0, 0)), (2.0, (-0.2, 0, 0)), (4.0, (0.1, 0.15, 0.4)), (6.0, (0.2, -0.1, -0.5)),

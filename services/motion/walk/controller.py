@@ -25,7 +25,7 @@ from . import move_config
 from .engine import MoveConfig, WalkEngine, compose, relative_pose
 from .feedback import Sensed
 from .legik import LEG_UNKNOWNS
-from .odometry import LegOdometry
+from .odometry import LegOdometry, support_foot
 
 log = logging.getLogger("zenoqi.motion.walk")
 #: moveTo walks at most this share of the walk's top speed: at full speed its sensor odometry
@@ -159,12 +159,8 @@ class WalkController:
 
     def _measure(self) -> None:
         """The sensor odometry, on the angles the fall pipeline has just measured."""
-        w, snap = self.walker, self.bus.snapshot
-        step = w.steps[0] if w.steps and w.steps[0].t0 <= w.t and w.t > w.steps[0].t_ds else None
-        if step is not None:
-            support = "RFoot" if step.swing == "LFoot" else "LFoot"
-        else:  # double support: the foot that carries more
-            support = max(("LFoot", "RFoot"), key=lambda f: snap.value(K.fsr_total(f)))
+        snap = self.bus.snapshot
+        support = support_foot(self.odo.support, {f: snap.value(K.fsr_total(f)) for f in K.FEET})
         self.odo.update(self._ankles(), snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")),
                         snap.value(K.inertial("AngleZ")), support)
 

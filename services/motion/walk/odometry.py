@@ -3,7 +3,10 @@ r"""Walk odometry from the sensors: measured leg kinematics, and the IMU for the
 The support foot does not move on the ground, so while it supports, the torso's place in the
 world follows from the measured ankle pose in the torso frame; when the support changes (in
 double support, both feet down) the new support foot's place is taken from the same
-measurement. Positions are levelled with the inertial roll and pitch. The heading is the
+measurement. Which foot supports is read from the FSRs (:func:`support_foot`): the anchor
+moves to the other foot only once it carries most of the weight, so that a foot still landing
+is not taken for where it will stay (on the plan's support times, forward walks came out 5 %
+short). Positions are levelled with the inertial roll and pitch. The heading is the
 inertial yaw (``AngleZ``, gyro-integrated on a NAO), or, with ``imu_heading`` off (LoLA gives
 no yaw), the support foot's yaw carried through the legs, which misses any slip.
 
@@ -14,8 +17,12 @@ convention as :attr:`.walk.WalkEngine.odometry`.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
+
+#: the anchor moves to the other foot once it carries this share of both feet's load
+SWITCH_SHARE = 0.8
 
 
 def _rx(a: float) -> np.ndarray:
@@ -35,6 +42,17 @@ def _rot(a: float) -> np.ndarray:
 
 def _yaw(R: np.ndarray) -> float:
     return math.atan2(R[1, 0], R[0, 0])
+
+
+def support_foot(current: str | None, loads: Mapping[str, float], share: float = SWITCH_SHARE) -> str:
+    """The foot to anchor on: ``current`` until the other foot carries more than ``share`` of
+    the load on both (``loads``: kg per foot, "LFoot" and "RFoot"); with none yet, the one
+    that carries more."""
+    if current is None:
+        return max(("LFoot", "RFoot"), key=lambda f: loads[f])
+    other = "RFoot" if current == "LFoot" else "LFoot"
+    total = loads[current] + loads[other]
+    return other if total > 0 and loads[other] > share * total else current
 
 
 class LegOdometry:
