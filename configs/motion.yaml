@@ -50,4 +50,10 @@ walk:                        # NAOqi's move config names, then the gait's own (d
   tilt_pitch_gain: 0.25      # ankle offset per rad of trunk tilt since the walk began
   tilt_roll_gain: 0.25
   cop_roll_gain: 60.0        # foot damping on the FSRs' centre of pressure
+  push_gain: 1.5             # step adjustment: the landing moves with the capture point's offset
+  push_threshold_m: 0.015    # ... past this sideways (more while walking sideways)
+  push_side_sway_s: 0.15
+  push_threshold_back_m: 0.06  # ... past this backwards
+  push_threshold_front_m: 0.2  # ... and forwards (the next step catches most of it)
+  heading_gain: 0.6          # heading hold: each step turns back this share of the gyro's drift
   imu_heading: true          # sensor odometry heading from AngleZ (false on LoLA: no yaw)

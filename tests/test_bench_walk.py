@@ -1,7 +1,6 @@
 """bench walk's arithmetic and its picture (the runs themselves go through the processes)."""
 import math
 
-import numpy as np
 import pytest
 
 from services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, picture

@@ -1,11 +1,10 @@
 """The walk engine: footstep rules, the stop, and a walk of the simulated NAO in this process."""
-import math
 
 import numpy as np
 import pytest
 
 from robot_sim.description.postures import get
-from services.bench.walk_sim import DIRECTIONS, SEQUENCE, walk
+from services.bench.walk_sim import DIRECTIONS, NOISE, SEQUENCE, walk
 from services.motion.walk.engine import (HEADING_FIX_MAX, MIN_SEPARATION, MoveConfig, WalkEngine, compose,
                                          next_footstep, relative_pose)
 from services.motion.walk.feedback import Sensed
@@ -146,6 +145,33 @@ def test_the_heading_the_gyro_measures_is_turned_back_step_by_step():
     assert min(turns) < -0.05 and all(t >= -HEADING_FIX_MAX - 1e-9 for t in turns)  # to the right, bounded
 
 
+def test_heading_hold_cancels_a_steady_spin_without_winding_up():
+    """The robot turns as the plan's feet turn, plus 0.1 rad/s it spins on its own: the
+    corrections settle at turning 0.1 rad/s back, and the heading stays near the commanded one
+    (an error taken against the corrected plan would grow without bound)."""
+    eng = WalkEngine(MoveConfig(heading_gain=0.6))
+    eng.start(get("StandInit").angles)
+    eng.set_velocity(np.array([0.0, 0.1, 0.0]))
+    feet = {"LFoot": (2.7, 0.02, 0.0), "RFoot": (2.7, 0.02, 0.0)}
+    planned = float(eng.odometry[2])
+    errors = []
+    for _ in range(2000):  # 20 s
+        turn_rate = (float(eng.odometry[2]) - planned) / eng.dt
+        planned = float(eng.odometry[2])
+        eng.advance(Sensed((0.0, 0.0), (0.0, 0.1), feet, yaw_rate=0.1 + turn_rate))
+        errors.append(eng.balance.yaw - (planned - eng.yaw0 - eng._fixed))  # measured less commanded
+    assert eng._fixed < -1.0  # the steps turned back more than a radian in all
+    assert max(abs(e) for e in errors[1000:]) < 0.3  # while the heading stayed within 0.3 rad
+
+
+def test_after_a_push_the_walk_stops_when_told():
+    """A push from behind, then stopMove: the step adjustment, measuring each foot's steps
+    against their own sway, settles, the feet close and the walk ends (measured against one
+    mean of both feet's steps, the wider steps it made widened the sway: it stepped on)."""
+    r = walk(None, [(0.0, (0.15, 0.0, 0.0)), (5.0, (0.0, 0.0, 0.0))], [(2.5, 0.0, 1.0)], settle=4.0, noise=NOISE)
+    assert r.fell is None and not r.engine.active
+
+
 def test_a_push_moves_the_swing_foot_where_the_body_tips_never_across_the_other():
     cfg = MoveConfig(push_gain=1.0, push_threshold_m=0.015)
     eng = WalkEngine(cfg)
@@ -181,7 +207,7 @@ def test_the_simulated_nao_walks_forward_on_the_engine():
     assert not eng.active  # stopped, the CoM settled
     assert 0.75 * eng.odometry[0] < moved[0] < 1.3 * eng.odometry[0]
     assert abs(r.track[-1, 3] - r.track[0, 3]) < 0.15 and abs(moved[1]) < 0.08
-    assert math.isclose(eng.odometry[1], 0.0, abs_tol=1e-6)
+    assert abs(eng.odometry[1]) < 0.02  # the plan strays only by its corrections (heading, pushes)
 
 
 @pytest.mark.parametrize("direction", list(DIRECTIONS))
@@ -193,6 +219,8 @@ def test_every_direction_at_full_speed_for_eight_seconds(direction):
     assert sign * r.speed(2.0, 8.0, axis) > (0.3 if axis == 2 else 0.03)  # it went that way
     # the sensor odometry (ALMotion's, on the same frames) kept within 5 % of the robot frame
     assert r.odometry_error(2.0, 8.0) < 0.05
+    if axis != 2:  # and it kept its heading (heading hold): a sideways walk spun 0.6 rad without
+        assert abs(r.move(2.0, 8.0)[2]) < 0.15
 
 
 def test_any_command_at_any_time_reversals_combined_moves_a_stop_and_a_restart():

@@ -35,7 +35,7 @@ from .lipm import PreviewController, shared_gains
 from .move_config import MoveConfig
 
 
-#: the capture point's running mean (the gait's own) over [s]
+#: the capture point's running means (the gait's own, per swing foot) over [s] of that foot's steps
 CP_MEAN_S = 0.6
 #: the feet's centres never closer sideways than this [m] (NAO's feet are 9 cm wide)
 MIN_SEPARATION = 0.09
@@ -110,6 +110,8 @@ class Step:
     held_land: float = 0.0
     #: the step adjustment's move of the landing so far [m, support frame]
     nudge: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    #: the heading correction this step turns, beyond what the velocity asks [rad]
+    fix: float = 0.0
 
     def shift(self, dt: float) -> None:
         self.t0 += dt
@@ -184,7 +186,10 @@ class WalkEngine:
         self.balance = Balance(self.dt)
         self.yaw0 = float(self.odometry[2])
         self._fix = 0.0
-        self._cp_mean: np.ndarray | None = None
+        #: the heading corrections of the steps landed so far: the plan's heading less these is
+        #: the one the commands asked for
+        self._fixed = 0.0
+        self._cp_mean: dict[str | None, np.ndarray] = {}
 
     def _sole_corners(self) -> dict[str, np.ndarray]:
         """Each sole's four bottom corners in its ankle frame."""
@@ -267,13 +272,19 @@ class WalkEngine:
             v = self._ramp(last)
             T, ds = self.cfg.timing(v)
             halt = self.stopping and not np.any(np.abs(v) > 1e-9)
-            to = next_footstep(support, SIDE[swing], v, self.cfg, self.separation, halt, self._heading_fix())
+            fix = self._heading_fix()
+            to = next_footstep(support, SIDE[swing], v, self.cfg, self.separation, halt, fix)
+            if fix:  # what the step's bounds let through
+                fix = _wrap(to[2] - next_footstep(support, SIDE[swing], v, self.cfg, self.separation, halt)[2])
             self.steps.append(Step(swing, support.copy(), zmp_from, feet[swing].copy(), to, t0, t0 + ds * T, t0 + T,
-                                   self.cfg.StepHeight, v))
+                                   self.cfg.StepHeight, v, fix=fix))
 
     def _heading_fix(self) -> float:
-        """The turn the next step adds to bring the gyro's heading back to the plan's: once per
-        step (:meth:`_replan_heading`), ``heading_gain`` of the error."""
+        """The turn the next step adds to bring the gyro's heading back to the commanded one:
+        once per step (:meth:`_replan_heading`), ``heading_gain`` of the error. The corrections
+        add up over the steps, an integral action: a robot that spins on its feet at a steady
+        rate is turned back by steady corrections (the error measured against the plan with
+        its corrections would grow with them)."""
         fix, self._fix = self._fix, 0.0
         return fix
 
@@ -282,7 +293,7 @@ class WalkEngine:
         (the steps not begun yet are planned again)."""
         if self.cfg.heading_gain <= 0 or self.balance.tilt_ref is None or self.queue:
             return
-        err = _wrap(float(self.odometry[2]) - self.yaw0 - self.balance.yaw)
+        err = _wrap(float(self.odometry[2]) - self._fixed - self.yaw0 - self.balance.yaw)
         self._fix = self.cfg.heading_gain * err
         self.steps = [s for s in self.steps if s.t0 <= self.t]
 
@@ -342,6 +353,7 @@ class WalkEngine:
         while self.steps and self.steps[0].t1 <= t - 1e-9:
             s = self.steps.pop(0)
             self.feet[s.swing] = s.swing_to.copy()
+            self._fixed += s.fix
             self._replan_heading()
         feet3 = {f: (p, 0.0) for f, p in self.feet.items()}
         swing = None
@@ -383,16 +395,20 @@ class WalkEngine:
         again from where it will land. The feet never come closer than :data:`MIN_SEPARATION`."""
         c = self.cfg
         off = self.balance.capture_offset(sensed, self.zc)
-        # the gait's own sway is a few cm forward (the walk leans into its speed) and about
-        # 1.5 cm sideways: only what lies past it, against the stride's mean, is a push
-        mean = self._cp_mean = off if self._cp_mean is None else self._cp_mean + (off - self._cp_mean) * (self.dt / CP_MEAN_S)
+        # the gait's own sway: a few cm forward (the walk leans into its speed) and towards the
+        # swing foot's side, alternating with the steps: learned per swing foot (running means
+        # over the steps of that foot), only what lies past it is a push
+        key = self.steps[0].swing if self.steps and self.steps[0].t0 <= self.t else None
+        last = self._cp_mean.get(key, self._cp_mean.get(None))  # a foot's first step: the stance's
+        mean = self._cp_mean[key] = off if last is None else last + (off - last) * (self.dt / CP_MEAN_S)
         dev = off - mean
         if c.push_gain <= 0 or not self.steps or self.steps[0].t0 > self.t or self.queue:
             return
         s = self.steps[0]
         if (self.t - s.t_ds) / max(1e-6, s.t1 - s.t_ds) > 0.6:  # too late in the swing to move it
             return
-        dead = np.array([c.push_threshold_m * 4, c.push_threshold_m])
+        dead = np.array([c.push_threshold_back_m if dev[0] < 0 else c.push_threshold_front_m,
+                         c.push_threshold_m + c.push_side_sway_s * abs(float(s.v[1]))])
         goal = c.push_gain * np.sign(dev) * np.maximum(0.0, np.abs(dev) - dead)
         goal = np.clip(goal, -c.push_max_m, c.push_max_m)
         if not goal.any() and not s.nudge.any():

@@ -51,15 +51,20 @@ class MoveConfig(BaseModel):
     switch_wait_s: float = Field(default=0.04, ge=0.0, le=0.2)
     #: step adjustment: the swing foot's landing moves by push_gain times the capture point's
     #: offset from the plan (:meth:`.feedback.Balance.capture_offset`) once it passes
-    #: push_threshold_m sideways (four times that forward, where the gait sways more), by at
-    #: most push_max_m and push_rate_m per 10 ms (0: off)
-    push_gain: float = Field(default=0.0, ge=0.0, le=3.0)
+    #: push_threshold_m sideways, plus push_side_sway_s times the step's sideways speed (a
+    #: sideways walk sways more), push_threshold_back_m backwards and push_threshold_front_m
+    #: forwards (the walk's own next step catches a push from behind: moving it further made
+    #: such pushes fall), by at most push_max_m and push_rate_m per 10 ms (0: off)
+    push_gain: float = Field(default=1.5, ge=0.0, le=3.0)
     push_threshold_m: float = Field(default=0.015, ge=0.0, le=0.1)
+    push_side_sway_s: float = Field(default=0.15, ge=0.0, le=1.0)
+    push_threshold_back_m: float = Field(default=0.06, ge=0.0, le=0.5)
+    push_threshold_front_m: float = Field(default=0.2, ge=0.0, le=0.5)
     push_max_m: float = Field(default=0.04, ge=0.0, le=0.08)
     push_rate_m: float = Field(default=0.004, gt=0.0, le=0.05)
     #: heading hold: each step turns by this share of the heading error the gyro measures
     #: (the feet turn on the floor: a sideways walk otherwise spins slowly)
-    heading_gain: float = Field(default=0.0, ge=0.0, le=1.0)
+    heading_gain: float = Field(default=0.6, ge=0.0, le=1.0)
     #: the walk's velocity changes by at most this much per step [m/s, m/s, rad/s]: any command
     #: (a reversal, the stop) is reached over steps, each planned from the one before
     ramp_x: float = Field(default=0.08, gt=0.0, le=1.0)
