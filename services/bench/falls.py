@@ -289,8 +289,12 @@ class Rig:
         self.motion.stopMove()
         self.wait_for(lambda: not self.motion.moveIsActive(), 5000)
         for attempt in range(3):
+            # off while the robot is moved: the jump of a placement read as a fall, the reflex
+            # let the robot down, and the next placement had to follow (after a get-up, always)
+            self.motion.setFallManagerEnabled(False)
             self.dcm.injectFault("clear")
             self.dcm.injectFault("posture", {"name": "StandInit"})
+            self.wait(100)
             self.motion.setFallManagerEnabled(True)
             if self.wait_for(lambda: self.motion.getFallManagerState()["state"] == "Monitoring"
                              and self.pose.getPosture() == "Stand", 10000):
