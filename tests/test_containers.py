@@ -92,7 +92,9 @@ def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(im
         with Session(ZenohSettings(mode="client", connect=[endpoint]).open(), timeout=30) as s:
             memory, motion, dcm = s.service("ALMemory"), s.service("ALMotion"), s.service("DCM")
             deadline = time.monotonic() + 30
-            while "robotPose" not in memory.getDataList("robotPose") and time.monotonic() < deadline:
+            # ALRobotPose writes Unknown as it starts, then the classified posture once it is sure
+            while time.monotonic() < deadline and ("robotPose" not in memory.getDataList("robotPose")
+                                                   or memory.getData("robotPose") == "Unknown"):
                 time.sleep(0.2)
             assert memory.getData("robotPose") in ("Crouch", "Stand")
             memory.insertData("containers/hello", [1, 2.5, "three"])

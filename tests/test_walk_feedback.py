@@ -26,7 +26,8 @@ def test_sensed_reads_naoqi_keys_and_shares_the_weight():
 
 
 def test_tilt_is_taken_from_where_the_walk_began_and_the_gyro_damps():
-    cfg = MoveConfig(tilt_pitch_gain=0.5, tilt_roll_gain=0.25, gyro_pitch_gain=0.1, gyro_roll_gain=0.2, cop_roll_gain=0)
+    cfg = MoveConfig(tilt_pitch_gain=0.5, tilt_roll_gain=0.25, gyro_pitch_gain=0.1, gyro_roll_gain=0.2, cop_roll_gain=0,
+                     gyro_hip_pitch_gain=0.05, gyro_hip_roll_gain=-0.1)
     b = Balance(0.01)
     legs = dict(LEGS)
     b.apply(legs, sensed(tilt=(0.02, 0.13)), 0.02, cfg)  # the first frame: the reference, no offset
@@ -35,6 +36,7 @@ def test_tilt_is_taken_from_where_the_walk_began_and_the_gyro_damps():
     b.apply(legs, sensed(tilt=(0.06, 0.23), gyro=(0.5, -1.0)), 0.02, cfg)
     assert legs["LAnklePitch"] == pytest.approx(0.5 * 0.1 + 0.1 * -1.0)
     assert legs["RAnkleRoll"] == pytest.approx(0.25 * 0.04 + 0.2 * 0.5)
+    assert legs["RHipPitch"] == pytest.approx(0.05 * -1.0) and legs["LHipRoll"] == pytest.approx(-0.1 * 0.5)
     assert legs["LKneePitch"] == 0.0
 
 

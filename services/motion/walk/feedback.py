@@ -104,7 +104,8 @@ class Balance:
         for side in "LR":
             legs[f"{side}AnklePitch"] += cfg.gyro_pitch_gain * gy + cfg.tilt_pitch_gain * ey
             legs[f"{side}AnkleRoll"] += cfg.gyro_roll_gain * gx + cfg.tilt_roll_gain * ex
-            legs[f"{side}HipPitch"] += cfg.tilt_hip_gain * ey
+            legs[f"{side}HipPitch"] += cfg.tilt_hip_gain * ey + cfg.gyro_hip_pitch_gain * gy
+            legs[f"{side}HipRoll"] += cfg.gyro_hip_roll_gain * gx
         gains = np.array([cfg.cop_roll_gain, cfg.cop_pitch_gain])
         if not gains.any():
             return

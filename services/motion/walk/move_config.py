@@ -80,6 +80,9 @@ class MoveConfig(BaseModel):
     #: gyro balance: ankle pitch / roll offsets per rad/s of torso rotation (damps the sway)
     gyro_pitch_gain: float = Field(default=0.06, ge=0.0, le=0.5)
     gyro_roll_gain: float = Field(default=0.12, ge=0.0, le=0.5)
+    #: ... and on the hips (pitch, roll), for the trunk's own sway over the legs
+    gyro_hip_pitch_gain: float = Field(default=0.0, ge=-0.5, le=0.5)
+    gyro_hip_roll_gain: float = Field(default=0.0, ge=-0.5, le=0.5)
     #: tilt balance: ankle pitch / roll offsets per rad of the torso's tilt away from where it
     #: stood when the walk started (the compliant ankles let the body rock on its feet)
     tilt_pitch_gain: float = Field(default=0.25, ge=0.0, le=2.0)
