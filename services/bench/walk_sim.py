@@ -6,7 +6,8 @@ take), as :mod:`services.motion.walk.controller` and the DCM do. No Zenoh, no se
 the walk's own tests and its tuning need, many runs a minute. ``bench walk`` measures the walk
 through the real processes.
 
-``python -m services.bench.walk_sim`` prints the robustness table the defaults were tuned on.
+``python -m services.bench.walk_sim`` prints the robustness table the defaults were tuned on;
+``--pushes`` the pushes at five moments of the gait; ``--set NAME=VALUE`` changes a setting.
 """
 from __future__ import annotations
 
@@ -178,6 +179,53 @@ def robustness(cfg: MoveConfig | None = None, seconds: float = 7.0, out=sys.stdo
     return res
 
 
-if __name__ == "__main__":
+#: pushes at these moments of the walk [s after move] (0.1 s apart: the phases of a step)
+PUSH_MOMENTS = (2.5, 2.6, 2.7, 2.8, 2.9)
+
+
+def pushes_over_phases(cfg: MoveConfig | None, impulse: float, out=sys.stdout) -> list[str]:
+    """``impulse`` [N*s] from 8 directions (the world's; the walk keeps its heading) at each of
+    :data:`PUSH_MOMENTS` while walking 0.15 m/s, then ``stopMove`` 2.5 s later; each outcome
+    ``"."`` (up and stopped), ``"F"`` (fell) or ``"A"`` (up, but still stepping 4 s after the
+    stop), one string per direction."""
+    rows = []
+    for d in range(0, 360, 45):
+        row = ""
+        for t in PUSH_MOMENTS:
+            r = walk(cfg, [(0.0, (0.15, 0, 0)), (t + 2.5, (0, 0, 0))], [(t, float(d), impulse)], settle=4.0,
+                     noise=NOISE)
+            row += "F" if r.fell is not None else ("A" if r.engine.active else ".")
+        rows.append(row)
+    up = sum(row.count(".") for row in rows)
+    print(f"{impulse} N*s, by direction (deg) and moment: "
+          + " ".join(f"{d}:{row}" for d, row in zip(range(0, 360, 45), rows)) + f"  {up}/{5 * len(rows)} up",
+          file=out, flush=True)
+    return rows
+
+
+def main(argv: list[str] | None = None) -> None:
+    import argparse
+    p = argparse.ArgumentParser(prog="python -m services.bench.walk_sim", description=__doc__.splitlines()[0])
+    p.add_argument("--pushes", action="store_true", help="pushes of 0.5, 1.0, 1.5 N*s at 5 moments of the gait "
+                                                          "instead of the tuning table")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="a move config setting for this run (repeatable), e.g. --set gyro_hip_roll_gain=0.1")
+    args = p.parse_args(argv)
+    changes = {}
+    for item in args.set:
+        name, _, value = item.partition("=")
+        changes[name] = value
+    try:
+        cfg = MoveConfig(**{**MoveConfig().model_dump(), **changes})
+    except ValueError as exc:  # pydantic's ValidationError: names the setting and what is wrong
+        p.error(f"--set: {exc}")
+    if args.pushes:
+        for imp in (0.5, 1.0, 1.5):
+            pushes_over_phases(cfg, imp)
+        return
     print(f"speeds reached at {', '.join(f'{lv:g}' for lv in LEVELS)} of full speed (m/s; rad/s turning):")
-    robustness()
+    robustness(cfg)
+
+
+if __name__ == "__main__":
+    main()
