@@ -51,7 +51,7 @@ class Run:
         """(x, y, turn) from t0 to t1 in the frame the robot had at t0: of the torso, or of the
         sensor odometry ("odometry")."""
         tr = self.odometry if of == "odometry" else self.track
-        a, b = tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t0))], tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t1))]
+        a, b = _at(tr, t0), _at(tr, t1)
         c, s = math.cos(a[3]), math.sin(a[3])
         d = b[1:3] - a[1:3]
         return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], b[3] - a[3]])
@@ -64,11 +64,14 @@ class Run:
         """The sensor odometry's error over [t0, t1] as a share of the distance walked (of the
         turn when it turned more than it walked, at 1 rad a metre): :func:`odometry_error` on
         the ankles' midpoint (the robot frame) and the odometry, aligned where the walk began."""
-        def at(tr: np.ndarray, t: float) -> np.ndarray:
-            return tr[min(len(tr) - 1, np.searchsorted(tr[:, 0], t))]
         truth = self.track[:, [0, 4, 5, 3]]
-        return odometry_error(truth[0, 1:], self.odometry[0, 1:], at(truth, t0)[1:], at(truth, t1)[1:],
-                              at(self.odometry, t0)[1:], at(self.odometry, t1)[1:])
+        return odometry_error(truth[0, 1:], self.odometry[0, 1:], _at(truth, t0)[1:], _at(truth, t1)[1:],
+                              _at(self.odometry, t0)[1:], _at(self.odometry, t1)[1:])
+
+
+def _at(track: np.ndarray, t: float) -> np.ndarray:
+    """The row of ``track`` (time first) at ``t``, or its last."""
+    return track[min(len(track) - 1, np.searchsorted(track[:, 0], t))]
 
 
 def odometry_error(true_start, odo_start, true0, true1, odo0, odo1) -> float:
