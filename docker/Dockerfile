@@ -28,7 +28,7 @@ COPY configs configs
 # The wheelhouse is mounted for this step only: it does not stay in the image.
 RUN --mount=type=bind,source=docker/wheels,target=/wheels \
     if ls /wheels/*.whl >/dev/null 2>&1; then \
-      pip install --no-cache-dir --no-index --find-links /wheels setuptools wheel \
+      pip install --no-cache-dir --no-index --find-links /wheels --upgrade setuptools wheel \
       && pip install --no-cache-dir --no-index --find-links /wheels --no-build-isolation -e . ; \
     else \
       pip install --no-cache-dir -e . ; \

@@ -9,6 +9,10 @@ import pytest
 import yaml
 
 from services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
+# the suite's housekeeping: no process left behind, where the time went (tests/housekeeping.py)
+from housekeeping import (_module_leaves_no_process, _test_leaves_no_process,  # noqa: F401
+                          pytest_addoption, pytest_runtest_logreport, pytest_sessionfinish,
+                          pytest_sessionstart, pytest_terminal_summary)
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"

@@ -20,6 +20,7 @@ import pytest
 import yaml
 
 from conftest import free_ports
+from housekeeping import record_part
 from shared_memory.client import Session
 from shared_memory.zconf import ZenohSettings
 
@@ -64,7 +65,24 @@ def image():
                           capture_output=True, text=True, env=ENV).stdout.strip()
     print(f"containers: image zenoqi:0.1.0 {int(size) / 1e6:.0f} MB, built in {time.monotonic() - t:.0f} s "
           f"(cached parts reused)", file=sys.stderr)
+    record_part(f"containers: image zenoqi:0.1.0 built ({int(size) / 1e6:.0f} MB, cached parts reused)",
+                time.monotonic() - t)
     return "zenoqi:0.1.0"
+
+
+def _remove_project(compose: list[str], project: str) -> tuple[subprocess.CompletedProcess | None, list[str]]:
+    """``compose down``, then whatever of the project it left (a failed ``up`` leaves containers
+    "Created") removed by force; returns down's result and the containers that were left."""
+    try:
+        down = subprocess.run([*compose, "down"], capture_output=True, text=True, env=ENV, timeout=300)
+    except subprocess.TimeoutExpired:
+        down = None
+    listed = subprocess.run([ENGINE, "ps", "-a", "--filter", f"name={project}", "--format", "{{.Names}}"],
+                            capture_output=True, text=True, env=ENV, timeout=60).stdout.split()
+    if listed:
+        subprocess.run([ENGINE, "rm", "-f", "-t", "2", *listed], capture_output=True, env=ENV, timeout=120)
+    subprocess.run([ENGINE, "network", "rm", "-f", f"{project}_default"], capture_output=True, env=ENV, timeout=60)
+    return down, listed
 
 
 def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(image, tmp_path):
@@ -72,10 +90,11 @@ def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(im
     project = f"zenoqi-test-{os.getpid()}"
     compose = [*COMPOSE, "-p", project, "-f", str(_compose_file(tmp_path, port))]
     t0 = time.monotonic()
-    up = subprocess.run([*compose, "up", "-d"], capture_output=True, text=True, env=ENV, timeout=300)
-    assert up.returncode == 0, up.stderr[-2000:]
-    endpoint = f"tcp/127.0.0.1:{port}"
+    downed = False
     try:
+        up = subprocess.run([*compose, "up", "-d"], capture_output=True, text=True, env=ENV, timeout=180)
+        assert up.returncode == 0, up.stderr[-2000:]
+        endpoint = f"tcp/127.0.0.1:{port}"
         listed, deadline = "", time.monotonic() + 120
         while time.monotonic() < deadline:  # as a user would: the CLI on the host, through the port
             r = subprocess.run([sys.executable, "-m", "services.cli", "--connect", endpoint, "services"],
@@ -114,11 +133,13 @@ def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(im
                     sub.undeclare()
             legs = motion.getStiffnesses("LLeg")
             assert max(legs[1:]) == 0.0  # the reflex cut the legs, through the router, in containers
-    finally:
         t = time.monotonic()
-        down = subprocess.run([*compose, "down"], capture_output=True, text=True, env=ENV, timeout=300)
+        down, left = _remove_project(compose, project)
+        downed = True
         print(f"containers: compose down in {time.monotonic() - t:.1f} s", file=sys.stderr)
-    assert down.returncode == 0, down.stderr[-2000:]
-    left = subprocess.run([ENGINE, "ps", "-a", "--filter", f"name={project}", "--format", "{{.Names}}"],
-                          capture_output=True, text=True, env=ENV).stdout.split()
-    assert left == [], f"containers left after down: {left}"
+        record_part("containers: compose up, drive, down", time.monotonic() - t0)
+        assert down is not None and down.returncode == 0, down and down.stderr[-2000:]
+        assert left == [], f"containers left after down: {left}"
+    finally:
+        if not downed:  # the test failed before: nothing of the project stays behind
+            _remove_project(compose, project)

@@ -34,7 +34,13 @@ def start_view(stack_path, *extra: str) -> tuple[subprocess.Popen, str]:
 def stop_view(p: subprocess.Popen) -> str:
     """Stop it as Ctrl-C would; it must exit cleanly and say what it drew."""
     p.send_signal(signal.SIGINT)
-    assert p.wait(timeout=30) == 0, "".join(p.lines)
+    try:
+        status = p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()  # a view that does not stop is ended, and the test fails
+        p.wait()
+        raise AssertionError("zenoqi view did not stop in 30 s on SIGINT:\n" + "".join(p.lines)[-2000:])
+    assert status == 0, "".join(p.lines)
     time.sleep(0.2)  # the drain thread's last lines
     return "".join(p.lines)
 
