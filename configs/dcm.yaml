@@ -10,4 +10,5 @@ backend_params:
 ack_timeout_s: 5.0
 wait_participants_s: 60
 publish_truth: false
-record: null             # a path: record every frame and command to this MCAP file
+record: null
+fault_injection: true    # injectFault (pushes, placements, faults): the simulator's; false (the default) on a real NAO             # a path: record every frame and command to this MCAP file

@@ -28,11 +28,45 @@ from shared_memory.errors import ZenoqiError
 from .runtime.config import ConfigError, StackConfig, load_model, resolve
 
 
+class UsageError(Exception):
+    """A mistake in the command line: said in one line, exit 2, no traceback."""
+
+
 def parse_value(text: str) -> Any:
     try:
         return yaml.safe_load(text) if text.strip() else text
-    except yaml.YAMLError:
-        return text
+    except yaml.YAMLError as exc:
+        first = str(exc).splitlines()[0]
+        raise UsageError(f"argument {text!r} is not valid YAML ({first}); quote a string that holds "
+                         f"YAML's special characters") from None
+
+
+def positive_seconds(text: str) -> float:
+    """``--timeout``: a finite number of seconds above 0."""
+    import math
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not math.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds above 0, got {text!r}")
+    return v
+
+
+#: Zenoh's endpoint form: protocol/address (``tcp/192.168.1.12:7447``, ``tls/robot.local:7447``)
+ENDPOINT_PROTOCOLS = ("tcp", "udp", "tls", "quic", "ws", "unixsock-stream", "unixpipe", "serial", "vsock")
+
+
+def endpoint(text: str) -> str:
+    proto, sep, addr = text.partition("/")
+    if not sep or proto not in ENDPOINT_PROTOCOLS or not addr:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a Zenoh endpoint: protocol/address, e.g. "
+                                         f"tcp/192.168.1.12:7447 (protocols: {', '.join(ENDPOINT_PROTOCOLS)})")
+    if proto in ("tcp", "udp", "tls", "quic", "ws"):
+        host, colon, port = addr.rpartition(":")
+        if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536:
+            raise argparse.ArgumentTypeError(f"{text!r}: the address must be host:port with a port in 1..65535")
+    return text
 
 
 def _jsonable(v: Any) -> Any:
@@ -69,7 +103,24 @@ def _session(args: argparse.Namespace):
     settings = stack.client_zenoh(args.user, password) if args.user else stack.client_zenoh()
     if args.connect:
         settings = settings.model_copy(update={"connect": [args.connect]})
-    return Session(settings.open(), namespace=args.namespace or stack.namespace, timeout=args.timeout)
+    where = ", ".join(settings.connect) or "(no endpoint)"
+    try:
+        z = settings.open()
+    except Exception as exc:  # Zenoh's own error for an endpoint it cannot open
+        raise UsageError(f"cannot open a Zenoh session to {where}: {exc}") from None
+    # a session that reached nothing is not an empty robot: said, and a non-zero exit
+    end = time.monotonic() + min(args.timeout, 3.0)
+    while not (list(z.info.routers_zid()) or list(z.info.peers_zid())):
+        if time.monotonic() > end:
+            z.close()
+            raise Unreachable(f"nothing answered at {where} within {min(args.timeout, 3.0):.1f} s: "
+                              f"is the stack up, and is that its address?")
+        time.sleep(0.02)
+    return Session(z, namespace=args.namespace or stack.namespace, timeout=args.timeout)
+
+
+class Unreachable(Exception):
+    """No router or peer could be reached at the endpoint given."""
 
 
 def _stack(args: argparse.Namespace) -> StackConfig:
@@ -126,7 +177,8 @@ def cmd_call(args: argparse.Namespace) -> int:
     return 0
 
 
-SCHED_KEYS = ("SchedPolicy", "SchedPriority", "MemoryLocked", "Cpu", "RealtimeRefused")
+SCHED_KEYS = ("SchedPolicy", "SchedPriority", "MemoryLocked", "Cpu", "RealtimeRefused", "FramesRefused",
+              "LastFrameRefusal")
 
 
 def cmd_services(args: argparse.Namespace) -> int:
@@ -150,6 +202,8 @@ def cmd_services(args: argparse.Namespace) -> int:
             how += ", memory locked" if d.get("MemoryLocked") else ""
             how += f", cpu {d['Cpu']}" if d.get("Cpu", -1) >= 0 else ""
             how += f" (refused: {d['RealtimeRefused']})" if d.get("RealtimeRefused") else ""
+            if d.get("FramesRefused"):  # forged or broken frames it would not believe
+                how += f"; {d['FramesRefused']} sensor frames refused (last: {d.get('LastFrameRefusal', '?')})"
             lines.append(f"{n:14s} {how}")
         _show(args, sched, "\n".join(lines) if names else "(no service alive)")
     return 0
@@ -229,9 +283,9 @@ def _common(p: argparse.ArgumentParser, suppress: bool = False) -> None:
     that an option given after the subcommand wins and one not given leaves the main one)."""
     d = (lambda v: argparse.SUPPRESS) if suppress else (lambda v: v)
     p.add_argument("--stack", default=d(None), help="stack config (default configs/stack.yaml)")
-    p.add_argument("--connect", default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
+    p.add_argument("--connect", type=endpoint, default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
     p.add_argument("--namespace", default=d(None), help="robot namespace (default from the stack file)")
-    p.add_argument("--timeout", type=float, default=d(5.0), help="seconds to wait for a reply")
+    p.add_argument("--timeout", type=positive_seconds, default=d(5.0), help="seconds to wait for a reply")
     p.add_argument("--json", action="store_true", default=d(False), help="machine-readable output")
     p.add_argument("--user", default=d(None), help="log in as this user (a stack with security)")
     p.add_argument("--password-file", default=d(None), help="file holding the password of --user")
@@ -320,6 +374,14 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"error: bad config: {exc}", file=sys.stderr)
         return 2
+    except (UsageError, Unreachable) as exc:  # a mistake in the command line: 2; nothing there: 1
+        print(f"error: {exc}", file=sys.stderr)
+        return 2 if isinstance(exc, UsageError) else 1
+    except BrokenPipeError:
+        # the reader went away (`zenoqi memory list | head -1`): end quietly, as Unix tools do;
+        # stdout is pointed at /dev/null so that the interpreter's final flush says nothing
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

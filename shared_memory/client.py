@@ -163,6 +163,8 @@ class Session:
         A service not reachable yet (just started, or this session still learning the routes)
         is waited for, up to the call's timeout; a time-out error says how long was waited."""
         timeout = self.timeout if _timeout is None else _timeout
+        if _timeout is None and method in BLOCKING_CALLS.get(service, ()):
+            timeout = max(timeout, BLOCKING_TIMEOUT_S)
         # the deadline lets the service drop the call unrun if it waited in a queue past our time
         payload = encode({"args": list(args), "kwargs": kwargs, "deadline": time.time() + timeout})
         key = self.keys.rpc(service, method)
@@ -190,9 +192,11 @@ class Session:
             if time.monotonic() - sent < 0.9 * left and waited < timeout:
                 time.sleep(min(0.02, max(0.0, timeout - waited)))
                 continue
-            if not self.is_alive(service):
+            with self._presence_cond:  # what the token subscription knows: no more queries past the timeout
+                alive = sorted(n for n, p in self._presence.items() if p[0])
+            if service not in alive:
                 raise UnknownServiceError(f"no live service named {service!r} after waiting {waited:.1f} s "
-                                          f"(alive: {', '.join(self.services()) or 'none'})")
+                                          f"(alive: {', '.join(alive) or 'none'})")
             raise CallTimeoutError(f"{service}.{method} did not answer within {waited:.1f} s")
 
     def _querier(self, key: str, timeout: float, declared: bool):
@@ -380,6 +384,24 @@ class _Post:
 
         start.__name__ = method
         return start
+
+
+#: NAOqi's blocking calls: they return when the motion has ended, however long it takes (a
+#: walk of metres, a get-up), so the session's timeout, meant for a service that does not
+#: answer, would end them early: on a busy machine (a slow sim clock) a 10 cm walk took over
+#: 5 s. They wait up to ``BLOCKING_TIMEOUT_S`` instead (NAOqi waits for ever); ``_timeout=``
+#: still sets a call's own.
+BLOCKING_CALLS: dict[str, frozenset[str]] = {
+    "ALMotion": frozenset({
+        "angleInterpolation", "angleInterpolationWithSpeed", "angleInterpolationBezier",
+        "stiffnessInterpolation", "positionInterpolation", "positionInterpolations",
+        "transformInterpolation", "transformInterpolations", "moveTo", "walkTo", "moveInit",
+        "walkInit", "waitUntilMoveIsFinished", "waitUntilWalkIsFinished", "wakeUp", "rest",
+        "openHand", "closeHand", "setFootStepsWithSpeed", "goToPosture", "applyPosture",
+        "wbGoToBalance"}),
+    "ALRobotPosture": frozenset({"goToPosture", "applyPosture"}),
+}
+BLOCKING_TIMEOUT_S = 600.0
 
 
 class ServiceProxy:

@@ -112,6 +112,8 @@ class FrameReader:
         self.request = request
         self._asked = -1.0
         self._lock = threading.Lock()
+        #: the schema of the last packed frame read: what the DCM sends now
+        self.latest: Schema | None = None
 
     def add(self, schema: Schema) -> None:
         with self._lock:
@@ -137,14 +139,122 @@ class FrameReader:
         if not isinstance(msg, dict):
             raise FrameError("a frame must be a map")
         if "values" in msg:
-            return msg
+            return self._check_map(msg)
         sid, packed = msg.get("schema"), msg.get("packed")
         if not isinstance(sid, int) or not isinstance(packed, (bytes, bytearray)):
             raise FrameError("a frame needs 'values', or 'schema' (an id) and 'packed' (bytes)")
         schema = self.schema(sid)
         if schema is None:
             raise UnknownSchema(f"frame packed with schema {sid}, which is not known (yet)")
-        return {"cycle": msg.get("cycle"), "time": msg.get("time"), "values": schema.unpack(bytes(packed))}
+        values = schema.unpack(bytes(packed))
+        self.latest = schema
+        return {"cycle": msg.get("cycle"), "time": msg.get("time"), "values": values}
+
+    def _check_map(self, msg: dict) -> dict[str, Any]:
+        """A frame as a map holds every key of the schema the DCM sends now: a frame of a few
+        keys would set those keys alone, as if the robot had measured them."""
+        values, schema = msg["values"], self.latest
+        if not isinstance(values, dict):
+            raise FrameError("'values' must be a map of NAOqi keys to numbers")
+        if schema is None:
+            raise FrameError("a frame as a map is read only beside the DCM's packed frames (no schema known yet)")
+        missing = [k for k in schema.keys if k not in values]
+        if missing:
+            raise FrameError(f"the frame lacks {len(missing)} of the schema's {len(schema.keys)} keys "
+                             f"(first: {missing[0]})")
+        return msg
+
+
+@dataclass
+class FrameJudge:
+    """Decides whether a frame is believed: the DCM's frame is the one clock of the stack, so a
+    frame whose cycle or time jumps, or whose values are not finite numbers, is refused rather
+    than waited on.
+
+    A frame ``(c, t)`` after the last believed one ``(c0, t0)``, received ``w`` seconds of this
+    machine's monotonic clock later, is believed when
+
+    - every value is a finite number, and ``c`` an integer, ``t`` a finite number;
+    - it goes forward: ``c > c0`` and ``t > t0``, at most ``max_period_s`` of DCM time per cycle
+      and at least ``min_period_s``;
+    - it does not run ahead: ``t - t0 <= max_speedup * w + slack_s`` (under the sim clock the
+      DCM may run faster than the wall, never 50 times; a stalled DCM's frames come after as
+      long a wait, so their jump is allowed).
+
+    The same frame again (``c == c0``, ``t == t0``: the DCM resends a tick whose ack was lost)
+    is ``"again"``: not refused, not believed twice. A DCM that restarted with a new clock (its
+    cycles from 0) is followed once ``resync_after`` refused frames in a row go forward among
+    themselves as a DCM's do, or 3 of them after ``resync_quiet_s`` with no frame believed.
+    """
+
+    max_speedup: float = 50.0
+    slack_s: float = 0.05
+    min_period_s: float = 0.001
+    max_period_s: float = 0.1
+    resync_after: int = 25
+    resync_quiet_s: float = 1.0
+    last: tuple[int, float, float] | None = None     # (cycle, time, when received)
+    refused: int = 0
+    last_refusal: str = ""
+    _run: list = None  # type: ignore[assignment]    # refused frames that follow each other
+
+    def __post_init__(self) -> None:
+        self._run = []
+
+    @staticmethod
+    def _shape(frame: Mapping[str, Any]) -> str | None:
+        c, t, values = frame.get("cycle"), frame.get("time"), frame.get("values")
+        if not isinstance(c, int) or isinstance(c, bool) or c < 0:
+            return f"cycle {c!r} is not a cycle number (an integer >= 0)"
+        if not isinstance(t, (int, float)) or isinstance(t, bool) or not np.isfinite(t) or t < 0:
+            return f"time {t!r} is not a DCM time (a finite number of seconds >= 0)"
+        if not isinstance(values, Mapping):
+            return "'values' is not a map"
+        for k, v in values.items():
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not np.isfinite(v):
+                return f"{k} = {v!r} is not a finite number"
+        return None
+
+    def _follows(self, prev: tuple[int, float, float], c: int, t: float, now: float) -> str | None:
+        c0, t0, w0 = prev
+        if c <= c0 or t <= t0:
+            return f"cycle {c} at {t:.3f} s goes back from cycle {c0} at {t0:.3f} s"
+        per = (t - t0) / (c - c0)
+        if not self.min_period_s <= per <= self.max_period_s:
+            return f"cycle {c} at {t:.3f} s: {per * 1000:.2f} ms a cycle since cycle {c0} at {t0:.3f} s"
+        ahead = self.max_speedup * max(now - w0, 0.0) + self.slack_s
+        if t - t0 > ahead:
+            return (f"cycle {c} at {t:.3f} s jumps {t - t0:.3f} s of DCM time ahead of cycle {c0} "
+                    f"in {now - w0:.3f} s")
+        return None
+
+    def judge(self, frame: Mapping[str, Any], now: float | None = None) -> str | None:
+        """None: believed (and now the last); ``"again"``: the last one resent; otherwise why
+        it was refused (counted in :attr:`refused`, said in :attr:`last_refusal`)."""
+        now = time.monotonic() if now is None else now
+        why = self._shape(frame)
+        if why is None:
+            c, t = frame["cycle"], float(frame["time"])
+            if self.last is not None and c == self.last[0] and t == self.last[1]:
+                return "again"
+            why = None if self.last is None else self._follows(self.last, c, t, now)
+            if why is None:
+                self.last, self._run = (c, t, now), []
+                return None
+            # a DCM that restarted on a clock of its own: refused frames that follow each other
+            if self._run and self._follows(self._run[-1], c, t, now) is not None:
+                self._run = []
+            self._run.append((c, t, now))
+            # 25 in a row, or (under the sim clock, whose DCM waits for acks that refused ticks
+            # never get: a tick every ack timeout) 3 in a row after a second with none believed
+            quiet = now - self.last[2] >= self.resync_quiet_s and len(self._run) >= 3
+            if len(self._run) >= self.resync_after or quiet:
+                log.warning("frames: following the DCM's new clock from cycle %d at %.3f s (%s)", c, t, why)
+                self.last, self._run = (c, t, now), []
+                return None
+        self.refused += 1
+        self.last_refusal = why
+        return why
 
 
 def follow_schemas(z, key: str, reader: FrameReader, wait_s: float = 0.5) -> Any:

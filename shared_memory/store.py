@@ -19,6 +19,11 @@ class Entry:
     timestamp: float  # seconds since the epoch, as NAOqi's getTimestamp
 
 
+#: characters a key name may not hold: Zenoh's wildcards (``*``, ``$*``), its selector (``?``)
+#: and verbatim chunk (``#``, ``@``)
+PATTERN_CHARS = frozenset("*$?#@")
+
+
 @dataclass
 class KeyStore:
     """Key -> (value, timestamp); declared events with a bounded history."""
@@ -41,6 +46,14 @@ class KeyStore:
             raise BadArgumentsError(f"key must be a string, got {type(key).__name__}")
         if not key or key != key.strip():
             raise BadArgumentsError(f"invalid key {key!r}: empty or surrounded by spaces")
+        # a key is a name, not a pattern: on the wire it is a Zenoh key, where these characters
+        # are wildcards or selectors (an event "a/*/b" reached a subscriber of "a/x/b")
+        bad = sorted(set(key) & PATTERN_CHARS)
+        if bad:
+            raise BadArgumentsError(f"invalid key {key!r}: {' '.join(repr(c) for c in bad)} may not appear in a key "
+                                    f"name (Zenoh's wildcard and selector characters: {''.join(sorted(PATTERN_CHARS))})")
+        if key.startswith("/") or key.endswith("/") or "//" in key:
+            raise BadArgumentsError(f"invalid key {key!r}: an empty part between '/' (or a leading or trailing '/')")
         return key
 
     def insert(self, key: str, value: Any, timestamp: float | None = None) -> bool:

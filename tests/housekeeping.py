@@ -86,10 +86,24 @@ def end_processes(pids: dict[int, str], grace_s: float = 5.0) -> None:
             return
 
 
+#: helpers that live as long as pytest itself, by design (multiprocessing's, started by the
+#: first test that spawns a process): not a test's leftovers
+KEPT = ("multiprocessing.resource_tracker", "multiprocessing.forkserver")
+
+
+def _kept(pid: int) -> bool:
+    try:
+        cmd = Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return False
+    return any(k in cmd for k in KEPT)
+
+
 def _reap(where: str, before: dict[int, str]) -> None:
     # a process still on its way out gets a moment to end by itself
     end = time.monotonic() + 2.0
-    while (left := {p: c for p, c in descendants().items() if p not in before}) and time.monotonic() < end:
+    while (left := {p: c for p, c in descendants().items() if p not in before and not _kept(p)}) \
+            and time.monotonic() < end:
         time.sleep(0.05)
     if left:
         _ended.extend(f"{where}: {pid} {comm}" for pid, comm in sorted(left.items()))

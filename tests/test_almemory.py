@@ -88,14 +88,33 @@ def test_wildcard_queries_and_puts(almemory):
     assert m.getData("put/key") == [1, 2]
 
 
-def test_sensor_frame_is_ingested(almemory):
+def test_sensor_frames_are_judged_then_ingested(almemory):
+    """A DCM frame (packed with its schema) is ingested; one that goes back, jumps a billion
+    cycles ahead, holds a NaN or only some of the schema's keys is refused, counted and said in
+    ALMemory/LastError, and changes no key."""
+    from shared_memory.frame import Schema, pack_frame
     _, s, _ = almemory
     m = s.service("ALMemory")
-    frame = {"cycle": 12, "time": 0.12, "values": {"Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value": 2.5}}
-    s.z.put("nao/DCM/sensors", encode(frame))
+    fsr, angle = "Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value", "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value"
+    values = {fsr: 2.5, angle: 0.01}
+    schema = Schema.of(values)
+    s.z.put("nao/DCM/schema", encode(schema.to_wire()))
+    time.sleep(0.3)
+    s.z.put("nao/DCM/sensors", encode(pack_frame(12, 0.12, values, schema)))
     assert wait_for(lambda: "DCM/Cycle" in m.getDataList("DCM/"))
-    assert m.getData("Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value") == 2.5
-    assert m.getData("DCM/Cycle") == 12
+    assert m.getData(fsr) == 2.5 and m.getData("DCM/Cycle") == 12
+    forged = [({"cycle": 13, "time": 0.13, "values": {angle: 1.4}}, "lacks 1 of the schema's 2 keys"),
+              (pack_frame(10 ** 9, 1e7, {fsr: 9.0, angle: 1.4}, schema), "jumps"),
+              (pack_frame(11, 0.11, {fsr: 9.0, angle: 1.4}, schema), "goes back"),
+              (pack_frame(13, 0.13, {fsr: float("nan"), angle: 1.4}, schema), "not a finite number")]
+    for i, (f, why) in enumerate(forged):
+        time.sleep(1.05)  # LastError says one refusal a second
+        s.z.put("nao/DCM/sensors", encode(f))
+        assert wait_for(lambda: m.getData("ALMemory/FramesRefused") == i + 1), why
+        assert wait_for(lambda: why in m.getData("ALMemory/LastError")), (why, m.getData("ALMemory/LastError"))
+    assert m.getData(fsr) == 2.5 and m.getData(angle) == 0.01 and m.getData("DCM/Cycle") == 12
+    s.z.put("nao/DCM/sensors", encode(pack_frame(13, 0.13, {fsr: 3.0, angle: 0.02}, schema)))
+    assert wait_for(lambda: m.getData("DCM/Cycle") == 13) and m.getData(fsr) == 3.0
 
 
 def test_bad_input_gets_clear_errors_and_nothing_is_lost(almemory):

@@ -60,3 +60,32 @@ def test_watch_prints_changes(almemory):
     m.insertData("watched", 2)
     out, _ = p.communicate(timeout=20)
     assert [json.loads(l)["value"] for l in out.splitlines()] == [1, 2]
+
+
+def test_a_users_mistakes_get_one_line_and_no_traceback(almemory, tmp_path):
+    """As a user would make them, each in a fresh subprocess: the error is one line naming
+    the mistake, never a Python traceback."""
+    stack, s, _ = almemory
+    s.service("ALMemory").insertListData([[f"cli/k{i}", i] for i in range(400)])
+    cases = [
+        (["--connect", "nonsense", "services"], 2, "'nonsense' is not a Zenoh endpoint"),
+        (["--connect", "tcp/127.0.0.1:99999", "services"], 2, "port in 1..65535"),
+        (["--timeout", "-1", "services"], 2, "must be a number of seconds above 0"),
+        (["--timeout", "soon", "services"], 2, "'soon' is not a number of seconds"),
+        (["--connect", "tcp/127.0.0.1:1", "services"], 1, "nothing answered at tcp/127.0.0.1:1"),
+        (["call", "ALMotion", "setAngles", "[HeadYaw", "0.1", "0.1"], 2, "argument '[HeadYaw' is not valid YAML"),
+    ]
+    for argv, code, said in cases:
+        r = cli(*argv, stack=stack)
+        assert r.returncode == code and said in r.stderr, (argv, r.returncode, r.stderr)
+        assert "Traceback" not in r.stderr, (argv, r.stderr)
+    # an unknown service fails within the timeout given, and says which are alive
+    t = time.monotonic()
+    r = cli("--timeout", "2", "call", "Nope", "x", stack=stack)
+    assert r.returncode == 1 and "no live service named 'Nope'" in r.stderr and "ALMemory" in r.stderr
+    assert time.monotonic() - t < 2 + 3.0, f"took {time.monotonic() - t:.1f} s on a 2 s timeout"  # interpreter start-up
+    # a reader that goes away ends the listing quietly
+    for reader in ("head -1", "true"):
+        p = subprocess.run(["bash", "-c", f"set -o pipefail; {sys.executable} -m services.cli --stack {stack} "
+                            f"memory list cli/ | {reader}"], capture_output=True, text=True, timeout=60)
+        assert p.returncode == 0 and "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, (reader, p.stderr)

@@ -76,7 +76,9 @@ def test_alias_forms():
 
 
 def test_dcm_level_faults():
-    dcm = offline_dcm()
+    with pytest.raises(BadArgumentsError, match="fault injection is off"):  # off unless configured
+        offline_dcm().injectFault("drop_frames", {"count": 1})
+    dcm = DCM(DCMConfig(backend="mock", fault_injection=True), StackConfig())
     dcm.injectFault("fsr_dropout", {"foot": "LFoot"})
     dcm.injectFault("drop_frames", {"count": 1})
     v = {K.fsr("LFoot", p): 1.0 for p in K.FSR_POINTS}
@@ -184,7 +186,7 @@ def test_a_posture_placement_settles_over_the_dcm_cycles_not_inside_the_call(sta
         mem = s.service("ALMemory")
         knee = mem.getData(K.joint_position_sensor("LKneePitch"))
         assert abs(knee - 0.7) < 0.15  # StandInit's knees, held
-        with pytest.raises(BadArgumentsError, match="settle must be in"):
+        with pytest.raises(BadArgumentsError, match=r"settle must be a number in \[0, 10\], got 60"):
             dcm.injectFault("posture", {"name": "StandInit", "settle": 60})
     finally:
         sub.undeclare()

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from conftest import running_stack, wait_for
+from conftest import cli, running_stack, wait_for
 from robot_sim.sim import NaoSim
 from shared_memory import keys as K
 from shared_memory.client import Session
@@ -56,8 +56,9 @@ def test_an_unknown_schema_is_asked_for_once_a_second_and_refused_meanwhile(valu
     assert len(asked) == 1
     with pytest.raises(FrameError, match="needs 'values', or 'schema'"):
         reader.read({"cycle": 1, "time": 0.0, "schema": "x"})
-    old = {"cycle": 1, "time": 0.0, "values": {"a": 1.0}}  # an old recording's form
-    assert reader.read(old) is old
+    old = {"cycle": 1, "time": 0.0, "values": {"a": 1.0}}  # the map form: only beside a known schema
+    with pytest.raises(FrameError, match="no schema known yet"):
+        reader.read(old)
 
 
 def test_frames_through_the_processes(tmp_path):
@@ -86,4 +87,104 @@ def test_frames_through_the_processes(tmp_path):
         finally:
             raw.undeclare()
             late.close()
+            z.close()
+
+
+def frame(c: int, t: float, **values) -> dict:
+    return {"cycle": c, "time": t, "values": values or {"a": 1.0}}
+
+
+def test_the_judge_believes_a_dcm_stream_and_refuses_jumps_stale_frames_and_nan():
+    from shared_memory.frame import FrameJudge
+    j = FrameJudge()
+    assert j.judge(frame(10, 0.10), now=0.0) is None
+    assert j.judge(frame(11, 0.11), now=0.01) is None
+    assert j.judge(frame(11, 0.11), now=0.011) == "again"  # a resent tick: neither refused nor believed
+    assert "jumps" in j.judge(frame(10 ** 9, 1e7), now=0.02)  # the forgery that stalled the sim clocks
+    assert "goes back" in j.judge(frame(5, 0.05), now=0.02)
+    assert "ms a cycle" in j.judge(frame(12, 5.0), now=0.02)  # 4.9 s in one cycle
+    assert "not a finite number" in j.judge(frame(12, 0.12, AngleY=float("nan")), now=0.02)
+    assert "not a finite number" in j.judge(frame(12, 0.12, AngleY=float("inf")), now=0.02)
+    assert "not a cycle number" in j.judge({"cycle": "12", "time": 0.12, "values": {}}, now=0.02)
+    assert "not a cycle number" in j.judge({"cycle": True, "time": 0.12, "values": {}}, now=0.02)
+    assert "not a DCM time" in j.judge(frame(12, float("nan")), now=0.02)
+    assert j.refused == 8 and "DCM time" in j.last_refusal
+    assert j.judge(frame(12, 0.12), now=0.02) is None  # the real stream goes on, untouched
+    assert j.last[:2] == (12, 0.12)
+
+
+def test_the_judge_lets_a_stalled_dcm_go_on_and_follows_a_restarted_one():
+    from shared_memory.frame import FrameJudge
+    j = FrameJudge(resync_after=25)
+    assert j.judge(frame(100, 1.0), now=0.0) is None
+    # stopped for 3 s: its next frame is 300 cycles and 3 s on, after as long a wait
+    assert j.judge(frame(400, 4.0), now=3.0) is None
+    # restarted with no memory of its clock: cycles from 0; followed once 25 frames agree
+    verdicts = [j.judge(frame(c, c * 0.01), now=3.0 + c * 0.01) for c in range(1, 27)]
+    assert all("goes back" in v for v in verdicts[:24]) and verdicts[24] is None and verdicts[25] is None
+    assert j.last[:2] == (26, 0.26)
+    # under the sim clock a restarted DCM's ticks come one an ack timeout: followed after 3 and a quiet second
+    j3 = FrameJudge()
+    assert j3.judge(frame(500, 5.0), now=0.0) is None
+    assert [j3.judge(frame(c, c * 0.01), now=5.0 * c) is None for c in (1, 2, 3, 4)] == [False, False, True, True]
+    # one forged frame between real ones never starts a new clock: the run of refusals is broken
+    j2 = FrameJudge(resync_after=3)
+    assert j2.judge(frame(1, 0.01), now=0.0) is None
+    for c in range(2, 10):
+        assert j2.judge(frame(c, c * 0.01), now=c * 0.01) is None
+        assert j2.judge(frame(10 ** 6 + c * 7, 1e4 + c), now=c * 0.01) is not None
+
+
+def test_a_frame_as_a_map_must_hold_the_schema_keys(values):
+    reader = FrameReader()
+    with pytest.raises(FrameError, match="no schema known yet"):
+        reader.read({"cycle": 1, "time": 0.01, "values": {"AngleY": 1.4}})
+    schema = Schema.of(values)
+    reader.add(schema)
+    reader.read(pack_frame(1, 0.01, values, schema))
+    with pytest.raises(FrameError, match=f"lacks {len(values) - 1} of the schema's {len(values)} keys"):
+        reader.read({"cycle": 2, "time": 0.02, "values": {next(iter(values)): 1.4}})
+    assert reader.read({"cycle": 2, "time": 0.02, "values": dict(values)})["values"] == values
+
+
+def test_a_forged_frame_stalls_no_cycle_through_the_processes(tmp_path):
+    """Frames a billion cycles ahead, going back, or holding a NaN, put on the sensor topic of a
+    sim-clock stack: ALMotion and ALRobotPose refuse and count them, their cycles go on (a
+    setAngles still moves the head), and the DCM's time keeps its pace."""
+    from shared_memory.frame import follow_schemas
+    with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim",
+                       service_configs={n: {"stats_every_s": 0.2} for n in ("ALMotion", "ALRobotPose")}) as (stack, _):
+        z = stack.client_zenoh().open()
+        reader, got = FrameReader(), []
+        subs = [follow_schemas(z, "nao/DCM/schema", reader),
+                z.declare_subscriber("nao/DCM/sensors", lambda smp: got.append(decode(smp.payload.to_bytes())))]
+        s = Session(stack.client_zenoh().open(), timeout=10.0)
+        try:
+            motion, mem, dcm = s.service("ALMotion"), s.service("ALMemory"), s.service("DCM")
+            def readable() -> bool:
+                try:
+                    return bool(got) and reader.read(got[-1]) is not None
+                except UnknownSchema:
+                    return False
+            assert wait_for(readable, 10.0)
+            real = reader.read(got[-1])
+            schema, c, t = reader.latest, real["cycle"], real["time"]
+            nan = dict(real["values"], **{next(iter(real["values"])): float("nan")})
+            for f in (pack_frame(10 ** 9, 1e7, real["values"], schema), pack_frame(max(c - 50, 0), t - 0.5, real["values"], schema),
+                      pack_frame(c + 1, t + 0.01, nan, schema)):
+                z.put("nao/DCM/sensors", encode(f))
+            motion.setStiffnesses("Head", 1.0)
+            t0 = dcm.getTime()
+            motion.setAngles("HeadYaw", 0.4, 0.3)
+            assert wait_for(lambda: abs(motion.getAngles("HeadYaw", True)[0] - 0.4) < 0.05, 30.0), "the head never moved"
+            assert dcm.getTime() - t0 < 10_000  # the DCM's ms: nothing waited a billion cycles
+            for svc in ("ALMotion", "ALRobotPose"):
+                assert wait_for(lambda: (mem.getData(f"{svc}/CycleStats/FramesRefused") or 0) >= 2, 10.0), svc
+            assert mem.getData("ALMemory/FramesRefused") >= 2
+            listed = cli("services", stack=tmp_path / "stack.yaml").stdout  # and a person is told
+            assert "sensor frames refused (last:" in next(l for l in listed.splitlines() if l.startswith("ALMotion")), listed
+        finally:
+            for sub in subs:
+                sub.undeclare()
+            s.close()
             z.close()

@@ -65,3 +65,16 @@ def test_remove_and_snapshot_roundtrip():
 def test_history_size_validated():
     with pytest.raises(ValueError, match="history_size"):
         KeyStore(history_size=0)
+
+
+@pytest.mark.parametrize("bad, said", [("a/*/b", r"'\*' may not appear"), ("a/**", r"'\*' may not appear"),
+                                       ("x$*", r"'\$' '\*' may not appear"), ("k?sel=1", r"'\?' may not appear"),
+                                       ("a#b", "'#'"), ("@admin", "'@'"), ("a//b", "an empty part"),
+                                       ("/a", "leading or trailing"), ("a/", "leading or trailing")])
+def test_a_key_is_a_name_not_a_pattern(bad, said):
+    s, _ = make()
+    for op in (lambda: s.insert(bad, 1), lambda: s.declare_event(bad), lambda: s.insert_many([("ok", 1), (bad, 2)])):
+        with pytest.raises(BadArgumentsError, match=said):
+            op()
+    assert "ok" not in s
+    s.insert("Device/SubDeviceList/HeadYaw/Position/Sensor/Value", 0.1)  # NAOqi's names stay names

@@ -26,9 +26,14 @@ GROUND = ("first_polygon", "virtual_polygon", "com")
 needs_browser = pytest.mark.skipif(find_chromium() is None, reason="no Chromium (make test installs it when root)")
 
 
+#: the view and its browser are what a person looks at: favoured as a desktop favours the window
+#: in front (on a busy machine the software-rendered viewer otherwise took minutes to load)
+NICE = -10
+
+
 def start_view(stack_path, *extra: str) -> tuple[subprocess.Popen, str]:
     web, grpc = free_ports(2)
-    return spawn(stack_path, "--web-port", str(web), "--grpc-port", str(grpc), "--seconds", "240", *extra)
+    return spawn(stack_path, "--web-port", str(web), "--grpc-port", str(grpc), "--seconds", "240", *extra, nice=NICE)
 
 
 def stop_view(p: subprocess.Popen) -> str:
@@ -105,7 +110,7 @@ def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
         st.session.service("ALMotion").wakeUp()
         view, url = start_view(st.dir / "stack.yaml", "--rate", "10")
         try:
-            with HeadlessChromium() as browser:
+            with HeadlessChromium(nice=NICE) as browser:
                 browser.open(url)
                 want = [f"/world/robot/{b}" for b in BODIES] + [f"/world/ground/{g}" for g in GROUND] + ["/world/status"]
                 found = wait_for_entities(browser, want)
@@ -119,6 +124,7 @@ def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
                 assert robot_pixels(png) > 1500, f"no robot in the 3D view ({robot_pixels(png)} light pixels): {shot}"
         finally:
             out = stop_view(view)
+            print(out)  # shown when the test fails
     assert "frames drawn" in out
 
 
@@ -135,7 +141,7 @@ def test_view_of_a_dcm_recording(tmp_path):
     saved = tmp_path / "view.rrd"
     view, url = start_view(st.dir / "stack.yaml", "--log", str(rec), "--every", "2", "--save", str(saved))
     try:
-        with HeadlessChromium() as browser:
+        with HeadlessChromium(nice=NICE) as browser:
             browser.open(url)
             wait_for_entities(browser, ["/world/robot/Torso", "/world/ground/virtual_polygon", "/events"])
     finally:

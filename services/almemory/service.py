@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import math
 import threading
+import time
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -21,7 +22,7 @@ from pydantic import Field
 
 from shared_memory.codec import CodecError, decode, encode, type_name
 from shared_memory.errors import BadArgumentsError
-from shared_memory.frame import FrameReader, UnknownSchema, follow_schemas
+from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
 from shared_memory.store import KeyStore
 from shared_memory.zconf import is_concrete, refuse_wide
 
@@ -35,6 +36,7 @@ log = logging.getLogger("zenoqi.almemory")
 KEY_ADDED = "ALMemory/KeyAdded"
 KEY_REMOVED = "ALMemory/KeyRemoved"
 LAST_ERROR = "ALMemory/LastError"
+FRAMES_REFUSED = "ALMemory/FramesRefused"
 
 
 class ALMemoryConfig(ServiceConfig):
@@ -66,6 +68,9 @@ class ALMemory(Service):
         self.journal: wal.Journal | None = None
         #: the DCM's frames, packed with a key schema (shared_memory/frame.py)
         self.frames = FrameReader()
+        #: whether a frame is believed (shared_memory/frame.py): a forged cycle or a NaN is refused
+        self.judge = FrameJudge()
+        self._refusal_said = 0.0
 
     # -- shell hooks ---------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -197,16 +202,31 @@ class ALMemory(Service):
             if why := refuse_wide(str(sample.key_expr), self.ctx.keys.sensors()):
                 raise ValueError(why)
             frame = self.frames.read(decode(sample.payload.to_bytes(), self.config.max_payload_bytes))
-            values = frame["values"]
-            if not isinstance(values, dict):
-                raise TypeError("'values' is not a map")
-            pairs = list(values.items())
+            verdict = self.judge.judge(frame)
+            if verdict == "again":
+                return
+            if verdict is not None:
+                self._refused_frame(verdict)
+                return
+            pairs = list(frame["values"].items())
             self._write(pairs)
             self._write([("DCM/Cycle", frame.get("cycle")), ("DCM/Time", frame.get("time"))])
         except UnknownSchema:
             return  # just started: the schema has been asked for
-        except Exception as exc:
-            self._bad_input("sensor frame rejected", exc)
+        except Exception as exc:  # not a frame at all: refused and counted the same way
+            self.judge.refused += 1
+            self.judge.last_refusal = str(exc)
+            self._refused_frame(str(exc))
+
+    def _refused_frame(self, why: str) -> None:
+        """Said in ALMemory/LastError and the log at most once a second; every one counted
+        (``ALMemory/FramesRefused``)."""
+        now = time.monotonic()
+        with self.store.lock:
+            self.store.insert(FRAMES_REFUSED, self.judge.refused)
+        if now - self._refusal_said >= 1.0:
+            self._refusal_said = now
+            self._bad_input(f"sensor frame refused ({self.judge.refused} so far)", ValueError(why))
 
     def _on_insert_sample(self, sample: zenoh.Sample) -> None:
         try:

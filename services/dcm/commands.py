@@ -16,6 +16,7 @@ ClearBefore    drop pending commands earlier than the last new command's time, t
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass, field
 
 from shared_memory import keys as K
@@ -98,7 +99,8 @@ def parse_commands(raw: object, where: str) -> list[tuple[float, float]]:
         v, t = c[0], c[1]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or isinstance(t, bool) or not isinstance(t, (int, float)):
             raise CommandError(f"{where}: command {i} must hold numbers, got {c!r:.60}")
-        if v != v or t != t:
-            raise CommandError(f"{where}: command {i} holds NaN")
+        if not (math.isfinite(v) and math.isfinite(t)):
+            raise CommandError(f"{where}: command {i} holds {'NaN' if v != v or t != t else 'infinity'}: "
+                               f"a value and a time must be finite numbers, got {c!r:.60}")
         out.append((float(t), float(v)))
     return out

@@ -32,6 +32,7 @@ from ..runtime.rpc import rpc, rpc_unlocked
 from ..runtime.shell import Context, Service
 from . import backends
 from .commands import CommandError, Timeline, parse_commands
+from .faults import fault_params
 from .watchdog import LOST, Watchdog, WatchdogConfig
 
 log = logging.getLogger("zenoqi.dcm")
@@ -62,6 +63,9 @@ class DCMConfig(ServiceConfig):
     record: str | None = None
     #: what the joints do when their commander (ALMotion) is gone: services/dcm/watchdog.py
     watchdog: WatchdogConfig = Field(default_factory=WatchdogConfig)
+    #: ``injectFault`` answers (faults, pushes, placements: tests and benchmarks on a simulated
+    #: robot). Off unless said: on in configs/dcm.yaml, the simulator's; never on a real robot
+    fault_injection: bool = False
 
 
 def joint_limits() -> dict[str, tuple[float, float]]:
@@ -441,7 +445,11 @@ class DCM(Service):
         ``hold`` {on}, ``posture`` {name, settle s}). A posture placement returns once the
         robot has settled, over the DCM's own cycles (the cycle never waits for this call).
         """
-        params = params or {}
+        if not self.config.fault_injection:
+            raise BadArgumentsError("injectFault: fault injection is off in this DCM's configuration "
+                                    "(fault_injection: false): faults are for simulated robots; set "
+                                    "fault_injection: true in the DCM's config to use them")
+        params = fault_params(kind, params)
         with self.ctx.lock if self.ctx is not None else contextlib.nullcontext():
             settle = self._inject(kind, params)
         if settle > 0:
@@ -455,29 +463,16 @@ class DCM(Service):
     def _inject(self, kind: str, params: dict[str, Any]) -> float:
         if kind == "clear":
             self.faults.clear()
-        elif kind == "fsr_dropout":
-            foot = params.get("foot")
-            if foot not in K.FEET:
-                raise BadArgumentsError(f"fsr_dropout: foot must be one of {K.FEET}, got {foot!r}")
+        elif kind == "fsr_dropout":  # params checked by fault_params (services/dcm/faults.py)
             pts = [params["point"]] if "point" in params else list(K.FSR_POINTS)
-            for p in pts:
-                if p not in K.FSR_POINTS:
-                    raise BadArgumentsError(f"fsr_dropout: unknown point {p!r}")
-            self.faults[f"fsr_dropout:{foot}"] = pts
+            self.faults[f"fsr_dropout:{params['foot']}"] = pts
         elif kind == "inertial_spike":
-            if params.get("sensor") not in K.INERTIAL:
-                raise BadArgumentsError(f"inertial_spike: sensor must be one of {K.INERTIAL}")
-            self.faults["inertial_spike"] = [params["sensor"], float(params.get("value", 10.0)), int(params.get("cycles", 1))]
+            self.faults["inertial_spike"] = [params["sensor"], params["value"], params["cycles"]]
         elif kind == "drop_frames":
-            self.faults["drop_frames"] = int(params.get("count", 1))
+            self.faults["drop_frames"] = params["count"]
         elif kind == "late_frame":
-            ms = float(params.get("ms", 5.0))
-            if not 0 <= ms <= 1000:
-                raise BadArgumentsError("late_frame: ms must be in [0, 1000]")
-            self.faults["late_frame"] = ms
+            self.faults["late_frame"] = params["ms"]
         else:
-            if kind == "posture" and not 0.0 <= float(params.get("settle", 1.0)) <= 10.0:
-                raise BadArgumentsError(f"posture: settle must be in [0, 10] s, got {params.get('settle')!r}")
             settle = self.backend.inject(kind, params) or 0.0
             if kind == "posture":  # the robot was put somewhere else: hold it there
                 self._sync_timelines()

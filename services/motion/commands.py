@@ -184,9 +184,10 @@ def stiffness_interpolation(joints: Sequence[str], stiffness_lists: Sequence[Seq
     for j, ss, ts in zip(joints, stiffness_lists, time_lists):
         ss = finite(as_list(ss), "stiffnessInterpolation", f"stiffnesses of {j}")
         ts = finite(as_list(ts), "stiffnessInterpolation", f"times of {j}")
-        if len(ss) != len(ts) or any(not 0 <= s <= 1 for s in ss) or any(b <= a for a, b in zip([0.0] + ts, ts)):
+        if not ss or len(ss) != len(ts) or any(not 0 <= s <= 1 for s in ss) or any(b <= a for a, b in zip([0.0] + ts, ts)):
             raise BadArgumentsError(f"ALMotion.stiffnessInterpolation: {j}: stiffnesses in [0, 1] and "
-                                    f"increasing positive times, as many of each")
+                                    f"increasing positive times, as many of each and at least one "
+                                    f"(got {len(ss)} stiffnesses, {len(ts)} times)")
         cmds.append(K.hardness_command(j, [[current[j], now_ms]] + [[s, now_ms + t * 1000.0] for s, t in zip(ss, ts)]))
         end = max(end, now_ms + ts[-1] * 1000.0)
     return cmds, end

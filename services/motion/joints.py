@@ -17,6 +17,13 @@ from . import commands as dcm
 from .bus import MotionBus
 from .tasks import POSITION, STIFFNESS, Task, resources
 
+
+def nonempty(what: str, **lists: list) -> None:
+    """Refuse, by name, a list argument that is empty (NAOqi's trajectories need a point)."""
+    for name, value in lists.items():
+        if not value:
+            raise BadArgumentsError(f"ALMotion.{what}: {name} is empty; it needs at least one value")
+
 HANDS = ("LHand", "RHand")
 
 
@@ -59,13 +66,19 @@ class JointControl:
     def stiffness_interpolation(self, joint_names: Any, stiffness_lists: Any, time_lists: Any) -> None:
         joints = names(joint_names)
         sl, tl = dcm.as_list(stiffness_lists), dcm.as_list(time_lists)
+        nonempty("stiffnessInterpolation", stiffnessLists=sl, timeLists=tl)
         if not isinstance(sl[0], list):
             sl, tl = [sl] * len(joints), [tl] * len(joints)
         self.bus.refuse_if_reflex("stiffnessInterpolation")
         self.bus.refuse_if_blind("stiffnessInterpolation")
+        # checked before the joints are booked: a refused call leaves no task behind
+        snap = self.bus.snapshot
+        dcm.stiffness_interpolation(joints, sl, tl, {j: snap.stiffness(j) for j in joints}, snap.time_ms)
         task = self.bus.start("stiffnessInterpolation", resources(joints, STIFFNESS))
-        self.stiffness_under(task, joints, sl, tl, "stiffnessInterpolation")
-        self.bus.end(task)
+        try:
+            self.stiffness_under(task, joints, sl, tl, "stiffnessInterpolation")
+        finally:
+            self.bus.end(task)
 
     def stiffness_under(self, task: Task, joints: list[str], stiffness_lists: list, time_lists: list, what: str) -> None:
         snap = self.bus.snapshot
@@ -94,6 +107,7 @@ class JointControl:
     def angle_interpolation(self, joint_names: Any, angle_lists: Any, time_lists: Any, absolute: bool) -> None:
         joints = names(joint_names)
         al, tl = dcm.as_list(angle_lists), dcm.as_list(time_lists)
+        nonempty("angleInterpolation", angleLists=al, timeLists=tl)
         if len(joints) == 1 and not isinstance(al[0], list):
             al, tl = [al], [tl]
         self.bus.check_joint_command("angleInterpolation")

@@ -7,6 +7,7 @@ validated against the method's type hints (pydantic ``validate_call``) before it
 """
 from __future__ import annotations
 
+import functools
 import inspect
 import logging
 import threading
@@ -16,7 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Callable
 
 import zenoh
-from pydantic import ValidationError, validate_call
+from pydantic import ConfigDict, ValidationError, validate_call
 
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import (
@@ -50,8 +51,31 @@ def rpc_methods(obj: object) -> dict[str, Callable]:
     for name in dir(type(obj)):
         attr = getattr(type(obj), name, None)
         if callable(attr) and getattr(attr, "__zenoqi_rpc__", False):
-            out[name] = validate_call(getattr(obj, name))
+            out[name] = validated(getattr(obj, name))
     return out
+
+
+def _int_for_bool(err: dict) -> bool:
+    return err["type"] == "bool_type" and type(err.get("input")) is int and err["input"] in (0, 1)
+
+
+def validated(bound: Callable) -> Callable:
+    """``bound`` with its arguments checked against its type hints, strictly: a string is
+    never taken for a number or a flag (``"0.5"``, ``"yes"``), a float never for an integer.
+    The one conversion kept is NAOqi's (libqi's) 0 and 1 for a flag, as ported scripts pass them."""
+    strict = validate_call(bound, config=ConfigDict(strict=True))
+    lax = validate_call(bound)
+
+    @functools.wraps(bound)
+    def call(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return strict(*args, **kwargs)
+        except ValidationError as exc:
+            # the method's own arguments (not a model validated inside it), refused only for 0/1 flags
+            if exc.title.rsplit(".", 1)[-1] != bound.__name__ or not all(map(_int_for_bool, exc.errors())):
+                raise
+        return lax(*args, **kwargs)
+    return call
 
 
 def _explain(method: str, exc: ValidationError, params: list[str]) -> str:

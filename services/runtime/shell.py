@@ -12,6 +12,7 @@ import logging
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, ClassVar
@@ -19,7 +20,7 @@ from typing import Any, ClassVar
 import zenoh
 
 from shared_memory.codec import CodecError, decode, encode
-from shared_memory.frame import FrameReader, UnknownSchema, follow_schemas
+from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
 from shared_memory.zconf import Keys, refuse_wide
 
 from .clock import Clock, SimClock, WallClock
@@ -135,6 +136,8 @@ class Service:
         self.realtime_state: realtime.RealtimeState | None = None
         #: how many of Zenoh's transport threads run real-time (runtime/realtime.py)
         self.transport_threads = 0
+        #: the shell's judge of the sensor frames (what it refused, for the cycle statistics)
+        self.frame_judge: FrameJudge | None = None
 
     # lifecycle hooks -------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
@@ -166,6 +169,9 @@ class Service:
             if self.realtime_state is not None:
                 summary.update(self.realtime_state.keys())
                 summary["TransportThreadsRealtime"] = self.transport_threads
+            if self.frame_judge is not None:
+                summary["FramesRefused"] = self.frame_judge.refused
+                summary["LastFrameRefusal"] = self.frame_judge.last_refusal
             self.ctx.memory_insert({f"{self.name}/CycleStats/{k}": v for k, v in summary.items()})
 
 
@@ -180,7 +186,10 @@ class Shell:
         self._stopped = threading.Event()
         #: the DCM's frames, packed with a key schema (shared_memory/frame.py)
         self.frames = FrameReader()
+        #: whether a frame is believed: the one clock of the stack never jumps or goes back
+        self.judge = FrameJudge()
         self._unknown_said = False
+        self._refusal_said = 0.0
         cfg = service.config
         #: Zenoh's threads delivering the frames (and what else a cycle needs), real-time under
         #: the cycle's priority on the wall clock
@@ -205,19 +214,25 @@ class Shell:
             return
         try:
             frame = self.frames.read(decode(sample.payload.to_bytes(), self.service.config.max_payload_bytes))
-            cycle, t = int(frame["cycle"]), float(frame["time"])
-            values = frame["values"]
-            if not isinstance(values, dict) or not all(
-                    isinstance(v, (int, float)) and not isinstance(v, bool) for v in values.values()):
-                raise ValueError("'values' must map NAOqi keys to numbers")
         except UnknownSchema as exc:  # just started, or the DCM's keys changed: asked for, said once
             if not self._unknown_said:
                 log.info("%s: waiting for the frames' schema: %s", self.service.name, exc)
                 self._unknown_said = True
             return
         except (CodecError, KeyError, TypeError, ValueError) as exc:
-            log.warning("%s: dropped a bad sensor frame: %s", self.service.name, exc)
+            self.judge.refused += 1
+            self.judge.last_refusal = str(exc)
+            self._say_refusal(str(exc))
             return
+        verdict = self.judge.judge(frame)
+        if verdict == "again":  # the DCM resent a tick: acknowledged again, not believed twice
+            if isinstance(self.clock, SimClock):
+                self.clock.on_tick(frame["cycle"], float(frame["time"]))
+            return
+        if verdict is not None:
+            self._say_refusal(verdict)
+            return
+        cycle, t = frame["cycle"], float(frame["time"])
         try:
             self.service.on_frame_unlocked(frame)
         except Exception:  # a bug in the hook must not take the frames away from the service
@@ -226,6 +241,14 @@ class Shell:
             self.service.on_frame(frame)
         if isinstance(self.clock, SimClock):
             self.clock.on_tick(cycle, t)
+
+    def _say_refusal(self, why: str) -> None:
+        """A refused frame is logged at most once a second (a flood of them is counted, in
+        ``<Service>/CycleStats/FramesRefused``, not logged one by one)."""
+        now = time.monotonic()
+        if now - self._refusal_said >= 1.0:
+            self._refusal_said = now
+            log.warning("%s: refused a sensor frame (%d so far): %s", self.service.name, self.judge.refused, why)
 
     def open(self) -> None:
         svc = self.service
@@ -237,6 +260,7 @@ class Shell:
         with self.lock:
             svc.start(Context(self.z, self.keys, svc.name, self.lock, self.callback_threads))
         if svc.wants_frames or isinstance(self.clock, SimClock):
+            svc.frame_judge = self.judge
             self._decl.append(follow_schemas(self.z, self.keys.frame_schema(), self.frames))
             self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
         # the identity token before the queryable: a reply must never come before its proof

@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import itertools
 import json
+import os
 import shutil
 import socket
 import subprocess
@@ -32,6 +33,35 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+def renice(n: int) -> None:
+    """Add ``n`` to this process's niceness; where it may not (not root), leave it."""
+    if n:
+        try:
+            os.nice(n)
+        except OSError:
+            pass
+
+
+def renice_tree(pid: int, n: int) -> None:
+    """Set the niceness of ``pid`` and every process below it to ``n`` (where allowed)."""
+    children: dict[int, list[int]] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stat = open(f"/proc/{entry}/stat").read()
+            except OSError:
+                continue
+            children.setdefault(int(stat[stat.rindex(")") + 2:].split()[1]), []).append(int(entry))
+    todo = [pid]
+    while todo:
+        p = todo.pop()
+        try:
+            os.setpriority(os.PRIO_PROCESS, p, n)
+        except OSError:
+            pass
+        todo.extend(children.get(p, []))
+
+
 class BrowserError(RuntimeError):
     pass
 
@@ -40,7 +70,10 @@ class HeadlessChromium:
     """One headless Chromium with one page; a context manager."""
 
     def __init__(self, width: int = 1280, height: int = 800, binary: str | None = None,
-                 start_timeout_s: float = 30.0) -> None:
+                 start_timeout_s: float = 30.0, nice: int = 0) -> None:
+        """``nice``: the browser's scheduling niceness (negative needs root; refused quietly),
+        as a desktop favours the window in front: a software-rendered viewer on a busy machine
+        otherwise takes minutes to load."""
         import websocket  # websocket-client: the DevTools protocol runs over a websocket
         binary = binary or find_chromium()
         if binary is None:
@@ -50,9 +83,13 @@ class HeadlessChromium:
         port = _free_port()
         self._proc = subprocess.Popen(
             [binary, "--headless=new", "--no-sandbox", "--no-first-run", "--disable-dev-shm-usage",
+             # a headless page is never in front: without these Chromium lowers its renderer's
+             # priority and throttles its timers, and a busy machine starves the viewer
+             "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
+             "--disable-backgrounding-occluded-windows",
              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", f"--window-size={width},{height}",
              f"--remote-debugging-port={port}", f"--user-data-dir={self._profile}", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=lambda: renice(nice))
         deadline = time.monotonic() + start_timeout_s
         targets: list[dict] = []
         while time.monotonic() < deadline:
@@ -65,6 +102,9 @@ class HeadlessChromium:
             if self._proc.poll() is not None:
                 raise BrowserError(f"{binary} exited at start with status {self._proc.returncode}")
             time.sleep(0.1)
+        self._nice = nice
+        if nice:  # Chromium sets its renderers' priority itself: theirs too
+            renice_tree(self._proc.pid, nice)
         page = next((t for t in targets if t.get("type") == "page"), None)
         if page is None:
             self.close()
@@ -94,6 +134,9 @@ class HeadlessChromium:
 
     def open(self, url: str) -> None:
         self.call("Page.navigate", url=url)
+        if self._nice:  # the page's renderer may be a new process
+            time.sleep(0.5)
+            renice_tree(self._proc.pid, self._nice)
 
     def evaluate(self, expression: str) -> Any:
         """The value of a JavaScript expression (a promise is awaited)."""
@@ -161,4 +204,4 @@ def wait_for_entities(browser: HeadlessChromium, want: list[str], timeout_s: flo
                 return found
         time.sleep(poll_s)
     raise BrowserError(f"the viewer never held {sorted(set(want) - set(found))} in {timeout_s:.0f} s "
-                       f"(it had {len(found)} entities; page errors: {browser.errors[:3]})")
+                       f"(it had {len(found)} entities: {sorted(found)[:16]}; page errors: {browser.errors[:3]})")

@@ -83,12 +83,7 @@ class LiveSource:
         while not self._stop.is_set():
             self._wake.wait(0.2)
             self._wake.clear()
-            while True:
-                try:
-                    item = self._inbox.get_nowait()
-                except queue.Empty:
-                    break
-                self._handle(item)
+            self._drain()
             frame = self._frame
             if frame is None:
                 continue
@@ -100,6 +95,26 @@ class LiveSource:
                 self.frames_logged += 1
             else:
                 self._wake.wait(self.period_s - (now - last_logged))
+
+    def _drain(self) -> None:
+        """Take what had come when the pass began, no more (on a busy machine the inserts came
+        faster than a starved view took them one by one, and no frame was ever drawn); the
+        memory inserts merged into one (the latest value of each key is what is shown)."""
+        merged: dict = {}
+        for _ in range(self._inbox.qsize()):
+            try:
+                item = self._inbox.get_nowait()
+            except queue.Empty:
+                break
+            if item[0] == "memory" and isinstance(item[1], dict):
+                merged.update(item[1])
+                continue
+            if merged:  # in order: an event after the values that came before it
+                self._handle(("memory", merged))
+                merged = {}
+            self._handle(item)
+        if merged:
+            self._handle(("memory", merged))
 
     def _handle(self, item: tuple) -> None:
         kind = item[0]

@@ -211,6 +211,9 @@ class WalkController:
 
     @staticmethod
     def _velocity(x: float, y: float, theta: float, what: str) -> np.ndarray:
+        for name, value in (("x", x), ("y", y), ("theta", theta)):
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise BadArgumentsError(f"ALMotion.{what}: {name} must be a number, got {value!r} ({type(value).__name__})")
         v = np.array([x, y, theta], float)
         if not np.all(np.isfinite(v)):
             raise BadArgumentsError(f"ALMotion.{what}: velocities must be finite numbers, got {v.tolist()}")
