@@ -250,3 +250,28 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
                if c["command"][0] == "HeadYaw/Position/Actuator/Value"}
     late = {c: round((applied[c] - t) * 1000) for c, t in ticks.items() if c in applied and abs(applied[c] - (t + 0.010)) > 1e-6}
     assert len(applied) >= n - 1 and not late, f"{len(late)} of {len(ticks)} commands applied late (cycle: ms after its tick): {dict(list(late.items())[:10])}"
+
+
+def test_a_frame_that_is_not_finite_puts_the_dcm_in_its_error_state_until_the_backend_is_sound():
+    """An unstable simulator (or a broken sensor) reads NaN: that frame is never published, the
+    DCM says why in its status, and it is ok again only once a frame is finite (a reset)."""
+    dcm = offline_dcm()
+    dcm.backend.configure({})
+    dcm.backend.activate()
+    prime(dcm)
+    sound = dcm.backend.read
+    broken = {"on": True}
+
+    def read():
+        values = sound()
+        if broken["on"]:
+            values[K.inertial("AngleY")] = float("nan")
+        return values
+    dcm.backend.read = read
+    dcm.step(0, 0.0)
+    assert dcm.status.startswith("error") and "nan" in dcm.status and "AngleY" in dcm.status, dcm.status
+    dcm.step(1, 0.01)
+    assert dcm.status.startswith("error")  # still broken: not "recovered" each cycle
+    broken["on"] = False
+    dcm.step(2, 0.02)
+    assert dcm.status == "ok"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import math
 import time
 from collections import deque
 from typing import Any, Literal
@@ -66,6 +67,16 @@ class DCMConfig(ServiceConfig):
     #: ``injectFault`` answers (faults, pushes, placements: tests and benchmarks on a simulated
     #: robot). Off unless said: on in configs/dcm.yaml, the simulator's; never on a real robot
     fault_injection: bool = False
+
+
+def finite_frame(values: dict[str, Any]) -> dict[str, Any]:
+    """``values``, or a BackendError naming the first value that is not a finite number: such a
+    frame is never published (an unstable simulator, a broken sensor): the DCM goes to its
+    error state and says why."""
+    for k, v in values.items():
+        if not math.isfinite(v):
+            raise backends.BackendError(f"the backend's frame holds {v!r} at {k}: not published")
+    return values
 
 
 def joint_limits() -> dict[str, tuple[float, float]]:
@@ -510,7 +521,7 @@ class DCM(Service):
             self._try_recover()
             return
         try:
-            values = self.backend.read()
+            values = finite_frame(self.backend.read())
             publish = self._faulted(values)
             if publish:
                 self._publish_schema(values, now_ms)
@@ -593,7 +604,7 @@ class DCM(Service):
         (LoLA's frames are back after a gap), the actuators hold where the robot is now (what
         was commanded before is dropped: the world moved on) and the DCM is ok again."""
         try:
-            self.backend.read()
+            finite_frame(self.backend.read())  # a diverged simulator stays in error until it is reset
         except Exception:
             return
         was = self.status
