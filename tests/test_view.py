@@ -13,6 +13,7 @@ import time
 import numpy as np
 import pytest
 
+from housekeeping import record_part
 from services.bench.rig import free_ports, stack
 
 pytest.importorskip("rerun")
@@ -111,9 +112,11 @@ def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
         view, url = start_view(st.dir / "stack.yaml", "--rate", "10")
         try:
             with HeadlessChromium(nice=NICE) as browser:
+                t0 = time.monotonic()
                 browser.open(url)
                 want = [f"/world/robot/{b}" for b in BODIES] + [f"/world/ground/{g}" for g in GROUND] + ["/world/status"]
                 found = wait_for_entities(browser, want)
+                record_part("browser: headless Chromium loaded the live view", time.monotonic() - t0)
                 assert "Transform3D" in found["/world/robot/Torso"]
                 assert "Ellipsoids3D" in found["/world/robot/Torso/spheres"]
                 assert "Boxes3D" in found["/world/robot/LAnkleRoll/boxes"]

@@ -43,12 +43,20 @@ mkdir -p "$ROOT/zenoqi"
 git archive HEAD | tar -x -C "$ROOT/zenoqi"
 [ -d ../shared ] && cp -r ../shared "$ROOT/shared"  # the data the docs and some tests read beside the checkout
 cp /etc/resolv.conf "$ROOT/etc/resolv.conf"
+# this machine's trust store, for pip: where the network goes through a TLS proxy, its CA is
+# there and not in pip's own bundle (a machine on the open internet needs neither)
+trust=()
+ca=${SSL_CERT_FILE:-/etc/ssl/certs/ca-certificates.crt}
+if [ -f "$ca" ]; then
+  cp "$ca" "$ROOT/etc/host-ca.crt"
+  trust=(PIP_CERT=/etc/host-ca.crt SSL_CERT_FILE=/etc/host-ca.crt)
+fi
 bind /proc; bind /sys; bind /dev
 mkdir -p "$ROOT/run" && mount -t tmpfs tmpfs "$ROOT/run" && mounted+=("$ROOT/run")
 
 t=$(date +%s)
 set +e
-chroot "$ROOT" /usr/bin/env -i HOME=/root LANG=C.UTF-8 PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+chroot "$ROOT" /usr/bin/env -i HOME=/root LANG=C.UTF-8 PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "${trust[@]}" \
   bash -c "cd /zenoqi && make $target" 2>&1 | tee -a "$LOG"
 status=${PIPESTATUS[0]}
 set -e
