@@ -630,6 +630,7 @@ class ALMemoryProxy(ServiceProxy):
             raise TypeError(
                 "subscribeToEvent needs a callable(key, value, message) in zenoqi "
                 f"(got module name {callback!r}); NAOqi's module callbacks have no remote objects here")
+        takes_three(callback, "subscribeToEvent")
         self._listen(name, callback, message=method or "")
 
     def unsubscribeToEvent(self, name: str, *_: Any) -> None:
@@ -649,6 +650,18 @@ class ALMemoryProxy(ServiceProxy):
                 s.undeclare()
             except Exception:
                 pass
+
+
+def takes_three(callback: Callable, what: str) -> None:
+    """Refuse, now, a callback that cannot take (key, value, message): called later in one of
+    Zenoh's threads, its TypeError would reach nobody."""
+    import inspect
+    try:
+        inspect.signature(callback).bind("key", None, "message")
+    except TypeError as exc:
+        raise TypeError(f"{what}: the callback must take (key, value, message): {exc}") from None
+    except ValueError:
+        pass  # a builtin without a signature: taken as it is
 
 
 def connect(url: str = "tcp/127.0.0.1:7447", namespace: str = "nao", timeout: float = 5.0,

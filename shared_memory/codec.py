@@ -51,6 +51,8 @@ def decode(data: bytes | bytearray | memoryview, max_bytes: int = MAX_PAYLOAD_BY
         )
     except msgpack.ExtraData as exc:
         raise CodecError("malformed msgpack: trailing bytes after the first object") from exc
+    except msgpack.StackError as exc:  # says nothing of itself
+        raise CodecError("malformed msgpack: nested deeper than the decoder's limit (1024 levels)") from exc
     except (msgpack.UnpackException, ValueError, TypeError) as exc:
         raise CodecError(f"malformed msgpack: {exc}") from exc
 

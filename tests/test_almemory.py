@@ -60,6 +60,8 @@ def test_events_and_data_subscriptions(almemory):
     sub = m.subscriber("touched")
     sub.signal.connect(got.append)
     m.subscribeToEvent("someData", lambda k, v, msg: raw.append((k, v)))
+    with pytest.raises(TypeError, match=r"the callback must take \(key, value, message\)"):
+        m.subscribeToEvent("someData", lambda value: None)  # told now, not later in a Zenoh thread
     m.raiseEvent("touched", {"where": "head"})
     m.insertData("someData", 7)
     added = []

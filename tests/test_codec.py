@@ -24,6 +24,7 @@ def test_numpy_values_encode_as_plain():
     (b"\xc1", "malformed"),
     (msgpack.packb(1) + b"\x01", "trailing"),
     (b"\x92\x01", "malformed"),
+    (b"\x91" * 10000 + b"\x01", r"nested deeper than the decoder's limit \(1024 levels\)"),
 ])
 def test_malformed_payloads_name_the_problem(payload, msg):
     with pytest.raises(CodecError, match=msg):
