@@ -12,7 +12,7 @@ $(BIN)/python: | system-deps
 	$(BIN)/pip install -q --upgrade pip
 
 # Debian packages, installed when missing and root, each named with what it is for
-# (tools/system-deps.sh): python3.11-venv and OSMesa for `make run`; for `make test` also podman
+# (tools/system-deps.sh): python3.11-venv, OSMesa, libgomp and libGL for `make run`; for `make test` also podman
 # and its network stack (iptables included), debootstrap, Chromium, iproute2 and openssl.
 system-deps:
 	@PY=$(PY) bash tools/system-deps.sh run

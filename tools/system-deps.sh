@@ -29,6 +29,8 @@ has_lib() { ldconfig -p | grep -q "$1"; }
 # Debian's python3.11 comes without ensurepip: `python3.11 -m venv` needs python3.11-venv
 need python3.11-venv "the virtual environment (.venv)" "$PY" -c 'import ensurepip'
 need libosmesa6 "offscreen pictures (MuJoCo without a GPU)" has_lib libOSMesa
+need libgomp1 "Pinocchio's OpenMP (kinematics)" has_lib libgomp.so.1
+need libgl1 "MuJoCo's GL front end" has_lib libGL.so.1
 
 if [ "$group" = test ]; then
   # the container test: podman with runc, its network stack (netavark sets up the bridge and
