@@ -20,18 +20,18 @@ LOG=${LOG:-$ROOT.log}
 [ "$(id -u)" = 0 ] || { echo "fresh-machine.sh: needs root (debootstrap and chroot)" >&2; exit 2; }
 command -v debootstrap >/dev/null || { echo "fresh-machine.sh: needs debootstrap (apt-get install debootstrap)" >&2; exit 2; }
 
-mounted=()
 cleanup() {
-  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[$i]}" 2>/dev/null || true; done
-  # never into a mount that is still there (this machine's /dev, /proc or /sys)
-  if grep -q " $ROOT/" /proc/mounts; then echo "fresh-machine: mounts left under $ROOT; not removed" >&2
+  # everything mounted below the root, the chroot's own mounts (podman's layers, network
+  # namespaces) included, lazily; never a removal into a mount that is still there
+  umount -R -l "$ROOT" 2>/dev/null || true
+  if grep -q " $ROOT[/ ]" /proc/mounts; then echo "fresh-machine: mounts left under $ROOT; not removed" >&2
   elif [ -z "${KEEP:-}" ]; then rm -rf --one-file-system "$ROOT"; fi
 }
 trap cleanup EXIT
-bind() { mkdir -p "$ROOT$1"; mount --rbind "$1" "$ROOT$1"; mount --make-rslave "$ROOT$1"; mounted+=("$ROOT$1"); }
+bind() { mkdir -p "$ROOT$1"; mount --rbind "$1" "$ROOT$1"; mount --make-rslave "$ROOT$1"; }
 
 t=$(date +%s)
-if grep -q " $ROOT/" /proc/mounts; then echo "fresh-machine: $ROOT has mounts left from a run; umount them first" >&2; exit 2; fi
+if grep -q " $ROOT[/ ]" /proc/mounts; then echo "fresh-machine: $ROOT has mounts left from a run: umount -R $ROOT" >&2; exit 2; fi
 rm -rf --one-file-system "$ROOT"
 mirror=$(sed -n 's/^URIs: *\([^ ]*debian\)$/\1/p' /etc/apt/sources.list.d/debian.sources 2>/dev/null | head -n1 || true)
 # minbase: the essential packages and apt; python3 is Debian bookworm's CPython 3.11
@@ -51,8 +51,11 @@ if [ -f "$ca" ]; then
   cp "$ca" "$ROOT/etc/host-ca.crt"
   trust=(PIP_CERT=/etc/host-ca.crt SSL_CERT_FILE=/etc/host-ca.crt)
 fi
+# the root a mount point of its own, as a machine's / is: podman remounts it for its layers,
+# and `ip netns` makes it a slave mount (both fail on a plain directory)
+mount --bind "$ROOT" "$ROOT" && mount --make-private "$ROOT"
 bind /proc; bind /sys; bind /dev
-mkdir -p "$ROOT/run" && mount -t tmpfs tmpfs "$ROOT/run" && mounted+=("$ROOT/run")
+mkdir -p "$ROOT/run" && mount -t tmpfs tmpfs "$ROOT/run"
 
 t=$(date +%s)
 set +e
