@@ -189,6 +189,11 @@ class RealtimeConfig(Strict):
     lock_memory: bool = False
     #: pin the cycle thread to this core (None: any)
     cpu: int | None = Field(default=None, ge=0)
+    #: the niceness of the service's other threads (RPC workers, an IK solve), set before any
+    #: starts, with a real-time policy on the wall clock: a normal thread preempted by the
+    #: machine's other work while it holds Python's interpreter lock holds up the real-time
+    #: ones with it (a busy machine and a long IK call put ALMotion in its safe state)
+    nice: int = Field(default=-10, ge=-20, le=19)
 
     @model_validator(mode="after")
     def _priority_fits(self) -> "RealtimeConfig":

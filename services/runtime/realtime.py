@@ -87,6 +87,20 @@ def apply(cfg: RealtimeConfig, who: str = "") -> RealtimeState:
     return state
 
 
+def renice_process(cfg: RealtimeConfig, who: str = "") -> str:
+    """Give this thread, and so every thread it starts afterwards, ``cfg.nice`` (called by the
+    main thread before the service opens its session and pools). "" when done or not asked
+    (no real-time policy), else why not."""
+    if cfg.policy == "other" or cfg.nice == 0:
+        return ""
+    try:
+        os.setpriority(os.PRIO_PROCESS, 0, cfg.nice)  # the calling thread: Linux nice is per thread
+    except OSError as exc:
+        log.warning("%s: nice %d refused: %s", who or "service", cfg.nice, exc.strerror or exc)
+        return f"nice {cfg.nice}: {exc.strerror or exc}"
+    return ""
+
+
 def promote_caller(cfg: RealtimeConfig, below: int = 1) -> str:
     """Put the calling thread (one of Zenoh's, delivering the sensor frames) under ``cfg``'s
     policy, ``below`` steps under the cycle's priority: frames must reach a real-time cycle

@@ -361,6 +361,8 @@ def main_for(service_cls: type[Service], argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"{service_cls.name}: bad config: {exc}", file=sys.stderr)
         return 2
+    if service.stack.clock == "wall":  # before any thread: they inherit it
+        realtime.renice_process(service.config.realtime, service.name)
     shell = Shell(service)
     signal.signal(signal.SIGTERM, lambda *_: shell.stop())
     signal.signal(signal.SIGINT, lambda *_: shell.stop())
