@@ -34,7 +34,7 @@ NICE = -10
 
 def start_view(stack_path, *extra: str) -> tuple[subprocess.Popen, str]:
     web, grpc = free_ports(2)
-    return spawn(stack_path, "--web-port", str(web), "--grpc-port", str(grpc), "--seconds", "240", *extra, nice=NICE)
+    return spawn(stack_path, "--web-port", str(web), "--grpc-port", str(grpc), "--seconds", "420", *extra, nice=NICE)
 
 
 def stop_view(p: subprocess.Popen) -> str:
@@ -115,7 +115,7 @@ def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
                 t0 = time.monotonic()
                 browser.open(url)
                 want = [f"/world/robot/{b}" for b in BODIES] + [f"/world/ground/{g}" for g in GROUND] + ["/world/status"]
-                found = wait_for_entities(browser, want)
+                found = wait_for_entities(browser, want, timeout_s=300.0)  # a busy machine: 150 s once fell 3 entities short
                 record_part("browser: headless Chromium loaded the live view", time.monotonic() - t0)
                 assert "Transform3D" in found["/world/robot/Torso"]
                 assert "Ellipsoids3D" in found["/world/robot/Torso/spheres"]

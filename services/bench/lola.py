@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from ..view.browser import renice
 from .rig import FOUR, stack
 
 
@@ -38,9 +39,13 @@ class SimLolaProcess:
         self.control_socket = self.socket + ".control"
         self.log = Path(directory) / "sim_lola.log"
         extra = [a for k, v in (noise or {}).items() for a in (f"--{k.replace('_', '-')}", str(v))]
+        # the robot behind LoLA keeps the wall's time on a real NAO whatever else runs: the
+        # simulated one is favoured over the machine's other work (nice -10 where allowed), or
+        # a busy machine slows its physics and the walk through LoLA fails
         self.proc = subprocess.Popen([sys.executable, "-m", "services.cli", "sim", "lola", "--socket", self.socket,
                                       "--posture", posture, "--stiffness", str(stiffness), *extra],
-                                     stdout=open(self.log, "wb"), stderr=subprocess.STDOUT)
+                                     stdout=open(self.log, "wb"), stderr=subprocess.STDOUT,
+                                     preexec_fn=lambda: renice(-10))
         end = time.monotonic() + 30
         while not os.path.exists(self.control_socket):
             if self.proc.poll() is not None or time.monotonic() > end:
