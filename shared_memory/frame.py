@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import hashlib
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -206,12 +207,12 @@ class FrameJudge:
         c, t, values = frame.get("cycle"), frame.get("time"), frame.get("values")
         if not isinstance(c, int) or isinstance(c, bool) or c < 0:
             return f"cycle {c!r} is not a cycle number (an integer >= 0)"
-        if not isinstance(t, (int, float)) or isinstance(t, bool) or not np.isfinite(t) or t < 0:
+        if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t) or t < 0:
             return f"time {t!r} is not a DCM time (a finite number of seconds >= 0)"
         if not isinstance(values, Mapping):
             return "'values' is not a map"
         for k, v in values.items():
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not np.isfinite(v):
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
                 return f"{k} = {v!r} is not a finite number"
         return None
 
