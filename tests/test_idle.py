@@ -131,3 +131,43 @@ def test_smart_stiffness_lowers_a_still_arm_and_gives_it_back_when_it_moves():
     smart.set_enabled(False)
     apply()
     assert all(v == 1.0 for v in stiffness.values())
+
+
+def test_smart_stiffness_keeps_the_stiffness_a_user_sets_on_a_joint_it_lowered():
+    """setStiffnesses on a lowered arm: that value is the joint's. Smart Stiffness neither
+    lowers it at once nor raises it past it when the arm is pushed (it used to restore the
+    stiffness it had been given before the user's, in the cycle the user's task expired)."""
+    from services.motion.joints import JointControl
+    from services.motion.smart_stiffness import FLOOR, STILL_MS, SmartStiffness
+    r = Robot()
+    smart = SmartStiffness(r.bus)
+    joints = JointControl(r.bus, JointLimits())
+    smart.set_enabled(True)
+    stiffness = {}
+    seen = []
+
+    def cycle(push=0.0):  # the DCM applies the newest commands; the shell's cycle runs
+        for c in r.sent:
+            if "/Hardness/" in c[0]:
+                stiffness[c[0].split("/")[0]] = c[2][-1][0]
+        r.sent.clear()
+        r.t += 20.0
+        r.frame()
+        values = {**r.bus.snapshot.values, **{K.joint_hardness_actuator(j): s for j, s in stiffness.items()}}
+        values[K.joint_position_sensor("LShoulderPitch")] += push
+        r.bus.snapshot = Snapshot(values, r.t, {"pose": "Stand"}, True)
+        r.bus.tasks.expire(r.t)
+        smart.cycle()
+        seen.append(stiffness.get("LShoulderPitch", 1.0))
+
+    for _ in range(150):  # 3 s still: lowered to the floor
+        cycle()
+    assert stiffness["LShoulderPitch"] == pytest.approx(FLOOR)
+    joints.set_stiffnesses("LShoulderPitch", 0.5)
+    del seen[:]
+    for _ in range(int(0.8 * STILL_MS / 20)):
+        cycle()
+    assert seen[1:] == [0.5] * (len(seen) - 1), "the user's stiffness was changed while the arm stayed still"
+    for _ in range(5):  # pushed away from its target: given back, up to the user's value only
+        cycle(push=0.1)
+    assert max(seen) == pytest.approx(0.5)

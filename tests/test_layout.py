@@ -1,5 +1,6 @@
-"""The layout holds: the robot description imports nothing of the simulator or the services,
-the simulator no service, the controllers and the LoLA backend no simulator, and no module
+"""The layout holds: the robot description imports nothing of the simulator, the services or
+the network stack, the simulator no service, the controllers and the LoLA backend no simulator,
+ALMotion's parts reach the world only through the motion bus's interface, and no module
 imports itself back through others (no import circles)."""
 import ast
 import subprocess
@@ -53,6 +54,41 @@ def _violations(files: list[Path], forbidden: tuple[str, ...], allowed: tuple[st
 def test_the_description_imports_nothing_of_the_simulator_or_the_services():
     files = _files("robot_sim/description")
     assert files and not _violations(files, ("services", "robot_sim"), ("robot_sim.description",))
+
+
+def test_the_description_loads_no_network_stack():
+    """NAOqi's names (shared_memory.keys) come without the client and Zenoh."""
+    code = ("import sys, robot_sim.description.postures, robot_sim.description.kinematic_model, "
+            "services.motion.tasks; "
+            "print(sorted(m for m in sys.modules if m.startswith(('zenoh', 'shared_memory.client', 'msgpack'))))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
+
+
+#: what the shell keeps to itself: the arbiter, the lock, the raw send and the reflex's lock
+BUS_PRIVATE = {"tasks", "cond", "send_raw", "reflex_lock", "blind", "falls"}
+
+
+def _bus_reaches(path: Path) -> list[tuple[int, str]]:
+    """Each ``bus.x`` / ``self.bus.x`` a module uses: (line, x)."""
+    out = []
+    for n in ast.walk(ast.parse(path.read_text())):
+        if isinstance(n, ast.Attribute):
+            v = n.value
+            if (isinstance(v, ast.Name) and v.id == "bus") or (isinstance(v, ast.Attribute) and v.attr == "bus"):
+                out.append((n.lineno, n.attr))
+    return out
+
+
+def test_motion_parts_reach_the_world_only_through_the_bus_interface():
+    from services.motion.bus import MotionBus
+    bus = MotionBus(lambda _c: None, lambda _d: None, lambda *_a: None, None, 1.0, 20.0)
+    public = {a for a in dir(bus) if not a.startswith("_")} - BUS_PRIVATE
+    parts = [p for p in _files("services/motion") if p.name not in ("service.py", "bus.py")]
+    bad = [(str(p.relative_to(ROOT)), line, a) for p in parts for line, a in _bus_reaches(p) if a not in public]
+    assert not bad, f"parts reaching past the bus's interface: {bad}"
+    assert _bus_reaches(ROOT / "services/motion/joints.py"), "the check found no reach at all"
 
 
 def test_the_simulator_imports_no_service():

@@ -3,6 +3,13 @@ parts (joints, postures, walk) and the shell that owns the I/O.
 
 The shell builds one :class:`MotionBus` and hands it to every part; a part never touches the
 Zenoh session, the lock or another part's attributes.
+
+Who may write a joint is enforced here, at the send: :meth:`MotionBus.send` takes the task the
+commands belong to and refuses a key the task does not own; what a task sends once it has
+ended, or once a fall began after it, is dropped. Two writers go without a task, each by a
+named path: the fall manager's reflex (:meth:`MotionBus.send_reflex`, which owns every joint
+while it runs) and the hold of joints nobody owns (:meth:`MotionBus.hold`: a task ended or
+replaced, the safe state).
 """
 from __future__ import annotations
 
@@ -13,7 +20,11 @@ from shared_memory import keys as K
 from shared_memory.errors import MotionRefused
 
 from .snapshot import Snapshot
-from .tasks import DONE, POSITION, Task, TaskArbiter
+from .tasks import DONE, POSITION, Task, TaskArbiter, resource_of
+
+
+class OwnershipError(MotionRefused):
+    """A part sent a command for a resource its task does not own (a bug in that part)."""
 
 
 class MotionBus:
@@ -37,6 +48,9 @@ class MotionBus:
         #: fall manager's state
         self.blind: Callable[[], str | None] = lambda: None
         self.fall_state: Callable[[], str] = lambda: "Monitoring"
+        #: set by the shell: how many falls the fall manager has begun (a task begun before
+        #: the latest is over, even before the cycle sees the fall)
+        self.falls: Callable[[], int] = lambda: 0
 
     # -- what may move now ------------------------------------------------------------------
     def refuse_if_blind(self, what: str) -> None:
@@ -67,36 +81,84 @@ class MotionBus:
                                 "(stiffness 0): call wakeUp or setStiffnesses first")
 
     # -- commands and tasks -------------------------------------------------------------------
-    def send(self, cmds: list) -> None:
-        """A part's commands; dropped while the fall manager's reflex runs (it owns the joints
-        from the frame it decided in, before the cycle has ended the parts' tasks)."""
+    def send(self, task: Task, cmds: list) -> None:
+        """``task``'s commands. Each must write a resource the task owns, else
+        :class:`OwnershipError` and nothing is sent. Dropped whole when the task has ended, when
+        a fall began after it (the reflex owns the joints from the frame it decided in, before
+        the cycle has ended the parts' tasks) and while the reflex runs."""
+        if not cmds:
+            return
+        for c in cmds:
+            try:
+                r = resource_of(c)
+            except ValueError as exc:
+                raise OwnershipError(f"ALMotion: task {task.id} ({task.name}): {exc}") from None
+            if r not in task.resources:
+                raise OwnershipError(f"ALMotion: task {task.id} ({task.name}) does not own {r[0]}/{r[1]}")
+        with self.reflex_lock:
+            if task.running and task.epoch == self.falls() and self.fall_state() != "Falling":
+                self.send_raw(cmds)
+
+    def send_reflex(self, cmds: list) -> None:
+        """The fall manager's commands (the reflex, the limp robot found on the floor): no task,
+        every joint. The caller holds :attr:`reflex_lock` while it decides and sends."""
         if cmds:
-            with self.reflex_lock:
-                if self.fall_state() != "Falling":
-                    self.send_raw(cmds)
+            self.send_raw(cmds)
+
+    # -- who holds what -------------------------------------------------------------------------
+    def busy(self, joints: list[str] | tuple[str, ...], kind: str | None = None) -> list[Task]:
+        """The tasks a user sees that hold any of ``joints`` (its ``kind`` of resource only)."""
+        return self.tasks.busy(joints, kind)
+
+    def check_free(self, what: str, wanted: frozenset, exclusive: bool = False) -> None:
+        """Refuse (:class:`MotionRefused`, naming the owner) what an exclusive task holds."""
+        self.tasks.check(what, wanted, exclusive)
+
+    def yields_to(self, wanted: frozenset) -> bool:
+        """Whether a task a user sees holds any of ``wanted``: a background task must leave it."""
+        return any(not t.background for t in self.tasks.conflicts(wanted))
+
+    def planning(self) -> threading.Condition:
+        """Hold while planning on one snapshot, booking and sending (``with bus.planning():``):
+        no frame or cycle comes between. Re-entrant: an RPC may already hold it."""
+        return self.cond
+
+    def notify(self) -> None:
+        """Wake the callers waiting on their tasks or on DCM time (the caller holds the lock)."""
+        self.cond.notify_all()
 
     def publish_tasks(self) -> None:
         self.insert({K.MOTION_TASKS: self.tasks.rows()})
 
-    def start(self, name: str, wanted, end_ms: float | None = None, exclusive: bool = False) -> Task:
+    def start(self, name: str, wanted, end_ms: float | None = None, exclusive: bool = False,
+              background: bool = False) -> Task:
         """A new task (see :class:`TaskArbiter`); the joints of tasks it replaced not taken over
         by it are held where they are, so no half-ended motion plays on."""
-        task, replaced = self.tasks.start(name, wanted, self.snapshot.time_ms, end_ms, exclusive)
+        task, replaced = self.tasks.start(name, wanted, self.snapshot.time_ms, end_ms, exclusive, background,
+                                          self.falls())
         left = {j for t in replaced for j, kind in t.resources if kind == POSITION} - set(task.joints)
         if left:
             self.hold(sorted(left))
-        self.publish_tasks()
+        if not background or any(not t.background for t in replaced):
+            self.publish_tasks()
         return task
 
     def end(self, task: Task, reason: str = DONE) -> None:
         self.tasks.end(task, reason)
-        self.publish_tasks()
+        if not task.background:
+            self.publish_tasks()
         self.cond.notify_all()
 
     def hold(self, joints: list[str]) -> None:
-        """These joints stay where the frame sees them (pending commands dropped)."""
-        a = self.snapshot.angles(sensors=True)
-        self.send([K.position_command(j, [[a[j], self.snapshot.time_ms]]) for j in joints if j != "RHipYawPitch"])
+        """These joints stay where the frame sees them (pending commands dropped): the one
+        write without a task, so only of joints no task owns now (an owned one is its task's)."""
+        owned = {j for t in self.tasks.tasks.values() for j, kind in t.resources if kind == POSITION}
+        free = [j for j in joints if j not in owned and j != "RHipYawPitch"]
+        if free:
+            a = self.snapshot.angles(sensors=True)
+            with self.reflex_lock:
+                if self.fall_state() != "Falling":
+                    self.send_raw([K.position_command(j, [[a[j], self.snapshot.time_ms]]) for j in free])
 
     def wait(self, task: Task, until_ms: float, what: str) -> None:
         """Block until DCM time reaches ``until_ms`` with ``task`` not ended by another, else

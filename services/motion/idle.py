@@ -116,8 +116,7 @@ class IdleControl:
                 self._stop(u)
                 continue
             if self._task[u] is None:
-                busy = any(set(joints) & set(t.joints) for t in self.bus.tasks.tasks.values())
-                if busy:
+                if self.bus.busy(joints):
                     self._free_since[u] = None
                     continue
                 if self._free_since[u] is None:
@@ -138,7 +137,7 @@ class IdleControl:
             if ref is not None:
                 t = max(self.limits.duration(j, self._origin[u][j], ref[j], IDLE_SPEED) for j in joints)
                 t = max(t, 0.5)
-                self.bus.send([K.position_command(j, [[self._origin[u][j], snap.time_ms],
+                self.bus.send(self._task[u], [K.position_command(j, [[self._origin[u][j], snap.time_ms],
                                                       [ref[j], snap.time_ms + t * 1000.0]]) for j in joints])
 
     def _reference(self, joints: tuple[str, ...]) -> dict[str, float] | None:
@@ -154,7 +153,7 @@ class IdleControl:
         c = self.config
         amp = math.radians(5.0 + 10.0 * c["Amplitude"])
         s = math.sin(2 * math.pi * c["Bpm"] / 60.0 * (now + self.bus.period_ms - self._t0[u]) / 1000.0)
-        self.bus.send([K.position_command(j, [[self._origin[u][j] + WEIGHTS.get(j, 0.0) * amp * s,
+        self.bus.send(self._task[u], [K.position_command(j, [[self._origin[u][j] + WEIGHTS.get(j, 0.0) * amp * s,
                                                now + self.bus.period_ms]]) for j in joints if j in WEIGHTS])
 
     def _stop(self, u: str) -> None:

@@ -57,8 +57,8 @@ class JointControl:
         self.bus.refuse_if_blind("setStiffnesses")
         self.bus.refuse_if_reflex("setStiffnesses")
         now = self.bus.snapshot.time_ms
-        self.bus.start("setStiffnesses", resources(joints, STIFFNESS), end_ms=now)
-        self.bus.send([c for j, s in zip(joints, vals) for c in dcm.stiffness([j], s, now)])
+        task = self.bus.start("setStiffnesses", resources(joints, STIFFNESS), end_ms=now)
+        self.bus.send(task, [c for j, s in zip(joints, vals) for c in dcm.stiffness([j], s, now)])
 
     def get_stiffnesses(self, joint_names: Any) -> list[float]:
         return [self.bus.snapshot.stiffness(j) for j in names(joint_names)]
@@ -84,7 +84,7 @@ class JointControl:
         snap = self.bus.snapshot
         cmds, end = dcm.stiffness_interpolation(joints, stiffness_lists, time_lists,
                                                 {j: snap.stiffness(j) for j in joints}, snap.time_ms)
-        self.bus.send(cmds)
+        self.bus.send(task, cmds)
         self.bus.wait(task, end, what)
 
     # -- joints ----------------------------------------------------------------------------
@@ -126,7 +126,7 @@ class JointControl:
                                       snap.angles(sensors=False), snap.time_ms, what)
         if self.guard is not None:
             self.guard(cmds, snap.angles(sensors=False), what)
-        with self.bus.cond:
+        with self.bus.planning():
             now = self.bus.snapshot
             if now is not snap:
                 cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, absolute,
@@ -136,7 +136,7 @@ class JointControl:
                     self.guard(cmds, after, what)
             self.bus.check_joint_command(what)
             task = self.bus.start(what, resources(joints, POSITION), end_ms=end)
-            self.bus.send(cmds)
+            self.bus.send(task, cmds)
             if wait:
                 self.bus.wait(task, end + self.bus.period_ms, what)
 
@@ -161,7 +161,7 @@ class JointControl:
         snap = self.bus.snapshot
         cmds, end = dcm.interpolation(self.limits, joints, angle_lists, time_lists, True,
                                       snap.angles(sensors=False), snap.time_ms, what)
-        self.bus.send(cmds)
+        self.bus.send(task, cmds)
         return snap.time_ms, end
 
     def get_angles(self, joint_names: Any, use_sensors: bool) -> list[float]:

@@ -51,7 +51,6 @@ from .walk.controller import WALK_POSTURE, WalkController
 log = logging.getLogger("zenoqi.motion")
 #: postures on the feet (the only ones wakeUp and rest may end in)
 ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
-PREEMPTED = "preempted by the fall manager"
 #: the events ALMotion also tells a person of, when notifications are on (NAOqi's default)
 NOTIFY = {K.EV_ROBOT_HAS_FALLEN: ("warning", "I have fallen."),
           K.EV_MOVE_FAILED: ("warning", "I cannot walk: {0}."),
@@ -92,7 +91,7 @@ class ALMotion(Service):
         #: the cycle picks up what it decided (the fall's start, its events, its cost)
         self._fall_lock = threading.Lock()
         self._fall_ns = 0
-        self._fall_seen = "Monitoring"
+        self._falls_seen = 0
 
     @property
     def snap(self) -> Snapshot:
@@ -108,6 +107,7 @@ class ALMotion(Service):
                                    threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms,
                                    self._fall_lock)
         bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: self.fall.state), self._latest
+        bus.falls = lambda: self.fall.falls
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
@@ -197,8 +197,7 @@ class ALMotion(Service):
         with self._fall_lock:
             out = self.pipeline.step(values, float(frame["time"]) * 1000.0, pose, None,
                                      pose_state.get("raw") if fresh else None, self.walk.landing(), self.walk.active)
-            if out.commands:
-                self.bus.send_raw(out.commands)
+            self.bus.send_reflex(out.commands)
         for name, value in out.events.items():
             self._event(name, value)
         self._fall_ns = time.perf_counter_ns() - t0
@@ -263,14 +262,15 @@ class ALMotion(Service):
         if not self._judged:
             if not self._judge_start(snap):
                 return
-            self._fall_seen = self.fall.state
-        # the fall check ran on each frame since the last cycle (on_frame_unlocked): take up a
-        # fall it started
-        was, self._fall_seen = self._fall_seen, self.fall.state
+            self._falls_seen = self.fall.falls
+        # the fall check ran on each frame since the last cycle (on_frame_unlocked): take up the
+        # falls it began, by their count (one may have come and gone to Fallen since the last
+        # cycle; the bus has dropped their tasks' commands since)
+        was, self._falls_seen = self._falls_seen, self.fall.falls
         decide_ns = self._fall_ns
         ended = self.bus.tasks.expire(snap.time_ms)
-        if self.fall.state == "Falling" and was != "Falling":
-            ended += self.bus.tasks.kill_all(PREEMPTED)  # the reflex owns the joints now
+        if self._falls_seen != was:
+            ended += self.bus.tasks.preempt(self._falls_seen)  # the reflex owns the joints now
             self.awake = False
         if ended:
             self.bus.publish_tasks()
@@ -298,8 +298,9 @@ class ALMotion(Service):
         self.awake = verdict == "Monitoring" and min(snap.stiffness(j) for j in names("Body")) >= 0.5
         if verdict == "Fallen":
             log.warning("found the robot on the floor (pose %s, trunk tilt %.2f rad): Fallen", snap.raw_pose, tilt)
-            out = self.fall.found_fallen(snap.time_ms)
-            self.bus.send(out.commands)
+            with self._fall_lock:
+                out = self.fall.found_fallen(snap.time_ms)
+                self.bus.send_reflex(out.commands)
             for name, value in out.events.items():
                 self._event(name, value)
         return True
@@ -467,7 +468,7 @@ class ALMotion(Service):
     def killTask(self, motionTaskID: int) -> bool:
         """End one task (a walk stops in double support); False when no such task runs."""
         task = self.bus.tasks.tasks.get(motionTaskID)
-        if task is None:
+        if task is None or task.background:
             return False
         if task is self.walk.task:
             return self.walk.stop()
@@ -478,22 +479,19 @@ class ALMotion(Service):
     @rpc
     def areResourcesAvailable(self, resourceNames: list[str]) -> bool:
         """Whether no task holds any of these joints (names or chains)."""
-        joints = set(names(resourceNames))
-        return not any(joints & set(t.joints) for t in self.bus.tasks.tasks.values())
+        return not self.bus.tasks.busy(names(resourceNames))
 
     @rpc
     def killTasksUsingResources(self, resourceNames: list[str]) -> None:
-        joints = set(names(resourceNames))
-        for t in list(self.bus.tasks.tasks.values()):
-            if joints & set(t.joints):
-                self.killTask(t.id)
+        for t in self.bus.tasks.busy(names(resourceNames)):
+            self.killTask(t.id)
 
     @rpc
     def killAll(self) -> None:
         """End every task: the walk stops in double support, the other joints stay where they are."""
         self.walk.stop()
         walk = self.walk.task
-        for t in list(self.bus.tasks.tasks.values()):
+        for t in self.bus.tasks.foreground():
             if t is not walk:
                 self.bus.end(t, "killed by killAll")
                 self.bus.hold(t.joints)
@@ -528,7 +526,7 @@ class ALMotion(Service):
             if crouched:  # the arms laid down where they hang limp, so that they do not drop
                 arms = list(LIMP_ARMS)
                 self.joints.play_under(task, arms, [[LIMP_ARMS[j]] for j in arms], [[1.0]] * len(arms), "rest")
-            self.bus.send(dcm.stiffness(body, 0.0, self.snap.time_ms))
+            self.bus.send(task, dcm.stiffness(body, 0.0, self.snap.time_ms))
             # blocking, as NAOqi's: a call right after (goToPosture stiffens what the frame
             # says is limp) must see the joints limp
             if not self.bus.wait_for(lambda: not task.running or max(self.snap.stiffness(j) for j in body) <= 0.0):
@@ -877,4 +875,4 @@ class ALMotion(Service):
     @rpc
     def getSummary(self) -> str:
         return (f"ALMotion: awake={self.awake} fallManager={self.fall.state} "
-                f"enabled={self.fall.enabled} pose={self.snap.pose} tasks={len(self.bus.tasks.tasks)}")
+                f"enabled={self.fall.enabled} pose={self.snap.pose} tasks={len(self.bus.tasks.foreground())}")

@@ -10,13 +10,19 @@ down to ``FLOOR`` of the stiffness it was given, and raised again at once when :
 Off by default here (on in NAOqi): the simulated servos are springs whose sag at a lower
 stiffness would change what every benchmark measured; ``setSmartStiffnessEnabled(True)`` turns
 it on. The legs are left alone: their stiffness is the walk's and the fall manager's business.
+
+A joint it has lowered is its own: it holds a background task on that joint's stiffness (see
+:mod:`.tasks`). A stiffness command of anyone else (setStiffnesses, a posture move) replaces
+that task: the user's stiffness is the joint's from then on, the one Smart Stiffness lowers
+from after the joint has again been still for ``STILL_MS``. After a fall it forgets what it
+was given: the fall manager set the stiffness.
 """
 from __future__ import annotations
 
 from shared_memory import keys as K
 
 from .bus import MotionBus
-from .tasks import STIFFNESS
+from .tasks import STIFFNESS, Task, resources
 
 JOINTS = ("HeadYaw", "HeadPitch", "LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
           "RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw")
@@ -32,6 +38,7 @@ class SmartStiffness:
         self.enabled = False
         #: joints lowered now: the stiffness each was given
         self.given: dict[str, float] = {}
+        self._tasks: dict[str, Task] = {}  # joint: the background task that owns its stiffness
         self._command: dict[str, tuple[float, float]] = {}  # joint: (commanded angle, since [ms])
 
     def set_enabled(self, enable: bool) -> None:
@@ -42,12 +49,19 @@ class SmartStiffness:
     def cycle(self) -> None:
         if not self.enabled:
             return
+        if self.bus.fall_state() != "Monitoring":  # the fall manager's stiffness now
+            self.given.clear()
+            self._tasks.clear()
+            return
+        for j, task in list(self._tasks.items()):
+            if not task.running:
+                del self._tasks[j]
+                if task.replaced_by is not None:  # someone's stiffness command: the joint's now
+                    self.given.pop(j, None)
+                    self._command.pop(j, None)   # and it is still again only after STILL_MS
         snap, now = self.bus.snapshot, self.bus.snapshot.time_ms
-        busy = {j for t in self.bus.tasks.tasks.values() for j in t.joints}
-        for j in {j for t in self.bus.tasks.tasks.values() for j, kind in t.resources if kind == STIFFNESS}:
-            self.given.pop(j, None)  # a stiffness command of its own: that is the joint's stiffness now
+        busy = {j for t in self.bus.busy(JOINTS) for j in t.joints}
         self._restore([j for j in self.given if j in busy])
-        cmds = []
         for j in JOINTS:
             target = snap.value(K.joint_position_actuator(j))
             last = self._command.get(j)
@@ -66,9 +80,23 @@ class SmartStiffness:
             else:
                 continue
             if abs(new - s) > 1e-6:
-                cmds.append(K.hardness_command(j, [[new, now + self.bus.period_ms]]))
-        self.bus.send(cmds)
+                self.bus.send(self._own(j), [K.hardness_command(j, [[new, now + self.bus.period_ms]])])
+
+    def _own(self, joint: str) -> Task:
+        task = self._tasks.get(joint)
+        if task is None or not task.running:
+            task = self._tasks[joint] = self.bus.start("smartStiffness", resources([joint], STIFFNESS),
+                                                       background=True)
+        return task
 
     def _restore(self, joints: list[str]) -> None:
+        """The stiffness given back, where no other task owns it (one that does sets its own)."""
         now = self.bus.snapshot.time_ms
-        self.bus.send([K.hardness_command(j, [[self.given.pop(j), now]]) for j in joints])
+        for j in joints:
+            given = self.given.pop(j)
+            if self.bus.yields_to(resources([j], STIFFNESS)):
+                continue
+            task = self._own(j)
+            self.bus.send(task, [K.hardness_command(j, [[given, now]])])
+            self.bus.end(task)
+            del self._tasks[j]

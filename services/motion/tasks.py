@@ -9,7 +9,14 @@ resource has one owner at a time:
   ``stopMove`` or ``killTask``), because cutting a walk or a get-up short would drop the robot;
 - any other task (an interpolation, ``setAngles``) is **replaced**: the new one ends it and
   takes the joints over (NAOqi's reactive joint control: the newest target wins);
-- the fall manager's reflex, the safe state and ``killAll`` end every task at once.
+- the fall manager's reflex, the safe state and ``killAll`` end every task at once;
+- a *background* task (Smart Stiffness lowering a still joint, the walk's closing glide) owns
+  what it writes like any other but yields to every task: it never refuses one, is replaced by
+  any that needs its resources, and is neither listed (NAOqi's getTaskList does not show these)
+  nor counted when asking whether a joint is free.
+
+Every command a part sends goes out under a task that owns its key (``MotionBus.send``);
+:func:`resource_of` says which resource a DCM command writes.
 
 A blocking caller waits on its task: it ends ``done`` when its motion has played, or with the
 reason it was ended (``Task.ended``), which the caller turns into its error.
@@ -20,10 +27,22 @@ import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
+from shared_memory import keys as K
 from shared_memory.errors import MotionRefused
 
 POSITION, STIFFNESS = "Position", "Stiffness"
 DONE = "done"
+PREEMPTED = "preempted by the fall manager"
+_KINDS = {"Position": POSITION, "Hardness": STIFFNESS}
+
+
+def resource_of(cmd: list) -> tuple[str, str]:
+    """The (joint, kind) a DCM command ``[actuator, update, points]`` writes; ``ValueError``
+    for an actuator that is no joint's position or stiffness."""
+    parts = str(cmd[0]).split("/") if cmd else []
+    if len(parts) == 4 and parts[0] in K.MOTOR_JOINTS and parts[1] in _KINDS and parts[2:] == ["Actuator", "Value"]:
+        return parts[0], _KINDS[parts[1]]
+    raise ValueError(f"not a joint actuator command: {cmd[:1]!r}")
 
 
 @dataclass
@@ -37,6 +56,11 @@ class Task:
     start_ms: float
     end_ms: float | None = None              # None: runs until ended (a walk)
     ended: str | None = None
+    background: bool = False                 # yields to every task, not listed
+    replaced_by: int | None = None           # the task that took its resources over, if one did
+    #: the fall manager's fall count when the task began: a task begun before the latest fall
+    #: is over, whether or not the cycle has ended it yet
+    epoch: int = 0
 
     @property
     def joints(self) -> list[str]:
@@ -68,6 +92,16 @@ class TaskArbiter:
                 return t
         return None
 
+    def foreground(self) -> list[Task]:
+        """The tasks a user sees (getTaskList): every running one but the background ones."""
+        return [t for t in sorted(self.tasks.values(), key=lambda t: t.id) if not t.background]
+
+    def busy(self, joints: Iterable[str], kind: str | None = None) -> list[Task]:
+        """The foreground tasks holding any of ``joints`` (only its ``kind`` of resource, when
+        given): what makes a joint not free for areResourcesAvailable, idle and Smart Stiffness."""
+        wanted = set(joints)
+        return [t for t in self.foreground() if any(j in wanted and kind in (None, k) for j, k in t.resources)]
+
     def conflicts(self, wanted: frozenset[tuple[str, str]], exclusive: bool = False) -> list[Task]:
         """Running tasks that hold any of ``wanted`` (an exclusive task: any of its joints)."""
         joints = {j for j, _ in wanted}
@@ -77,20 +111,32 @@ class TaskArbiter:
     def check(self, name: str, wanted: frozenset[tuple[str, str]], exclusive: bool = False) -> None:
         """Raise :class:`MotionRefused` when an exclusive task holds what ``name`` needs."""
         for t in self.conflicts(wanted, exclusive):
-            if t.exclusive:
+            if t.exclusive and not t.background:
                 shared = sorted({j for j, _ in wanted} & set(t.joints))
                 raise MotionRefused(f"ALMotion.{name}: {', '.join(shared[:4])}{'...' if len(shared) > 4 else ''} "
                                     f"in use by task {t.id} ({t.name}); stopMove or killTask({t.id}) first")
 
     def start(self, name: str, wanted: frozenset[tuple[str, str]], now_ms: float, end_ms: float | None = None,
-              exclusive: bool = False) -> tuple[Task, list[Task]]:
+              exclusive: bool = False, background: bool = False, epoch: int = 0) -> tuple[Task, list[Task]]:
         """Book ``wanted`` for a new task: refused when an exclusive task holds any of it,
-        else the tasks holding it are ended. Returns the task and the tasks it replaced."""
+        else the tasks holding it are ended. Returns the task and the tasks it replaced.
+
+        A background task takes only what no foreground task holds (asking for more is a
+        part's mistake: ``ValueError``) and is never exclusive."""
+        if background:
+            if exclusive:
+                raise ValueError(f"{name}: a background task cannot be exclusive")
+            held = [t for t in self.conflicts(wanted) if not t.background]
+            if held:
+                raise ValueError(f"{name}: a background task cannot take joints task {held[0].id} "
+                                 f"({held[0].name}) holds")
+        self.preempt(epoch)
         self.check(name, wanted, exclusive)
-        task = Task(next(self._ids), name, wanted, exclusive, now_ms, end_ms)
+        task = Task(next(self._ids), name, wanted, exclusive, now_ms, end_ms, background=background, epoch=epoch)
         replaced = self.conflicts(wanted, exclusive)
         for t in replaced:
             self.end(t, f"replaced by task {task.id} ({name})")
+            t.replaced_by = task.id
         self.tasks[task.id] = task
         return task, replaced
 
@@ -98,6 +144,14 @@ class TaskArbiter:
         if task.ended is None:
             task.ended = reason
         self.tasks.pop(task.id, None)
+
+    def preempt(self, epoch: int) -> list[Task]:
+        """End the tasks begun before the fall manager's latest fall (``epoch``: its count of
+        falls): the reflex took their joints. Returns them."""
+        stale = [t for t in self.tasks.values() if t.epoch < epoch]
+        for t in stale:
+            self.end(t, PREEMPTED)
+        return stale
 
     def kill_all(self, reason: str) -> list[Task]:
         killed = list(self.tasks.values())
@@ -113,4 +167,4 @@ class TaskArbiter:
         return done
 
     def rows(self) -> list[list]:
-        return [t.row() for t in sorted(self.tasks.values(), key=lambda t: t.id)]
+        return [t.row() for t in self.foreground()]

@@ -137,7 +137,7 @@ class CartesianControl:
                                 [[1.0]] * len(effs), masks, what, relative)
             angles = self._solve([(p, 0.0) for p in paths], what)
         joints = [j for j in angles if j != "RHipYawPitch"]
-        with self.bus.cond:  # the service's lock, for booking the task and sending
+        with self.bus.planning():  # booked and sent on one snapshot
             self.joints.set_angles(joints, [angles[j] for j in joints], fraction, True, what)
 
     def interpolations(self, names: Any, spaces: Any, paths: Any, masks: Any, times: Any,

@@ -307,11 +307,15 @@ class FallManager:
         self.fall_time_ms: float | None = None
         self.fall_direction: float | None = None
         self.fall_sector: str | None = None
+        #: falls begun (and robots found fallen): a count, so a fall seen only between two of a
+        #: reader's looks is still seen
+        self.falls = 0
         self._phase = 0
 
     def found_fallen(self, now_ms: float) -> FallEvent:
         """A robot found on the floor (at start): ``Fallen`` with everything limp, said once."""
         self.state, self._phase = "Fallen", 0
+        self.falls += 1
         self.fall_time_ms, self.fall_direction, self.fall_sector = now_ms, None, None
         out = FallEvent()
         out.commands += dcm.stiffness(LEG_JOINTS + UPPER_JOINTS + PELVIS + HEAD_JOINTS, 0.0, now_ms)
@@ -336,6 +340,7 @@ class FallManager:
             d = self.decisions[self.acting]
             if self.enabled and d.falling:
                 self.state, self._phase = "Falling", 1
+                self.falls += 1
                 self.fall_time_ms, self.fall_direction = now, d.direction
                 self.fall_sector = sector(d.direction if d.direction is not None else 0.0, self.sectors)
                 targets = self.reflexes[self.fall_sector]

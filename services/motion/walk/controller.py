@@ -124,14 +124,18 @@ class WalkController:
         a1 = w.advance(sensed)
         a2 = w.advance(sensed) if w.active else a1
         now = snap.time_ms
-        self.bus.send([K.position_command(j, [[a1[j], now + 10.0], [a2[j], now + 20.0]]) for j in LEG_UNKNOWNS])
+        self.bus.send(self.task, [K.position_command(j, [[a1[j], now + 10.0], [a2[j], now + 20.0]])
+                                  for j in LEG_UNKNOWNS])
         if not w.active:
-            # the walk ends where it began, in the walk posture, without the load offsets the
-            # last commands carry: the next walk starts from the posture its model assumes
-            init = get_posture(WALK_POSTURE).angles
-            self.bus.send([K.position_command(j, [[a2[j], now + 20.0], [init[j], now + 20.0 + END_MS]])
-                           for j in LEG_UNKNOWNS])
             self._done()
+            # the walk ends where it began, in the walk posture, without the load offsets the
+            # last commands carry: the next walk starts from the posture its model assumes. The
+            # glide is a background task of its own: any motion may take the legs over from it
+            init = get_posture(WALK_POSTURE).angles
+            glide = self.bus.start("moveEnd", resources(LEG_UNKNOWNS, POSITION), end_ms=now + 20.0 + END_MS,
+                                   background=True)
+            self.bus.send(glide, [K.position_command(j, [[a2[j], now + 20.0], [init[j], now + 20.0 + END_MS]])
+                                  for j in LEG_UNKNOWNS])
 
     def abort(self, why: str) -> None:
         """End a running walk from outside (the safe state): moveTo returns False,
@@ -155,7 +159,7 @@ class WalkController:
             self.bus.end(self.task, reason)
         self.bus.insert({K.WALK_ACTIVE: False, K.WALK_ODOMETRY: self.walker.odometry.tolist(),
                          K.WALK_SENSOR_ODOMETRY: self.odo.pose.tolist()})
-        self.bus.cond.notify_all()
+        self.bus.notify()
 
     def _measure(self) -> None:
         """The sensor odometry, on the angles the fall pipeline has just measured."""
@@ -199,7 +203,7 @@ class WalkController:
         pose = self.bus.latest().pose
         if pose is not None and pose not in ("Stand", "Crouch"):
             raise MotionRefused(f"ALMotion.{what}: the walk starts on the feet, the robot is in {pose}")
-        self.bus.tasks.check(what, WALK_RESOURCES, exclusive=True)
+        self.bus.check_free(what, WALK_RESOURCES, exclusive=True)
         init = get_posture(WALK_POSTURE).angles
         cur = self.bus.snapshot.angles(sensors=False)
         if max(abs(cur[j] - init[j]) for j in LEG_UNKNOWNS) > 0.01:
