@@ -33,7 +33,9 @@ $(TESTSTAMP): pyproject.toml $(STAMP)
 run: system-deps $(STAMP)
 	$(BIN)/python -m services.demo $(if $(VIEW),--view)
 
+# the linter first (a second), then the suite
 test: system-deps test-deps $(TESTSTAMP)
+	@t=$$(date +%s); $(BIN)/ruff check -q . && echo "make: ruff clean in $$(( $$(date +%s) - t )) s"
 	$(BIN)/python -m pytest
 
 # the container image, offline (docker/build.sh; `docker/build.sh --online` pulls python:3.11-slim)

@@ -34,9 +34,9 @@ from typing import Any
 
 import msgpack
 
-from .description import lola as P
 from shared_memory import keys as K
 
+from .description import lola as P
 from .sim import NaoSim
 
 log = logging.getLogger("zenoqi.sim.lola")
@@ -89,7 +89,9 @@ def parse_command(raw: Any) -> tuple[list[float], list[float], dict[str, list[fl
         out.append([float(x) for x in v])
     if not all(0.0 <= s <= 1.0 for s in out[1]):
         raise ValueError("command field 'Stiffness': values must be in [0, 1]")
-    leds = {f: [float(x) for x in msg[f]] for f in K.LEDS if isinstance(msg.get(f), list) and len(msg[f]) == len(K.LEDS[f])}
+    leds = {
+        f: [float(x) for x in msg[f]] for f in K.LEDS if isinstance(msg.get(f), list) and len(msg[f]) == len(K.LEDS[f])
+    }
     return out[0], out[1], leds
 
 
@@ -335,6 +337,7 @@ class LolaServer:
 def main(args) -> int:
     """``zenoqi sim lola``: serve until SIGINT/SIGTERM or ``--seconds``; the counts at the end."""
     import signal
+
     from . import scenarios
     logging.basicConfig(level=logging.INFO, format="%(asctime)s sim-lola %(levelname)s %(message)s")
     sc = scenarios.build(args.scenario, {"posture": args.posture} if args.scenario == "stand" else {})

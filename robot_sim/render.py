@@ -13,7 +13,6 @@ import numpy as np
 from PIL import Image
 
 from .description.geometry import convex_hull
-
 from .sim import NaoSim
 
 
@@ -42,7 +41,8 @@ class Renderer:
         self.cam = mujoco.MjvCamera()
         self.cam.azimuth, self.cam.elevation, self.cam.distance = azimuth, elevation, distance
 
-    def _add(self, scene, type_, size, pos, rgba, mat=np.eye(3)) -> None:
+    def _add(self, scene, type_, size, pos, rgba, mat=None) -> None:
+        mat = np.eye(3) if mat is None else mat
         if scene.ngeom >= scene.maxgeom:
             return
         mujoco.mjv_initGeom(scene.geoms[scene.ngeom], type_, np.asarray(size, float), np.asarray(pos, float),

@@ -6,8 +6,9 @@ state to a callback. Unknown names and out-of-range parameters are clear errors.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from .description.postures import postures
 from .sim import NaoSim
@@ -47,12 +48,18 @@ def _encoder(p: dict[str, Any]) -> Scenario:
 BUILDERS: dict[str, Callable[[dict[str, Any]], Scenario]] = {
     "stand": lambda p: Scenario("stand", p.get("posture", "StandInit"), float(p.get("duration", 10.0))),
     "push": _push,
-    "held": lambda p: Scenario("held", "StandInit", float(p.get("duration", 2.0)),
-                               [(0.0, "hold", {"on": True, "lift": float(p.get("lift", 0.2))})]),
+    "held": lambda p: Scenario(
+        "held",
+        "StandInit",
+        float(p.get("duration", 2.0)),
+        [(0.0, "hold", {"on": True, "lift": float(p.get("lift", 0.2))})],
+    ),
     "lying_back": lambda p: Scenario("lying_back", "LyingBack", float(p.get("duration", 2.0))),
     "lying_belly": lambda p: Scenario("lying_belly", "LyingBelly", float(p.get("duration", 2.0))),
     "lying_side": lambda p: Scenario("lying_side", "LyingLeft", float(p.get("duration", 2.0))),
-    "limp": lambda p: Scenario("limp", "StandInit", float(p.get("duration", 3.0)), [(0.2, "stiffness", {"value": 0.0})]),
+    "limp": lambda p: Scenario(
+        "limp", "StandInit", float(p.get("duration", 3.0)), [(0.2, "stiffness", {"value": 0.0})]
+    ),
     "encoder_fault": _encoder,
 }
 

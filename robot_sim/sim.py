@@ -17,7 +17,8 @@ from shared_memory import keys as K
 from .description import motors
 from .description import table as nao_table
 from .description.mjcf import MJCF
-from .description.postures import Posture, get as get_posture
+from .description.postures import Posture
+from .description.postures import get as get_posture
 from .description.table import HAND_SPEED, HANDS  # the hands are kinematic: no finger physics
 
 G = 9.81

@@ -283,7 +283,9 @@ def _common(p: argparse.ArgumentParser, suppress: bool = False) -> None:
     that an option given after the subcommand wins and one not given leaves the main one)."""
     d = (lambda v: argparse.SUPPRESS) if suppress else (lambda v: v)
     p.add_argument("--stack", default=d(None), help="stack config (default configs/stack.yaml)")
-    p.add_argument("--connect", type=endpoint, default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447")
+    p.add_argument(
+        "--connect", type=endpoint, default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447"
+    )
     p.add_argument("--namespace", default=d(None), help="robot namespace (default from the stack file)")
     p.add_argument("--timeout", type=positive_seconds, default=d(5.0), help="seconds to wait for a reply")
     p.add_argument("--json", action="store_true", default=d(False), help="machine-readable output")

@@ -109,9 +109,12 @@ def main(argv: list[str] | None = None) -> int:
         t = dcm.getTime()
         ok = s.call("ALMotion", "moveTo", 0.3, 0.0, 0.0, _timeout=120)
         x, y, th = motion.getRobotPosition(True)
-        print(f"ALMotion.moveTo(0.3, 0, 0): {'arrived' if ok else 'stopped'} in {(dcm.getTime() - t) / 1000:.1f} s of DCM "
-              f"time, odometry ({x:.2f} m, {y:.2f} m, {th:.2f} rad); fall manager still "
-              f"{motion.getFallManagerState()['state']} (the virtual polygon keeps the swinging foot)")
+        print(
+            f"ALMotion.moveTo(0.3, 0, 0): {'arrived' if ok else 'stopped'} in {(dcm.getTime() - t) / 1000:.1f} "
+            f"s of DCM "
+            f"time, odometry ({x:.2f} m, {y:.2f} m, {th:.2f} rad); fall manager still "
+            f"{motion.getFallManagerState()['state']} (the virtual polygon keeps the swinging foot)"
+        )
         wait_sim(dcm, dcm.getTime() + 600)
         with lock:
             marks.append(len(snapshots))
@@ -128,8 +131,10 @@ def main(argv: list[str] | None = None) -> int:
         for when, name, value in events:
             print(f"  {when:6d} ms  {name}: {value}")
         for n in ("ALMotion", "ALRobotPose", "DCM"):
-            print(f"{n} cycles: {mem.getData(f'{n}/CycleStats/Count')}, overruns "
-                  f"{mem.getData(f'{n}/CycleStats/Overruns')}, exec p50 {mem.getData(f'{n}/CycleStats/ExecP50Ms'):.2f} ms")
+            print(
+                f"{n} cycles: {mem.getData(f'{n}/CycleStats/Count')}, overruns "
+                f"{mem.getData(f'{n}/CycleStats/Overruns')}, exec p50 {mem.getData(f'{n}/CycleStats/ExecP50Ms'):.2f} ms"
+            )
     finally:
         truth.undeclare()
         s.close()
@@ -180,7 +185,10 @@ def _pictures(snapshots: list[tuple[float, list[float]]], marks: list[int]) -> N
         picks = np.linspace(len(snapshots) // 3, len(snapshots) - 1, 6).round().astype(int)
     frames = replay_frames([snapshots[i][1] for i in picks])
     path = save_png(filmstrip(frames, columns=4), OUT / "demo_filmstrip.png")
-    print(f"picture: {path} (walking, push, protected fall; green: soles in contact, red: CoM; {snapshots[-1][0]:.1f} s of sim time)")
+    print(
+        f"picture: {path} (walking, push, protected fall; green: soles in contact, red: CoM; "
+        f"{snapshots[-1][0]:.1f} s of sim time)"
+    )
 
 
 if __name__ == "__main__":

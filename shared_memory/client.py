@@ -17,13 +17,13 @@ import queue
 import threading
 import time
 import weakref
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import zenoh
 
 from .codec import CodecError, decode, encode
-from .errors import (AccessDenied, BadPayloadError, CallTimeoutError, ServiceLostError, UnknownServiceError,
-                     from_wire)
+from .errors import AccessDenied, BadPayloadError, CallTimeoutError, ServiceLostError, UnknownServiceError, from_wire
 from .frame import FrameError, FrameReader, follow_schemas
 from .identity import Identities, replier_of
 from .zconf import Keys, ZenohSettings, is_concrete
@@ -36,7 +36,7 @@ ZENOH_TIMEOUT = b"Timeout"
 #: of its own, not a daemon, that ends only when its subscriber is undeclared; Python joins
 #: such threads *before* atexit handlers, so the closing is hooked in before that join, as
 #: concurrent.futures does.
-_OPEN: "weakref.WeakSet[Session]" = weakref.WeakSet()
+_OPEN: weakref.WeakSet[Session] = weakref.WeakSet()
 
 
 def _close_all() -> None:
@@ -89,7 +89,7 @@ class Session:
         _OPEN.add(self)
 
     # -- services -------------------------------------------------------------------------
-    def service(self, name: str) -> "ServiceProxy":
+    def service(self, name: str) -> ServiceProxy:
         """A proxy exposing the service's NAOqi methods (checked alive at first use)."""
         if name not in self._proxies:
             cls = ALMemoryProxy if name == "ALMemory" else ServiceProxy
@@ -307,7 +307,7 @@ class Session:
         if self._owns:
             self.z.close()
 
-    def __enter__(self) -> "Session":
+    def __enter__(self) -> Session:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -371,7 +371,7 @@ class _Task:
 class _Post:
     """``proxy.post.method(*args)``: start the call, return a task id at once (NAOqi's post)."""
 
-    def __init__(self, proxy: "ServiceProxy") -> None:
+    def __init__(self, proxy: ServiceProxy) -> None:
         self._proxy = proxy
 
     def __getattr__(self, method: str) -> Callable[..., int]:
@@ -516,7 +516,7 @@ class Signal:
 class Subscriber:
     """What ``ALMemory.subscriber(name)`` returns: a :class:`Signal` fed by the event key."""
 
-    def __init__(self, proxy: "ALMemoryProxy", name: str) -> None:
+    def __init__(self, proxy: ALMemoryProxy, name: str) -> None:
         self.name = name
         self.signal = Signal()
         self._proxy = proxy

@@ -61,7 +61,7 @@ class Schema:
         return int.from_bytes(hashlib.blake2b(text, digest_size=8).digest(), "little")
 
     @classmethod
-    def of(cls, values: Mapping[str, Any]) -> "Schema":
+    def of(cls, values: Mapping[str, Any]) -> Schema:
         """The schema of one frame's values (their order kept)."""
         keys = tuple(values)
         return cls(keys, tuple(i for i, k in enumerate(keys) if isinstance(values[k], int)
@@ -87,7 +87,7 @@ class Schema:
         return {"id": self.id, "keys": list(self.keys), "ints": list(self.ints)}
 
     @classmethod
-    def from_wire(cls, msg: Any) -> "Schema":
+    def from_wire(cls, msg: Any) -> Schema:
         if not isinstance(msg, dict) or not isinstance(msg.get("keys"), list):
             raise FrameError("schema message must be a map with a 'keys' list")
         ints = msg.get("ints", [])

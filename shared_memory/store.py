@@ -7,8 +7,9 @@ from __future__ import annotations
 import threading
 import time
 from collections import deque
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterable
+from typing import Any
 
 from .errors import BadArgumentsError, KeyNotFoundError
 
@@ -50,8 +51,10 @@ class KeyStore:
         # are wildcards or selectors (an event "a/*/b" reached a subscriber of "a/x/b")
         bad = sorted(set(key) & PATTERN_CHARS)
         if bad:
-            raise BadArgumentsError(f"invalid key {key!r}: {' '.join(repr(c) for c in bad)} may not appear in a key "
-                                    f"name (Zenoh's wildcard and selector characters: {''.join(sorted(PATTERN_CHARS))})")
+            raise BadArgumentsError(
+                f"invalid key {key!r}: {' '.join(repr(c) for c in bad)} may not appear in a key "
+                f"name (Zenoh's wildcard and selector characters: {''.join(sorted(PATTERN_CHARS))})"
+            )
         if key.startswith("/") or key.endswith("/") or "//" in key:
             raise BadArgumentsError(f"invalid key {key!r}: an empty part between '/' (or a leading or trailing '/')")
         return key

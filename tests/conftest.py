@@ -8,11 +8,18 @@ from pathlib import Path
 import pytest
 import yaml
 
-from services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
 # the suite's housekeeping: no process left behind, where the time went (tests/housekeeping.py)
-from housekeeping import (_module_leaves_no_process, _test_leaves_no_process,  # noqa: F401
-                          pytest_addoption, pytest_runtest_logreport, pytest_sessionfinish,
-                          pytest_sessionstart, pytest_terminal_summary)
+from housekeeping import (  # noqa: F401
+    _module_leaves_no_process,
+    _test_leaves_no_process,
+    pytest_addoption,
+    pytest_runtest_logreport,
+    pytest_sessionfinish,
+    pytest_sessionstart,
+    pytest_terminal_summary,
+)
+
+from services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
@@ -69,9 +76,9 @@ def stack_factory(tmp_path):
 @pytest.fixture
 def almemory(tmp_path):
     """ALMemory as a real process; yields (stack_path, client session)."""
+    from services.runtime.config import StackConfig, load_model
     from services.runtime.launcher import Supervisor
     from shared_memory.client import Session
-    from services.runtime.config import StackConfig, load_model
 
     path = write_stack(tmp_path, ["ALMemory"])
     sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)

@@ -105,7 +105,7 @@ def main(args: argparse.Namespace) -> int:
     while conn is None and not stop:
         try:
             conn, _ = server.accept()
-        except socket.timeout:
+        except TimeoutError:
             continue
     if conn is None:
         return 0

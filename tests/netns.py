@@ -65,7 +65,9 @@ class Hosts:
         self.procs.append(p)
         return p
 
-    def run(self, host: str, argv: list[str], timeout: float = 60.0, env: dict | None = None) -> subprocess.CompletedProcess:
+    def run(
+        self, host: str, argv: list[str], timeout: float = 60.0, env: dict | None = None
+    ) -> subprocess.CompletedProcess:
         return subprocess.run(["ip", "netns", "exec", self.ns[host], *argv], capture_output=True, text=True,
                               timeout=timeout, env={**os.environ, **(env or {})})
 

@@ -3,12 +3,14 @@ import time
 
 import msgpack
 import pytest
+from conftest import wait_for
 
 from shared_memory.codec import encode
-
-from conftest import wait_for
 from shared_memory.errors import (
-    BadArgumentsError, KeyNotFoundError, UnknownMethodError, UnknownServiceError,
+    BadArgumentsError,
+    KeyNotFoundError,
+    UnknownMethodError,
+    UnknownServiceError,
 )
 
 
@@ -97,7 +99,10 @@ def test_sensor_frames_are_judged_then_ingested(almemory):
     from shared_memory.frame import Schema, pack_frame
     _, s, _ = almemory
     m = s.service("ALMemory")
-    fsr, angle = "Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value", "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value"
+    fsr, angle = (
+        "Device/SubDeviceList/LFoot/FSR/TotalWeight/Sensor/Value",
+        "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value",
+    )
     values = {fsr: 2.5, angle: 0.01}
     schema = Schema.of(values)
     s.z.put("nao/DCM/schema", encode(schema.to_wire()))
@@ -112,8 +117,8 @@ def test_sensor_frames_are_judged_then_ingested(almemory):
     for i, (f, why) in enumerate(forged):
         time.sleep(1.05)  # LastError says one refusal a second
         s.z.put("nao/DCM/sensors", encode(f))
-        assert wait_for(lambda: m.getData("ALMemory/FramesRefused") == i + 1), why
-        assert wait_for(lambda: why in m.getData("ALMemory/LastError")), (why, m.getData("ALMemory/LastError"))
+        assert wait_for(lambda i=i: m.getData("ALMemory/FramesRefused") == i + 1), why
+        assert wait_for(lambda why=why: why in m.getData("ALMemory/LastError")), (why, m.getData("ALMemory/LastError"))
     assert m.getData(fsr) == 2.5 and m.getData(angle) == 0.01 and m.getData("DCM/Cycle") == 12
     s.z.put("nao/DCM/sensors", encode(pack_frame(13, 0.13, {fsr: 3.0, angle: 0.02}, schema)))
     assert wait_for(lambda: m.getData("DCM/Cycle") == 13) and m.getData(fsr) == 3.0

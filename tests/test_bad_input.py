@@ -8,8 +8,8 @@ import math
 import time
 
 import pytest
-
 from conftest import write_stack
+
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory.client import Session
@@ -23,7 +23,12 @@ CASES = [
     # strings are not numbers or flags
     ("ALMotion", "setAngles", ["HeadYaw", 0.1, "0.5"], r"argument fractionMaxSpeed: Input should be a valid number"),
     ("ALMotion", "setAngles", ["HeadYaw", "0.1", 0.5], r"argument angles"),
-    ("ALMotion", "angleInterpolation", ["HeadYaw", [0.1], [1.0], "yes"], r"argument isAbsolute: Input should be a valid boolean"),
+    (
+        "ALMotion",
+        "angleInterpolation",
+        ["HeadYaw", [0.1], [1.0], "yes"],
+        r"argument isAbsolute: Input should be a valid boolean",
+    ),
     ("ALMotion", "getAngles", ["Body", "true"], r"argument useSensors"),
     ("ALMotion", "getAngles", ["Body", 2], r"argument useSensors"),
     ("ALMotion", "setStiffnesses", ["Head", "1"], r"argument stiffnesses"),
@@ -33,7 +38,12 @@ CASES = [
     ("ALMotion", "setFallManagerEnabled", ["no"], r"argument"),
     # empty, mismatched and non-finite trajectories
     ("ALMotion", "angleInterpolation", ["HeadYaw", [], []], r"angleLists is empty"),
-    ("ALMotion", "angleInterpolation", [["HeadYaw", "HeadPitch"], [[0.1], [0.1]], [[1.0]]], r"2 joints need as many angle and time lists"),
+    (
+        "ALMotion",
+        "angleInterpolation",
+        [["HeadYaw", "HeadPitch"], [[0.1], [0.1]], [[1.0]]],
+        r"2 joints need as many angle and time lists",
+    ),
     ("ALMotion", "angleInterpolation", ["HeadYaw", [0.1, 0.2], [1.0]], r"HeadYaw has 2 angles for 1 times"),
     ("ALMotion", "angleInterpolation", ["HeadYaw", [NAN], [1.0]], r"must be finite numbers, got nan"),
     ("ALMotion", "angleInterpolation", ["HeadYaw", [0.1], [INF]], r"must be finite numbers, got inf"),
@@ -64,7 +74,12 @@ CASES = [
     ("DCM", "set", [["HeadYaw/Position/Actuator/Value", "Merge", [[NAN, 0]]]], r"holds NaN"),
     ("DCM", "set", [["HeadYaw/Position/Actuator/Value", "Merge", [[0.1, INF]]]], r"holds infinity"),
     ("DCM", "set", [["HeadYaw/Position/Actuator/Value", "Merge", [["0.1", 0]]]], r"must hold numbers"),
-    ("DCM", "injectFault", ["push", {"direction": NAN, "impulse": 3.0}], r"direction must be a number in \[-360, 360\], got nan"),
+    (
+        "DCM",
+        "injectFault",
+        ["push", {"direction": NAN, "impulse": 3.0}],
+        r"direction must be a number in \[-360, 360\], got nan",
+    ),
     ("DCM", "injectFault", ["push", {"impulse": "x"}], r"missing parameter 'direction'"),
     ("DCM", "injectFault", ["push", {"direction": 0, "impulse": "x"}], r"impulse must be a number .*got 'x' \(str\)"),
     ("DCM", "injectFault", ["push", {}], r"missing parameter 'direction'"),
@@ -96,8 +111,12 @@ def test_bad_input_is_refused_by_name_and_changes_nothing(stack, service, method
     s, sup, pids, logs = stack
     with pytest.raises(ZenoqiError, match=said) as err:
         s.call(service, method, *args)
-    assert type(err.value).__name__ in ("BadArgumentsError", "UnknownMethodError", "CommandError", "KeyNotFoundError"), \
-        f"{type(err.value).__name__}: {err.value}"
+    assert type(err.value).__name__ in (
+        "BadArgumentsError",
+        "UnknownMethodError",
+        "CommandError",
+        "KeyNotFoundError",
+    ), f"{type(err.value).__name__}: {err.value}"
     assert sup.pids() == pids, "a service restarted"
     assert s.service("ALMemory").getData(MARKER[0]) == MARKER[1]
     if service == "ALMotion":

@@ -8,7 +8,7 @@ import pytest
 
 from services.motion.bus import MotionBus, OwnershipError
 from services.motion.snapshot import Snapshot
-from services.motion.tasks import PREEMPTED, POSITION, STIFFNESS, resources
+from services.motion.tasks import POSITION, PREEMPTED, STIFFNESS, resources
 from shared_memory import keys as K
 
 

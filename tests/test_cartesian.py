@@ -42,7 +42,9 @@ def test_effectors_sit_where_naoqi_puts_them(model):
     assert model.transform("Torso") == pytest.approx(np.eye(4))
     left, right = model.transform("LLeg"), model.transform("RLeg")
     assert left[1, 3] == pytest.approx(0.05, abs=1e-3) and right[1, 3] == pytest.approx(-0.05, abs=1e-3)
-    assert F.position6d(model.transform("LArm"))[1] == pytest.approx(-F.position6d(model.transform("RArm"))[1], abs=1e-5)
+    assert F.position6d(model.transform("LArm"))[1] == pytest.approx(
+        -F.position6d(model.transform("RArm"))[1], abs=1e-5
+    )
     with pytest.raises(BadArgumentsError, match="unknown effector 'LHand'; effectors are Head, LArm"):
         effector("LHand", "getPosition")
     assert model.mass() == pytest.approx(5.36, abs=0.01)

@@ -6,12 +6,11 @@ import math
 
 import numpy as np
 import pytest
+from test_fall_manager_process import Rig, started
 
 from services.motion.cartesian import frames as F
 from shared_memory import motion
 from shared_memory.errors import BadArgumentsError, MotionRefused
-
-from test_fall_manager_process import Rig, started
 
 
 class CartesianRig(Rig):
@@ -98,7 +97,9 @@ def test_self_collision_protection_refuses_an_arm_driven_into_the_torso(rig):
     assert m.isCollision("Arms") == "none" and m.getCollisionProtectionEnabled("Arms") is True
     into = (["LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll"], [0.8, -0.31, 0.0, -1.54])
     before = m.getAngles("LArm", False)
-    with pytest.raises(MotionRefused, match="self-collision protection: the motion would bring LArm:Torso into contact"):
+    with pytest.raises(
+        MotionRefused, match="self-collision protection: the motion would bring LArm:Torso into contact"
+    ):
         m.angleInterpolation(*into, [[1.0]] * 4, True)
     assert m.getAngles("LArm", False) == pytest.approx(before)  # nothing sent
     m.setCollisionProtectionEnabled("LArm", False)

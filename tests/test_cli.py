@@ -30,8 +30,11 @@ def test_call_and_services(almemory):
 def test_options_go_before_or_after_the_subcommand(almemory):
     stack, _, _ = almemory
     assert cli("call", "ALMemory", "insertData", "opts/x", "7", stack=stack).returncode == 0
-    for args in (["--json", "call", "ALMemory", "getData", "opts/x"], ["call", "--json", "ALMemory", "getData", "opts/x"],
-                 ["call", "ALMemory", "getData", "opts/x", "--json", "--timeout", "3"]):
+    for args in (
+        ["--json", "call", "ALMemory", "getData", "opts/x"],
+        ["call", "--json", "ALMemory", "getData", "opts/x"],
+        ["call", "ALMemory", "getData", "opts/x", "--json", "--timeout", "3"],
+    ):
         r = cli(*args, stack=stack)
         assert r.returncode == 0 and json.loads(r.stdout) == 7, (args, r.stderr)
     r = cli("memory", "get", "opts/x", "--json", stack=stack)  # a nested subcommand too
@@ -59,7 +62,7 @@ def test_watch_prints_changes(almemory):
     m.insertData("watched", 1)
     m.insertData("watched", 2)
     out, _ = p.communicate(timeout=20)
-    assert [json.loads(l)["value"] for l in out.splitlines()] == [1, 2]
+    assert [json.loads(ln)["value"] for ln in out.splitlines()] == [1, 2]
 
 
 def test_a_users_mistakes_get_one_line_and_no_traceback(almemory, tmp_path):

@@ -9,12 +9,12 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import running_stack
 
 from shared_memory import connect
 from shared_memory.codec import encode
 from shared_memory.errors import CallTimeoutError, UnknownServiceError
 from shared_memory.zconf import Keys
-from conftest import running_stack
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -62,12 +62,18 @@ def test_a_slow_service_is_a_timeout_saying_how_long(stack):
             time.sleep(1.5)
             q.reply(q.key_expr, encode({"ok": 1}))
 
-        toks = [other.z.liveliness().declare_token(keys.identity("Slow", str(other.z.zid()))),
-                other.z.declare_queryable(keys.rpc("Slow", "getIt"), lambda q: threading.Thread(target=slow, args=(q,)).start()),
-                other.z.liveliness().declare_token(keys.alive("Slow"))]
+        toks = [
+            other.z.liveliness().declare_token(keys.identity("Slow", str(other.z.zid()))),
+            other.z.declare_queryable(
+                keys.rpc("Slow", "getIt"), lambda q: threading.Thread(target=slow, args=(q,)).start()
+            ),
+            other.z.liveliness().declare_token(keys.alive("Slow")),
+        ]
         time.sleep(0.3)
         t = time.monotonic()
-        with pytest.raises(CallTimeoutError, match=r"Slow.getIt: the service is there but did not answer within 0\.5 s"):
+        with pytest.raises(
+            CallTimeoutError, match=r"Slow.getIt: the service is there but did not answer within 0\.5 s"
+        ):
             s.call("Slow", "getIt", _timeout=0.5)
         assert time.monotonic() - t < 1.2
         for d in toks:

@@ -7,6 +7,7 @@ import threading
 import time
 
 import pytest
+from conftest import wait_for, write_stack
 
 from robot_sim.description.geometry import trunk_tilt
 from services.runtime.config import StackConfig, load_model
@@ -14,8 +15,6 @@ from services.runtime.launcher import Supervisor
 from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.errors import ServiceLostError
-
-from conftest import wait_for, write_stack
 
 LEGS = [j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"]]
 
@@ -35,7 +34,11 @@ class Watch:
         self.subs = [self.s.subscribe("nao/DCM/sensors", lambda _k, f: self.frames.append(f)),
                      self.s.subscribe("nao/ALMemory/event/**",
                                       lambda k, v: self.events.append((k.split("/event/", 1)[1], v)))]
-        self.motion, self.dcm, self.memory = self.s.service("ALMotion"), self.s.service("DCM"), self.s.service("ALMemory")
+        self.motion, self.dcm, self.memory = (
+            self.s.service("ALMotion"),
+            self.s.service("DCM"),
+            self.s.service("ALMemory"),
+        )
 
     def close(self) -> None:
         self.s.close()

@@ -46,7 +46,9 @@ def test_stiffness_hold_and_ramp_use_the_one_wire_form():
 
 
 def test_set_angles_plan_takes_at_least_a_cycle_at_the_speed_asked():
-    angles, times = dcm.at_speed(LIM, ["HeadYaw", "HeadPitch"], [1.0, 0.0], 0.5, {"HeadYaw": 0.0, "HeadPitch": 0.0}, 0.02)
+    angles, times = dcm.at_speed(
+        LIM, ["HeadYaw", "HeadPitch"], [1.0, 0.0], 0.5, {"HeadYaw": 0.0, "HeadPitch": 0.0}, 0.02
+    )
     assert angles == [[1.0], [0.0]]
     assert times[0][0] == pytest.approx(1.0 / (LIM.speed["HeadYaw"] * 0.5)) and times[1] == [0.02]
 

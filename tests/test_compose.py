@@ -12,12 +12,11 @@ import sys
 import time
 
 import yaml
+from conftest import CONFIGS, REPO, free_ports
 
 from services.runtime.compose import MOUNT, render
 from services.runtime.config import StackConfig, load_model
 from shared_memory.client import Session
-
-from conftest import CONFIGS, REPO, free_ports
 
 COMPOSE = REPO / "docker" / "compose.yaml"
 DOCKERFILE = REPO / "docker" / "Dockerfile"
@@ -93,4 +92,6 @@ def test_compose_commands_bring_the_stack_up(tmp_path):
         for p in procs[::-1]:
             p.terminate()
             p.wait(15)
-    assert [p.returncode for p in procs[1:]] == [0, 0, 0, 0], [(tmp_path / f"{n}.log").read_text()[-500:] for n in compose]
+    assert [p.returncode for p in procs[1:]] == [0, 0, 0, 0], [
+        (tmp_path / f"{n}.log").read_text()[-500:] for n in compose
+    ]

@@ -18,16 +18,20 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import free_ports
 from housekeeping import record_part
+
 from shared_memory.client import Session
 from shared_memory.zconf import ZenohSettings
 
 REPO = Path(__file__).resolve().parents[1]
 ENGINE = shutil.which("podman") or shutil.which("docker")
 ENV = {**os.environ, "CONTAINERS_CONF": str(REPO / "docker" / "containers.conf")}
-COMPOSE = [sys.executable, "-m", "podman_compose"] if ENGINE and ENGINE.endswith("podman") else [ENGINE or "docker", "compose"]
+COMPOSE = (
+    [sys.executable, "-m", "podman_compose"]
+    if ENGINE and ENGINE.endswith("podman")
+    else [ENGINE or "docker", "compose"]
+)
 
 
 def _cannot_run() -> str | None:
@@ -121,8 +125,12 @@ def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(im
             motion.wakeUp()
             falling, fallen = threading.Event(), threading.Event()
             seen: list = []
-            subs = [s.subscribe("nao/ALMemory/event/ALMotion/RobotIsFalling", lambda _k, v: (seen.append(v), falling.set())),
-                    s.subscribe("nao/ALMemory/event/robotHasFallen", lambda _k, v: fallen.set())]
+            subs = [
+                s.subscribe(
+                    "nao/ALMemory/event/ALMotion/RobotIsFalling", lambda _k, v: (seen.append(v), falling.set())
+                ),
+                s.subscribe("nao/ALMemory/event/robotHasFallen", lambda _k, v: fallen.set()),
+            ]
             try:
                 dcm.injectFault("push", {"direction": 0, "impulse": 3.0})
                 assert falling.wait(10), "the push was not caught"

@@ -18,8 +18,8 @@ def offline_dcm(backend="mock"):
 
 
 def prime(dcm):
-    from shared_memory import keys as K
     from services.dcm.commands import Timeline
+    from shared_memory import keys as K
     for j in K.MOTOR_JOINTS:
         dcm.timelines[K.joint_position_actuator(j)] = Timeline(0.0)
         dcm.timelines[K.joint_hardness_actuator(j)] = Timeline(0.0)
@@ -206,8 +206,8 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
     the DCM takes both on the thread that reads the link (with a Python thread per subscriber,
     the ack could be counted first and the command wait a cycle or more: seen under a flood)."""
     import zenoh
-
     from conftest import running_stack
+
     from services.dcm.recorder import read_commands
     from shared_memory.codec import decode, encode
     from shared_memory.zconf import Keys
@@ -248,8 +248,14 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
             z.close()
     applied = {round(c["command"][2][0][0] * 1e4): c["time"] for c in read_commands(rec)
                if c["command"][0] == "HeadYaw/Position/Actuator/Value"}
-    late = {c: round((applied[c] - t) * 1000) for c, t in ticks.items() if c in applied and abs(applied[c] - (t + 0.010)) > 1e-6}
-    assert len(applied) >= n - 1 and not late, f"{len(late)} of {len(ticks)} commands applied late (cycle: ms after its tick): {dict(list(late.items())[:10])}"
+    late = {
+        c: round((applied[c] - t) * 1000)
+        for c, t in ticks.items()
+        if c in applied and abs(applied[c] - (t + 0.010)) > 1e-6
+    }
+    assert len(applied) >= n - 1 and not late, (
+        f"{len(late)} of {len(ticks)} commands applied late (cycle: ms after its tick): {dict(list(late.items())[:10])}"
+    )
 
 
 def test_a_frame_that_is_not_finite_puts_the_dcm_in_its_error_state_until_the_backend_is_sound():

@@ -6,18 +6,17 @@ import sys
 import time
 from pathlib import Path
 
+import fake_lola
 import msgpack
 import pytest
+from conftest import wait_for, write_stack
 
-from services.dcm.backends import BackendError, create
 from robot_sim.description import lola as P
+from services.dcm.backends import BackendError, create
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory import keys as K
 from shared_memory.client import Session
-
-from conftest import wait_for, write_stack
-import fake_lola
 
 FAKE = Path(__file__).with_name("fake_lola.py")
 

@@ -2,6 +2,7 @@
 import time
 
 import pytest
+from conftest import write_stack
 
 from robot_sim.sim import NaoSim
 from services.dcm.backends import BackendError, create
@@ -10,8 +11,6 @@ from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory import keys as K
 from shared_memory.client import Session
-
-from conftest import write_stack
 
 
 def test_recorder_then_replay_backend_gives_back_every_frame(tmp_path):
@@ -88,7 +87,9 @@ def test_dcm_records_a_run_and_replays_it_through_the_processes(tmp_path):
     recorded = list(read_frames(log))
     assert len(recorded) >= 100
     assert any(c["command"][0] == "HeadYaw/Position/Actuator/Value" for c in read_commands(log))
-    replayed, status = _run_stack(tmp_path / "b", {"backend": "replay", "backend_params": {"path": str(log), "loop": True}}, 0.8)
+    replayed, status = _run_stack(
+        tmp_path / "b", {"backend": "replay", "backend_params": {"path": str(log), "loop": True}}, 0.8
+    )
     assert status["backend"] == "replay" and status["status"] == "ok"
     # the sim clock runs the log as fast as the DCM can (no participants): with loop on, DCM
     # cycle c is the recorded frame c mod N, whichever window the subscriber caught

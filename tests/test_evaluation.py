@@ -55,7 +55,11 @@ def test_the_confusion_table_scores_against_what_happened(capsys):
     ev.confusion(suite)
     out = capsys.readouterr().out
     assert "2 pushes" in out and "1 fell, 1 survived" in out
-    rows = {line.split()[0]: line.split() for line in out.splitlines() if line.split()[:1] and line.split()[0] in ev.DETECTORS}
+    rows = {
+        line.split()[0]: line.split()
+        for line in out.splitlines()
+        if line.split()[:1] and line.split()[0] in ev.DETECTORS
+    }
     assert rows["virtual"][1:5] == ["2", "0", "0", "2"]      # both falls caught, no alarm
     assert rows["virtual"][-1] == "2/2"                      # the boundary push counts Back or Left
     assert rows["prior_art"][1:5] == ["0", "2", "2", "0"]    # alarms on the walk and the survived push

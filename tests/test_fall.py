@@ -4,9 +4,17 @@ import pytest
 
 from robot_sim.sim import NaoSim
 from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.detectors import (LEG_JOINTS, ExtrapolatedComDetector, FallManager, FootContact,
-                                                    Observation, PriorArtDetector, TiltDetector, UPPER_JOINTS,
-                                                    VirtualPolygonDetector)
+from services.motion.fall_manager.detectors import (
+    LEG_JOINTS,
+    UPPER_JOINTS,
+    ExtrapolatedComDetector,
+    FallManager,
+    FootContact,
+    Observation,
+    PriorArtDetector,
+    TiltDetector,
+    VirtualPolygonDetector,
+)
 from services.motion.fall_manager.kinematics import Kinematics, relative
 from services.motion.fall_manager.pipeline import FallPipeline
 from services.motion.fall_manager.support import Support
@@ -77,7 +85,11 @@ def test_the_extrapolated_com_sees_a_rigid_tip_from_its_first_frame():
         s = Support(["LFoot"], SQ, WIDE, np.array([0.07, 0.0]), 0.3, {}, [], 0.0, np.array([0, 0, 1.0]))
         s.com_inertial = np.array([0.07 + 0.005 * k, 0.0])  # against the middle of both soles
         return Observation(10.0 * k if t is None else t, s, 0.0, 0.0, True)
-    inertial, support = ExtrapolatedComDetector(tau_ms=0.0), ExtrapolatedComDetector(tau_ms=0.0, velocity_from="support")
+
+    inertial, support = (
+        ExtrapolatedComDetector(tau_ms=0.0),
+        ExtrapolatedComDetector(tau_ms=0.0, velocity_from="support"),
+    )
     got = [(inertial.decide(tipping(k)).falling, support.decide(tipping(k)).falling) for k in range(5)]
     assert inertial.velocity == pytest.approx([0.5, 0.0]) and got[-1] == (True, False)
     assert support.velocity == pytest.approx([0.0, 0.0])

@@ -8,13 +8,12 @@ import threading
 import time
 
 import pytest
+from conftest import write_stack
 
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory.client import Session
 from shared_memory.errors import BadArgumentsError, MotionRefused
-
-from conftest import write_stack
 
 FEET_BODIES = {"LAnkleRoll", "RAnkleRoll"}
 
@@ -242,7 +241,9 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path, flood):
             first = f["time"]
             break
     assert first is not None, "the replayed fall manager saw no fall"
-    assert abs(decided_by_almotion - first) < 1e-6, f"ALMotion decided at {decided_by_almotion:.3f} s, first frame {first:.3f} s"
+    assert abs(decided_by_almotion - first) < 1e-6, (
+        f"ALMotion decided at {decided_by_almotion:.3f} s, first frame {first:.3f} s"
+    )
     cuts = [c["time"] for c in read_commands(rec)
             if c["command"][0] == "LKneePitch/Hardness/Actuator/Value" and c["command"][2][-1][0] == 0.0]
     assert cuts and abs(cuts[0] - (first + 0.010)) < 1e-6, (cuts[:1], first)

@@ -6,38 +6,53 @@ import math
 import time
 
 import pytest
-
 from conftest import running_stack
+
 from services.dcm.faults import FAULTS, fault_params
 from shared_memory import connect
 from shared_memory.errors import BadArgumentsError
 
 
 def test_defaults_fill_in_and_good_values_pass():
-    assert fault_params("push", {"direction": 90, "impulse": 3}) == {"direction": 90.0, "impulse": 3.0, "duration": 0.05}
+    assert fault_params("push", {"direction": 90, "impulse": 3}) == {
+        "direction": 90.0,
+        "impulse": 3.0,
+        "duration": 0.05,
+    }
     assert fault_params("fsr_dropout", {"foot": "LFoot"}) == {"foot": "LFoot"}
     assert fault_params("clear", None) == {}
     assert fault_params("hold", {"lift": 0.1}) == {"on": True, "lift": 0.1}
     assert fault_params("posture", {"name": "StandInit"})["settle"] == 1.0
 
 
-@pytest.mark.parametrize("kind, params, said", [
-    ("push", {"direction": math.nan, "impulse": 3.0}, r"push\): direction must be a number in \[-360, 360\], got nan"),
-    ("push", {"direction": 0.0, "impulse": math.inf}, r"impulse must be a number in \[0, 50\], got inf"),
-    ("push", {"direction": 0.0, "impulse": "x"}, r"impulse must be a number .*got 'x' \(str\)"),
-    ("push", {}, r"missing parameter 'direction'"),
-    ("push", {"direction": 0, "impulse": 1, "force": 2}, r"unknown parameter 'force'; it takes direction, impulse, duration"),
-    ("encoder", {"joint": "LKneePitch", "amount": math.nan}, r"amount must be a number in \[-1, 1\], got nan"),
-    ("encoder", {"joint": "Knee", "amount": 0.1}, r"joint must be one of HeadYaw"),
-    ("inertial_spike", {"sensor": "AngleY", "value": math.nan}, r"value must be a number"),
-    ("inertial_spike", {"sensor": "AngleY", "cycles": 2.5}, r"cycles must be an integer in \[1, 10000\], got 2.5"),
-    ("drop_frames", {"count": True}, r"count must be an integer .*got True \(bool\)"),
-    ("hold", {"on": "yes"}, r"on must be true or false, got 'yes' \(str\)"),
-    ("posture", {"name": "Upside"}, r"name must be one of StandInit"),
-    ("posture", {"name": "StandInit", "settle": -1}, r"settle must be a number in \[0, 10\]"),
-    ("teleport", {}, r"unknown fault 'teleport'; the faults are clear, fsr_dropout"),
-    ("push", [0, 3], r"params must be a map"),
-])
+@pytest.mark.parametrize(
+    "kind, params, said",
+    [
+        (
+            "push",
+            {"direction": math.nan, "impulse": 3.0},
+            r"push\): direction must be a number in \[-360, 360\], got nan",
+        ),
+        ("push", {"direction": 0.0, "impulse": math.inf}, r"impulse must be a number in \[0, 50\], got inf"),
+        ("push", {"direction": 0.0, "impulse": "x"}, r"impulse must be a number .*got 'x' \(str\)"),
+        ("push", {}, r"missing parameter 'direction'"),
+        (
+            "push",
+            {"direction": 0, "impulse": 1, "force": 2},
+            r"unknown parameter 'force'; it takes direction, impulse, duration",
+        ),
+        ("encoder", {"joint": "LKneePitch", "amount": math.nan}, r"amount must be a number in \[-1, 1\], got nan"),
+        ("encoder", {"joint": "Knee", "amount": 0.1}, r"joint must be one of HeadYaw"),
+        ("inertial_spike", {"sensor": "AngleY", "value": math.nan}, r"value must be a number"),
+        ("inertial_spike", {"sensor": "AngleY", "cycles": 2.5}, r"cycles must be an integer in \[1, 10000\], got 2.5"),
+        ("drop_frames", {"count": True}, r"count must be an integer .*got True \(bool\)"),
+        ("hold", {"on": "yes"}, r"on must be true or false, got 'yes' \(str\)"),
+        ("posture", {"name": "Upside"}, r"name must be one of StandInit"),
+        ("posture", {"name": "StandInit", "settle": -1}, r"settle must be a number in \[0, 10\]"),
+        ("teleport", {}, r"unknown fault 'teleport'; the faults are clear, fsr_dropout"),
+        ("push", [0, 3], r"params must be a map"),
+    ],
+)
 def test_every_bad_parameter_is_refused_by_name(kind, params, said):
     with pytest.raises(BadArgumentsError, match=said):
         fault_params(kind, params)

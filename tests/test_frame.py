@@ -7,8 +7,8 @@ import threading
 import time
 
 import pytest
-
 from conftest import cli, running_stack, wait_for
+
 from robot_sim.sim import NaoSim
 from shared_memory import keys as K
 from shared_memory.client import Session
@@ -80,7 +80,7 @@ def test_frames_through_the_processes(tmp_path):
             assert abs(v[K.fsr_total("LFoot")] + v[K.fsr_total("RFoot")]) >= 0.0
             mem = late.service("ALMemory")  # ALMemory unpacks the frames too
             assert wait_for(lambda: mem.getData("DCM/Cycle") >= frames[-1]["cycle"] - 5, 3.0)
-            assert mem.getData(K.joint_temperature(("HeadYaw"))) == 30.0
+            assert mem.getData(K.joint_temperature("HeadYaw")) == 30.0
             with lock:
                 assert sizes and max(sizes) <= 2048, max(sizes)
             sub.undeclare()
@@ -170,19 +170,25 @@ def test_a_forged_frame_stalls_no_cycle_through_the_processes(tmp_path):
             real = reader.read(got[-1])
             schema, c, t = reader.latest, real["cycle"], real["time"]
             nan = dict(real["values"], **{next(iter(real["values"])): float("nan")})
-            for f in (pack_frame(10 ** 9, 1e7, real["values"], schema), pack_frame(max(c - 50, 0), t - 0.5, real["values"], schema),
-                      pack_frame(c + 1, t + 0.01, nan, schema)):
+            for f in (
+                pack_frame(10**9, 1e7, real["values"], schema),
+                pack_frame(max(c - 50, 0), t - 0.5, real["values"], schema),
+                pack_frame(c + 1, t + 0.01, nan, schema),
+            ):
                 z.put("nao/DCM/sensors", encode(f))
             motion.setStiffnesses("Head", 1.0)
             t0 = dcm.getTime()
             motion.setAngles("HeadYaw", 0.4, 0.3)
-            assert wait_for(lambda: abs(motion.getAngles("HeadYaw", True)[0] - 0.4) < 0.05, 30.0), "the head never moved"
+            assert wait_for(lambda: abs(motion.getAngles("HeadYaw", True)[0] - 0.4) < 0.05, 30.0), (
+                "the head never moved"
+            )
             assert dcm.getTime() - t0 < 10_000  # the DCM's ms: nothing waited a billion cycles
             for svc in ("ALMotion", "ALRobotPose"):
-                assert wait_for(lambda: (mem.getData(f"{svc}/CycleStats/FramesRefused") or 0) >= 2, 10.0), svc
+                assert wait_for(lambda svc=svc: (mem.getData(f"{svc}/CycleStats/FramesRefused") or 0) >= 2, 10.0), svc
             assert mem.getData("ALMemory/FramesRefused") >= 2
             listed = cli("services", stack=tmp_path / "stack.yaml").stdout  # and a person is told
-            assert "sensor frames refused (last:" in next(l for l in listed.splitlines() if l.startswith("ALMotion")), listed
+            motion = next(ln for ln in listed.splitlines() if ln.startswith("ALMotion"))
+            assert "sensor frames refused (last:" in motion, listed
         finally:
             for sub in subs:
                 sub.undeclare()

@@ -2,8 +2,15 @@
 import numpy as np
 import pytest
 
-from robot_sim.description.geometry import (clockwise_angle, closest_point, contains, convex_hull, exit_direction,
-                                            locate, signed_distance)
+from robot_sim.description.geometry import (
+    clockwise_angle,
+    closest_point,
+    contains,
+    convex_hull,
+    exit_direction,
+    locate,
+    signed_distance,
+)
 
 SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
 

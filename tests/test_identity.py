@@ -3,11 +3,11 @@ only from the session holding the service's identity token, on the concrete key 
 import time
 
 import pytest
+from conftest import running_stack
 
 from shared_memory.client import Session
 from shared_memory.codec import encode
 from shared_memory.errors import AccessDenied
-from conftest import running_stack
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
 
@@ -42,7 +42,9 @@ def test_an_impostor_is_ignored_beside_the_service_and_named_alone(plain):
             wild = atk.z.liveliness().declare_token("nao/alive/*")  # "every service is alive"
             decls.append(wild)
             time.sleep(0.3)
-            raw = [str(r.ok.key_expr) for r in s.z.liveliness().get("nao/alive/Nobody", timeout=2.0) if r.ok is not None]
+            raw = [
+                str(r.ok.key_expr) for r in s.z.liveliness().get("nao/alive/Nobody", timeout=2.0) if r.ok is not None
+            ]
             assert raw == ["nao/alive/*"]  # Zenoh does match it...
             assert not s.is_alive("Nobody") and "*" not in s.services()  # ...the client does not take it
         finally:

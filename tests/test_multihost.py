@@ -4,9 +4,8 @@ import json
 import sys
 import time
 
-import pytest
-
 import netns
+import pytest
 from conftest import write_stack
 
 WHY = netns.available()
@@ -20,7 +19,9 @@ def wait_file(path, text, timeout=30.0):
         if path.exists() and text in path.read_text(errors="replace"):
             return
         time.sleep(0.1)
-    raise AssertionError(f"{text!r} never appeared in {path}: {path.read_text(errors='replace') if path.exists() else '(none)'}")
+    raise AssertionError(
+        f"{text!r} never appeared in {path}: {path.read_text(errors='replace') if path.exists() else '(none)'}"
+    )
 
 
 class Remote:
@@ -30,7 +31,9 @@ class Remote:
         self.hosts, self.stack = hosts, stack
 
     def __call__(self, *args, ok=True):
-        r = self.hosts.run("c", [PY, "-m", "services.cli", "--stack", str(self.stack), "--json", "--timeout", "10", *args])
+        r = self.hosts.run(
+            "c", [PY, "-m", "services.cli", "--stack", str(self.stack), "--json", "--timeout", "10", *args]
+        )
         if ok and r.returncode != 0:
             raise AssertionError(f"zenoqi {' '.join(args)} failed ({r.returncode}): {r.stderr[-800:]}")
         return json.loads(r.stdout) if r.returncode == 0 else None

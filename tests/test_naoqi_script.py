@@ -5,8 +5,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-from shared_memory import connect
 from conftest import running_stack
+
+from shared_memory import connect
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "tests" / "naoqi_scripts" / "almotion_tour.py"

@@ -5,8 +5,17 @@ import pytest
 
 from robot_sim.description.postures import both_sides
 from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.postures.graph import (Expect, Keyframe, PostureGraph, Transition, default_graph, expectations,
-                                           keyframe_trajectory, load, run_open_loop)
+from services.motion.postures.graph import (
+    Expect,
+    Keyframe,
+    PostureGraph,
+    Transition,
+    default_graph,
+    expectations,
+    keyframe_trajectory,
+    load,
+    run_open_loop,
+)
 
 G = default_graph()
 FEET, SEAT, RELAX, BACK, BELLY = (G.group_of[p] for p in ("Stand", "Sit", "SitRelax", "LyingBack", "LyingBelly"))
@@ -52,7 +61,9 @@ def test_getting_up_from_the_back_rolls_onto_the_belly_first():
 
 
 def test_a_missing_transition_is_named():
-    g = PostureGraph([["Stand", "Crouch"], ["LyingBack"]], [Transition("Down", "Crouch", "LyingBack", (Keyframe(1.0, {}),))])
+    g = PostureGraph(
+        [["Stand", "Crouch"], ["LyingBack"]], [Transition("Down", "Crouch", "LyingBack", (Keyframe(1.0, {}),))]
+    )
     with pytest.raises(LookupError, match="no transition leads from LyingBack to Stand/Crouch"):
         g.plan(1, "Stand")
     with pytest.raises(KeyError):

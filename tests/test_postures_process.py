@@ -87,7 +87,8 @@ def _up_again(rig):
 
 def test_from_either_side_it_rolls_onto_its_back_and_gets_up(rig):
     """The robot placed on its left side, then on its right side (a push of -100.6 degrees,
-    7.3 N*s, left it on its left side in `bench getup` before the protection's redesign): the pose classifier says Unknown or a side, the trunk says
+    7.3 N*s, left it on its left side in `bench getup` before the protection's redesign): the pose classifier
+    says Unknown or a side, the trunk says
     which side; goToPosture("Stand") straightens the body, which rolls it onto its back, then
     rolls onto the belly and stands up (before the side transitions it was refused: no plan
     from Unknown)."""

@@ -11,11 +11,11 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import cli, running_stack
 from pydantic import ValidationError
 
 from services.runtime.config import RealtimeConfig
 from shared_memory import connect
-from conftest import cli, running_stack
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -110,9 +110,9 @@ def test_each_cycle_service_reports_its_scheduling(tmp_path):
         stack = tmp_path / "stack.yaml"
         r = cli("services", stack=stack)
         assert r.returncode == 0, r.stderr
-        line = next(l for l in r.stdout.splitlines() if l.startswith("DCM"))
+        line = next(ln for ln in r.stdout.splitlines() if ln.startswith("DCM"))
         assert ("SCHED_FIFO 80, memory locked" in line) if can_fifo() else ("refused" in line), r.stdout
-        motion = next(l for l in r.stdout.splitlines() if l.startswith("ALMotion"))
+        motion = next(ln for ln in r.stdout.splitlines() if ln.startswith("ALMotion"))
         assert ("SCHED_FIFO 70, memory locked" in motion) if can_fifo() else ("refused" in motion), r.stdout
         assert json.loads(cli("--json", "services", stack=stack).stdout)["ALMemory"] == {}
 
@@ -123,6 +123,7 @@ def test_commands_travel_first_and_undropped_frames_next(tmp_path):
     import threading
 
     import zenoh
+
     from services.runtime.config import StackConfig, load_model
     with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim") as (cfg, _):
         seen: dict[str, set] = {"actuators": set(), "sensors": set(), "insert": set()}
@@ -135,7 +136,9 @@ def test_commands_travel_first_and_undropped_frames_next(tmp_path):
 
         z = load_model(tmp_path / "stack.yaml", StackConfig).client_zenoh().open()
         try:
-            subs = [z.declare_subscriber(k, tap) for k in ("nao/DCM/actuators", "nao/DCM/sensors", "nao/ALMemory/insert")]
+            subs = [
+                z.declare_subscriber(k, tap) for k in ("nao/DCM/actuators", "nao/DCM/sensors", "nao/ALMemory/insert")
+            ]
             with connect(f"tcp/127.0.0.1:{cfg.ports['ALMemory']}") as s:
                 s.service("ALMotion").setStiffnesses("Head", 1.0)
                 s.service("ALMotion").setAngles("HeadYaw", 0.2, 0.2)

@@ -28,8 +28,27 @@ def test_render_with_overlays(tmp_path):
 
 def test_cli_render(tmp_path):
     out = tmp_path / "held.png"
-    r = subprocess.run([sys.executable, "-m", "services.cli", "sim", "render", "held", "--param", "duration=0.3",
-                        "--out", str(out), "--width", "120", "--height", "90"], capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "services.cli",
+            "sim",
+            "render",
+            "held",
+            "--param",
+            "duration=0.3",
+            "--out",
+            str(out),
+            "--width",
+            "120",
+            "--height",
+            "90",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stderr
     assert Image.open(out).size == (120, 90)
     r = subprocess.run([sys.executable, "-m", "services.cli", "sim", "render", "dance", "--out", str(out)],

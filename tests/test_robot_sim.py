@@ -34,7 +34,9 @@ def test_standing_height():
     s = NaoSim()
     s.set_joint_angles({})
     s.place_on_floor(clearance=0.0)
-    top = max(s.d.geom_xpos[g][2] + s.m.geom_size[g][0] for g in range(s.m.ngeom) if s.m.geom(g).name.startswith("Head"))
+    top = max(
+        s.d.geom_xpos[g][2] + s.m.geom_size[g][0] for g in range(s.m.ngeom) if s.m.geom(g).name.startswith("Head")
+    )
     assert top == pytest.approx(0.574, rel=0.02)
 
 
@@ -45,7 +47,9 @@ def test_mujoco_and_pinocchio_agree_on_frames_and_com():
     rng = np.random.default_rng(3)
     sites = [s.m.site(i).name for i in range(s.m.nsite)]
     for _ in range(5):
-        angles = {n: rng.uniform(s.m.jnt_range[s.m.joint(n).id][0], s.m.jnt_range[s.m.joint(n).id][1]) for n in s.hinges}
+        angles = {
+            n: rng.uniform(s.m.jnt_range[s.m.joint(n).id][0], s.m.jnt_range[s.m.joint(n).id][1]) for n in s.hinges
+        }
         s.set_joint_angles(angles)
         s.d.qpos[:3] = rng.normal(0, 0.1, 3)
         mujoco.mj_forward(s.m, s.d)
@@ -125,7 +129,9 @@ def test_held_robot_reads_no_fsr_load():
     assert s.floor_contacts() == {}
 
 
-@pytest.mark.parametrize("name", ["Crouch", "Knee", "SitRelax", "LyingBack", "LyingBelly", "LyingLeft", "LyingRight", "Frog"])
+@pytest.mark.parametrize(
+    "name", ["Crouch", "Knee", "SitRelax", "LyingBack", "LyingBelly", "LyingLeft", "LyingRight", "Frog"]
+)
 def test_postures_are_at_rest(name):
     s = NaoSim()
     s.set_posture(name, settle=2.0)

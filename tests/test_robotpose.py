@@ -3,17 +3,15 @@ import time
 
 import numpy as np
 import pytest
+from conftest import CONFIGS, write_stack
 
 from robot_sim.sim import NaoSim
 from services.robotpose.classifier import JOINTS, Classifier, Reference, load_references, sample
 from services.robotpose.references import CLASSES, record, rest_references
 from services.robotpose.service import ALRobotPose, PoseTracker, RobotPoseConfig
-from services.runtime.config import StackConfig
+from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
-from services.runtime.config import load_model
 from shared_memory.client import Session
-
-from conftest import CONFIGS, write_stack
 
 REFS = CONFIGS / "robot_pose_references.yaml"
 

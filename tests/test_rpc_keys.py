@@ -4,11 +4,11 @@ only on its concrete key. Through real processes."""
 import time
 
 import pytest
+from conftest import running_stack
 
 from shared_memory.client import Session
 from shared_memory.codec import decode, encode
 from shared_memory.errors import AccessDenied, KeyNotFoundError
-from conftest import running_stack
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Actuator/Value"
 

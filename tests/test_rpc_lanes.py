@@ -4,12 +4,12 @@ import threading
 import time
 
 import pytest
+from conftest import free_ports
 
 from services.runtime.rpc import RpcServer, rpc, rpc_methods
 from shared_memory.client import Session
 from shared_memory.errors import CallTimeoutError
 from shared_memory.zconf import Keys, ZenohSettings
-from conftest import free_ports
 
 
 class Busy:

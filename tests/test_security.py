@@ -5,11 +5,11 @@ import subprocess
 import sys
 import time
 
+import certs
 import pytest
 import yaml
-
-import certs
 from conftest import free_ports, write_stack
+
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from services.runtime.security import Security, access_control
@@ -227,7 +227,7 @@ def test_wildcard_calls_and_puts_never_reach_the_actuators(secure):
             for r in atk.z.get(key, payload=encode([cmd]), timeout=2.0):
                 body = decode_body(r) if r.ok is not None else None  # ALMemory's data may answer nao/**
                 assert not (isinstance(body, dict) and "ok" in body), f"{key}: a method answered ({rule})"
-        for key, rule in ACTUATOR_KEYS.items():
+        for key in ACTUATOR_KEYS:
             atk.z.put(key, encode([HEAD_CMD[len("Device/SubDeviceList/"):], "ClearAll", [[start - 0.6, 0]]]))
         _unmoved(s, start, traced, "wildcard calls and puts")
 

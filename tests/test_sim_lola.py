@@ -13,18 +13,17 @@ from pathlib import Path
 
 import msgpack
 import pytest
+from conftest import wait_for, write_stack
 
+from robot_sim.description import lola as P
 from robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sensor_fields
 from robot_sim.sim import NaoSim
 from services.bench.falls import SUPPORT_BODIES
 from services.bench.lola import SimLolaProcess
-from robot_sim.description import lola as P
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory import keys as K
 from shared_memory.client import Session
-
-from conftest import wait_for, write_stack
 
 PY = sys.executable
 #: the leg joints the fall reflex cuts at once (the pelvis, LHipYawPitch, follows 300 ms later)
@@ -131,8 +130,11 @@ class LolaStack:
         self.impact_at: float | None = None
         self.torso: list[float] = [0.0, 0.0, 1.0]
         self.now = self.yaw = 0.0
-        self.subs = [self.s.subscribe("nao/ALMemory/event/**", lambda k, v: self.events.append((k.split("/event/", 1)[1], v))),
-                     self.s.subscribe("nao/DCM/sensors", self._frame), self.s.subscribe("nao/sim/truth", self._truth)]
+        self.subs = [
+            self.s.subscribe("nao/ALMemory/event/**", lambda k, v: self.events.append((k.split("/event/", 1)[1], v))),
+            self.s.subscribe("nao/DCM/sensors", self._frame),
+            self.s.subscribe("nao/sim/truth", self._truth),
+        ]
 
     def _frame(self, _k, f) -> None:
         self.now = f["time"]
@@ -178,10 +180,14 @@ def test_through_lola_the_robot_wakes_stands_walks_and_a_push_is_caught(sim_lola
         falling = [v for e, v in st.events if e == "ALMotion/RobotIsFalling"]
         assert len(falling) == 1 and falling[0]["sector"] == "Back"
         assert wait_for(lambda: st.impact_at is not None, 5)
-        assert st.rolls_cut_at is not None and st.rolls_cut_at < st.impact_at, "the reflex reached the legs after impact"
+        assert st.rolls_cut_at is not None and st.rolls_cut_at < st.impact_at, (
+            "the reflex reached the legs after impact"
+        )
         assert wait_for(lambda: st.legs_limp_at is not None, 5), "the legs never went limp"
         stats = dcm.getStatus()["backend_stats"]
-        assert stats["frames"] > 500 and stats["frames"] - 1 <= stats["replies"] <= stats["frames"]  # one may be in flight
+        assert (
+            stats["frames"] > 500 and stats["frames"] - 1 <= stats["replies"] <= stats["frames"]
+        )  # one may be in flight
     finally:
         st.close()
     log = robot.close()

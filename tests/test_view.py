@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 import pytest
-
 from housekeeping import record_part
+
 from services.bench.rig import free_ports, stack
 
 pytest.importorskip("rerun")
@@ -45,7 +45,7 @@ def stop_view(p: subprocess.Popen) -> str:
     except subprocess.TimeoutExpired:
         p.kill()  # a view that does not stop is ended, and the test fails
         p.wait()
-        raise AssertionError("zenoqi view did not stop in 30 s on SIGINT:\n" + "".join(p.lines)[-2000:])
+        raise AssertionError("zenoqi view did not stop in 30 s on SIGINT:\n" + "".join(p.lines)[-2000:]) from None
     assert status == 0, "".join(p.lines)
     time.sleep(0.2)  # the drain thread's last lines
     return "".join(p.lines)
@@ -114,8 +114,12 @@ def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
             with HeadlessChromium(nice=NICE) as browser:
                 t0 = time.monotonic()
                 browser.open(url)
-                want = [f"/world/robot/{b}" for b in BODIES] + [f"/world/ground/{g}" for g in GROUND] + ["/world/status"]
-                found = wait_for_entities(browser, want, timeout_s=300.0)  # a busy machine: 150 s once fell 3 entities short
+                want = (
+                    [f"/world/robot/{b}" for b in BODIES] + [f"/world/ground/{g}" for g in GROUND] + ["/world/status"]
+                )
+                found = wait_for_entities(
+                    browser, want, timeout_s=300.0
+                )  # a busy machine: 150 s once fell 3 entities short
                 record_part("browser: headless Chromium loaded the live view", time.monotonic() - t0)
                 assert "Transform3D" in found["/world/robot/Torso"]
                 assert "Ellipsoids3D" in found["/world/robot/Torso/spheres"]

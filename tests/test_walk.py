@@ -5,8 +5,15 @@ import pytest
 
 from robot_sim.description.postures import get
 from services.bench.walk_sim import DIRECTIONS, NOISE, SEQUENCE, walk
-from services.motion.walk.engine import (HEADING_FIX_MAX, MIN_SEPARATION, MoveConfig, WalkEngine, compose,
-                                         next_footstep, relative_pose)
+from services.motion.walk.engine import (
+    HEADING_FIX_MAX,
+    MIN_SEPARATION,
+    MoveConfig,
+    WalkEngine,
+    compose,
+    next_footstep,
+    relative_pose,
+)
 from services.motion.walk.feedback import Sensed
 
 

@@ -6,7 +6,9 @@ from services.motion.walk.feedback import FLAT_LIMIT, Balance, Sensed
 from services.motion.walk.move_config import MoveConfig
 from shared_memory import keys as K
 
-LEGS = {f"{s}{j}": 0.0 for s in "LR" for j in ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")}
+LEGS = {
+    f"{s}{j}": 0.0 for s in "LR" for j in ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
+}
 
 
 def sensed(tilt=(0.0, 0.0), gyro=(0.0, 0.0), left=(2.7, 0.02, 0.0), right=(2.7, 0.02, 0.0), yaw_rate=0.0):

@@ -6,11 +6,10 @@ import threading
 
 import numpy as np
 import pytest
+from test_fall_manager_process import Rig, started
 
 from robot_sim.sim import rpy_from_quat
 from shared_memory.errors import BadArgumentsError, MotionRefused
-
-from test_fall_manager_process import Rig, started
 
 
 class WalkRig(Rig):
@@ -303,7 +302,14 @@ def _walk_queries(rig, m, x0):
     m.killTasksUsingResources(["LLeg"])
     m.waitUntilMoveIsFinished()
     assert m.moveIsActive() is False and m.areResourcesAvailable(["LLeg"]) is True
-    assert m.getJointNames("LArm") == ["LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw", "LHand"]
+    assert m.getJointNames("LArm") == [
+        "LShoulderPitch",
+        "LShoulderRoll",
+        "LElbowYaw",
+        "LElbowRoll",
+        "LWristYaw",
+        "LHand",
+    ]
     assert {"InertialSensor/AngleX", "LFoot/FSR/FrontLeft", "HeadYaw/Position"} <= set(m.getSensorNames())
     names, values = m.getRobotConfig()
     assert dict(zip(names, values))["Body Version"] == "V6"

@@ -5,10 +5,10 @@ import time
 import pytest
 from pydantic import ValidationError
 
-from services.dcm.watchdog import COMMANDED, LIMP, LOST, NONE, Watchdog, WatchdogConfig
-from services.motion.fall_manager.start import judge_start
 from robot_sim.description.geometry import trunk_tilt
 from robot_sim.description.postures import lying_pose
+from services.dcm.watchdog import COMMANDED, LIMP, LOST, NONE, Watchdog, WatchdogConfig
+from services.motion.fall_manager.start import judge_start
 from services.runtime.lockstep import LockstepClock
 
 

@@ -13,8 +13,9 @@ from typing import Any
 import msgpack
 import numpy as np
 
-from .table import center_of_pressure, fsr_positions
 from shared_memory import keys as K
+
+from .table import center_of_pressure, fsr_positions
 
 #: field -> length of every field a NAO V6 frame carries (RobotConfig holds 4 strings)
 SENSOR_FIELDS: dict[str, int] = {
@@ -115,7 +116,9 @@ def to_naoqi(frame: dict[str, list], commanded: dict[str, float],
     return out
 
 
-def command_map(positions: dict[str, float], stiffness: dict[str, float], leds: dict[str, float]) -> dict[str, list[float]]:
+def command_map(
+    positions: dict[str, float], stiffness: dict[str, float], leds: dict[str, float]
+) -> dict[str, list[float]]:
     """The command map for LoLA: 25 targets, 25 stiffnesses and every LED field.
 
     A joint or LED missing from the dicts is sent as 0 (stiffness 0: limp, the safe default).

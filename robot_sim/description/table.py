@@ -45,8 +45,10 @@ def fsr_positions(table: dict | None = None) -> dict[str, np.ndarray]:
     """Each foot's 4 FSR positions (FrontLeft, FrontRight, RearLeft, RearRight) in its ankle frame [m]."""
     t = table or load_table()
     frames = {f["name"]: f["pos"] for f in t["frames"]}
-    return {foot: np.array([frames[f"{foot}/FSR/{p}"] for p in ("FrontLeft", "FrontRight", "RearLeft", "RearRight")], float)
-            for foot in ("LFoot", "RFoot")}
+    return {
+        foot: np.array([frames[f"{foot}/FSR/{p}"] for p in ("FrontLeft", "FrontRight", "RearLeft", "RearRight")], float)
+        for foot in ("LFoot", "RFoot")
+    }
 
 
 def center_of_pressure(loads: np.ndarray, positions: np.ndarray) -> np.ndarray:

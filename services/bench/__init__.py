@@ -32,7 +32,6 @@ import sys
 from pathlib import Path
 
 
-
 def run(args: argparse.Namespace) -> int:
     # imported here: the CLI registers this command on every call, and a benchmark loads only
     # when one runs
@@ -98,19 +97,51 @@ def run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["memory", "scheduler", "sim", "dcm", "fall", "pose", "latency", "set", "walk", "falls", "timing", "soak", "chaos", "lola", "view", "getup", "flood", "protect", "all"])
+    p.add_argument(
+        "what",
+        choices=[
+            "memory",
+            "scheduler",
+            "sim",
+            "dcm",
+            "fall",
+            "pose",
+            "latency",
+            "set",
+            "walk",
+            "falls",
+            "timing",
+            "soak",
+            "chaos",
+            "lola",
+            "view",
+            "getup",
+            "flood",
+            "protect",
+            "all",
+        ],
+    )
     p.add_argument("--dcm-seconds", type=float, default=60.0, help="length of the DCM wall-clock run")
     p.add_argument("--seconds", type=float, default=10.0, help="scheduler run length per period")
     p.add_argument("--minutes", type=float, default=10.0, help="bench soak: length of the loaded phase")
     p.add_argument("--idle-minutes", type=float, default=1.0, help="bench soak: length of the idle phase before it")
-    p.add_argument("--sched", choices=["both", "normal", "realtime"], default="both",
-                   help="bench soak: every cycle at normal priority, the configs' real-time scheduling, or both in turn")
+    p.add_argument(
+        "--sched",
+        choices=["both", "normal", "realtime"],
+        default="both",
+        help="bench soak: every cycle at normal priority, the configs' real-time scheduling, or both in turn",
+    )
     p.add_argument("--seconds-per-phase", type=float, default=60.0,
                    help="bench timing: idle and loaded phases; bench view: without and with the view")
     p.add_argument("--backend", choices=["mujoco", "lola"], default="mujoco",
                    help="bench falls: the DCM's backend (lola: through `zenoqi sim lola`, wall clock)")
     p.add_argument("--kills", type=int, default=40, help="bench chaos: how many kills")
-    p.add_argument("--seed", type=int, default=0, help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes")
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes",
+    )
     p.add_argument("--runs", type=int, default=40, help="bench getup and walk: how many seeded pushes to get up from")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
@@ -118,7 +149,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="bench latency: as many falls again while this many clients flood ALMemory with telemetry")
     p.add_argument("--falls", type=int, default=10, help="bench latency: how many pushed falls (a p99 wants 200)")
     p.add_argument("--rate", type=float, default=30.0, help="bench view: frames the view draws per second")
-    p.add_argument("--browser", choices=["on", "off"], default="on", help="bench view: a headless Chromium shows the page")
+    p.add_argument(
+        "--browser", choices=["on", "off"], default="on", help="bench view: a headless Chromium shows the page"
+    )
     p.add_argument("--figures", default="out", help="where falls and timing draw their pictures "
                    "(docs/img: the ones docs/BENCHMARKS.md shows)")
     p.set_defaults(func=run)

@@ -19,9 +19,13 @@ def bench_dcm(seconds: float = 60.0) -> None:
         stats = {k: m.getData(f"DCM/CycleStats/{k}") for k in
               ("Count", "Overruns", "Skipped", "JitterP50Ms", "JitterP99Ms", "JitterMaxMs", "ExecP50Ms", "ExecP99Ms")}
         share = 100.0 * stats["Overruns"] / max(1, stats["Count"] + stats["Skipped"])
-        print(f"dcm (wall, mujoco, {seconds:.0f} s): {stats['Count']} cycles, start jitter p50 {stats['JitterP50Ms']:.3f} ms, "
-              f"p99 {stats['JitterP99Ms']:.3f} ms, max {stats['JitterMaxMs']:.3f} ms; exec p50 {stats['ExecP50Ms']:.3f} ms, "
-              f"p99 {stats['ExecP99Ms']:.3f} ms; overruns {stats['Overruns']} ({share:.2f}%), skipped {stats['Skipped']}")
+        print(
+            f"dcm (wall, mujoco, {seconds:.0f} s): {stats['Count']} cycles, start jitter p50 "
+            f"{stats['JitterP50Ms']:.3f} ms, "
+            f"p99 {stats['JitterP99Ms']:.3f} ms, max {stats['JitterMaxMs']:.3f} ms; exec p50 "
+            f"{stats['ExecP50Ms']:.3f} ms, "
+            f"p99 {stats['ExecP99Ms']:.3f} ms; overruns {stats['Overruns']} ({share:.2f}%), skipped {stats['Skipped']}"
+        )
 
 
 def bench_set(commands: int = 200) -> None:

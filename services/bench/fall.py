@@ -1,4 +1,6 @@
-"""``zenoqi bench fall``: the fall manager's cycle cost; virtual polygon vs prior art vs tilt vs XCoM on 24 pushes (no processes)."""
+"""``zenoqi bench fall``: the fall manager's cycle cost; virtual polygon vs prior art vs tilt vs XCoM on 24
+pushes (no processes)."""
+
 from __future__ import annotations
 
 import time
@@ -65,10 +67,14 @@ def bench_fall() -> None:
     for det in ("virtual", "prior_art", "tilt", "xcom"):
         falls = [(d, r) for d, _, r in rows if r["fell"]]
         stood = [r for _, _, r in rows if not r["fell"]]
-        caught = [(d, r) for d, r in falls if det in r["first"] and (r["impact"] is None or r["first"][det][0] < r["impact"])]
+        caught = [
+            (d, r) for d, r in falls if det in r["first"] and (r["impact"] is None or r["first"][det][0] < r["impact"])
+        ]
         leads = [r["impact"] - r["first"][det][0] for _, r in caught if r["impact"] is not None]
         want = lambda d: sector(d)  # noqa: E731
         right = sum(1 for d, r in caught if sector(r["first"][det][1]) == want(d))
         false = sum(1 for r in stood if det in r["first"])
-        print(f"{det:10s}  {len(caught):2d}/{len(falls):2d}         {np.median(leads) if leads else float('nan'):6.0f} ms"
-              f"                    {right:2d}/{len(caught):2d}         {false}/{len(stood)}")
+        print(
+            f"{det:10s}  {len(caught):2d}/{len(falls):2d}         {np.median(leads) if leads else float('nan'):6.0f} ms"
+            f"                    {right:2d}/{len(caught):2d}         {false}/{len(stood)}"
+        )

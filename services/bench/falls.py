@@ -16,10 +16,11 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
 from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -182,7 +183,11 @@ class Rig:
             raise ValueError(f"bench falls: backend must be mujoco or lola, got {backend!r}")
         self.stack = self._exit.enter_context(stack(FOUR, clock, {"DCM": dcm}, timeout=60))
         self.s, keys = self.stack.session, self.stack.keys
-        self.dcm, self.motion, self.pose = self.s.service("DCM"), self.s.service("ALMotion"), self.s.service("ALRobotPose")
+        self.dcm, self.motion, self.pose = (
+            self.s.service("DCM"),
+            self.s.service("ALMotion"),
+            self.s.service("ALRobotPose"),
+        )
         self.lock = threading.Lock()
         self.now_ms = 0.0
         self.values: dict[str, float] = {}
@@ -288,7 +293,7 @@ class Rig:
         self.recording = False
         self.motion.stopMove()
         self.wait_for(lambda: not self.motion.moveIsActive(), 5000)
-        for attempt in range(3):
+        for _attempt in range(3):
             # off while the robot is moved: the jump of a placement read as a fall, the reflex
             # let the robot down, and the next placement had to follow (after a get-up, always)
             self.motion.setFallManagerEnabled(False)
@@ -357,8 +362,12 @@ def bench_falls(out_dir: str = "out", backend: str = "mujoco") -> None:
                 run.result["head_speed_off"], run.result["head_speed"] = r["head_speed"], on["head_speed"]
                 if run.name == FILM_RUN:
                     run.result["protected"] = on
-                run.result["cut"] = on["cut"] - on["first"][ACTING][0] if on["cut"] is not None and ACTING in on["first"] else None
-                run.result["limp"] = on["limp"] - on["cut"] if on["limp"] is not None and on["cut"] is not None else None
+                run.result["cut"] = (
+                    on["cut"] - on["first"][ACTING][0] if on["cut"] is not None and ACTING in on["first"] else None
+                )
+                run.result["limp"] = (
+                    on["limp"] - on["cut"] if on["limp"] is not None and on["cut"] is not None else None
+                )
                 print(f"  [{i}/{n}] {run.name}, fall manager on: head {on['head_speed'] or 0:.2f} m/s "
                       f"(off {r['head_speed_off'] or 0:.2f})", file=sys.stderr, flush=True)
     finally:
@@ -426,8 +435,14 @@ def report(suite: list[Run], out: Path) -> None:
         print(f"{r.name:32s}" + "".join(f"{'ALARM' if d in r.result['first'] else '-':>11s}" for d in DETECTORS)
               + f"   {'yes' if r.result['fell'] else 'no'}")
     real = [r for r in falls if r.result["impact"] is not None]
-    print(f"\nfalls (scored with the reflex off, detectors in shadow mode): {len(real)} of {len(falls)} runs hit the floor")
-    print(f"{'detector':10s} {'caught':>8s} {'missed':>7s} {'lead p50':>9s} {'lead p5':>8s} {'>=200ms':>8s} {'sector ok':>10s}")
+    print(
+        f"\nfalls (scored with the reflex off, detectors in shadow mode): {len(real)} of {len(falls)} runs hit "
+        f"the floor"
+    )
+    print(
+        f"{'detector':10s} {'caught':>8s} {'missed':>7s} {'lead p50':>9s} {'lead p5':>8s} {'>=200ms':>8s} "
+        f"{'sector ok':>10s}"
+    )
     leads: dict[str, list[float]] = {}
     for det in DETECTORS:
         ls, right, judged = scored(real, det, lambda got, push: got == sector_of(push))
@@ -452,22 +467,30 @@ def report(suite: list[Run], out: Path) -> None:
               f"max {np.max(cuts):.0f} ms over {len(cuts)} falls (one ALMotion cycle is 20 ms)")
     limps = [r.result["limp"] for r in real if r.result.get("limp") is not None]
     if limps:
-        print(f"the cut at the DCM -> the first frame of the robot's with the legs limp: p50 {np.median(limps):.0f} ms, "
-              f"max {np.max(limps):.0f} ms over {len(limps)} falls")
+        print(
+            f"the cut at the DCM -> the first frame of the robot's with the legs limp: p50 {np.median(limps):.0f} ms, "
+            f"max {np.max(limps):.0f} ms over {len(limps)} falls"
+        )
     # a head that never touches the floor comes into it at 0 m/s: counted so (the median of the
     # touching runs alone rewards nothing the protection does best)
     on = [r.result.get("head_speed") or 0.0 for r in real]
     off = [r.result.get("head_speed_off") or 0.0 for r in real]
     if real:
-        print(f"head speed into the floor over the {len(real)} falls (m/s, 0 where the head never touched): "
-              f"fall manager on: median {np.median(on):.2f} (touched in {sum(v > 0 for v in on)}); off: median "
-              f"{np.median(off):.2f} (touched in {sum(v > 0 for v in off)}); {np.median(on) / max(np.median(off), 1e-9) * 100:.0f} %")
+        print(
+            f"head speed into the floor over the {len(real)} falls (m/s, 0 where the head never touched): "
+            f"fall manager on: median {np.median(on):.2f} (touched in {sum(v > 0 for v in on)}); off: median "
+            f"{np.median(off):.2f} (touched in {sum(v > 0 for v in off)}); "
+            f"{np.median(on) / max(np.median(off), 1e-9) * 100:.0f} %"
+        )
     confusion(suite)
     p = histograms({d: leads[d] for d in DETECTORS}, out / "bench_falls_lead.png",
                    "Lead time: impact minus detection, per detector (falls that hit the floor)",
                    "lead time [ms]", bins=24, xrange=(0, 1200), marks={"200 ms target": 200})
     print(f"\nfigure: {p}")
-    for f in (polygon_figure(suite, out / "bench_falls_polygons.png"), protected_filmstrip(suite, out / "bench_falls_filmstrip.png")):
+    for f in (
+        polygon_figure(suite, out / "bench_falls_polygons.png"),
+        protected_filmstrip(suite, out / "bench_falls_filmstrip.png"),
+    ):
         if f is not None:
             print(f"figure: {f}")
 

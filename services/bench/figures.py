@@ -39,7 +39,12 @@ def histograms(series: dict[str, list[float]], path: str | Path, title: str, xla
                              figsize=(width / DPI, (panel * n + 90) / DPI), layout="constrained")
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, (ax, (name, vs)) in enumerate(zip(axes[:, 0], series.items())):
-        ax.hist(np.clip(vs, lo, hi) if vs else [], bins=edges, color=colours[i % len(colours)], label=f"{name} (n={len(vs)})")
+        ax.hist(
+            np.clip(vs, lo, hi) if vs else [],
+            bins=edges,
+            color=colours[i % len(colours)],
+            label=f"{name} (n={len(vs)})",
+        )
         for k, (label, v) in enumerate((marks or {}).items()):
             if lo <= v <= hi:
                 ax.axvline(v, color=MARK_COLOURS[k % len(MARK_COLOURS)], linestyle="--", linewidth=1.2, label=label)

@@ -14,7 +14,6 @@ from shared_memory import keys as K
 
 from ..runtime.config import RealtimeConfig
 from ..runtime.realtime import CallbackThreads, promote_transport
-
 from .rig import FOUR, Flood, Stack, pct, stack
 
 #: the reflex's leg command, as the DCM receives it: the stiffness cut (to 0), or for a backward
@@ -25,7 +24,8 @@ CUT_KEY = K.device_name(K.joint_hardness_actuator("LKneePitch"))
 def bench_latency(pushes: int = 10, flood: int = 0) -> None:
     """Wall clock, four processes: from the DCM frame in which the fall condition first holds to
     the reflex's leg command (the stiffness cut; a backward fall's squat) arriving on the DCM's
-    actuator topic (a tap beside the DCM sees both), and to the DCM's write of it to the robot. ``flood``: as many more falls again, on the same
+    actuator topic (a tap beside the DCM sees both), and to the DCM's write of it to the robot. ``flood``: as
+    many more falls again, on the same
     stack, while that many clients flood ALMemory with telemetry (:class:`.rig.Flood`)."""
     with stack(FOUR, "wall") as st:
         _report("", *_measure(st, pushes))  # said at once: a long run's first half is never lost
@@ -113,7 +113,9 @@ def _measure(st: Stack, pushes: int) -> tuple[list[float], list[float], int]:
                    or mem.getData(K.MOTION_SAFE_STATE)) and time.monotonic() < end:
                 time.sleep(0.05)
             if not _wake(motion, end + 10):
-                print(f"  [{i + 1}/{pushes}] skipped: ALMotion stayed in its safe state after the placement", flush=True)
+                print(
+                    f"  [{i + 1}/{pushes}] skipped: ALMotion stayed in its safe state after the placement", flush=True
+                )
                 continue
             time.sleep(0.5)
             with lock:

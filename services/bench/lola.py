@@ -77,7 +77,7 @@ class SimLolaProcess:
             self.proc.wait(10)
         return self.log.read_text()
 
-    def __enter__(self) -> "SimLolaProcess":
+    def __enter__(self) -> SimLolaProcess:
         return self
 
     def __exit__(self, *exc: object) -> None:

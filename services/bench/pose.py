@@ -25,7 +25,10 @@ def _confusion(title: str, names: list[str], labels: list[str], M: np.ndarray, t
         if truth[name] not in ("Stand", "Crouch"):
             wrong_standing += M[i, labels.index("Stand")] + M[i, labels.index("Crouch")]
     total = max(1, int(M.sum()))
-    print(f"correct {correct}/{total} ({100 * correct / total:.1f}%), non-standing labelled Stand/Crouch: {wrong_standing}")
+    print(
+        f"correct {correct}/{total} ({100 * correct / total:.1f}%), non-standing labelled Stand/Crouch: "
+        f"{wrong_standing}"
+    )
 
 
 def bench_pose(per_posture: int = 40) -> None:

@@ -107,7 +107,10 @@ def summary(res: Mapping[str, list[Landing]]) -> str:
     med = lambda xs: float(np.median(xs)) if xs else math.nan  # noqa: E731
     on_s, off_s = [res["on"][i].head_speed for i in falls], [res["off"][i].head_speed for i in falls]
     on_a, off_a = [res["on"][i].head_peak_accel for i in falls], [res["off"][i].head_peak_accel for i in falls]
-    touched = sum(1 for i in falls if res["on"][i].head_speed > 0), sum(1 for i in falls if res["off"][i].head_speed > 0)
+    touched = (
+        sum(1 for i in falls if res["on"][i].head_speed > 0),
+        sum(1 for i in falls if res["off"][i].head_speed > 0),
+    )
     return (f"{len(falls)} falls: head speed into the floor, median {med(on_s):.2f} m/s with the fall manager, "
             f"{med(off_s):.2f} without ({med(on_s) / med(off_s) * 100:.0f} %); the head touched in {touched[0]} "
             f"and {touched[1]}; peak head acceleration, median {med(on_a):.0f} and {med(off_a):.0f} m/s^2")

@@ -10,8 +10,8 @@ from __future__ import annotations
 import os
 import random
 import shutil
-import sys
 import socket
+import sys
 import tempfile
 import threading
 import time
@@ -103,7 +103,7 @@ class Flood:
     Python's interpreter lock against the tap that times the frames and the cut, and the tap
     measured its own delays (a cut seen 64 ms "before" its frame, p99 25 ms)."""
 
-    def __init__(self, st: "Stack", clients: int, size: int = 32768) -> None:
+    def __init__(self, st: Stack, clients: int, size: int = 32768) -> None:
         import multiprocessing as mp
         self.st, self.size, self.clients = st, size, clients
         ctx = mp.get_context("spawn")
@@ -113,7 +113,7 @@ class Flood:
                                                      self.sent), daemon=True)
         self.t0 = time.monotonic()
 
-    def __enter__(self) -> "Flood":
+    def __enter__(self) -> Flood:
         """Returns once the flood runs (its process takes a second or two to start)."""
         self.proc.start()
         end = time.monotonic() + 60
@@ -197,7 +197,7 @@ class Hammer:
         self.counts = {"calls": 0, "lost": 0, "errors": 0}
         self.threads = [threading.Thread(target=self._run, args=(i,), daemon=True) for i in range(clients)]
 
-    def __enter__(self) -> "Hammer":
+    def __enter__(self) -> Hammer:
         for t in self.threads:
             t.start()
         return self
@@ -235,4 +235,8 @@ def progress(label: str, seconds: float, every: float = 10.0) -> None:
     end = time.monotonic() + seconds
     while time.monotonic() < end:
         time.sleep(min(every, max(0.0, end - time.monotonic())))
-        print(f"  {label}: {seconds - max(0.0, end - time.monotonic()):.0f} / {seconds:.0f} s", file=sys.stderr, flush=True)
+        print(
+            f"  {label}: {seconds - max(0.0, end - time.monotonic()):.0f} / {seconds:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )

@@ -26,5 +26,7 @@ def bench_sim(seconds: float = 20.0) -> None:
     t = time.perf_counter()
     for _ in range(500):
         encode(pack_frame(1, 0.01, v, schema))
-    print(f"sim: a DCM frame on the wire {len(packed)} bytes packed ({len(v)} values), {len(as_map)} bytes as a "
-          f"map of NAOqi keys ({len(as_map) / len(packed):.1f}x); packing {(time.perf_counter() - t) / 500 * 1e3:.3f} ms")
+    print(
+        f"sim: a DCM frame on the wire {len(packed)} bytes packed ({len(v)} values), {len(as_map)} bytes as a "
+        f"map of NAOqi keys ({len(as_map) / len(packed):.1f}x); packing {(time.perf_counter() - t) / 500 * 1e3:.3f} ms"
+    )

@@ -86,8 +86,12 @@ class Cyclictest:
         elif os.geteuid() != 0:
             self.why = "cyclictest needs root for SCHED_FIFO 99"
         else:
-            self.proc = subprocess.Popen([exe, "-m", "-p", "99", "-t", "1", "-i", "1000", "-D", f"{int(seconds)}", "-q"],
-                                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            self.proc = subprocess.Popen(
+                [exe, "-m", "-p", "99", "-t", "1", "-i", "1000", "-D", f"{int(seconds)}", "-q"],
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                text=True,
+            )
 
     def result(self) -> str:
         if self.proc is None:

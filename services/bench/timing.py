@@ -96,8 +96,11 @@ def report_phases(names: list[str], phases: list[tuple[str, dict, dict]], second
     the jitter samples per panel of the figure. ``seconds``: each phase's length, or words."""
     span = f"{seconds:.0f} s per phase" if isinstance(seconds, (int, float)) else seconds
     print(f"cycles (wall clock, {span}; exec over each service's last 10000 cycles)")
-    print(f"{'service':12s} {'phase':12s} {'cycles':>7s} {'overruns':>9s} {'skipped':>8s} {'jitter p50':>11s} {'p99':>8s} "
-          f"{'max bin':>8s} {'exec p50':>9s} {'p99':>7s}")
+    print(
+        f"{'service':12s} {'phase':12s} {'cycles':>7s} {'overruns':>9s} {'skipped':>8s} {'jitter p50':>11s} "
+        f"{'p99':>8s} "
+        f"{'max bin':>8s} {'exec p50':>9s} {'p99':>7s}"
+    )
     panels: dict[str, list[float]] = {}
     for n in names:
         for label, a, b in phases:

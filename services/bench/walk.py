@@ -169,9 +169,14 @@ def speeds(rig: Rig) -> list[dict]:
                     "planned": odometry_error(f_start, c_start, f0, f1, c0, c1),
                     "silent": ACTING not in rig.first, "fell_stopping": fell_stopping})
         r = out[-1]
-        print(f"  {name:11s} {'FELL' if fell else ('up, fell stopping' if fell_stopping else 'up'):4s} {r['speed']:.3f} {'rad' if turning else 'm'}/s "
-              f"(target {TARGETS[name]}) true ({true[0]:+.2f}, {true[1]:+.2f}, {true[2]:+.2f}); odometry error: "
-              f"sensor {100 * r['sensor']:.1f} %, commanded {100 * r['planned']:.1f} %", file=sys.stderr, flush=True)
+        print(
+            f"  {name:11s} {'FELL' if fell else ('up, fell stopping' if fell_stopping else 'up'):4s} "
+            f"{r['speed']:.3f} {'rad' if turning else 'm'}/s "
+            f"(target {TARGETS[name]}) true ({true[0]:+.2f}, {true[1]:+.2f}, {true[2]:+.2f}); odometry error: "
+            f"sensor {100 * r['sensor']:.1f} %, commanded {100 * r['planned']:.1f} %",
+            file=sys.stderr,
+            flush=True,
+        )
     return out
 
 
@@ -204,7 +209,7 @@ def robustness(rig: Rig) -> list[dict]:
 
 
 def picture(speed_rows: list[dict], rows: list[dict], path: Path) -> Path:
-    from .figures import plt, _save
+    from .figures import _save, plt
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 3.8), layout="constrained",
                                gridspec_kw={"width_ratios": [1.1, 1]})
     names = [r["name"] for r in speed_rows]
@@ -261,11 +266,17 @@ def bench_walk(runs: int = 10, seed: int = 0, out_dir: str = "out") -> None:
               f"{'-' if r['alone'] is None else ('yes' if r['alone'] else 'NO'):>21s}"
               + (f"  ({r['error']})" if r["error"] else ""))
     kinds = sorted({r["kind"] for r in rows}, key=[r["kind"] for r in rows].index)
-    print("summary: " + ", ".join(f"{k} {sum(r['up'] for r in rows if r['kind'] == k)}/"
-                                  f"{sum(1 for r in rows if r['kind'] == k)} up" for k in kinds)
-          + f"; the fall manager acted on {sum(1 for r in rows if r['up'] and not r['silent'])} of the runs that stayed up"
-          + f"; pushes the walk alone stayed up from but not with the reflex: "
-          f"{sum(1 for r in rows if r['alone'] and not r['up'])}")
+    print(
+        "summary: "
+        + ", ".join(
+            f"{k} {sum(r['up'] for r in rows if r['kind'] == k)}/{sum(1 for r in rows if r['kind'] == k)} up"
+            for k in kinds
+        )
+        + f"; the fall manager acted on {sum(1 for r in rows if r['up'] and not r['silent'])} of the runs that "
+          f"stayed up"
+        + f"; pushes the walk alone stayed up from but not with the reflex: "
+        f"{sum(1 for r in rows if r['alone'] and not r['up'])}"
+    )
     path = picture(speed_rows, rows, Path(out_dir) / "bench_walk.png")
     print(f"picture: {path}")
     if runs > 0:

@@ -97,7 +97,12 @@ def parse_commands(raw: object, where: str) -> list[tuple[float, float]]:
         if not isinstance(c, (list, tuple)) or len(c) not in (2, 3):
             raise CommandError(f"{where}: command {i} must be [value, time], got {c!r:.60}")
         v, t = c[0], c[1]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or isinstance(t, bool) or not isinstance(t, (int, float)):
+        if (
+            isinstance(v, bool)
+            or not isinstance(v, (int, float))
+            or isinstance(t, bool)
+            or not isinstance(t, (int, float))
+        ):
             raise CommandError(f"{where}: command {i} must hold numbers, got {c!r:.60}")
         if not (math.isfinite(v) and math.isfinite(t)):
             raise CommandError(f"{where}: command {i} holds {'NaN' if v != v or t != t else 'infinity'}: "

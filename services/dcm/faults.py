@@ -87,7 +87,9 @@ def fault_params(kind: Any, params: Any) -> dict[str, Any]:
     if params is None:
         params = {}
     if not isinstance(params, dict):
-        raise BadArgumentsError(f"injectFault({kind}): params must be a map of name -> value, got {type(params).__name__}")
+        raise BadArgumentsError(
+            f"injectFault({kind}): params must be a map of name -> value, got {type(params).__name__}"
+        )
     spec = dict(FAULTS[kind])
     if kind == "posture":
         spec["name"] = OneOf(_postures())

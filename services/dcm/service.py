@@ -91,7 +91,9 @@ class DCM(Service):
 
     def __init__(self, config: DCMConfig, stack, config_dir=None) -> None:
         if config.backend == "lola" and stack.clock != "wall":
-            raise ValueError("DCM: the lola backend runs on the robot's own time; set 'clock: wall' in the stack config")
+            raise ValueError(
+                "DCM: the lola backend runs on the robot's own time; set 'clock: wall' in the stack config"
+            )
         backend = backends.create(config.backend)
         backend.configure(dict(config.backend_params))
         #: locked to the robot's frames (lola's dcm_cycle: frames): the DCM's period is theirs
@@ -166,8 +168,12 @@ class DCM(Service):
         """Every actuator holds what the robot does now (pending commands dropped)."""
         now = self.backend.read()
         for j in K.MOTOR_JOINTS:
-            self.timelines[K.joint_position_actuator(j)] = Timeline(float(now.get(K.joint_position_sensor(j), 0.0)), self._now_ms)
-            self.timelines[K.joint_hardness_actuator(j)] = Timeline(float(now.get(K.joint_hardness_actuator(j), 0.0)), self._now_ms)
+            self.timelines[K.joint_position_actuator(j)] = Timeline(
+                float(now.get(K.joint_position_sensor(j), 0.0)), self._now_ms
+            )
+            self.timelines[K.joint_hardness_actuator(j)] = Timeline(
+                float(now.get(K.joint_hardness_actuator(j), 0.0)), self._now_ms
+            )
         for k in self.backend.leds:
             self.timelines[k] = Timeline(float(now.get(k, 0.0)), self._now_ms)
 
@@ -380,7 +386,12 @@ class DCM(Service):
     @rpc
     def createAlias(self, alias: list[Any]) -> list[Any]:
         """``[aliasName, [actuator keys]]``: one name for several actuators, in that order."""
-        if not isinstance(alias, list) or len(alias) != 2 or not isinstance(alias[0], str) or not isinstance(alias[1], list):
+        if (
+            not isinstance(alias, list)
+            or len(alias) != 2
+            or not isinstance(alias[0], str)
+            or not isinstance(alias[1], list)
+        ):
             raise CommandError("createAlias takes [aliasName, [actuator key, ...]]")
         keys = [self._resolve(n) for n in alias[1]]
         self.aliases[alias[0]] = keys
@@ -513,7 +524,9 @@ class DCM(Service):
         return True
 
     def step(self, cycle: int, t: float) -> None:
-        now_ms = self._base_ms + (t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0)
+        now_ms = self._base_ms + (
+            t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0
+        )
         cycle += self._base_cycle
         self._now_ms = now_ms
         self._drain_inbox()

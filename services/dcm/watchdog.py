@@ -57,7 +57,8 @@ class Watchdog:
     """Commander liveliness and trunk tilt in, at most one order per cycle out.
 
     Orders: ``"lost"`` (say so, and take the safe action when the state is ``lost``: a robot
-    already limp is left so), ``"limp"`` (cut the legs), ``"returned"`` (hand the joints back). States: ``none`` (no commander seen yet: at boot nothing is taken over),
+    already limp is left so), ``"limp"`` (cut the legs), ``"returned"`` (hand the joints back). States:
+    ``none`` (no commander seen yet: at boot nothing is taken over),
     ``commanded``, ``lost``, ``limp``.
     """
 

@@ -14,7 +14,8 @@ replaced, the safe state).
 from __future__ import annotations
 
 import threading
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from shared_memory import keys as K
 from shared_memory.errors import MotionRefused
@@ -77,8 +78,10 @@ class MotionBus:
                                 "put the robot back on its feet first")
         limp = self.snapshot.limp(joints or [])
         if limp:
-            raise MotionRefused(f"ALMotion.{what}: joints {', '.join(limp[:6])}{'...' if len(limp) > 6 else ''} are limp "
-                                "(stiffness 0): call wakeUp or setStiffnesses first")
+            raise MotionRefused(
+                f"ALMotion.{what}: joints {', '.join(limp[:6])}{'...' if len(limp) > 6 else ''} are limp "
+                "(stiffness 0): call wakeUp or setStiffnesses first"
+            )
 
     # -- commands and tasks -------------------------------------------------------------------
     def send(self, task: Task, cmds: list) -> None:

@@ -184,7 +184,12 @@ def stiffness_interpolation(joints: Sequence[str], stiffness_lists: Sequence[Seq
     for j, ss, ts in zip(joints, stiffness_lists, time_lists):
         ss = finite(as_list(ss), "stiffnessInterpolation", f"stiffnesses of {j}")
         ts = finite(as_list(ts), "stiffnessInterpolation", f"times of {j}")
-        if not ss or len(ss) != len(ts) or any(not 0 <= s <= 1 for s in ss) or any(b <= a for a, b in zip([0.0] + ts, ts)):
+        if (
+            not ss
+            or len(ss) != len(ts)
+            or any(not 0 <= s <= 1 for s in ss)
+            or any(b <= a for a, b in zip([0.0] + ts, ts))
+        ):
             raise BadArgumentsError(f"ALMotion.stiffnessInterpolation: {j}: stiffnesses in [0, 1] and "
                                     f"increasing positive times, as many of each and at least one "
                                     f"(got {len(ss)} stiffnesses, {len(ts)} times)")

@@ -80,7 +80,9 @@ class JointControl:
         finally:
             self.bus.end(task)
 
-    def stiffness_under(self, task: Task, joints: list[str], stiffness_lists: list, time_lists: list, what: str) -> None:
+    def stiffness_under(
+        self, task: Task, joints: list[str], stiffness_lists: list, time_lists: list, what: str
+    ) -> None:
         snap = self.bus.snapshot
         cmds, end = dcm.stiffness_interpolation(joints, stiffness_lists, time_lists,
                                                 {j: snap.stiffness(j) for j in joints}, snap.time_ms)

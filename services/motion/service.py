@@ -371,7 +371,9 @@ class ALMotion(Service):
         self.joints.set_angles(names, changes, fractionMaxSpeed, False, "changeAngles")
 
     @rpc_unlocked
-    def angleInterpolation(self, names: str | list[str], angleLists: Any, timeLists: Any, isAbsolute: bool = True) -> None:
+    def angleInterpolation(
+        self, names: str | list[str], angleLists: Any, timeLists: Any, isAbsolute: bool = True
+    ) -> None:
         """Blocking: joint trajectories through ``angleLists`` at ``timeLists`` [s]."""
         self.joints.angle_interpolation(names, angleLists, timeLists, isAbsolute)
 
@@ -659,7 +661,11 @@ class ALMotion(Service):
     @rpc
     def setFootStepsWithSpeed(self, legName: Any, footSteps: Any, fractionMaxSpeed: Any, clearExisting: bool) -> None:
         """setFootSteps with each step at a fraction of the fastest step."""
-        f = fractionMaxSpeed[0] if isinstance(fractionMaxSpeed, (list, tuple)) and fractionMaxSpeed else fractionMaxSpeed
+        f = (
+            fractionMaxSpeed[0]
+            if isinstance(fractionMaxSpeed, (list, tuple)) and fractionMaxSpeed
+            else fractionMaxSpeed
+        )
         self.walk.foot_steps_set(legName, footSteps, None, f, clearExisting, "setFootStepsWithSpeed")
 
     @rpc
@@ -866,10 +872,12 @@ class ALMotion(Service):
             raise BadArgumentsError(f"ALMotion.setMotionConfig: a list of [name, value] pairs, got {config!r}")
         for name, value in pairs:
             if name not in known:
-                raise BadArgumentsError(f"ALMotion.setMotionConfig: unknown setting {name!r}; known: {', '.join(sorted(known))}")
+                raise BadArgumentsError(
+                    f"ALMotion.setMotionConfig: unknown setting {name!r}; known: {', '.join(sorted(known))}"
+                )
             if not isinstance(value, bool):
                 raise BadArgumentsError(f"ALMotion.setMotionConfig: {name} takes true or false, got {value!r}")
-        for name, value in pairs:
+        for _name, value in pairs:
             self.walk.foot_contact_protection = value
 
     @rpc

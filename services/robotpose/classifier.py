@@ -2,7 +2,8 @@ r"""Posture classification by minimum distance to reference postures (patent cla
 
 A sample is a vector of data: the body's joint angles, the two feet's contacts (0 or 1) and
 the inertial unit's AngleX and AngleY, taken as the gravity direction they give in the torso
-frame (three components: unlike the angles it has no gimbal lock when lying). Its distance to a reference :math:`r` is the
+frame (three components: unlike the angles it has no gimbal lock when lying). Its distance to a reference
+:math:`r` is the
 patent's sum of relative differences, weighted:
 
 .. math:: D(x, r) = \sum_i w_i \frac{|x_i - r_i|}{s_i}
@@ -51,7 +52,9 @@ class Weights:
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
         nj, nc, ni = len(JOINTS), len(CONTACTS), len(IMU)
         w = np.concatenate([np.full(nj, self.joint), np.full(nc, self.contact), np.full(ni, self.imu)])
-        s = np.concatenate([np.full(nj, self.joint_scale), np.full(nc, self.contact_scale), np.full(ni, self.imu_scale)])
+        s = np.concatenate(
+            [np.full(nj, self.joint_scale), np.full(nc, self.contact_scale), np.full(ni, self.imu_scale)]
+        )
         if np.any(w < 0) or np.any(s <= 0):
             raise ValueError("weights must be >= 0 and scales > 0")
         return w, s
@@ -108,5 +111,7 @@ def load_references(path: str | Path) -> list[Reference]:
             vec = sample(e["joints"], e["contacts"], e["imu"]["AngleX"], e["imu"]["AngleY"])
             out.append(Reference(str(e["name"]), str(e["pose"]), str(e["family"]), vec))
         except (KeyError, TypeError, ValueError) as exc:
-            raise ValueError(f"{path}: reference {i} ({e.get('name', '?') if isinstance(e, dict) else e!r}): {exc}") from None
+            raise ValueError(
+                f"{path}: reference {i} ({e.get('name', '?') if isinstance(e, dict) else e!r}): {exc}"
+            ) from None
     return out

@@ -85,7 +85,7 @@ def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VA
     from robot_sim.description.postures import get
     out = []
     joints = list(get(name).angles)
-    for attempt in range(3 * count):
+    for _attempt in range(3 * count):
         if len(out) == count:
             break
         offsets = ({j: float(rng.normal(0, VARIANT_JOINT_SD)) + (base or {}).get(j, 0.0) for j in joints},
@@ -124,15 +124,20 @@ def build(names: list[str] | None = None, count: int = VARIANTS, progress=None) 
 
 def write(path: Path | None = None) -> Path:
     path = path or config_dir() / PATH_NAME
-    header = ("# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
-              f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, {VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
-              "# Regenerate with: python -m services.robotpose.references\n")
+    header = (
+        "# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
+        f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, "
+        f"{VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
+        "# Regenerate with: python -m services.robotpose.references\n"
+    )
     data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
     body = ["references:"]
     for e in data["references"]:  # one line per datum group: reviewable and diffable
         body.append(f"- name: {e['name']}\n  class: {e['class']}\n  pose: {e['pose']}\n  family: {e['family']}")
         for k in ("joints", "contacts", "imu"):
-            body.append(f"  {k}: " + yaml.safe_dump(e[k], default_flow_style=True, width=10000, sort_keys=False).strip())
+            body.append(
+                f"  {k}: " + yaml.safe_dump(e[k], default_flow_style=True, width=10000, sort_keys=False).strip()
+            )
     path.write_text(header + "\n".join(body) + "\n")
     return path
 

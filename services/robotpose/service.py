@@ -8,8 +8,8 @@ keys ``robotPose`` / ``robotPoseSince``, and raises ``robotPoseChanged`` and
 from __future__ import annotations
 
 import logging
-from pathlib import Path
 import time
+from pathlib import Path
 from typing import Any
 
 from pydantic import Field, model_validator

@@ -11,8 +11,7 @@ import logging
 import threading
 import time
 from abc import ABC, abstractmethod
-from typing import Callable
-
+from collections.abc import Callable
 
 log = logging.getLogger("zenoqi.clock")
 

@@ -60,7 +60,7 @@ class StackConfig(Strict):
     _dir: Path = PrivateAttr(default_factory=Path.cwd)
 
     @model_validator(mode="after")
-    def _security_needs_router(self) -> "StackConfig":
+    def _security_needs_router(self) -> StackConfig:
         if self.security is not None and not self.router:
             raise ValueError("security: needs a 'router' endpoint (the rules are enforced there)")
         return self
@@ -137,7 +137,9 @@ class StackConfig(Strict):
                         users = {}
                     if self.security.client_user in users:
                         user, password = self.security.client_user, users[self.security.client_user]
-            return ZenohSettings(mode="client", connect=[self.router, *self.connect], extra=self._secure(user, password))
+            return ZenohSettings(
+                mode="client", connect=[self.router, *self.connect], extra=self._secure(user, password)
+            )
         connect = [self.endpoint(s) for s in self.ports] + list(self.connect)
         return ZenohSettings(mode="peer", connect=connect, extra=self.zenoh_extra)
 
@@ -196,7 +198,7 @@ class RealtimeConfig(Strict):
     nice: int = Field(default=-10, ge=-20, le=19)
 
     @model_validator(mode="after")
-    def _priority_fits(self) -> "RealtimeConfig":
+    def _priority_fits(self) -> RealtimeConfig:
         if self.policy == "other" and self.priority != 0:
             raise ValueError(f"priority must be 0 with policy 'other', got {self.priority}")
         if self.policy != "other" and self.priority == 0:

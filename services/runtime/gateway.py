@@ -37,7 +37,9 @@ def readable(ns: str, key: str) -> bool:
 
 
 class Gateway:
-    def __init__(self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0) -> None:
+    def __init__(
+        self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0
+    ) -> None:
         self.public, self.upstream, self.ns, self.timeout_s = public, upstream, ns, timeout_s
         self.tokens: dict[str, list] = {}
         self.keys = Keys(ns)

@@ -187,7 +187,7 @@ class Supervisor:
                 codes[name] = child.proc.wait()
         return codes
 
-    def __enter__(self) -> "Supervisor":
+    def __enter__(self) -> Supervisor:
         self.start()
         return self
 

@@ -12,16 +12,21 @@ import inspect
 import logging
 import threading
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any, Callable
+from typing import Any
 
 import zenoh
 from pydantic import ConfigDict, ValidationError, validate_call
 
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.errors import (
-    AccessDenied, BadArgumentsError, BadPayloadError, CallTimeoutError, RemoteException, UnknownMethodError,
+    AccessDenied,
+    BadArgumentsError,
+    BadPayloadError,
+    CallTimeoutError,
+    RemoteException,
+    UnknownMethodError,
     ZenoqiError,
 )
 from shared_memory.zconf import is_concrete

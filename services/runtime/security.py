@@ -111,11 +111,17 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
     owners = {s: s.lower() for s in services}
     if "ALMotion" in owners:
         owners["ALRobotPosture"] = owners["ALMotion"]  # answered by the ALMotion process
-    published = {"DCM": [f"{ns}/DCM/sensors", f"{ns}/DCM/schema", f"{ns}/sim/truth"], "ALRobotPose": [f"{ns}/ALRobotPose/**"],
-                 "ALMotion": [f"{ns}/heartbeat/ALMotion"]}  # a forged beat would hide a wedged ALMotion
+    published = {
+        "DCM": [f"{ns}/DCM/sensors", f"{ns}/DCM/schema", f"{ns}/sim/truth"],
+        "ALRobotPose": [f"{ns}/ALRobotPose/**"],
+        "ALMotion": [f"{ns}/heartbeat/ALMotion"],
+    }  # a forged beat would hide a wedged ALMotion
     for s in owners:
-        own = [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"] + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else []) \
+        own = (
+            [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"]
+            + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else [])
             + ([f"{ns}/DCM/schema"] if s == "DCM" else [])
+        )
         rules.append(_rule(f"be-{s}", "deny", ["declare_queryable", "reply", "liveliness_token"], own, ["ingress"]))
         rules.append(_rule(f"publish-as-{s}", "deny", ["put", "delete"],
                            published.get(s, []) + [f"{ns}/clock/done/{s}"], ["ingress"]))

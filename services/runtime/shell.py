@@ -23,10 +23,10 @@ from shared_memory.codec import CodecError, decode, encode
 from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
 from shared_memory.zconf import Keys, refuse_wide
 
+from . import realtime
 from .clock import Clock, SimClock, WallClock
 from .config import ConfigError, ServiceConfig, StackConfig, load_model, resolve
 from .config import config_dir as default_config_dir
-from . import realtime
 from .rpc import RpcServer, rpc_methods
 from .scheduler import CycleStats, Scheduler
 
@@ -76,7 +76,7 @@ class Context:
         self.lock = lock or threading.RLock()
         self._publishers: dict[tuple[str, str], _Put] = {}
 
-    def publisher(self, key_expr: str, kind: str = "telemetry") -> "_Put":
+    def publisher(self, key_expr: str, kind: str = "telemetry") -> _Put:
         """What puts to ``key_expr`` with the QoS of its ``kind`` (see :data:`QOS`): session puts
         with the QoS given, one path for every kind, nothing to undeclare."""
         pub = self._publishers.get((key_expr, kind))

@@ -164,7 +164,7 @@ class HeadlessChromium:
             self._proc.wait(timeout=10)
         shutil.rmtree(self._profile, ignore_errors=True)
 
-    def __enter__(self) -> "HeadlessChromium":
+    def __enter__(self) -> HeadlessChromium:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -47,6 +47,7 @@ def _stack_parts(args: argparse.Namespace):
 
 def cmd_view(args: argparse.Namespace) -> int:
     from services.motion.fall_manager.pipeline import FallPipeline
+
     from .scene import Scene
     from .server import serve
     from .sources import LiveSource, play_log

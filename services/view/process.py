@@ -14,8 +14,13 @@ def spawn(stack_path: str | Path, *extra: str, nice: int = 0) -> tuple[subproces
     """``zenoqi view`` on a stack as its own process (``extra``: its options); returns the
     process, once it serves, and the page's address. Its output is drained on a thread.
     ``nice``: its niceness (as :class:`services.view.browser.HeadlessChromium`'s)."""
-    view = subprocess.Popen([sys.executable, "-m", "services.cli", "--stack", str(stack_path), "view", *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, preexec_fn=lambda: renice(nice))
+    view = subprocess.Popen(
+        [sys.executable, "-m", "services.cli", "--stack", str(stack_path), "view", *extra],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        preexec_fn=lambda: renice(nice),
+    )
     lines: list[str] = []
     for line in view.stdout:
         lines.append(line)

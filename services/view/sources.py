@@ -15,11 +15,10 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+from services.dcm.recorder import read_commands, read_frames
 from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.errors import ZenoqiError
-
-from services.dcm.recorder import read_commands, read_frames
 
 from .scene import Scene
 

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from .base import Backend, BackendError
 
-
 KINDS = ("mujoco", "mock", "replay", "lola")
 
 

@@ -19,9 +19,9 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from robot_sim.description import lola as P
 from shared_memory import keys as K
 
-from robot_sim.description import lola as P
 from .base import Backend, BackendError, parse_params
 
 log = logging.getLogger("DCM.lola")

@@ -7,7 +7,8 @@ odometry (``FRAME_WORLD``). Outputs: joint motions through :class:`..joints.Join
 a Cartesian command is a joint task like any other (it books its joints; the fall reflex ends
 it). The inverse kinematics runs outside the service's lock, under a lock of this part's own
 (its model is shared by the calls), so that no cycle waits for it; only booking the task and
-sending the commands take the service's lock. A target given in a space is placed with that space as the sensors see it now, then
+sending the commands take the service's lock. A target given in a space is placed with that space as the
+sensors see it now, then
 solved on the commanded model, as NAOqi plans. A target the chain cannot reach is refused,
 with the effector and the distance left, and nothing is sent.
 """

@@ -168,7 +168,7 @@ class EffectorModel:
         hi = np.array([self.limits[j][1] for j in names])
         rows = [mask_rows(t.mask) for t in tasks]
         it, last = 0, np.inf
-        for it in range(1, max_iter + 1):
+        for it in range(1, max_iter + 1):  # noqa: B007 (the count is read after the loop)
             e = np.concatenate([self._error(t)[r] for t, r in zip(tasks, rows)])
             norm = float(np.linalg.norm(e))
             if norm < tolerance or last - norm < 1e-9:  # there, or as near as it gets

@@ -8,8 +8,8 @@ from pydantic import Field, field_validator, model_validator
 from shared_memory.keys import BODY_JOINTS
 
 from ...runtime.config import Strict
-from .kinematics import default_extremities
 from .detectors import DEFAULT_TIMING
+from .kinematics import default_extremities
 from .sectors import DEFAULT_SECTORS, validate_sectors
 
 _ALL_TESTED = ["LFoot", "RFoot", "LHand", "RHand", "LFingers", "RFingers", "LElbow", "RElbow",

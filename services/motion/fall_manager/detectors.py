@@ -202,7 +202,9 @@ class ExtrapolatedComDetector(Detector):
                  walk_margin_m: float | None = None) -> None:
         super().__init__(confirm_cycles)
         if tau_ms < 0 or gravity <= 0 or max_speed <= 0:
-            raise ValueError(f"xcom needs tau_ms >= 0, gravity > 0 and max_speed > 0, got {tau_ms}, {gravity}, {max_speed}")
+            raise ValueError(
+                f"xcom needs tau_ms >= 0, gravity > 0 and max_speed > 0, got {tau_ms}, {gravity}, {max_speed}"
+            )
         if velocity_from not in ("inertial", "support"):
             raise ValueError(f"xcom: velocity_from must be 'inertial' or 'support', got {velocity_from!r}")
         self.margin_m, self.tau_ms, self.gravity = margin_m, tau_ms, gravity
@@ -295,7 +297,9 @@ class FallManager:
         timing = dict(DEFAULT_TIMING if timing is None else timing)
         for name, (move, hold) in timing.items():
             if name not in sectors or move <= 0 or hold < 0:
-                raise ValueError(f"reflex timing of {name!r}: a sector's (move_ms > 0, hold_ms >= 0), got {(move, hold)}")
+                raise ValueError(
+                    f"reflex timing of {name!r}: a sector's (move_ms > 0, hold_ms >= 0), got {(move, hold)}"
+                )
         self.acting = acting
         self.move_ms, self.settle_ms, self.timing = move_ms, settle_ms, timing
         #: this fall's protective movement: how long it moves, then holds, before the limbs go limp [ms]

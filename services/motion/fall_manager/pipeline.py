@@ -13,8 +13,17 @@ import numpy as np
 from shared_memory import keys as K
 
 from .config import FallManagerConfig
-from .detectors import (DEFAULT_REFLEXES, ExtrapolatedComDetector, FallEvent, FallManager, FootContact,
-                        Observation, PriorArtDetector, TiltDetector, VirtualPolygonDetector)
+from .detectors import (
+    DEFAULT_REFLEXES,
+    ExtrapolatedComDetector,
+    FallEvent,
+    FallManager,
+    FootContact,
+    Observation,
+    PriorArtDetector,
+    TiltDetector,
+    VirtualPolygonDetector,
+)
 from .kinematics import Kinematics
 from .support import FEET, Support, analyse, imu_vertical, inertial_offset, projection_axis
 

@@ -12,7 +12,6 @@ on each frame), the inertial unit's tilt alone when no pose has come within ``po
 """
 from __future__ import annotations
 
-
 #: ALRobotPose's poses of a robot on the floor
 LYING_POSES = ("Back", "Belly", "Left", "Right")
 #: a trunk this far from vertical [rad] (57 degrees) is not on its feet, whatever the pose says

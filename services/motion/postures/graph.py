@@ -19,10 +19,11 @@ from __future__ import annotations
 
 import argparse
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import yaml
@@ -285,7 +286,9 @@ def expectations(name: str) -> list[Expect]:
         if len(out) < len(ends) and s.time >= ends[len(out)] - 1e-6:
             v = s.read_sensors()
             kg = v[K.fsr_total("LFoot")] + v[K.fsr_total("RFoot")]
-            out.append(Expect((round(v[K.inertial("AngleX")], 2), round(v[K.inertial("AngleY")], 2)), kg >= FEET_ALL_KG))
+            out.append(
+                Expect((round(v[K.inertial("AngleX")], 2), round(v[K.inertial("AngleY")], 2)), kg >= FEET_ALL_KG)
+            )
 
     run_open_loop(sim, t, after=0.0, on_step=look)
     return out

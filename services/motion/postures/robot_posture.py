@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from robot_sim.description.postures import of_pose, postures as posture_table
+from robot_sim.description.postures import of_pose
+from robot_sim.description.postures import postures as posture_table
 
 from ...runtime.rpc import rpc
 from ..snapshot import Snapshot

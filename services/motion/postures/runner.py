@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import logging
 
-from robot_sim.description.postures import POSES, lying_pose, of_pose, postures as posture_table
+from robot_sim.description.postures import POSES, lying_pose, of_pose
+from robot_sim.description.postures import postures as posture_table
 from shared_memory import keys as K
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
@@ -49,7 +50,9 @@ class PostureRunner:
         g = self.graph
         what = f"goToPosture({posture})"
         if posture not in g.postures:
-            raise BadArgumentsError(f"ALMotion.goToPosture: unknown posture {posture!r}; known: {', '.join(g.postures)}")
+            raise BadArgumentsError(
+                f"ALMotion.goToPosture: unknown posture {posture!r}; known: {', '.join(g.postures)}"
+            )
         if not 0.0 < speed <= 1.0:
             raise BadArgumentsError(f"ALMotion.goToPosture: maxSpeedFraction must be in (0, 1], got {speed}")
         if walking:

@@ -217,7 +217,9 @@ class WalkController:
     def _velocity(x: float, y: float, theta: float, what: str) -> np.ndarray:
         for name, value in (("x", x), ("y", y), ("theta", theta)):
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise BadArgumentsError(f"ALMotion.{what}: {name} must be a number, got {value!r} ({type(value).__name__})")
+                raise BadArgumentsError(
+                    f"ALMotion.{what}: {name} must be a number, got {value!r} ({type(value).__name__})"
+                )
         v = np.array([x, y, theta], float)
         if not np.all(np.isfinite(v)):
             raise BadArgumentsError(f"ALMotion.{what}: velocities must be finite numbers, got {v.tolist()}")
@@ -306,9 +308,11 @@ class WalkController:
             if not -0.6 * c.MaxStepX <= x <= c.MaxStepX or not 0.09 <= side * y <= c.MaxStepY or \
                     abs(th) > c.MaxStepTheta:
                 raise BadArgumentsError(
-                    f"ALMotion.{what}: step {i} ({leg} at {[x, y, th]}) is out of reach: x in [{-0.6 * c.MaxStepX:.3f}, "
+                    f"ALMotion.{what}: step {i} ({leg} at {[x, y, th]}) is out of reach: x in "
+                    f"[{-0.6 * c.MaxStepX:.3f}, "
                     f"{c.MaxStepX:.3f}] m, {'+' if side > 0 else '-'}y in [0.09, {c.MaxStepY:.2f}] m, "
-                    f"|theta| <= {c.MaxStepTheta:.2f} rad (the other foot's frame)")
+                    f"|theta| <= {c.MaxStepTheta:.2f} rad (the other foot's frame)"
+                )
             if not c.period() - 1e-9 <= T <= 3.0:
                 raise BadArgumentsError(f"ALMotion.{what}: step {i} takes {T:.2f} s; a step takes "
                                         f"{c.period():.2f} to 3 s")

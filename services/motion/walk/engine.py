@@ -34,7 +34,6 @@ from .legik import LegIK
 from .lipm import PreviewController, shared_gains
 from .move_config import MoveConfig
 
-
 #: the capture point's running means (the gait's own, per swing foot) over [s] of that foot's steps
 CP_MEAN_S = 0.6
 #: the feet's centres never closer sideways than this [m] (NAO's feet are 9 cm wide)
@@ -196,7 +195,9 @@ class WalkEngine:
         out = {}
         for side in "LR":
             c, h = sole_box(load_table(), side)
-            out[side] = np.array([[c[0] + sx * h[0], c[1] + sy * h[1], c[2] - h[2]] for sx in (-1, 1) for sy in (-1, 1)])
+            out[side] = np.array(
+                [[c[0] + sx * h[0], c[1] + sy * h[1], c[2] - h[2]] for sx in (-1, 1) for sy in (-1, 1)]
+            )
         return out
 
     def _ankle_height(self) -> float:
@@ -370,7 +371,9 @@ class WalkEngine:
         torso_xy = com - _rot(yaw) @ self.com_offset
         mid = (feet3["LFoot"][0][:2] + feet3["RFoot"][0][:2]) / 2
         self.odometry = compose(np.array([mid[0], mid[1], yaw]), np.array([-self.mid0[0], -self.mid0[1], 0.0]))
-        M_torso = pin.SE3(pin.utils.rpyToMatrix(0, 0, yaw) @ self.tilt, np.array([torso_xy[0], torso_xy[1], self.torso_z]))
+        M_torso = pin.SE3(
+            pin.utils.rpyToMatrix(0, 0, yaw) @ self.tilt, np.array([torso_xy[0], torso_xy[1], self.torso_z])
+        )
         targets = {}
         for f, (p, lift) in feet3.items():
             M = pin.SE3(pin.utils.rpyToMatrix(0, 0, p[2]), np.array([p[0], p[1], self.ankle_h + lift]))

@@ -77,7 +77,7 @@ class LegIK:
         x = self._x()
         lam2 = self.damping ** 2
         W = self.weights
-        for self.iterations in range(1, self.max_iter + 1):
+        for self.iterations in range(1, self.max_iter + 1):  # noqa: B020 (the count is kept)
             self._put(x)
             pin.forwardKinematics(self.model, self.data, self.q)
             pin.updateFramePlacements(self.model, self.data)

@@ -8,7 +8,12 @@ import mujoco
 import numpy as np
 
 START = "LyingBack"
-TEMPLATE = [{"t": 0.8, "joints": {}}, {"t": 0.8, "joints": {}}, {"t": 0.8, "joints": {}}, {"t": 1.5, "posture": "LyingBelly"}]
+TEMPLATE = [
+    {"t": 0.8, "joints": {}},
+    {"t": 0.8, "joints": {}},
+    {"t": 0.8, "joints": {}},
+    {"t": 1.5, "posture": "LyingBelly"},
+]
 JOINTS = {"LShoulderPitch": (-2.0, 2.08), "LShoulderRoll": (-0.31, 1.32), "LElbowRoll": (-1.54, -0.04),
           "RShoulderPitch": (-2.0, 2.08), "RShoulderRoll": (-1.32, 0.31), "RElbowRoll": (0.04, 1.54),
           "LHipRoll": (-0.37, 0.79), "LHipPitch": (-1.53, 0.48), "LKneePitch": (0.0, 2.11),
