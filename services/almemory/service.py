@@ -51,7 +51,7 @@ class ALMemoryConfig(ServiceConfig):
     journal_fsync: bool = False
 
 
-class ALMemory(Service):
+class ALMemory(Service[ALMemoryConfig]):
     name = "ALMemory"
     config_model = ALMemoryConfig
     default_config = "almemory.yaml"
@@ -159,7 +159,7 @@ class ALMemory(Service):
 
     # -- internal writes -----------------------------------------------------------------
     def _publish_event(self, name: str, value: Any) -> None:
-        if self.ctx is not None and self._keyexpr(name) is not None:
+        if self.started and self._keyexpr(name) is not None:
             self.ctx.z.put(self.ctx.keys.event(name), encode(value))
 
     def _keyexpr(self, key: str) -> zenoh.KeyExpr | None:

@@ -83,7 +83,7 @@ def joint_limits() -> dict[str, tuple[float, float]]:
     return {n: (lo, hi) for n, (lo, hi, _v, _t) in description_limits().items()}
 
 
-class DCM(Service):
+class DCM(Service[DCMConfig]):
     name = "DCM"
     urgent_methods = ("set",)
     config_model = DCMConfig
@@ -215,7 +215,7 @@ class DCM(Service):
         if status == self.status:
             return
         self.status = status
-        if self.ctx is not None:
+        if self.started:
             self.ctx.memory_insert({STATUS: status})
             if status != "ok":
                 self.ctx.raise_event(ERROR_EVENT, status)
@@ -245,7 +245,7 @@ class DCM(Service):
 
     # -- commands ------------------------------------------------------------------------
     def _resend(self) -> None:
-        if self._last_bytes is not None and self.ctx is not None:
+        if self._last_bytes is not None and self.started:
             self.ctx.publisher(self.ctx.keys.sensors(), "frame").put(self._last_bytes)
 
     def _on_ack(self, sample: zenoh.Sample) -> None:
@@ -472,7 +472,7 @@ class DCM(Service):
                                     "(fault_injection: false): faults are for simulated robots; set "
                                     "fault_injection: true in the DCM's config to use them")
         params = fault_params(kind, params)
-        with self.ctx.lock if self.ctx is not None else contextlib.nullcontext():
+        with self.ctx.lock if self.started else contextlib.nullcontext():
             settle = self._inject(kind, params)
         if settle > 0:
             until = self._now_ms + settle * 1000.0
@@ -624,7 +624,7 @@ class DCM(Service):
         self._sync_timelines()
         self._set_status("ok")
         log.warning("backend recovered (it was in %s); the actuators hold where the robot is", was)
-        if self.ctx is not None:
+        if self.started:
             self.ctx.raise_event(RECOVERED_EVENT, was)
 
     def on_stats(self, stats) -> None:

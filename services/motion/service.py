@@ -57,11 +57,13 @@ NOTIFY = {K.EV_ROBOT_HAS_FALLEN: ("warning", "I have fallen."),
           K.EV_SENSOR_FRAMES_LOST: ("error", "My sensors are silent: I stopped moving.")}
 
 
-class ALMotion(Service):
+class ALMotion(Service[MotionConfig]):
     name = "ALMotion"
     config_model = MotionConfig
     default_config = "motion.yaml"
     wants_frames = True
+    #: the parts' interface to the world, built in start() (every part is built there too)
+    bus: MotionBus
     urgent_methods = ("stopMove", "stopWalk", "killAll", "killMove", "killWalk", "killTask",
                       "killTasksUsingResources", "rest", "setFallManagerEnabled")
 
@@ -80,7 +82,6 @@ class ALMotion(Service):
         self.exec_ns: list[int] = []
         #: why the robot is in the safe state (no sensor frames), or None
         self.blind: str | None = None
-        self.bus: MotionBus | None = None
         self._decl: list = []
         self._posture_rpc: RpcServer | None = None  # ALRobotPosture's surface, from start()
         #: DCM time of the first frame until the fall manager has judged how it finds the robot
@@ -186,7 +187,7 @@ class ALMotion(Service):
         would add up to a period of sampling delay). Not before the robot is judged at start, nor
         in the safe state: the cycle decides those."""
         values = frame.get("values")
-        if not self._judged or self.blind is not None or self.bus is None or not isinstance(values, dict):
+        if not self._judged or self.blind is not None or not isinstance(values, dict):
             return
         t0 = time.perf_counter_ns()
         pose_state = self._pose

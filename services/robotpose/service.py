@@ -83,7 +83,7 @@ class PoseTracker:
         return False
 
 
-class ALRobotPose(Service):
+class ALRobotPose(Service[RobotPoseConfig]):
     name = "ALRobotPose"
     config_model = RobotPoseConfig
     default_config = "robotpose.yaml"

@@ -15,7 +15,7 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Generic, TypeVar
 
 import zenoh
 
@@ -114,8 +114,11 @@ class Context:
         self.publisher(key_expr, "command").put(encode(value))
 
 
-class Service:
-    """Base of the four services."""
+C = TypeVar("C", bound=ServiceConfig)
+
+
+class Service(Generic[C]):
+    """Base of the four services, each of its own config model ``C``."""
 
     name: ClassVar[str] = "Service"
     config_model: ClassVar[type[ServiceConfig]] = ServiceConfig
@@ -125,12 +128,12 @@ class Service:
     #: stop and safety methods: answered in a lane of their own, never behind blocking calls
     urgent_methods: ClassVar[tuple[str, ...]] = ()
 
-    def __init__(self, config: ServiceConfig, stack: StackConfig, config_dir: Path | None = None) -> None:
-        self.config = config
+    def __init__(self, config: C, stack: StackConfig, config_dir: Path | None = None) -> None:
+        self.config: C = config
         self.stack = stack
         #: where this service's config file lives: files it names are relative to it
         self.config_dir = config_dir or default_config_dir()
-        self.ctx: Context | None = None
+        self._ctx: Context | None = None
         self.frame: dict | None = None
         #: the cycle thread's scheduling, as the shell got it (reported with the CycleStats)
         self.realtime_state: realtime.RealtimeState | None = None
@@ -141,7 +144,18 @@ class Service:
 
     # lifecycle hooks -------------------------------------------------------------------
     def start(self, ctx: Context) -> None:
-        self.ctx = ctx
+        self._ctx = ctx
+
+    @property
+    def started(self) -> bool:
+        return self._ctx is not None
+
+    @property
+    def ctx(self) -> Context:
+        """The service's I/O, from :meth:`start` on."""
+        if self._ctx is None:
+            raise RuntimeError(f"{self.name}: not started (no context before start())")
+        return self._ctx
 
     def stop(self) -> None:
         pass
@@ -164,7 +178,7 @@ class Service:
 
     def on_stats(self, stats: CycleStats) -> None:
         """Publish cycle statistics as ALMemory keys ``<Service>/CycleStats/<field>``."""
-        if self.ctx is not None:
+        if self.started:
             summary = stats.summary()
             if self.realtime_state is not None:
                 summary.update(self.realtime_state.keys())

@@ -1,11 +1,14 @@
 """``mujoco``: the simulated NAO of robot_sim, in the posture and scenario of the config."""
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from .base import Backend, BackendError, parse_params
+
+if TYPE_CHECKING:
+    from robot_sim.sim import NaoSim
 
 
 class MujocoParams(BaseModel):
@@ -25,12 +28,18 @@ class MujocoBackend(Backend):
         self.params = parse_params("mujoco", MujocoParams, params)
         from robot_sim.description.postures import get
         get(self.params.posture)  # fails now, with the list, on an unknown posture
-        self.sim = None
+        self._sim: NaoSim | None = None
+
+    @property
+    def sim(self) -> NaoSim:
+        if self._sim is None:
+            raise BackendError("mujoco backend: not activated")
+        return self._sim
 
     def activate(self) -> None:
         from robot_sim.sim import NaoSim
         p = self.params
-        self.sim = NaoSim(seed=p.seed, encoder_noise=p.encoder_noise, fsr_noise=p.fsr_noise)
+        self._sim = NaoSim(seed=p.seed, encoder_noise=p.encoder_noise, fsr_noise=p.fsr_noise)
         # settle holding the posture, then leave the stiffness the config asks for
         self.sim.set_posture(p.posture, settle=p.settle_s, stiffness=1.0)
         self.sim.set_stiffness(p.stiffness)
