@@ -23,6 +23,7 @@ from typing import Any
 
 import yaml
 
+from shared_memory import keys as K
 from shared_memory.errors import ZenoqiError
 
 from .runtime.config import ConfigError, StackConfig, load_model, resolve
@@ -187,8 +188,8 @@ def cmd_services(args: argparse.Namespace) -> int:
         names = s.services()
         sched: dict[str, dict] = {n: {} for n in names}
         if "ALMemory" in names:
-            keys = [f"{n}/CycleStats/{k}" for n in names for k in SCHED_KEYS]
-            have = set(s.call("ALMemory", "getDataList", "/CycleStats/"))
+            keys = [K.cycle_stats(n, k) for n in names for k in SCHED_KEYS]
+            have = set(s.call("ALMemory", "getDataList", f"/{K.CYCLE_STATS}/"))
             wanted = [k for k in keys if k in have]
             for k, v in zip(wanted, s.call("ALMemory", "getListData", wanted) if wanted else []):
                 sched[k.split("/")[0]][k.rsplit("/", 1)[1]] = v

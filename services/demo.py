@@ -89,8 +89,8 @@ def main(argv: list[str] | None = None) -> int:
         mem, dcm = s.service("ALMemory"), s.service("DCM")
         motion, pose = s.service("ALMotion"), s.service("ALRobotPose")
         events = []
-        for ev in (K.EV_ROBOT_IS_WAKE_UP, "robotPoseChanged", "PostureFamilyChanged", K.EV_ROBOT_IS_FALLING,
-                   K.EV_ROBOT_HAS_FALLEN, "DCM/BackendError"):
+        for ev in (K.EV_ROBOT_IS_WAKE_UP, K.EV_ROBOT_POSE_CHANGED, K.EV_POSTURE_FAMILY_CHANGED, K.EV_ROBOT_IS_FALLING,
+                   K.EV_ROBOT_HAS_FALLEN, K.EV_BACKEND_ERROR):
             mem.subscriber(ev).signal.connect(lambda v, ev=ev: events.append((dcm.getTime(), ev, v)))
         wait_sim(dcm, 500)
         print(f"ALRobotPose: {pose.getActualPoseAndTime()[0]} ({pose.getPostureFamily()})")
@@ -132,8 +132,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  {when:6d} ms  {name}: {value}")
         for n in ("ALMotion", "ALRobotPose", "DCM"):
             print(
-                f"{n} cycles: {mem.getData(f'{n}/CycleStats/Count')}, overruns "
-                f"{mem.getData(f'{n}/CycleStats/Overruns')}, exec p50 {mem.getData(f'{n}/CycleStats/ExecP50Ms'):.2f} ms"
+                f"{n} cycles: {mem.getData(K.cycle_stats(n, 'Count'))}, overruns "
+                f"{mem.getData(K.cycle_stats(n, 'Overruns'))}, exec p50 "
+                f"{mem.getData(K.cycle_stats(n, 'ExecP50Ms')):.2f} ms"
             )
     finally:
         truth.undeclare()

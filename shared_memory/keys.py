@@ -169,6 +169,44 @@ def hardness_command(joint: str, points: list, update: str = CLEAR_ALL) -> list:
     return dcm_command(joint_hardness_actuator(joint), points, update)
 
 
+# -- what the DCM publishes in ALMemory -----------------------------------------------------
+DCM_CYCLE = "DCM/Cycle"              # the latest frame's cycle number (ALMemory writes it)
+DCM_TIME = "DCM/Time"                # and its DCM time [s]
+DCM_STATUS = "DCM/Status"
+DCM_CLAMPED = "DCM/Clamped"
+DCM_LAST_ERROR = "DCM/LastError"
+DCM_COMMANDER = "DCM/Commander"
+DCM_LOCKSTEP_TIMEOUTS = "DCM/LockstepTimeouts"
+DCM_LOCKSTEP_RESENDS = "DCM/LockstepResends"
+EV_BACKEND_ERROR = "DCM/BackendError"
+EV_BACKEND_RECOVERED = "DCM/BackendRecovered"
+EV_COMMANDER_LOST = "DCM/CommanderLost"
+EV_COMMANDER_RETURNED = "DCM/CommanderReturned"
+
+
+CYCLE_STATS = "CycleStats"
+
+
+def cycle_stats(service: str, field: str) -> str:
+    """A service's cycle statistic (``Count``, ``Overruns``, ``JitterP99Ms``, ...)."""
+    return f"{service}/{CYCLE_STATS}/{field}"
+
+
+# -- what ALMemory publishes about itself ----------------------------------------------------
+EV_KEY_ADDED = "ALMemory/KeyAdded"
+EV_KEY_REMOVED = "ALMemory/KeyRemoved"
+ALMEMORY_LAST_ERROR = "ALMemory/LastError"
+ALMEMORY_FRAMES_REFUSED = "ALMemory/FramesRefused"
+
+# -- what ALRobotPose publishes (NAOqi's robotPose key and events) ------------------------------
+ROBOT_POSE = "robotPose"
+ROBOT_POSE_SINCE = "robotPoseSince"
+POSE_FAMILY = "ALRobotPose/PostureFamily"
+POSE_RAW = "ALRobotPose/RawPose"
+POSE_DISTANCE = "ALRobotPose/Distance"
+EV_ROBOT_POSE_CHANGED = "robotPoseChanged"
+EV_POSTURE_FAMILY_CHANGED = "PostureFamilyChanged"
+
 # -- what ALMotion publishes in ALMemory ----------------------------------------------------
 FALL_MANAGER = "ALMotion/FallManager"
 FM_STATE = f"{FALL_MANAGER}/State"

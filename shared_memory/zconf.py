@@ -81,8 +81,20 @@ class Keys:
             raise ValueError(f"bad robot namespace {namespace!r}")
         self.ns = namespace
 
+    def everything(self) -> str:
+        """Every key of this robot."""
+        return f"{self.ns}/**"
+
+    def service(self, service: str) -> str:
+        """Every key under a service's own namespace (``nao/ALRobotPose/**``)."""
+        return f"{self.ns}/{service}/**"
+
     def alive(self, service: str) -> str:
         return f"{self.ns}/alive/{service}"
+
+    def alive_any(self) -> str:
+        """Every liveliness token of this robot's services, at any depth."""
+        return f"{self.ns}/alive/**"
 
     def alive_all(self) -> str:
         return f"{self.ns}/alive/*"
@@ -93,8 +105,8 @@ class Keys:
         service's own login declare it)."""
         return f"{self.ns}/id/{service}/{zid}"
 
-    def identities(self, service: str) -> str:
-        return f"{self.ns}/id/{service}/*"
+    def identities(self, service: str, depth: str = "*") -> str:
+        return f"{self.ns}/id/{service}/{depth}"
 
     def rpc(self, service: str, method: str = "*") -> str:
         return f"{self.ns}/{service}/rpc/{method}"
@@ -133,13 +145,22 @@ class Keys:
         a wedged commander keeps its liveliness token but stops beating)."""
         return f"{self.ns}/heartbeat/{service}"
 
+    def log_topic(self, stream: str) -> str:
+        """The topic of a DCM stream (``sensors``, ``commands``) in an MCAP log: this layout's,
+        rooted as ROS's topics are (``/nao/DCM/sensors``)."""
+        return f"/{self.ns}/DCM/{stream}"
+
     def tick_done(self, service: str = "*") -> str:
         return f"{self.ns}/clock/done/{service}"
 
+    def is_data(self, key_expr: str) -> bool:
+        """Whether ``key_expr`` is an ALMemory data key's topic."""
+        return key_expr.startswith(self.data(""))
+
     def strip_data(self, key_expr: str) -> str:
-        prefix = f"{self.ns}/ALMemory/data/"
+        prefix = self.data("")
         return key_expr[len(prefix):] if key_expr.startswith(prefix) else key_expr
 
     def strip_event(self, key_expr: str) -> str:
-        prefix = f"{self.ns}/ALMemory/event/"
+        prefix = self.event("")
         return key_expr[len(prefix):] if key_expr.startswith(prefix) else key_expr

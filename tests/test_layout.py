@@ -3,6 +3,7 @@ the network stack, the simulator no service, the controllers and the LoLA backen
 ALMotion's parts reach the world only through the motion bus's interface, and no module
 imports itself back through others (no import circles)."""
 import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -89,6 +90,67 @@ def test_motion_parts_reach_the_world_only_through_the_bus_interface():
     bad = [(str(p.relative_to(ROOT)), line, a) for p in parts for line, a in _bus_reaches(p) if a not in public]
     assert not bad, f"parts reaching past the bus's interface: {bad}"
     assert _bus_reaches(ROOT / "services/motion/joints.py"), "the check found no reach at all"
+
+
+#: what looks like an ALMemory key or event of ours: a service's namespace, the DCM's devices,
+#: NAOqi's ALRobotPose names
+KEY_LIKE = re.compile(r"^(DCM|ALMemory|ALMotion|ALRobotPose|ALRobotPosture|ALNotificationManager|Device)/\w"
+                      r"|^(robotPose\w*|robotHasFallen|PostureFamilyChanged)$")
+#: names of ours that are also a method's (ALMotion.robotIsWakeUp), said as the method's
+KEY_AND_METHOD = {"robotIsWakeUp"}
+
+
+def _key_literals(path: Path) -> list[tuple[int, str]]:
+    """String literals (and f-strings' fixed heads) in ``path`` that spell an ALMemory key."""
+    import shared_memory.keys as keys
+    names = {v for v in vars(keys).values() if isinstance(v, str) and "/" in v} - {keys.DEV}
+    out = []
+    for n in ast.walk(ast.parse(path.read_text())):
+        if isinstance(n, ast.Constant) and isinstance(n.value, str):
+            text = n.value
+        elif isinstance(n, ast.JoinedStr):
+            text = "".join(v.value if isinstance(v, ast.Constant) else "{}" for v in n.values)
+            if "/CycleStats/" in text:
+                out.append((n.lineno, text))
+                continue
+        else:
+            continue
+        if text not in KEY_AND_METHOD and (text in names or KEY_LIKE.match(text)):
+            out.append((n.lineno, text))
+    return out
+
+
+def test_every_key_name_is_spelled_in_shared_memory_keys_only():
+    """A key written as a literal elsewhere drifts from the one its reader uses: every service,
+    the view, the CLI and the benches take ALMemory key and event names from shared_memory.keys."""
+    files = [p for p in _files(*PACKAGES) if p.relative_to(ROOT).as_posix() != "shared_memory/keys.py"]
+    bad = [(str(p.relative_to(ROOT)), line, text) for p in files for line, text in _key_literals(p)]
+    assert not bad, f"key names spelled outside shared_memory/keys.py: {bad}"
+    probe = ROOT / "shared_memory/keys.py"
+    assert len(_key_literals(probe)) > 20, "the check finds no key in keys.py itself"
+
+
+def _topic_spellings(path: Path) -> list[tuple[int, str]]:
+    """Zenoh topics spelled by hand: a literal under the default robot's namespace, or an
+    f-string that starts with a namespace variable and a slash."""
+    out = []
+    for n in ast.walk(ast.parse(path.read_text())):
+        if isinstance(n, ast.Constant) and isinstance(n.value, str) and re.match(r"^/?nao/\w", n.value):
+            out.append((n.lineno, n.value))
+        elif isinstance(n, ast.JoinedStr) and len(n.values) > 1 and isinstance(n.values[0], ast.FormattedValue):
+            head, nxt = ast.unparse(n.values[0].value), n.values[1]
+            if re.search(r"\b(ns|namespace)$", head) and isinstance(nxt, ast.Constant) and str(nxt.value)[:1] == "/":
+                out.append((n.lineno, ast.unparse(n)))
+    return out
+
+
+def test_every_topic_is_spelled_in_zconf_only():
+    """The services, the ACL, the gateway and the recorder take the topic layout from
+    shared_memory.zconf.Keys, so a robot's namespace reaches every one of them."""
+    files = [p for p in _files(*PACKAGES) if p.relative_to(ROOT).as_posix() != "shared_memory/zconf.py"]
+    bad = [(str(p.relative_to(ROOT)), line, text) for p in files for line, text in _topic_spellings(p)]
+    assert not bad, f"topics spelled outside shared_memory/zconf.py: {bad}"
+    assert len(_topic_spellings(ROOT / "shared_memory/zconf.py")) > 10, "the check finds no topic in zconf itself"
 
 
 def test_the_simulator_imports_no_service():

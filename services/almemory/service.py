@@ -20,6 +20,7 @@ from typing import Any
 import zenoh
 from pydantic import Field
 
+from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode, type_name
 from shared_memory.errors import BadArgumentsError
 from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
@@ -33,10 +34,8 @@ from . import journal as wal
 
 log = logging.getLogger("zenoqi.almemory")
 
-KEY_ADDED = "ALMemory/KeyAdded"
-KEY_REMOVED = "ALMemory/KeyRemoved"
-LAST_ERROR = "ALMemory/LastError"
-FRAMES_REFUSED = "ALMemory/FramesRefused"
+KEY_ADDED, KEY_REMOVED = K.EV_KEY_ADDED, K.EV_KEY_REMOVED
+LAST_ERROR, FRAMES_REFUSED = K.ALMEMORY_LAST_ERROR, K.ALMEMORY_FRAMES_REFUSED
 
 
 class ALMemoryConfig(ServiceConfig):
@@ -210,7 +209,7 @@ class ALMemory(Service[ALMemoryConfig]):
                 return
             pairs = list(frame["values"].items())
             self._write(pairs)
-            self._write([("DCM/Cycle", frame.get("cycle")), ("DCM/Time", frame.get("time"))])
+            self._write([(K.DCM_CYCLE, frame.get("cycle")), (K.DCM_TIME, frame.get("time"))])
         except UnknownSchema:
             return  # just started: the schema has been asked for
         except Exception as exc:  # not a frame at all: refused and counted the same way

@@ -16,7 +16,7 @@ def bench_dcm(seconds: float = 60.0) -> None:
     with stack(["ALMemory", "DCM"], "wall") as st:
         m = st.session.service("ALMemory")
         progress("dcm", seconds)
-        stats = {k: m.getData(f"DCM/CycleStats/{k}") for k in
+        stats = {k: m.getData(K.cycle_stats("DCM", k)) for k in
               ("Count", "Overruns", "Skipped", "JitterP50Ms", "JitterP99Ms", "JitterMaxMs", "ExecP50Ms", "ExecP99Ms")}
         share = 100.0 * stats["Overruns"] / max(1, stats["Count"] + stats["Skipped"])
         print(

@@ -26,6 +26,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from shared_memory import keys as K
+
 from ..view.browser import renice
 from .rig import FOUR, stack
 
@@ -94,7 +96,7 @@ def run_mode(mode: str, seconds: float = 20.0) -> dict[str, Any]:
             motion.moveTo(0.4, 0.0, 0.0)
             time.sleep(max(0.0, seconds - (time.monotonic() - t0)))
             status = dcm.getStatus()["backend_stats"]
-            cyc = {k: mem.getData(f"DCM/CycleStats/{k}") for k in ("Count", "Overruns", "JitterP50Ms", "JitterP99Ms",
+            cyc = {k: mem.getData(K.cycle_stats("DCM", k)) for k in ("Count", "Overruns", "JitterP50Ms", "JitterP99Ms",
                                                                     "PeriodMs")}
             sim = robot.ask(op="stats")
     return {"mode": mode, "backend": status, "cycle": cyc, "sim": sim}

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.zconf import Keys
 
@@ -220,7 +221,7 @@ class Hammer:
                     if mem.getData(key) != n:
                         with self.lock:
                             self.counts["lost"] += 1
-                    mem.getListData(["Device/SubDeviceList/HeadYaw/Position/Sensor/Value", "robotPose"])
+                    mem.getListData([K.joint_position_sensor("HeadYaw"), K.ROBOT_POSE])
                 except Exception:
                     with self.lock:
                         self.counts["errors"] += 1

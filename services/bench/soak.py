@@ -12,6 +12,8 @@ import threading
 import time
 from pathlib import Path
 
+from shared_memory import keys as K
+
 from .figures import histograms
 from .rig import FOUR, STANDING, Hammer, Stack, progress, stack
 from .timing import NO_REALTIME, phase_figures, read_stats, report_phases
@@ -55,7 +57,7 @@ def bench_soak(minutes: float = 10.0, clients: int = 3, sample_s: float = 30.0, 
             with Hammer(st, clients, "soak") as hammer:
                 samples, seen, published, skipped = _soak(st, hammer, FOUR, minutes, sample_s, label)
             r2 = read_stats(st, CYCLES)
-            sched = {n: st.session.service("ALMemory").getData(f"{n}/CycleStats/SchedPolicy") for n in CYCLES}
+            sched = {n: st.session.service("ALMemory").getData(K.cycle_stats(n, "SchedPolicy")) for n in CYCLES}
         print(f"\n-- scheduling: {label} ({', '.join(f'{n} {sched[n]}' for n in CYCLES)})")
         panels.update(report_phases(CYCLES, [("idle", r0, r1), (f"{clients} clients", r1, r2)],
                                     f"{idle_minutes:g} min idle, then {minutes:g} min loaded", label))
@@ -147,9 +149,9 @@ def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s:
             pids = st.supervisor.pids()
             row = {"t": time.monotonic() - t0, **{f"rss:{n}": _rss_mb(pids[n]) for n in names}}
             for n in names[1:]:
-                row[f"over:{n}"] = mem.getData(f"{n}/CycleStats/Overruns")
-                row[f"count:{n}"] = mem.getData(f"{n}/CycleStats/Count")
-            row["skipped"] = mem.getData("DCM/CycleStats/Skipped")
+                row[f"over:{n}"] = mem.getData(K.cycle_stats(n, "Overruns"))
+                row[f"count:{n}"] = mem.getData(K.cycle_stats(n, "Count"))
+            row["skipped"] = mem.getData(K.cycle_stats("DCM", "Skipped"))
             with lock, hammer.lock:
                 row.update(counts, **hammer.counts)
             samples.append(row)
@@ -161,8 +163,8 @@ def _soak(st: Stack, hammer: Hammer, names: list[str], minutes: float, sample_s:
                 break
         hammer.stop()
         time.sleep(1.5)  # the last statistics publication
-        published = mem.getData("DCM/CycleStats/Count")
-        skipped = mem.getData("DCM/CycleStats/Skipped")
+        published = mem.getData(K.cycle_stats("DCM", "Count"))
+        skipped = mem.getData(K.cycle_stats("DCM", "Skipped"))
     finally:
         sub.undeclare()
     with lock:

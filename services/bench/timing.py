@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from shared_memory import keys as K
+
 from .figures import histograms
 from .latency import bench_latency
 from .memory import bench_memory
@@ -39,7 +41,7 @@ def bench_timing(seconds: float = 60.0, clients: int = 3, out_dir: str = "out") 
         configs = {n: {**STANDING.get(n, {}), **overrides.get(n, {})} for n in set(STANDING) | set(overrides)}
         with stack(FOUR, "wall", configs, timeout=10) as st:
             r0, r1, r2 = _phases(st, names, seconds, clients)
-            sched = {n: st.session.service("ALMemory").getData(f"{n}/CycleStats/SchedPolicy") for n in names}
+            sched = {n: st.session.service("ALMemory").getData(K.cycle_stats(n, "SchedPolicy")) for n in names}
         print(f"\n-- scheduling: {label} ({', '.join(f'{n} {sched[n]}' for n in names)})")
         panels.update(_report(names, r0, r1, r2, seconds, clients, label))
     p = histograms(panels, Path(out_dir) / "bench_timing_jitter.png",
@@ -55,7 +57,7 @@ def read_stats(st: Stack, names: list[str]) -> dict[str, dict]:
     """Each service's cumulative CycleStats (counts, overruns, jitter histogram, exec times)."""
     m = st.session.service("ALMemory")
     time.sleep(1.2)  # one more statistics publication
-    return {n: {k: m.getData(f"{n}/CycleStats/{k}") for k in
+    return {n: {k: m.getData(K.cycle_stats(n, k)) for k in
                 ("Count", "Overruns", "Skipped", "JitterHistogram", "JitterHistogramBinMs", "ExecP50Ms", "ExecP99Ms")}
             for n in names}
 

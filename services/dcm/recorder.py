@@ -1,9 +1,10 @@
 """Record the DCM's frames and commands to an MCAP file, and read them back.
 
 MCAP is the log container ROS 2 and Foxglove read. Messages are JSON with a JSON schema, so a
-log opens as is in Foxglove Studio or ``mcap cat``: topic ``/nao/DCM/sensors`` (one message
-per DCM frame: cycle, time, values under NAOqi keys) and ``/nao/DCM/commands`` (each accepted
-``set``-style command with the DCM time it arrived).
+log opens as is in Foxglove Studio or ``mcap cat``: topic ``/<robot>/DCM/sensors`` (one message
+per DCM frame: cycle, time, values under NAOqi keys) and ``/<robot>/DCM/commands`` (each accepted
+``set``-style command with the DCM time it arrived), ``<robot>`` the stack's namespace. A log is
+read back by its messages' schemas, whatever robot recorded it.
 
 The DCM's cycle only hands a message over (a queue put); a writer thread encodes and writes it,
 so no file I/O and no JSON encoding happen in the cycle.
@@ -20,12 +21,13 @@ from typing import Any
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
-SENSORS = "/nao/DCM/sensors"
-COMMANDS = "/nao/DCM/commands"
-_FRAME_SCHEMA = {"type": "object", "title": "zenoqi.DCMFrame",
+from shared_memory.zconf import Keys
+
+FRAME, COMMAND = "zenoqi.DCMFrame", "zenoqi.DCMCommand"
+_FRAME_SCHEMA = {"type": "object", "title": FRAME,
                  "properties": {"cycle": {"type": "integer"}, "time": {"type": "number"},
                                 "values": {"type": "object"}}}
-_COMMAND_SCHEMA = {"type": "object", "title": "zenoqi.DCMCommand",
+_COMMAND_SCHEMA = {"type": "object", "title": COMMAND,
                    "properties": {"time": {"type": "number"}, "command": {"type": "array"}}}
 
 
@@ -33,16 +35,17 @@ class Recorder:
     """Writes frames and commands as they happen, on a thread of its own; :meth:`close`
     writes what is queued and finishes the file."""
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, keys: Keys | None = None) -> None:
+        keys = keys or Keys()
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._f = open(self.path, "wb")
         self._w = Writer(self._f)
         self._w.start(profile="", library="zenoqi")
-        fs = self._w.register_schema("zenoqi.DCMFrame", "jsonschema", json.dumps(_FRAME_SCHEMA).encode())
-        cs = self._w.register_schema("zenoqi.DCMCommand", "jsonschema", json.dumps(_COMMAND_SCHEMA).encode())
-        self._frames = self._w.register_channel(SENSORS, "json", fs)
-        self._commands = self._w.register_channel(COMMANDS, "json", cs)
+        fs = self._w.register_schema(FRAME, "jsonschema", json.dumps(_FRAME_SCHEMA).encode())
+        cs = self._w.register_schema(COMMAND, "jsonschema", json.dumps(_COMMAND_SCHEMA).encode())
+        self._frames = self._w.register_channel(keys.log_topic("sensors"), "json", fs)
+        self._commands = self._w.register_channel(keys.log_topic("commands"), "json", cs)
         self.frames = self.commands = 0
         self._queue: queue.SimpleQueue = queue.SimpleQueue()
         self._thread = threading.Thread(target=self._write, name="dcm-recorder", daemon=True)
@@ -72,13 +75,18 @@ class Recorder:
         self._f.close()
 
 
+def _read(path: str | Path, schema: str) -> Iterator[dict[str, Any]]:
+    with open(path, "rb") as f:
+        for s, _channel, msg in make_reader(f).iter_messages():
+            if s is not None and s.name == schema:
+                yield json.loads(msg.data)
+
+
 def read_frames(path: str | Path) -> Iterator[dict[str, Any]]:
     """The recorded DCM frames in order (``{"cycle", "time", "values"}``)."""
-    with open(path, "rb") as f:
-        for _schema, _channel, msg in make_reader(f).iter_messages(topics=[SENSORS]):
-            yield json.loads(msg.data)
+    yield from _read(path, FRAME)
 
 
 def read_commands(path: str | Path) -> list[dict[str, Any]]:
-    with open(path, "rb") as f:
-        return [json.loads(m.data) for _s, _c, m in make_reader(f).iter_messages(topics=[COMMANDS])]
+    """The recorded commands in order (``{"time", "command"}``)."""
+    return list(_read(path, COMMAND))

@@ -38,14 +38,8 @@ from .watchdog import LOST, Watchdog, WatchdogConfig
 
 log = logging.getLogger("zenoqi.dcm")
 PREFIX = K.DEV + "/"
-STATUS = "DCM/Status"
-ERROR_EVENT = "DCM/BackendError"
-RECOVERED_EVENT = "DCM/BackendRecovered"
 #: LoLA's frame period [ms]: the DCM's, when its cycle is locked to the frames
 FRAME_PERIOD_MS = 12.0
-COMMANDER = "DCM/Commander"
-COMMANDER_LOST = "DCM/CommanderLost"
-COMMANDER_RETURNED = "DCM/CommanderReturned"
 #: the joints the watchdog softens or cuts when the commander is gone (NAOqi's leg chains)
 LEG_MOTORS = tuple(j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"])
 
@@ -133,7 +127,7 @@ class DCM(Service[DCMConfig]):
         self.recorder = None
         if config.record:
             from .recorder import Recorder
-            self.recorder = Recorder(config.record)
+            self.recorder = Recorder(config.record, Keys(stack.namespace))
 
     # -- time ----------------------------------------------------------------------------
     def make_clock(self, z: zenoh.Session, keys: Keys) -> Clock | None:
@@ -179,8 +173,8 @@ class DCM(Service[DCMConfig]):
 
     def _resume_clock(self) -> None:
         """After a restart, DCM time goes on past the last frame ALMemory holds (none: from 0)."""
-        last = self.ctx.memory_get(["DCM/Cycle", "DCM/Time"])
-        cycle, t = last.get("DCM/Cycle"), last.get("DCM/Time")
+        last = self.ctx.memory_get([K.DCM_CYCLE, K.DCM_TIME])
+        cycle, t = last.get(K.DCM_CYCLE), last.get(K.DCM_TIME)
         if isinstance(cycle, int) and isinstance(t, (int, float)) and cycle >= 0 and t >= 0:
             self._base_cycle, self._base_ms = cycle + 1, t * 1000.0 + self.config.period_ms
             self._now_ms = self._base_ms
@@ -216,9 +210,9 @@ class DCM(Service[DCMConfig]):
             return
         self.status = status
         if self.started:
-            self.ctx.memory_insert({STATUS: status})
+            self.ctx.memory_insert({K.DCM_STATUS: status})
             if status != "ok":
-                self.ctx.raise_event(ERROR_EVENT, status)
+                self.ctx.raise_event(K.EV_BACKEND_ERROR, status)
 
     # -- the frames' schema --------------------------------------------------------------------
     def _publish_schema(self, values: dict[str, Any], now_ms: float) -> None:
@@ -313,7 +307,7 @@ class DCM(Service[DCMConfig]):
         msg = f"actuator command rejected: {exc}"
         log.warning(msg)
         if self.ctx:
-            self.ctx.memory_insert({"DCM/LastError": msg})
+            self.ctx.memory_insert({K.DCM_LAST_ERROR: msg})
 
     def _drain_inbox(self) -> None:
         """Apply the commands that arrived since the last cycle, in their order of arrival; a
@@ -585,7 +579,7 @@ class DCM(Service[DCMConfig]):
             if self.watchdog.state == LOST:
                 self._safe_action(values, now_ms)
             noticed = self._commander_change_ms if not self._commander_alive else now_ms
-            self.ctx.raise_event(COMMANDER_LOST, {"commander": name, "action": action, "time": now_ms / 1000.0,
+            self.ctx.raise_event(K.EV_COMMANDER_LOST, {"commander": name, "action": action, "time": now_ms / 1000.0,
                                                   "noticed": noticed / 1000.0, "why": why})
         elif order == "limp":
             log.error("commander %s lost and the trunk tilts %.2f rad: legs limp", name, tilt)
@@ -593,8 +587,8 @@ class DCM(Service[DCMConfig]):
                 self.timelines[K.joint_hardness_actuator(j)].add(K.CLEAR_ALL, [(now_ms, 0.0)], now_ms)
         else:
             log.warning("commander %s is back: the joints are its own again", name)
-            self.ctx.raise_event(COMMANDER_RETURNED, {"commander": name, "time": now_ms / 1000.0})
-        self.ctx.memory_insert({COMMANDER: self.watchdog.state})
+            self.ctx.raise_event(K.EV_COMMANDER_RETURNED, {"commander": name, "time": now_ms / 1000.0})
+        self.ctx.memory_insert({K.DCM_COMMANDER: self.watchdog.state})
 
     def _safe_action(self, values: dict[str, Any], now_ms: float) -> None:
         """Every joint's pending commands dropped; ``hold``: where the robot is; ``crouch``: a
@@ -625,12 +619,13 @@ class DCM(Service[DCMConfig]):
         self._set_status("ok")
         log.warning("backend recovered (it was in %s); the actuators hold where the robot is", was)
         if self.started:
-            self.ctx.raise_event(RECOVERED_EVENT, was)
+            self.ctx.raise_event(K.EV_BACKEND_RECOVERED, was)
 
     def on_stats(self, stats) -> None:
         super().on_stats(stats)
-        extra: dict[str, Any] = {STATUS: self.status, "DCM/Clamped": self.clamped, COMMANDER: self.watchdog.state}
+        extra: dict[str, Any] = {K.DCM_STATUS: self.status, K.DCM_CLAMPED: self.clamped,
+                                 K.DCM_COMMANDER: self.watchdog.state}
         if self._lockstep is not None:
-            extra["DCM/LockstepTimeouts"] = self._lockstep.timeouts
-            extra["DCM/LockstepResends"] = self._lockstep.resends
+            extra[K.DCM_LOCKSTEP_TIMEOUTS] = self._lockstep.timeouts
+            extra[K.DCM_LOCKSTEP_RESENDS] = self._lockstep.resends
         self.ctx.memory_insert(extra)

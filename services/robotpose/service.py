@@ -109,7 +109,7 @@ class ALRobotPose(Service[RobotPoseConfig]):
 
     def start(self, ctx: Context) -> None:
         super().start(ctx)
-        ctx.memory_insert({"robotPose": UNKNOWN, "robotPoseSince": 0.0, "ALRobotPose/PostureFamily": UNKNOWN})
+        ctx.memory_insert({K.ROBOT_POSE: UNKNOWN, K.ROBOT_POSE_SINCE: 0.0, K.POSE_FAMILY: UNKNOWN})
 
     def classify_frame(self, values: dict[str, Any]) -> tuple[str, float, str | None]:
         """Pose, normalised distance and reference name of one sensor frame (pure)."""
@@ -133,12 +133,12 @@ class ALRobotPose(Service[RobotPoseConfig]):
                  "distance": self.distance, "since": self.tracker.since_ms / 1000.0, "time": self.now_ms / 1000.0}
         ctx = self.ctx
         ctx.publish(ctx.keys.pose(), state)
-        ctx.memory_insert({"robotPose": pose, "robotPoseSince": state["since"], "ALRobotPose/PostureFamily": family,
-                           "ALRobotPose/RawPose": self.raw, "ALRobotPose/Distance": self.distance})
+        ctx.memory_insert({K.ROBOT_POSE: pose, K.ROBOT_POSE_SINCE: state["since"], K.POSE_FAMILY: family,
+                           K.POSE_RAW: self.raw, K.POSE_DISTANCE: self.distance})
         if changed:
-            ctx.raise_event("robotPoseChanged", pose)
+            ctx.raise_event(K.EV_ROBOT_POSE_CHANGED, pose)
             if family != self.family:
-                ctx.raise_event("PostureFamilyChanged", family)
+                ctx.raise_event(K.EV_POSTURE_FAMILY_CHANGED, family)
         self.family = family
         self.exec_ns.append(time.perf_counter_ns() - t0)
         if len(self.exec_ns) > 1000:

@@ -27,7 +27,7 @@ log = logging.getLogger("zenoqi.gateway")
 def readable(ns: str, key: str) -> bool:
     """Whether a query on ``key`` only reads: an ALMemory data read, the frames' schema or a
     get* / read method."""
-    if key.startswith(f"{ns}/ALMemory/data/") or key == Keys(ns).frame_schema():
+    if Keys(ns).is_data(key) or key == Keys(ns).frame_schema():
         return True
     if not is_concrete(key):  # a call names one method; a wildcard would reach others
         return False
@@ -49,9 +49,9 @@ class Gateway:
         self.forwarded = self.denied = 0
         self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="gateway")
         self._decl = [
-            upstream.declare_subscriber(f"{ns}/**", self._forward),
-            upstream.liveliness().declare_subscriber(f"{ns}/alive/**", self._on_token, history=True),
-            public.declare_queryable(f"{ns}/**", lambda q: self._pool.submit(self._answer, q)),
+            upstream.declare_subscriber(self.keys.everything(), self._forward),
+            upstream.liveliness().declare_subscriber(self.keys.alive_any(), self._on_token, history=True),
+            public.declare_queryable(self.keys.everything(), lambda q: self._pool.submit(self._answer, q)),
         ]
 
     def _forward(self, sample: zenoh.Sample) -> None:

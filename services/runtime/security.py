@@ -27,6 +27,8 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from shared_memory.zconf import Keys
+
 #: the DCM's RPC methods that move the robot (the actuator topic's other door)
 DCM_COMMAND_METHODS = ("set", "setAlias", "createAlias", "injectFault")
 #: read-only RPC methods besides get*: open to every login, the gateway included
@@ -87,24 +89,25 @@ def _rule(rid: str, permission: str, messages: list[str], keys: list[str], flows
 
 def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[str, Any]:
     """Zenoh's ``access_control`` block for the router (deny wins over allow; default deny)."""
+    k = Keys(ns)
     service_users = [s.lower() for s in services]
     writers = sorted(set(service_users) | set(sec.operators) | set(sec.actuator_users))
     everyone = sorted(set(writers) | {GATEWAY_USER})
     rules = [
         # what anyone logged in may receive and ask for: subscriptions, liveliness, replies
         _rule("observe", "allow", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"],
-              [f"{ns}/**"], ["ingress", "egress"]),
-        _rule("deliver", "allow", ["put", "delete", "query", "reply", "liveliness_token"], [f"{ns}/**"], ["egress"]),
+              [k.everything()], ["ingress", "egress"]),
+        _rule("deliver", "allow", ["put", "delete", "query", "reply", "liveliness_token"], [k.everything()],
+              ["egress"]),
         _rule("read-rpc", "allow", ["query"],
-              [f"{ns}/*/rpc/get$*", f"{ns}/ALMemory/data/**", f"{ns}/DCM/schema",
-               *[f"{ns}/*/rpc/{m}" for m in READ_METHODS]],
+              [k.rpc("*", "get$*"), k.data(), k.frame_schema(), *[k.rpc("*", m) for m in READ_METHODS]],
               ["ingress"]),
         # what the services and operators may send
         _rule("write", "allow", ["put", "delete", "query", "reply", "declare_queryable", "liveliness_token"],
-              [f"{ns}/**"], ["ingress", "egress"]),
-        _rule("no-actuators", "deny", ["put", "delete"], [f"{ns}/DCM/actuators"], ["ingress"]),
-        _rule("no-dcm-commands", "deny", ["query"], [f"{ns}/DCM/rpc/{m}" for m in DCM_COMMAND_METHODS], ["ingress"]),
-        _rule("no-sensors", "deny", ["put", "delete"], [f"{ns}/DCM/sensors", f"{ns}/DCM/schema"], ["ingress"]),
+              [k.everything()], ["ingress", "egress"]),
+        _rule("no-actuators", "deny", ["put", "delete"], [k.actuators()], ["ingress"]),
+        _rule("no-dcm-commands", "deny", ["query"], [k.rpc("DCM", m) for m in DCM_COMMAND_METHODS], ["ingress"]),
+        _rule("no-sensors", "deny", ["put", "delete"], [k.sensors(), k.frame_schema()], ["ingress"]),
     ]
     # only a service may be that service: its calls' queryable and replies, its alive and
     # identity tokens, and what it alone publishes, are its own login's
@@ -112,19 +115,19 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
     if "ALMotion" in owners:
         owners["ALRobotPosture"] = owners["ALMotion"]  # answered by the ALMotion process
     published = {
-        "DCM": [f"{ns}/DCM/sensors", f"{ns}/DCM/schema", f"{ns}/sim/truth"],
-        "ALRobotPose": [f"{ns}/ALRobotPose/**"],
-        "ALMotion": [f"{ns}/heartbeat/ALMotion"],
+        "DCM": [k.sensors(), k.frame_schema(), k.truth()],
+        "ALRobotPose": [k.service("ALRobotPose")],
+        "ALMotion": [k.heartbeat("ALMotion")],
     }  # a forged beat would hide a wedged ALMotion
     for s in owners:
         own = (
-            [f"{ns}/{s}/rpc/**", f"{ns}/alive/{s}", f"{ns}/id/{s}/**"]
-            + ([f"{ns}/ALMemory/data/**"] if s == "ALMemory" else [])
-            + ([f"{ns}/DCM/schema"] if s == "DCM" else [])
+            [k.rpc(s, "**"), k.alive(s), k.identities(s, "**")]
+            + ([k.data()] if s == "ALMemory" else [])
+            + ([k.frame_schema()] if s == "DCM" else [])
         )
         rules.append(_rule(f"be-{s}", "deny", ["declare_queryable", "reply", "liveliness_token"], own, ["ingress"]))
         rules.append(_rule(f"publish-as-{s}", "deny", ["put", "delete"],
-                           published.get(s, []) + [f"{ns}/clock/done/{s}"], ["ingress"]))
+                           published.get(s, []) + [k.tick_done(s)], ["ingress"]))
     subjects = [{"id": f"user:{u}", "usernames": [u]} for u in everyone]
     ids = lambda users: [f"user:{u}" for u in users]  # noqa: E731
     policies = [

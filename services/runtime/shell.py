@@ -19,6 +19,7 @@ from typing import Any, ClassVar, Generic, TypeVar
 
 import zenoh
 
+from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
 from shared_memory.zconf import Keys, refuse_wide
@@ -186,7 +187,7 @@ class Service(Generic[C]):
             if self.frame_judge is not None:
                 summary["FramesRefused"] = self.frame_judge.refused
                 summary["LastFrameRefusal"] = self.frame_judge.last_refusal
-            self.ctx.memory_insert({f"{self.name}/CycleStats/{k}": v for k, v in summary.items()})
+            self.ctx.memory_insert({K.cycle_stats(self.name, k): v for k, v in summary.items()})
 
 
 class Shell:

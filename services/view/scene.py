@@ -135,7 +135,7 @@ class Scene:
                 self._margin(n, d.margin)
             if m.state != self.state or (m.fall_sector and m.fall_sector != self.sector):
                 self.state, self.sector = m.state, m.fall_sector or self.sector
-                self.event(time_s, "ALMotion/FallManager/State (replayed)", m.state)
+                self.event(time_s, f"{K.FM_STATE} (replayed)", m.state)
             for name, value in event.events.items():
                 self.event(time_s, f"{name} (replayed)", value)
         self._status(poses["Torso"][0])
@@ -146,8 +146,8 @@ class Scene:
         self.at(self.time_s)
         if K.WALK_ODOMETRY in batch and isinstance(batch[K.WALK_ODOMETRY], list) and len(batch[K.WALK_ODOMETRY]) >= 2:
             self.odometry = (float(batch[K.WALK_ODOMETRY][0]), float(batch[K.WALK_ODOMETRY][1]))
-        if isinstance(batch.get("robotPose"), str):
-            self.pose = batch["robotPose"]
+        if isinstance(batch.get(K.ROBOT_POSE), str):
+            self.pose = batch[K.ROBOT_POSE]
         if not self.local_decisions:
             if isinstance(batch.get(K.FM_STATE), str):
                 self.state = batch[K.FM_STATE]
@@ -158,10 +158,10 @@ class Scene:
                 if isinstance(d, dict):
                     self._margin(n, d.get("margin"))
         for service in CYCLE_SERVICES:
-            p99 = batch.get(f"{service}/CycleStats/JitterP99Ms")
+            p99 = batch.get(K.cycle_stats(service, "JitterP99Ms"))
             if isinstance(p99, (int, float)):
                 self.rec.log(f"cycles/jitter_p99_ms/{service}", rr.Scalars(float(p99)))
-            over = batch.get(f"{service}/CycleStats/Overruns")
+            over = batch.get(K.cycle_stats(service, "Overruns"))
             if isinstance(over, int):
                 self.rec.log(f"cycles/overruns/{service}", rr.Scalars(float(over)))
 

@@ -51,7 +51,7 @@ class LiveSource:
 
     def _seed(self) -> None:
         """What was decided before the view came: the posture and the fall manager's state."""
-        wanted = ["robotPose", K.FM_STATE, K.FM_SECTOR, K.WALK_ODOMETRY]
+        wanted = [K.ROBOT_POSE, K.FM_STATE, K.FM_SECTOR, K.WALK_ODOMETRY]
         try:
             memory = self.session.service("ALMemory")
             known = set(memory.getDataListName())
