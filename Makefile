@@ -33,9 +33,10 @@ $(TESTSTAMP): pyproject.toml $(STAMP)
 run: system-deps $(STAMP)
 	$(BIN)/python -m services.demo $(if $(VIEW),--view)
 
-# the linter first (a second), then the suite
+# the linter and the type checker first (seconds), then the suite
 test: system-deps test-deps $(TESTSTAMP)
 	@t=$$(date +%s); $(BIN)/ruff check -q . && echo "make: ruff clean in $$(( $$(date +%s) - t )) s"
+	@t=$$(date +%s); out=$$($(BIN)/mypy) || { echo "$$out"; exit 1; }; echo "make: mypy clean in $$(( $$(date +%s) - t )) s"
 	$(BIN)/python -m pytest
 
 # the container image, offline (docker/build.sh; `docker/build.sh --online` pulls python:3.11-slim)

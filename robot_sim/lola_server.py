@@ -231,6 +231,8 @@ class LolaServer:
             self._answered = False
         else:
             st.dropped += 1
+        if self.client is None:
+            return
         try:
             n = self.client.send(self.out)
             self.out = self.out[n:]
@@ -275,6 +277,8 @@ class LolaServer:
         self.client = None
 
     def _read_client(self) -> None:
+        if self.client is None:
+            return
         try:
             data = self.client.recv(65536)
         except BlockingIOError:

@@ -41,9 +41,9 @@ class EncoderFault:
 
 def rpy_from_quat(q: np.ndarray) -> tuple[float, float, float]:
     """Roll, pitch, yaw (x-y-z extrinsic, NAOqi's AngleX/AngleY/AngleZ) of a wxyz quaternion."""
-    R = np.zeros(9)
-    mujoco.mju_quat2Mat(R, q)
-    R = R.reshape(3, 3)
+    flat = np.zeros(9)
+    mujoco.mju_quat2Mat(flat, q)
+    R = flat.reshape(3, 3)
     roll = float(np.arctan2(R[2, 1], R[2, 2]))
     pitch = float(np.arctan2(-R[2, 0], np.hypot(R[2, 1], R[2, 2])))
     yaw = float(np.arctan2(R[1, 0], R[0, 0]))
@@ -189,11 +189,11 @@ class NaoSim:
             self.stiffness[:] = value
             for h in HANDS:
                 self.hand_stiffness[h] = float(value)
-        s = self.stiffness
-        self.m.actuator_gainprm[:, 0] = self.kp * s
-        self.m.actuator_biasprm[:, 1] = -self.kp * s
-        self.m.actuator_biasprm[:, 2] = -self.kv * s
-        self.m.dof_frictionloss[self.act_vadr] = self.friction + (1.0 - s) * self.backdrive
+        stiff = self.stiffness
+        self.m.actuator_gainprm[:, 0] = self.kp * stiff
+        self.m.actuator_biasprm[:, 1] = -self.kp * stiff
+        self.m.actuator_biasprm[:, 2] = -self.kv * stiff
+        self.m.dof_frictionloss[self.act_vadr] = self.friction + (1.0 - stiff) * self.backdrive
         self._apply_torque_speed()
 
     def _apply_torque_speed(self) -> None:

@@ -142,7 +142,7 @@ def main(argv: list[str] | None = None) -> int:
         sup.stop()
     try:
         _pictures(snapshots, marks)
-        if args.screenshot and push_s is not None:
+        if args.screenshot and push_s is not None and record is not None:
             screenshot(stack_path, record, push_s + 0.45, Path(args.screenshot))
         if view is not None:
             print(f"the view keeps the run at {url}: scrub the timeline at the bottom; Ctrl-C to stop", flush=True)

@@ -202,7 +202,11 @@ class Session:
     def _querier(self, key: str, timeout: float, declared: bool):
         """The declared querier of a method and timeout (Zenoh resolves its routes once, not at
         every call); a plain get for a retry's remaining time, or past 512 of them."""
-        opts = {"target": zenoh.QueryTarget.ALL, "consolidation": zenoh.ConsolidationMode.NONE, "timeout": timeout}
+        opts: dict[str, Any] = {
+            "target": zenoh.QueryTarget.ALL,
+            "consolidation": zenoh.ConsolidationMode.NONE,
+            "timeout": timeout,
+        }
         if not declared:
             return _Get(self.z, key, opts)
         with self._queriers_lock:
@@ -520,7 +524,7 @@ class Subscriber:
         self.name = name
         self.signal = Signal()
         self._proxy = proxy
-        self._sub = proxy._listen(name, lambda key, value, message: self.signal(value))
+        self._sub: zenoh.Subscriber | None = proxy._listen(name, lambda key, value, message: self.signal(value))
 
     def unsubscribe(self) -> None:
         if self._sub is not None:

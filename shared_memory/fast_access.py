@@ -16,7 +16,7 @@ devices); keys are seeded with one getListData when connected.
 from __future__ import annotations
 
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from .client import Session
@@ -54,7 +54,11 @@ class ALMemoryFastAccess:
         self._subs = [self._session.subscribe(keys_ns.sensors(), lambda _k, f: self._take(f.get("values"))),
                       self._session.subscribe(keys_ns.insert(), lambda _k, batch: self._take(batch))]
         for k in keys:
-            self._subs.append(self._session.subscribe(keys_ns.event(k), lambda _k, v, k=k: self._take({k: v})))
+            self._subs.append(self._session.subscribe(keys_ns.event(k), self._event_of(k)))
+
+    def _event_of(self, key: str) -> Callable[[str, Any], None]:
+        """The callback of ``key``'s event: its value taken as the key's."""
+        return lambda _k, v: self._take({key: v})
 
     def _take(self, values: Any) -> None:
         if not isinstance(values, dict):

@@ -128,11 +128,11 @@ class FrameReader:
     def schema(self, sid: int) -> Schema | None:
         with self._lock:
             found = self._schemas.get(sid)
-            ask = found is None and self.request is not None and time.monotonic() - self._asked >= 1.0
-            if ask:
+            request = self.request if found is None and time.monotonic() - self._asked >= 1.0 else None
+            if request is not None:
                 self._asked = time.monotonic()
-        if ask:
-            self.request()
+        if request is not None:
+            request()
         return found
 
     def read(self, msg: Any) -> dict[str, Any]:
@@ -248,6 +248,7 @@ class FrameJudge:
             self._run.append((c, t, now))
             # 25 in a row, or (under the sim clock, whose DCM waits for acks that refused ticks
             # never get: a tick every ack timeout) 3 in a row after a second with none believed
+            assert self.last is not None  # else the frame was believed above (why is None)
             quiet = now - self.last[2] >= self.resync_quiet_s and len(self._run) >= 3
             if len(self._run) >= self.resync_after or quiet:
                 log.warning("frames: following the DCM's new clock from cycle %d at %.3f s (%s)", c, t, why)

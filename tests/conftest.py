@@ -4,6 +4,7 @@ from __future__ import annotations
 import contextlib
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -42,7 +43,7 @@ def write_stack(tmp_path: Path, services: list[str], clock: str = "sim",
     base = yaml.safe_load((CONFIGS / "stack.yaml").read_text())
     all_names = ["ALMemory", "DCM", "ALRobotPose", "ALMotion"]
     ports = dict(zip(all_names, free_ports(len(all_names))))
-    stack = {
+    stack: dict[str, Any] = {
         "namespace": "nao",
         "clock": clock,
         "host": "127.0.0.1",

@@ -19,6 +19,7 @@ import signal
 import socket
 import sys
 import time
+from typing import Any
 
 import msgpack
 
@@ -88,7 +89,7 @@ def main(args: argparse.Namespace) -> int:
     server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     server.bind(args.socket)
     server.listen(1)
-    stats = {"frames": 0, "replies": 0, "extra_replies": 0, "late_replies": 0, "violations": [],
+    stats: dict[str, Any] = {"frames": 0, "replies": 0, "extra_replies": 0, "late_replies": 0, "violations": [],
              "frame_bytes": [], "last_command": {}, "leds": {}, "connected": False}
     stop = []
     signal.signal(signal.SIGTERM, lambda *_: stop.append(1))

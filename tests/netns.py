@@ -57,10 +57,11 @@ class Hosts:
             raise
 
     def popen(self, host: str, argv: list[str], log: Path | None = None, env: dict | None = None) -> subprocess.Popen:
-        out = open(log, "ab") if log else subprocess.DEVNULL
-        p = subprocess.Popen(["ip", "netns", "exec", self.ns[host], *argv], stdout=out, stderr=subprocess.STDOUT,
+        out = open(log, "ab") if log else None
+        p = subprocess.Popen(["ip", "netns", "exec", self.ns[host], *argv],
+                             stdout=out if out is not None else subprocess.DEVNULL, stderr=subprocess.STDOUT,
                              env={**os.environ, **(env or {})}, start_new_session=True)
-        if log:
+        if out is not None:
             out.close()
         self.procs.append(p)
         return p

@@ -77,6 +77,7 @@ def image():
 def _remove_project(compose: list[str], project: str) -> tuple[subprocess.CompletedProcess | None, list[str]]:
     """``compose down``, then whatever of the project it left (a failed ``up`` leaves containers
     "Created") removed by force; returns down's result and the containers that were left."""
+    assert ENGINE is not None  # without one the test is skipped before it starts anything
     try:
         down = subprocess.run([*compose, "down"], capture_output=True, text=True, env=ENV, timeout=300)
     except subprocess.TimeoutExpired:

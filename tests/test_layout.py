@@ -109,7 +109,7 @@ def _key_literals(path: Path) -> list[tuple[int, str]]:
         if isinstance(n, ast.Constant) and isinstance(n.value, str):
             text = n.value
         elif isinstance(n, ast.JoinedStr):
-            text = "".join(v.value if isinstance(v, ast.Constant) else "{}" for v in n.values)
+            text = "".join(str(v.value) if isinstance(v, ast.Constant) else "{}" for v in n.values)
             if "/CycleStats/" in text:
                 out.append((n.lineno, text))
                 continue

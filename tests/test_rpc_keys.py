@@ -23,8 +23,10 @@ def dcm_stack(tmp_path_factory):
 def _replies(s: Session, key: str, payload) -> list:
     out = []
     for r in s.z.get(key, payload=encode(payload), timeout=3.0):
-        out.append(("ok", decode(r.ok.payload.to_bytes())) if r.ok is not None
-                   else ("err", decode(r.err.payload.to_bytes())))
+        if r.ok is not None:
+            out.append(("ok", decode(r.ok.payload.to_bytes())))
+        elif r.err is not None:
+            out.append(("err", decode(r.err.payload.to_bytes())))
     return out
 
 

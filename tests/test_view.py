@@ -20,7 +20,7 @@ pytest.importorskip("rerun")
 pytest.importorskip("websocket")
 from services.view.body import RobotBody, ground_to_world, rotation_rpy  # noqa: E402
 from services.view.browser import HeadlessChromium, find_chromium, wait_for_entities  # noqa: E402
-from services.view.process import spawn  # noqa: E402
+from services.view.process import ViewProcess, spawn  # noqa: E402
 
 BODIES = ("Torso", "HeadPitch", "LKneePitch", "RKneePitch", "LAnkleRoll", "RAnkleRoll", "LElbowRoll", "RElbowRoll")
 GROUND = ("first_polygon", "virtual_polygon", "com")
@@ -32,12 +32,12 @@ needs_browser = pytest.mark.skipif(find_chromium() is None, reason="no Chromium 
 NICE = -10
 
 
-def start_view(stack_path, *extra: str) -> tuple[subprocess.Popen, str]:
+def start_view(stack_path, *extra: str) -> tuple[ViewProcess, str]:
     web, grpc = free_ports(2)
     return spawn(stack_path, "--web-port", str(web), "--grpc-port", str(grpc), "--seconds", "420", *extra, nice=NICE)
 
 
-def stop_view(p: subprocess.Popen) -> str:
+def stop_view(p: ViewProcess) -> str:
     """Stop it as Ctrl-C would; it must exit cleanly and say what it drew."""
     p.send_signal(signal.SIGINT)
     try:

@@ -129,7 +129,8 @@ class Watched(threading.Thread):
 
     def __init__(self, label: str, fn: Callable[[], Any]) -> None:
         super().__init__(daemon=True, name=f"chaos-{label}")
-        self.label, self.fn, self.outcome = label, fn, None
+        self.label, self.fn = label, fn
+        self.outcome: str | None = None
         self.start()
 
     def run(self) -> None:
@@ -225,7 +226,7 @@ class Chaos:
                 tr.hung += 1
                 tr.calls.append(f"{w.label}: HUNG")
             else:
-                tr.calls.append(w.outcome)
+                tr.calls.append(w.outcome or f"{w.label}: no outcome")
         self.alive_all()
         self.sim_wait(3.0)
         tr.fell = self.taps.min_torso < 0.2

@@ -58,8 +58,8 @@ def bench_fall() -> None:
     for k, v in enumerate(frames):
         t0 = time.perf_counter()
         obs = pipe.observe(v, k * 20.0, "Stand")
-        for det in pipe.manager.detectors.values():
-            det.decide(obs)
+        for detector in pipe.manager.detectors.values():
+            detector.decide(obs)
         costs.append(time.perf_counter() - t0)
     print(f"fall manager cycle (FK + CoM + contacts + polygons + 4 detectors) on the {len(costs)} frames "
           f"of the runs: {pct(costs)}")

@@ -265,8 +265,9 @@ class Rig:
             for det in DETECTORS:
                 d = batch.get(K.fm_detector(det))
                 if isinstance(d, dict) and d.get("falling") and det not in self.first:
-                    fresh = isinstance(exact, (int, float)) and exact * 1000.0 >= self.run_start  # not the last fall's
-                    t = exact * 1000.0 if det == ACTING and fresh else self.now_ms
+                    exact_ms = float(exact) * 1000.0 if isinstance(exact, (int, float)) else None
+                    fresh = exact_ms is not None and exact_ms >= self.run_start  # not the last fall's
+                    t = exact_ms if det == ACTING and fresh and exact_ms is not None else self.now_ms
                     self.first[det] = (t, d.get("direction"))
 
     def _on_act(self, _k, cmds) -> None:
@@ -393,7 +394,7 @@ def scored(falls: list[Run], det: str, right: Callable[[str | None, float], bool
 def sectors_allowed(push_deg: float, tolerance: float = 15.0) -> set[str]:
     """The sectors a decision may name for a push: its own, and a neighbour's when the push
     is within ``tolerance`` degrees of the boundary between them."""
-    return {sector_of(push_deg + o) for o in (-tolerance, 0.0, tolerance)}
+    return {sector(push_deg + o) for o in (-tolerance, 0.0, tolerance)}
 
 
 def confusion(suite: list[Run]) -> None:

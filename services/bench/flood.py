@@ -17,7 +17,7 @@ def bench_flood(seconds: float = 20.0, clients: int = 2) -> None:
     with stack(FOUR, "wall") as st:
         mem = st.session.service("ALMemory")
         lost: list[str] = []
-        mem.subscriber(K.MOTION_SAFE_STATE).signal.connect(lambda why: why and lost.append(why))
+        mem.subscriber(K.MOTION_SAFE_STATE).signal.connect(lambda why: lost.append(why) if why else None)
         st.session.service("ALMotion").wakeUp()
         before = read_stats(st, names)
         with Flood(st, clients) as f:

@@ -41,7 +41,7 @@ def lying(ax: float, ay: float) -> str:
     down = {"belly": math.sin(ay), "back": -math.sin(ay),  # the trunk's x axis (forward): -sin(pitch) up
             "left side": -math.sin(ax) * math.cos(ay), "right side": math.sin(ax) * math.cos(ay),
             "feet": math.cos(ax) * math.cos(ay)}
-    return max(down, key=down.get)
+    return max(down, key=lambda side: down[side])
 
 
 def one(rig: Rig, direction: float, impulse: float, walking: bool) -> dict:

@@ -14,6 +14,7 @@ import math
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +25,7 @@ from services.motion.fall_manager.pipeline import FallPipeline
 from shared_memory import keys as K
 
 HEAD_BODIES = {"HeadPitch", "HeadYaw"}
-NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
+NOISE: dict[str, Any] = {"encoder_noise": 0.002, "fsr_noise": 0.02}
 #: the pushes: every 22.5 degrees, 3, 4.5 and 6 N*s (46 of the 48 fall with no fall manager)
 PUSHES = [(22.5 * d, imp) for d in range(-7, 9) for imp in (3.0, 4.5, 6.0)]
 

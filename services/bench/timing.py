@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -80,7 +81,7 @@ def _report(names: list[str], r0: dict, r1: dict, r2: dict, seconds: float, clie
     return report_phases(names, [("idle", r0, r1), (f"{clients} clients", r1, r2)], seconds, sched)
 
 
-def phase_figures(a: dict, b: dict) -> dict[str, float]:
+def phase_figures(a: dict, b: dict) -> dict[str, Any]:
     """One service's figures between two reads of its CycleStats: cycles, overruns, skipped,
     start jitter p50 / p99 / max [ms] from the histogram (max: the top bin's edge; ``beyond``
     when cycles landed in the last bin, "later than 5 ms")."""

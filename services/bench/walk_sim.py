@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -27,7 +29,7 @@ from services.motion.walk.odometry import LegOdometry, support_foot
 from shared_memory import keys as K
 
 #: the sensor noise of ``bench falls``' and ``bench walk``'s robot
-NOISE = {"encoder_noise": 0.002, "fsr_noise": 0.02}
+NOISE: dict[str, Any] = {"encoder_noise": 0.002, "fsr_noise": 0.02}
 #: the torso below this height [m] is a fall (standing: about 0.33)
 FALLEN_Z = 0.25
 #: the robot placed in StandInit rocks on its compliant joints for about 1.5 s: a walk started
@@ -71,7 +73,7 @@ class Run:
 
 def _at(track: np.ndarray, t: float) -> np.ndarray:
     """The row of ``track`` (time first) at ``t``, or its last."""
-    return track[min(len(track) - 1, np.searchsorted(track[:, 0], t))]
+    return track[min(len(track) - 1, int(np.searchsorted(track[:, 0], t)))]
 
 
 def odometry_error(true_start, odo_start, true0, true1, odo0, odo1) -> float:
@@ -92,8 +94,8 @@ def odometry_error(true_start, odo_start, true0, true1, odo0, odo1) -> float:
 
 
 def walk(cfg: MoveConfig | None, schedule: list[tuple[float, tuple[float, float, float]]],
-         pushes: list[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5,
-         noise: dict[str, float] | None = None) -> Run:
+         pushes: Sequence[tuple[float, float, float]] = (), seed: int = 1, settle: float = 2.5,
+         noise: dict[str, Any] | None = None) -> Run:
     """From StandInit, the velocities of ``schedule`` ((time [s], (vx, vy, vtheta)), the last
     one's time ends the walk's commands) and ``pushes`` ((time [s], direction [deg], impulse
     [N*s])); runs ``settle`` s past the last command, or until the robot falls. ``noise``:

@@ -45,7 +45,7 @@ LEG_MOTORS = tuple(j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS
 
 
 class DCMConfig(ServiceConfig):
-    period_ms: float | None = Field(default=10.0, gt=0, le=1000)
+    period_ms: float = Field(default=10.0, gt=0, le=1000)
     backend: Literal["mujoco", "mock", "replay", "lola"] = "mujoco"
     backend_params: dict[str, Any] = Field(default_factory=dict)
     #: seconds to wait for the sim participants' acks before going on (and counting it)
@@ -215,17 +215,20 @@ class DCM(Service[DCMConfig]):
                 self.ctx.raise_event(K.EV_BACKEND_ERROR, status)
 
     # -- the frames' schema --------------------------------------------------------------------
-    def _publish_schema(self, values: dict[str, Any], now_ms: float) -> None:
+    def _publish_schema(self, values: dict[str, Any], now_ms: float) -> Schema:
         """A new schema when the backend's keys change; published then and once a second (late
-        joiners), on the frames' publisher so it is not overtaken by the first frame using it."""
-        if self._schema is None or not self._schema.fits(values):
-            self._schema = Schema.of(values)
-            self._schema_bytes = encode(self._schema.to_wire())
+        joiners), on the frames' publisher so it is not overtaken by the first frame using it.
+        Returns the schema the frame is packed with."""
+        schema, wire = self._schema, self._schema_bytes
+        if schema is None or wire is None or not schema.fits(values):
+            self._schema = schema = Schema.of(values)
+            self._schema_bytes = wire = encode(schema.to_wire())
             self._schema_sent_ms = -float("inf")
-            log.info("sensor frame schema %d: %d keys", self._schema.id, len(self._schema.keys))
+            log.info("sensor frame schema %d: %d keys", schema.id, len(schema.keys))
         if now_ms - self._schema_sent_ms >= 1000.0:
-            self.ctx.publisher(self.ctx.keys.frame_schema(), self._frame_kind).put(self._schema_bytes)
+            self.ctx.publisher(self.ctx.keys.frame_schema(), self._frame_kind).put(wire)
             self._schema_sent_ms = now_ms
+        return schema
 
     @property
     def _frame_kind(self) -> str:
@@ -250,7 +253,8 @@ class DCM(Service[DCMConfig]):
             cycle = int(decode(sample.payload.to_bytes()))
         except (CodecError, TypeError, ValueError):
             return
-        self._lockstep.on_ack(str(sample.key_expr).rsplit("/", 1)[-1], cycle)
+        if self._lockstep is not None:
+            self._lockstep.on_ack(str(sample.key_expr).rsplit("/", 1)[-1], cycle)
 
     def _on_alive(self, sample: zenoh.Sample) -> None:
         """Who is up: the watchdog's commander, and the sim participants the lockstep waits for
@@ -531,8 +535,8 @@ class DCM(Service[DCMConfig]):
             values = finite_frame(self.backend.read())
             publish = self._faulted(values)
             if publish:
-                self._publish_schema(values, now_ms)
-                self._last_bytes = encode(pack_frame(cycle, now_ms / 1000.0, values, self._schema))
+                schema = self._publish_schema(values, now_ms)
+                self._last_bytes = encode(pack_frame(cycle, now_ms / 1000.0, values, schema))
                 if self.recorder is not None:
                     self.recorder.frame(cycle, now_ms / 1000.0, values)
                 self.ctx.publisher(self.ctx.keys.sensors(), self._frame_kind).put(self._last_bytes)

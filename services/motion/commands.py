@@ -143,7 +143,8 @@ def bezier(joints: Sequence[str], time_lists: Sequence[Any], control_points: Seq
                                         f"[type, dTime, dAngle]], got {k!r}") from None
             parsed.append(vals)
         p0, h0 = (0.0, float(current[j])), (0.0, 0.0)
-        angles, ts = [], []
+        angles: list[float] = []
+        ts: list[float] = []
         for t, (a, in_dt, in_da, out_dt, out_da) in zip(times, parsed):
             p3 = (t, a)
             c1 = (p0[0] + h0[0], p0[1] + h0[1])

@@ -9,7 +9,7 @@ from .walk.engine import MoveConfig
 
 
 class MotionConfig(ServiceConfig):
-    period_ms: float | None = Field(default=20.0, gt=0, le=1000)
+    period_ms: float = Field(default=20.0, gt=0, le=1000)
     fall_manager: FallManagerConfig = Field(default_factory=FallManagerConfig)
     #: wakeUp: stiffness ramp [s] and the posture it goes to
     wake_up_s: float = Field(default=0.5, gt=0, le=10)

@@ -119,9 +119,10 @@ class IdleControl:
                 if self.bus.busy(joints):
                     self._free_since[u] = None
                     continue
-                if self._free_since[u] is None:
-                    self._free_since[u] = now
-                if now - self._free_since[u] < RESUME_MS:
+                since = self._free_since[u]
+                if since is None:
+                    since = self._free_since[u] = now
+                if now - since < RESUME_MS:
                     continue
                 self._begin(u, joints)
             self._play(u, joints, now)
@@ -129,7 +130,7 @@ class IdleControl:
     def _begin(self, u: str, joints: tuple[str, ...]) -> None:
         snap = self.bus.snapshot
         name = "breath" if self.mode[u] == BREATH else "idlePosture"
-        self._task[u] = self.bus.start(name, resources(joints, POSITION))
+        task = self._task[u] = self.bus.start(name, resources(joints, POSITION))
         self._origin[u] = {j: a for j, a in snap.angles(sensors=False).items() if j in joints}
         self._t0[u] = snap.time_ms
         if self.mode[u] == POSTURE:
@@ -137,8 +138,8 @@ class IdleControl:
             if ref is not None:
                 t = max(self.limits.duration(j, self._origin[u][j], ref[j], IDLE_SPEED) for j in joints)
                 t = max(t, 0.5)
-                self.bus.send(self._task[u], [K.position_command(j, [[self._origin[u][j], snap.time_ms],
-                                                      [ref[j], snap.time_ms + t * 1000.0]]) for j in joints])
+                self.bus.send(task, [K.position_command(j, [[self._origin[u][j], snap.time_ms],
+                                                            [ref[j], snap.time_ms + t * 1000.0]]) for j in joints])
 
     def _reference(self, joints: tuple[str, ...]) -> dict[str, float] | None:
         names = of_pose(self.bus.snapshot.pose)
@@ -148,12 +149,13 @@ class IdleControl:
         return {j: posture[j] for j in joints}
 
     def _play(self, u: str, joints: tuple[str, ...], now: float) -> None:
-        if self.mode[u] != BREATH:
+        task = self._task[u]
+        if self.mode[u] != BREATH or task is None:
             return  # the idle posture was sent whole when it began; the task holds it
         c = self.config
         amp = math.radians(5.0 + 10.0 * c["Amplitude"])
         s = math.sin(2 * math.pi * c["Bpm"] / 60.0 * (now + self.bus.period_ms - self._t0[u]) / 1000.0)
-        self.bus.send(self._task[u], [K.position_command(j, [[self._origin[u][j] + WEIGHTS.get(j, 0.0) * amp * s,
+        self.bus.send(task, [K.position_command(j, [[self._origin[u][j] + WEIGHTS.get(j, 0.0) * amp * s,
                                                now + self.bus.period_ms]]) for j in joints if j in WEIGHTS])
 
     def _stop(self, u: str) -> None:

@@ -191,13 +191,15 @@ class ALMotion(Service[MotionConfig]):
             return
         t0 = time.perf_counter_ns()
         pose_state = self._pose
-        fresh = pose_state is not None and time.monotonic() - self._pose_wall <= self.config.fall_manager.pose_timeout_s
-        pose = pose_state["pose"] if fresh else None
+        if pose_state is not None and time.monotonic() - self._pose_wall > self.config.fall_manager.pose_timeout_s:
+            pose_state = None  # stale: no pose
+        pose = pose_state["pose"] if pose_state is not None else None
         if self.walk.active:  # ALMotion knows the robot is walking on its feet, whatever the
             pose = "Stand"    # classifier makes of a stride: the pre-filter lets detection run
         with self._fall_lock:
             out = self.pipeline.step(values, float(frame["time"]) * 1000.0, pose, None,
-                                     pose_state.get("raw") if fresh else None, self.walk.landing(), self.walk.active)
+                                     pose_state.get("raw") if pose_state is not None else None, self.walk.landing(),
+                                     self.walk.active)
             self.bus.send_reflex(out.commands)
         for name, value in out.events.items():
             self._event(name, value)

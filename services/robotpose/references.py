@@ -83,7 +83,7 @@ def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VA
     """Up to ``count`` perturbed settles of ``name`` (its joints first set off by ``base``) that
     stayed in the posture (a few tries each)."""
     from robot_sim.description.postures import get
-    out = []
+    out: list = []
     joints = list(get(name).angles)
     for _attempt in range(3 * count):
         if len(out) == count:

@@ -37,7 +37,7 @@ class WeightsConfig(Strict):
 
 
 class RobotPoseConfig(ServiceConfig):
-    period_ms: float | None = Field(default=20.0, gt=0, le=1000)
+    period_ms: float = Field(default=20.0, gt=0, le=1000)
     references: str = "robot_pose_references.yaml"
     #: acceptance: distance < threshold x (sum of the weights)
     threshold: float = Field(default=0.2, gt=0, le=10)
@@ -127,7 +127,7 @@ class ALRobotPose(Service[RobotPoseConfig]):
         self.now_ms = float(self.frame["time"]) * 1000.0
         self.raw, self.distance, ref = self.classify_frame(self.frame.get("values", {}))
         changed = self.tracker.update(self.raw, self.now_ms)
-        pose = self.tracker.pose
+        pose = self.tracker.pose or self.raw  # adopted at the first update
         family = FAMILIES.get(pose, UNKNOWN)
         state = {"pose": pose, "family": family, "raw": self.raw, "reference": ref,
                  "distance": self.distance, "since": self.tracker.since_ms / 1000.0, "time": self.now_ms / 1000.0}

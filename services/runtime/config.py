@@ -96,10 +96,13 @@ class StackConfig(Strict):
         return str(Path(p) if Path(p).is_absolute() else (self._dir / p).resolve())
 
     def _users(self) -> dict[str, str]:
+        s = self.security
+        if s is None:
+            raise ConfigError("no security section: there is no users file to read")
         try:
-            return sec.read_users(self.path(self.security.users_file))
+            return sec.read_users(self.path(s.users_file))
         except OSError as exc:
-            raise ConfigError(f"security.users_file: cannot read {self.security.users_file}: {exc.strerror}") from None
+            raise ConfigError(f"security.users_file: cannot read {s.users_file}: {exc.strerror}") from None
 
     def _secure(self, user: str | None, password: str | None) -> dict[str, object]:
         extra: dict[str, object] = dict(self.zenoh_extra)
@@ -177,6 +180,8 @@ class StackConfig(Strict):
             public_extra = sec.tls_server(self.path(s.ca_certificate), self.path(s.router_certificate),
                                           self.path(s.router_private_key))
         public = ZenohSettings(mode="router", listen=list(s.public_listen), extra=public_extra)
+        if not self.router:
+            raise ConfigError("security.public_listen: the gateway needs the stack's router")
         upstream = ZenohSettings(mode="client", connect=[self.router], extra=self._secure(sec.GATEWAY_USER, password),
                                  connect_timeout_ms=-1)
         return public, upstream
@@ -254,6 +259,14 @@ def load_model(path: str | Path | None, model: type[M]) -> M:
     if isinstance(m, StackConfig):
         m._dir = p.resolve().parent
     return m
+
+
+def resolve_file(path: str | None, default_name: str) -> Path:
+    """:func:`resolve` for a file that must be there: :class:`ConfigError` naming it otherwise."""
+    found = resolve(path, default_name)
+    if found is None:
+        raise ConfigError(f"no {default_name}: give its path, or put one in {config_dir()}")
+    return found
 
 
 def resolve(path: str | None, default_name: str | None) -> Path | None:

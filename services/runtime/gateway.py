@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import zenoh
 
@@ -48,7 +49,7 @@ class Gateway:
         self.identities = Identities(upstream, self.keys)
         self.forwarded = self.denied = 0
         self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="gateway")
-        self._decl = [
+        self._decl: list[Any] = [
             upstream.declare_subscriber(self.keys.everything(), self._forward),
             upstream.liveliness().declare_subscriber(self.keys.alive_any(), self._on_token, history=True),
             public.declare_queryable(self.keys.everything(), lambda q: self._pool.submit(self._answer, q)),
@@ -86,13 +87,15 @@ class Gateway:
             payload = query.payload.to_bytes() if query.payload is not None else None
             service = key.split("/")[1]
             rpc = "/rpc/" in key
-            all_of = {"target": zenoh.QueryTarget.ALL, "consolidation": zenoh.ConsolidationMode.NONE} if rpc else {}
+            all_of: dict[str, Any] = (
+                {"target": zenoh.QueryTarget.ALL, "consolidation": zenoh.ConsolidationMode.NONE} if rpc else {}
+            )
             for r in self.upstream.get(query.selector, payload=payload, timeout=self.timeout_s, **all_of):
                 if rpc and not self._trusted(service, key, r):
                     continue
                 if r.ok is not None:
                     query.reply(r.ok.key_expr, r.ok.payload)
-                else:
+                elif r.err is not None:
                     query.reply_err(r.err.payload)
         except Exception as exc:  # a client gone mid-answer must not take the gateway down
             log.warning("gateway: query on %s failed: %s", key, exc)
@@ -102,7 +105,7 @@ class Gateway:
     def _trusted(self, service: str, key: str, r: zenoh.Reply) -> bool:
         """An upstream reply to a call is passed on only from the service itself (as a client would)."""
         who = replier_of(r)
-        if r.ok is None and r.err.payload.to_bytes() == b"Timeout":
+        if r.ok is None and r.err is not None and r.err.payload.to_bytes() == b"Timeout":
             return True  # made by Zenoh (a time-out), passed on as such
         ok = (r.ok is None or str(r.ok.key_expr) == key) and self.identities.trusts(service, who)
         if not ok:

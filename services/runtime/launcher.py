@@ -70,12 +70,10 @@ class Supervisor:
         return argv
 
     def _spawn(self, child: Child) -> None:
-        out = subprocess.DEVNULL
-        if child.log_path is not None:
-            out = open(child.log_path, "ab")
-        child.proc = subprocess.Popen(child.argv, stdout=out, stderr=subprocess.STDOUT, env=self.env,
-                                      start_new_session=True)
-        if out is not subprocess.DEVNULL:
+        out = open(child.log_path, "ab") if child.log_path is not None else None
+        child.proc = subprocess.Popen(child.argv, stdout=out if out is not None else subprocess.DEVNULL,
+                                      stderr=subprocess.STDOUT, env=self.env, start_new_session=True)
+        if out is not None:
             out.close()
         child.started_at = time.monotonic()
         log.info("started %s (pid %d)", child.name, child.proc.pid)
@@ -105,7 +103,7 @@ class Supervisor:
                         missing.discard(str(reply.ok.key_expr).rsplit("/", 1)[-1])
                 if not missing:
                     break
-                dead = [n for n in missing if self.children[n].proc and self.children[n].proc.poll() is not None
+                dead = [n for n in missing if (p := self.children[n].proc) is not None and p.poll() is not None
                         and not self.restart]
                 if dead:
                     raise RuntimeError(f"service(s) exited during start: {dead} (see logs in {self.log_dir})")

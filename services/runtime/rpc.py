@@ -37,7 +37,7 @@ log = logging.getLogger(__name__)
 def rpc(fn: Callable) -> Callable:
     """Mark a method as remotely callable under its own (NAOqi) name; it runs holding the
     service's lock (the one its cycle takes)."""
-    fn.__zenoqi_rpc__ = True
+    setattr(fn, "__zenoqi_rpc__", True)  # noqa: B010 (a mark on a function; mypy knows no such attribute)
     return fn
 
 
@@ -45,8 +45,8 @@ def rpc_unlocked(fn: Callable) -> Callable:
     """:func:`rpc` for a method that does long work (inverse kinematics) and takes the
     service's lock itself, only around what touches the cycle's state: its work never
     holds up a cycle."""
-    fn.__zenoqi_rpc__ = True
-    fn.__zenoqi_unlocked__ = True
+    setattr(fn, "__zenoqi_rpc__", True)  # noqa: B010
+    setattr(fn, "__zenoqi_unlocked__", True)  # noqa: B010
     return fn
 
 
@@ -60,7 +60,7 @@ def rpc_methods(obj: object) -> dict[str, Callable]:
     return out
 
 
-def _int_for_bool(err: dict) -> bool:
+def _int_for_bool(err: Any) -> bool:
     return err["type"] == "bool_type" and type(err.get("input")) is int and err["input"] in (0, 1)
 
 
@@ -68,7 +68,7 @@ def validated(bound: Callable) -> Callable:
     """``bound`` with its arguments checked against its type hints, strictly: a string is
     never taken for a number or a flag (``"0.5"``, ``"yes"``), a float never for an integer.
     The one conversion kept is NAOqi's (libqi's) 0 and 1 for a flag, as ported scripts pass them."""
-    strict = validate_call(bound, config=ConfigDict(strict=True))
+    strict = validate_call(config=ConfigDict(strict=True))(bound)
     lax = validate_call(bound)
 
     @functools.wraps(bound)
@@ -173,7 +173,8 @@ class RpcServer:
     def _on_query(self, query: zenoh.Query) -> None:
         urgent = str(query.key_expr).rsplit("/", 1)[-1] in self._urgent
         try:
-            (self._urgent_pool if urgent else self._pool).submit(self._answer, query)
+            pool = self._urgent_pool if urgent and self._urgent_pool is not None else self._pool
+            pool.submit(self._answer, query)
         except RuntimeError:
             pass  # shutting down
 

@@ -12,6 +12,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -59,7 +60,7 @@ class CycleStats:
         self.jitter.add(late)
         self.jitter_hist[min(int(late / HIST_BIN_S), HIST_BINS)] += 1
 
-    def summary(self) -> dict[str, float | int]:
+    def summary(self) -> dict[str, Any]:
         """Counts and p50/p99/max of start jitter and execution time, in milliseconds."""
         out: dict[str, float | int] = {
             "Count": self.count, "Overruns": self.overruns, "Skipped": self.skipped,

@@ -215,10 +215,10 @@ class Shell:
         self.z: zenoh.Session | None = None
         self._decl: list = []
 
-    def _make_clock(self) -> Clock:
+    def _make_clock(self, z: zenoh.Session) -> Clock:
         if self.stack.clock == "sim":
             name = self.service.name
-            return SimClock(lambda c: self.z.put(self.keys.tick_done(name), encode(c)),
+            return SimClock(lambda c: z.put(self.keys.tick_done(name), encode(c)),
                             timeout=self.service.config.sim_tick_timeout_s)
         return WallClock()
 
@@ -267,23 +267,23 @@ class Shell:
 
     def open(self) -> None:
         svc = self.service
-        self.z = self.stack.zenoh_for(svc.name).open()
+        self.z = z = self.stack.zenoh_for(svc.name).open()
         cfg = svc.config
         if cfg.period_ms is not None:  # before start: the DCM's start needs its lockstep clock
-            self.clock = svc.make_clock(self.z, self.keys) or self._make_clock()
+            self.clock = svc.make_clock(z, self.keys) or self._make_clock(z)
             self.scheduler = Scheduler(cfg.period_ms / 1000.0, self.clock)
         with self.lock:
-            svc.start(Context(self.z, self.keys, svc.name, self.lock, self.callback_threads))
+            svc.start(Context(z, self.keys, svc.name, self.lock, self.callback_threads))
         if svc.wants_frames or isinstance(self.clock, SimClock):
             svc.frame_judge = self.judge
-            self._decl.append(follow_schemas(self.z, self.keys.frame_schema(), self.frames))
-            self._decl.append(self.z.declare_subscriber(self.keys.sensors(), self._on_frame))
+            self._decl.append(follow_schemas(z, self.keys.frame_schema(), self.frames))
+            self._decl.append(z.declare_subscriber(self.keys.sensors(), self._on_frame))
         # the identity token before the queryable: a reply must never come before its proof
-        self._decl.append(self.z.liveliness().declare_token(self.keys.identity(svc.name, str(self.z.zid()))))
-        self.rpc = RpcServer(self.z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
+        self._decl.append(z.liveliness().declare_token(self.keys.identity(svc.name, str(z.zid()))))
+        self.rpc = RpcServer(z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
                              workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes, urgent=svc.urgent_methods)
         # liveliness last: "alive" means ready to answer
-        self._decl.append(self.z.liveliness().declare_token(self.keys.alive(svc.name)))
+        self._decl.append(z.liveliness().declare_token(self.keys.alive(svc.name)))
         log.info("%s up (clock %s, period %s ms)", svc.name, self.stack.clock, cfg.period_ms)
 
     def run(self, max_cycles: int | None = None) -> None:

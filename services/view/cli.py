@@ -35,8 +35,8 @@ def _stack_parts(args: argparse.Namespace):
     """The stack, and ALMotion's and ALRobotPose's configs (for a log: their pipeline and classifier)."""
     from services.motion.config import MotionConfig
     from services.robotpose.service import RobotPoseConfig
-    from services.runtime.config import StackConfig, load_model, resolve
-    path = resolve(args.stack, "stack.yaml")
+    from services.runtime.config import StackConfig, load_model, resolve_file
+    path = resolve_file(args.stack, "stack.yaml")
     stack = load_model(path, StackConfig)
 
     def service(name: str, model):
@@ -74,7 +74,7 @@ def cmd_view(args: argparse.Namespace) -> int:
             def classify(values: dict, now_ms: float) -> str:
                 raw, _d, _ref = pose.classify_frame(values)
                 pose.tracker.update(raw, now_ms)
-                return pose.tracker.pose
+                return pose.tracker.pose or raw
 
             n = play_log(args.log, scene, classify, args.until, args.every)
             print(f"zenoqi view: {n} frames of {args.log} logged", flush=True)

@@ -10,22 +10,30 @@ from pathlib import Path
 from .browser import renice
 
 
-def spawn(stack_path: str | Path, *extra: str, nice: int = 0) -> tuple[subprocess.Popen, str]:
+class ViewProcess(subprocess.Popen):
+    """The view's process, with what it has said so far (its output, drained on a thread)."""
+
+    lines: list[str]
+
+
+def spawn(stack_path: str | Path, *extra: str, nice: int = 0) -> tuple[ViewProcess, str]:
     """``zenoqi view`` on a stack as its own process (``extra``: its options); returns the
     process, once it serves, and the page's address. Its output is drained on a thread.
     ``nice``: its niceness (as :class:`services.view.browser.HeadlessChromium`'s)."""
-    view = subprocess.Popen(
+    view = ViewProcess(
         [sys.executable, "-m", "services.cli", "--stack", str(stack_path), "view", *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
         preexec_fn=lambda: renice(nice),
     )
-    lines: list[str] = []
-    for line in view.stdout:
+    view.lines = lines = []
+    out = view.stdout
+    if out is None:
+        raise RuntimeError("zenoqi view: no output pipe")
+    for line in out:
         lines.append(line)
         if "open http" in line:
-            view.lines = lines  # type: ignore[attr-defined]  (what it said, for the caller)
-            threading.Thread(target=lambda: lines.extend(view.stdout), daemon=True).start()
+            threading.Thread(target=lambda: lines.extend(out), daemon=True).start()
             return view, line.split("open ", 1)[1].strip()
     raise RuntimeError(f"zenoqi view exited with {view.wait()} before serving: {''.join(lines)[-600:]}")

@@ -61,6 +61,7 @@ def _shapes(body: RobotBody, name: str) -> list[tuple[str, Any]]:
         centres = [s.centre for s in shapes]
         quats = [rr.Quaternion(xyzw=s.quat_xyzw) for s in shapes]
         colours = [SOLE_RGB if s.name.endswith("Sole") else colour for s in shapes]
+        arch: rr.Ellipsoids3D | rr.Cylinders3D | rr.Boxes3D
         if kind == "sphere":
             arch = rr.Ellipsoids3D(radii=[s.size[0] for s in shapes], centers=centres, quaternions=quats,
                                    colors=colours, fill_mode="solid")

@@ -64,6 +64,8 @@ class LolaBackend(Backend):
         self._sock: socket.socket | None = None
         self._thread: threading.Thread | None = None
         self._control: socket.socket | None = None
+        self._control_file: Any = None  # the control socket's file (binary, read and write)
+        self._truth_sock: socket.socket | None = None
         self._truth: dict[str, Any] | None = None
 
     # -- lifecycle -----------------------------------------------------------------------
@@ -122,7 +124,7 @@ class LolaBackend(Backend):
     def deactivate(self) -> None:
         if self._thread is not None:
             self._stop.set()
-        for c in (self._control, getattr(self, "_truth_sock", None)):
+        for c in (self._control, self._truth_sock):
             if c is not None:
                 try:
                     c.shutdown(socket.SHUT_RDWR)
@@ -144,6 +146,8 @@ class LolaBackend(Backend):
     # -- the exchange (robot-paced thread) -----------------------------------------------
     def _exchange(self) -> None:
         sock, unpack = self._sock, P.unpacker()
+        if sock is None:
+            return
         while not self._stop.is_set():
             try:
                 data = sock.recv(4096)
@@ -205,7 +209,7 @@ class LolaBackend(Backend):
             frame, at, commanded, yaw = self._frame, self._frame_at, dict(self._positions), self._yaw
             self._read_no = self.frames
         gap = time.monotonic() - at
-        if gap > self.params.frame_timeout_s:
+        if frame is None or gap > self.params.frame_timeout_s:
             raise BackendError(f"lola backend: no frame from LoLA for {gap * 1000:.0f} ms "
                                f"(limit {self.params.frame_timeout_s * 1000:.0f} ms)")
         return P.to_naoqi(frame, commanded, self.params.accelerometer_signs, self.params.gyroscope_signs, yaw)
@@ -233,7 +237,7 @@ class LolaBackend(Backend):
 
     # -- the simulator's control channel (zenoqi sim lola only) -----------------------------
     def _ask(self, request: dict[str, Any]) -> dict[str, Any]:
-        if self._control is None:
+        if self._control is None or self._control_file is None:
             raise ValueError("lola backend: a real NAO takes no injected faults (no control_socket set: "
                              "only `zenoqi sim lola` has one)")
         self._control_file.write((json.dumps(request) + "\n").encode())
@@ -267,6 +271,8 @@ class LolaBackend(Backend):
 
     def _read_truth(self) -> None:
         sock = self._truth_sock
+        if sock is None:
+            return
         try:
             sock.sendall(b'{"op": "truth", "stream": true}\n')
             for line in sock.makefile("rb"):

@@ -251,10 +251,10 @@ class CartesianControl:
         if v.size == 6:
             # NAOqi adds a Position6D change component by component
             p6 = np.asarray(F.position6d(start)) + v if relative else v
-            T = F.transform_of(p6)
+            T = F.transform_of(p6.tolist())
         else:
             try:
-                T = F.transform_from_list(v)
+                T = F.transform_from_list(v.tolist())
             except ValueError as exc:
                 raise BadArgumentsError(f"ALMotion.{what}: {name}: a target is a Position6D (6 numbers) or a "
                                         f"transform (12 or 16): {exc}") from None

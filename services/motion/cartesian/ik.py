@@ -153,6 +153,7 @@ class EffectorModel:
                 best = (worst, self.q.copy(), sol)
             if worst <= enough:
                 break
+        assert best is not None  # the loop ran at least once
         self.q[:] = best[1]
         self._fk()
         return best[2]

@@ -224,6 +224,7 @@ class ExtrapolatedComDetector(Detector):
         # the CoM against the feet's middle: differenced, that does not jump when the feet in
         # contact (the ground frame's origin) change; without it, the contact set must not change
         last = self._last
+        feet: tuple[str, ...]
         if self.velocity_from == "inertial" and s.com_inertial is not None:
             rel, feet = s.com_inertial, ("inertial",)  # one frame throughout: nothing jumps
             same_frame = last is not None and last[2] == feet
@@ -231,7 +232,7 @@ class ExtrapolatedComDetector(Detector):
             rel = s.com - s.feet_centre if s.feet_centre is not None else s.com
             feet = () if s.feet_centre is not None else tuple(s.contact_feet)
             same_frame = last is not None and last[2] == feet and float(np.dot(last[3], s.axis)) > np.cos(0.01)
-        if same_frame and obs.time_ms > last[0]:
+        if last is not None and same_frame and obs.time_ms > last[0]:
             dt = obs.time_ms - last[0]
             step = (rel - last[1]) / (dt / 1000.0)
             if float(np.linalg.norm(step)) <= self.max_speed:
@@ -354,7 +355,7 @@ class FallManager:
                 out.commands += dcm.ramp(targets, now, now + self._move, current)
                 out.events[K.EV_ROBOT_IS_FALLING] = {"direction": d.direction, "sector": self.fall_sector,
                                                          "detector": self.acting, "time": now / 1000.0}
-        elif self.state == "Falling":
+        elif self.state == "Falling" and self.fall_time_ms is not None and self.fall_sector is not None:
             t = now - self.fall_time_ms
             if self._phase == 1 and t >= self._move + self._hold:
                 self._phase = 2

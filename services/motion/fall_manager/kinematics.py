@@ -101,7 +101,7 @@ class Kinematics:
             raise ValueError(f"no body {body!r} in the model")
         return fid
 
-    def update(self, angles: Mapping[str, float]) -> None:
+    def update(self, angles: Mapping[str, float | None]) -> None:
         """Set the measured joint angles (missing joints keep their last value) and run FK."""
         q = self.q
         for name, i in self.joint_q.items():

@@ -70,7 +70,7 @@ class FallPipeline:
         allowed = pose is None or pose in fm.detection_poses
         tested = fm.extremities.get(pose or "default", fm.extremities["default"])
         ax, ay = float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0))
-        support = None  # built whole, then published: a reader on another thread never sees half of it
+        support: Support | None = None  # built whole, then published: a reader on another thread never sees half of it
         if feet:
             foot = max(feet, key=lambda f: (weights[f], self._last_contact[f]))
             imu_up = imu_vertical(ax, ay) if fm.imu_correction else None
@@ -79,8 +79,9 @@ class FallPipeline:
             if landing is not None:
                 points, radii, tested = {**points, LANDING: landing}, {**radii, LANDING: 0.0}, [*tested, LANDING]
             support = analyse(points, radii, self.com, feet, axis, tested, fm.h0)
-            support.tilt = tilt
-            support.com_inertial = inertial_offset(self.com, points, imu_up)
+            if support is not None:
+                support.tilt = tilt
+                support.com_inertial = inertial_offset(self.com, points, imu_up)
         self.support = support
         return Observation(now_ms, support, ax, ay, allowed, landing is not None if walking is None else walking)
 

@@ -158,10 +158,9 @@ class PostureGraph:
                               f"to {'/'.join(self.groups[goal])}")
         chain: list[Transition] = []
         g = goal
-        while prev[g] is not None:
-            t = prev[g]
-            chain.append(t)
-            g = self.group_of[t.source]
+        while (link := prev[g]) is not None:
+            chain.append(link)
+            g = self.group_of[link.source]
         steps: list[Step] = []
         for t in reversed(chain):
             steps += [Step("interpolate", t.source), Step("keyframes", t.target, t)]

@@ -109,6 +109,8 @@ class Spec:
 
 
 def _score_in_worker(x: np.ndarray) -> float:
+    if _WORKER_SPEC is None:
+        raise RuntimeError("keyframe search: the worker was not given its spec")
     return _WORKER_SPEC(x)
 
 

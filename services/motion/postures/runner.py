@@ -137,7 +137,8 @@ class PostureRunner:
                 dur = max(0.5, max(lim.duration(j, cur[j], lim.clamp(j, target[j]), frac) for j in joints))
                 angles, times = [[target[j]] for j in joints], [[dur]] * len(joints)
                 what = f"goToPosture({posture})"
-            if step.kind == "keyframes" and any(k.expect for k in step.transition.keyframes):
+            if step.kind == "keyframes" and step.transition is not None \
+                    and any(k.expect for k in step.transition.keyframes):
                 end = self._watched(task, joints, angles, times, step, what)
                 if end is None:
                     return False
@@ -156,7 +157,11 @@ class PostureRunner:
         starts from the pose the robot is in); else the move's end [DCM ms]."""
         start, end = self.joints.send_under(task, joints, angles, times, what)
         at = start
-        for i, k in enumerate(step.transition.keyframes):
+        transition = step.transition
+        if transition is None:  # an interpolation: nothing to watch
+            self.bus.wait(task, end + 2 * self.bus.period_ms, what)
+            return end
+        for i, k in enumerate(transition.keyframes):
             at += k.duration * 1000.0
             if k.expect is None:
                 continue
@@ -165,9 +170,9 @@ class PostureRunner:
             why = k.expect.deviation(snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")),
                                      sum(snap.value(K.fsr_total(f)) for f in K.FEET))
             if why is not None:
-                log.warning("goToPosture: %s, keyframe %d of %d: %s; stopping there", step.transition.name, i + 1,
-                            len(step.transition.keyframes), why)
-                self.bus.event(K.EV_POSTURE_PHASE_FAILED, [step.transition.name, i, why])
+                log.warning("goToPosture: %s, keyframe %d of %d: %s; stopping there", transition.name, i + 1,
+                            len(transition.keyframes), why)
+                self.bus.event(K.EV_POSTURE_PHASE_FAILED, [transition.name, i, why])
                 here = snap.angles(sensors=True)
                 self.joints.play_under(task, joints, [[here[j]] for j in joints], [[HOLD_S]] * len(joints), what)
                 return None

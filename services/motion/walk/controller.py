@@ -106,7 +106,7 @@ class WalkController:
         if not w.active:
             return
         if self.task is None or not self.task.running:  # the reflex, the safe state or killTask
-            reason = self.task.ended if self.task is not None else "no walk task"
+            reason = (self.task.ended if self.task is not None else None) or "no walk task"
             self._fail(reason, self.bus.fall_state())
             return
         self._measure()
@@ -170,6 +170,8 @@ class WalkController:
 
     def _steer(self) -> None:
         """moveTo: a velocity towards the target (by the sensor odometry), then the stop."""
+        if self._target is None:
+            return
         err = relative_pose(self.odo.pose, self._target)
         if np.hypot(err[0], err[1]) < REACHED_M and abs(err[2]) < REACHED_RAD:
             if self._plan:  # on to the next leg of the plan without stopping
@@ -243,7 +245,8 @@ class WalkController:
         if np.any(np.abs(v) > 1.0):
             raise BadArgumentsError(f"ALMotion.{what}: normalised velocities must be in [-1, 1], got {v.tolist()}")
         self._configure(config, what, frequency=True)  # the config's top speeds scale the fractions
-        self.move(*(v * self.max_speed).tolist(), config, what, frequency=True)
+        x, y, th = (v * self.max_speed).tolist()
+        self.move(x, y, th, config, what, frequency=True)
 
     def move_to(self, targets: Any, config: Any = None, what: str = "moveTo") -> bool:
         """Blocking: through each [x, y, theta] target in turn, every one given in the robot
@@ -252,7 +255,7 @@ class WalkController:
             all(isinstance(p, (list, tuple)) for p in targets) else None
         if points is None or any(len(p) != 3 for p in points):
             raise BadArgumentsError(f"ALMotion.{what}: targets must be [x, y, theta] lists, got {targets!r}")
-        ds = [self._velocity(*p, what) for p in points]
+        ds = [self._velocity(p[0], p[1], p[2], what) for p in points]
         for d in ds:
             if abs(d[2]) > np.pi:
                 raise BadArgumentsError(f"ALMotion.{what}: theta must be in [-pi, pi], got {d[2]}")
@@ -293,17 +296,16 @@ class WalkController:
             ts = list(times) if isinstance(times, (list, tuple)) else [times]
             if len(ts) != len(legs) or not np.all(np.isfinite(np.asarray(ts, float))):
                 raise BadArgumentsError(f"ALMotion.{what}: one finite time per step, got {times!r}")
-            durations = list(np.diff([0.0] + [float(t) for t in ts]))
+            durations = np.diff(np.concatenate([[0.0], np.asarray(ts, float)])).tolist()
         queued, prev = [], None
         for i, (leg, step, T) in enumerate(zip(legs, steps, durations)):
             if leg not in ("LLeg", "RLeg"):
                 raise BadArgumentsError(f"ALMotion.{what}: step {i}: leg must be LLeg or RLeg, got {leg!r}")
             if leg == prev:
                 raise BadArgumentsError(f"ALMotion.{what}: step {i}: the legs must alternate ({leg} twice)")
-            x, y, th = self._velocity(*step, what).tolist() if isinstance(step, (list, tuple)) and len(step) == 3 else \
-                (None, None, None)
-            if x is None:
+            if not (isinstance(step, (list, tuple)) and len(step) == 3):
                 raise BadArgumentsError(f"ALMotion.{what}: step {i}: a step is [x, y, theta], got {step!r}")
+            x, y, th = self._velocity(step[0], step[1], step[2], what).tolist()
             side = 1.0 if leg == "LLeg" else -1.0
             if not -0.6 * c.MaxStepX <= x <= c.MaxStepX or not 0.09 <= side * y <= c.MaxStepY or \
                     abs(th) > c.MaxStepTheta:
@@ -345,10 +347,10 @@ class WalkController:
                                         f"time], got {t!r}")
             path, theta = t[1], float(self._velocity(t[2], 0, 0, what)[0])
             if path[0] == "Line" and len(path) == 2 and len(path[1]) == 2:
-                x, y = self._velocity(*path[1], 0.0, what)[:2]
+                x, y = self._velocity(path[1][0], path[1][1], 0.0, what)[:2]
                 ends = [np.array([x, y])]
             elif path[0] == "Circle" and len(path) == 3 and len(path[1]) == 2:
-                cx, cy, angle = self._velocity(*path[1], path[2], what)
+                cx, cy, angle = self._velocity(path[1][0], path[1][1], path[2], what)
                 n = max(1, int(np.ceil(abs(angle) / 0.5)))  # a point every 0.5 rad at most
                 r0 = np.array([-cx, -cy])
                 ends = [np.array([cx, cy]) + _rot2(angle * k / n) @ r0 for k in range(1, n + 1)]

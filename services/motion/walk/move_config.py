@@ -9,7 +9,7 @@ fields. ``Frequency`` (moveToward's normalised step frequency, 0 slowest, 1 fast
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, cast
 
 import annotated_types as at
 import numpy as np
@@ -116,14 +116,15 @@ def bounds(name: str) -> tuple[float, float, bool]:
     """(lowest, highest, whether the lowest is excluded) of a setting."""
     lo, hi, open_lo = -math.inf, math.inf, False
     for m in MoveConfig.model_fields[name].metadata:
+        # the bounds are numbers (the fields' Field(gt=..., le=...)); annotated_types types them loosely
         if isinstance(m, at.Gt):
-            lo, open_lo = float(m.gt), True
+            lo, open_lo = float(cast(float, m.gt)), True
         elif isinstance(m, at.Ge):
-            lo = float(m.ge)
+            lo = float(cast(float, m.ge))
         elif isinstance(m, at.Le):
-            hi = float(m.le)
+            hi = float(cast(float, m.le))
         elif isinstance(m, at.Lt):
-            hi = float(m.lt)
+            hi = float(cast(float, m.lt))
     return lo, hi, open_lo
 
 
