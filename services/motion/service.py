@@ -3,15 +3,17 @@
 Parts, each with declared inputs (the per-cycle :class:`.snapshot.Snapshot` and what its
 constructor is given) and outputs (through the :class:`.bus.MotionBus`):
 
-- the **fall manager** (``fall_manager/``): every DCM frame's geometry, the detectors, the
-  reflex; when it acts it ends every motion task;
+- the **fall manager** (``fall_manager/``, hosted by its :class:`.fall_manager.guard.FallGuard`):
+  every DCM frame's geometry, the detectors, the reflex, on the frame thread; a fall ends every
+  motion task begun before it;
 - the **task arbiter** (``tasks.py``): who commands which joint;
 - **joint control** (``joints.py``), the **posture runner** (``postures/``) and the **walk**
   (``walk/``), each starting tasks and sending DCM timed commands built by ``commands.py``.
 
-Every 20 ms on the latest DCM frame: the snapshot, the fall pipeline, the walk's two 10 ms
-steps, then the keys and events. Blocking methods wait on DCM time, so they work the same
-under the wall and the sim clock. The ``@rpc`` methods only delegate.
+Every 20 ms on the latest DCM frame: the snapshot, the tasks a fall preempted ended, the walk's
+two 10 ms steps, idle and Smart Stiffness, then the keys (``docs/THREADS.md``: which thread owns
+what). Blocking methods wait on DCM time, so they work the same under the wall and the sim
+clock. The ``@rpc`` methods only delegate.
 """
 from __future__ import annotations
 
@@ -22,7 +24,6 @@ from typing import Any
 
 import zenoh
 
-from robot_sim.description.geometry import trunk_tilt
 from robot_sim.description.postures import LIMP_ARMS
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
@@ -36,8 +37,7 @@ from . import commands as dcm
 from .bus import MotionBus
 from .cartesian.control import CartesianControl
 from .config import MotionConfig
-from .fall_manager.pipeline import FallPipeline
-from .fall_manager.start import judge_start
+from .fall_manager.guard import FallGuard
 from .idle import BREATH, POSTURE, IdleControl
 from .joints import JointControl, names
 from .postures.robot_posture import ALRobotPosture
@@ -72,11 +72,10 @@ class ALMotion(Service[MotionConfig]):
         for p in (config.wake_up_posture, config.rest_posture):
             if p not in ON_FEET:
                 raise BadArgumentsError(f"wake_up/rest posture must be one of {ON_FEET}, got {p!r}")
-        self.pipeline = FallPipeline(config.fall_manager)
-        self.fall = self.pipeline.manager
         self.values: dict[str, Any] = {}
-        self._pose: dict[str, Any] | None = None
-        self._pose_wall = 0.0
+        #: ALRobotPose's latest state and when it came (monotonic s), replaced whole (the frame
+        #: thread reads it without the service's lock)
+        self._pose: tuple[dict[str, Any], float] | None = None
         self._frame_wall = 0.0
         self.awake = False
         self.exec_ns: list[int] = []
@@ -84,15 +83,6 @@ class ALMotion(Service[MotionConfig]):
         self.blind: str | None = None
         self._decl: list = []
         self._posture_rpc: RpcServer | None = None  # ALRobotPosture's surface, from start()
-        #: DCM time of the first frame until the fall manager has judged how it finds the robot
-        self._judging_since: float | None = None
-        self._judged = False
-        #: the fall check runs on each DCM frame as it arrives (on_frame_unlocked); this lock of
-        #: its own orders its reflex commands against every other command (MotionBus.send), and
-        #: the cycle picks up what it decided (the fall's start, its events, its cost)
-        self._fall_lock = threading.Lock()
-        self._fall_ns = 0
-        self._falls_seen = 0
 
     @property
     def snap(self) -> Snapshot:
@@ -104,16 +94,18 @@ class ALMotion(Service[MotionConfig]):
         cfg = self.config
         actuators = ctx.keys.actuators()
         self.notifications = True
+        # the fall check runs on each DCM frame as it arrives (on_frame_unlocked); this lock of
+        # its own orders its reflex commands against every other command (MotionBus.send)
+        reflex_lock = threading.Lock()
         self.bus = bus = MotionBus(lambda cmds: ctx.command(actuators, cmds), ctx.memory_insert, self._event,
-                                   threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms,
-                                   self._fall_lock)
-        bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: self.fall.state), self._latest
-        bus.falls = lambda: self.fall.falls
+                                   threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms, reflex_lock)
+        self.fall = fall = FallGuard(cfg.fall_manager, reflex_lock, bus.send_reflex, self._event)
+        bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: fall.state), self._latest
+        bus.falls = lambda: fall.falls
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
-        self.walk = WalkController(bus, cfg.walk, self._feet_placements,
-                                   self.goToPosture, cfg.blocking_timeout_s)
+        self.walk = WalkController(bus, cfg.walk, fall.feet_placements, self.goToPosture, cfg.blocking_timeout_s)
         self.cartesian = CartesianControl(bus, self.joints, self.walk.position)
         self.smart = SmartStiffness(bus)
         self.idle = IdleControl(bus, self.joints.limits, lambda: self.fall.state == "Monitoring" and self.blind is None
@@ -135,12 +127,6 @@ class ALMotion(Service[MotionConfig]):
         if left:  # a previous ALMotion died in a motion: its callers and listeners are told it ended
             log.warning("a previous ALMotion ended during %s: reported as failed", ", ".join(left))
             self._event(K.EV_MOVE_FAILED, [f"ALMotion restarted during {', '.join(left)}", "Restarted"])
-
-    def _feet_placements(self) -> dict:
-        """The ankles' placements of the latest frame's kinematics, read under the fall check's
-        lock: the frame thread updates that model as frames arrive."""
-        with self._fall_lock:
-            return {f: self.pipeline.kin.placement(f"{f[0]}AnkleRoll") for f in K.FEET}
 
     def _left_running(self) -> list[str]:
         """What a previous ALMotion left running, as its keys in ALMemory say (the walk, tasks);
@@ -172,8 +158,7 @@ class ALMotion(Service[MotionConfig]):
         except CodecError as exc:
             log.warning("dropped a bad pose message: %s", exc)
             return
-        with self.ctx.lock:
-            self._pose, self._pose_wall = state, time.monotonic()
+        self._pose = (state, time.monotonic())  # one attribute, replaced whole
 
     def on_frame(self, frame: dict) -> None:
         values = frame.get("values")
@@ -182,35 +167,28 @@ class ALMotion(Service[MotionConfig]):
             self._frame_wall = time.monotonic()
 
     def on_frame_unlocked(self, frame: dict) -> None:
-        """The fall check, locked to the DCM's frames: each frame is judged as it arrives and a
-        reflex's commands leave at once, in time for the DCM's next write (ALMotion's 20 ms cycle
-        would add up to a period of sampling delay). Not before the robot is judged at start, nor
-        in the safe state: the cycle decides those."""
-        values = frame.get("values")
-        if not self._judged or self.blind is not None or not isinstance(values, dict):
+        """The fall check, locked to the DCM's frames (fall_manager/guard.py): each frame is
+        judged as it arrives and a reflex's commands leave at once, in time for the DCM's next
+        write (ALMotion's 20 ms cycle would add up to a period of sampling delay). Not in the
+        safe state: the cycle decides that."""
+        values, t = frame.get("values"), frame.get("time")
+        if self.blind is not None or not isinstance(values, dict) or not isinstance(t, (int, float)):
             return
-        t0 = time.perf_counter_ns()
-        pose_state = self._pose
-        if pose_state is not None and time.monotonic() - self._pose_wall > self.config.fall_manager.pose_timeout_s:
-            pose_state = None  # stale: no pose
-        pose = pose_state["pose"] if pose_state is not None else None
-        if self.walk.active:  # ALMotion knows the robot is walking on its feet, whatever the
-            pose = "Stand"    # classifier makes of a stride: the pre-filter lets detection run
-        with self._fall_lock:
-            out = self.pipeline.step(values, float(frame["time"]) * 1000.0, pose, None,
-                                     pose_state.get("raw") if pose_state is not None else None, self.walk.landing(),
-                                     self.walk.active)
-            self.bus.send_reflex(out.commands)
-        for name, value in out.events.items():
-            self._event(name, value)
-        self._fall_ns = time.perf_counter_ns() - t0
+        self.fall.on_frame(values, float(t) * 1000.0, self._fresh_pose(), self.walk.active, self.walk.landing())
+
+    def _fresh_pose(self) -> dict[str, Any] | None:
+        """ALRobotPose's latest state, or None when there is none within the pose timeout."""
+        got = self._pose
+        if got is None or time.monotonic() - got[1] > self.config.fall_manager.pose_timeout_s:
+            return None
+        return got[0]
 
     # -- the cycle -----------------------------------------------------------------------
     def _latest(self) -> Snapshot:
         """The latest frame and pose as they are now (what a query about the present reads)."""
-        fresh = self._pose is not None and time.monotonic() - self._pose_wall <= self.config.fall_manager.pose_timeout_s
+        got, fresh = self._pose, self._fresh_pose()
         t = float(self.frame["time"]) * 1000.0 if self.frame is not None else 0.0
-        return Snapshot(self.values, t, self._pose, fresh)
+        return Snapshot(self.values, t, got[0] if got is not None else None, fresh is not None)
 
     def _take_snapshot(self) -> Snapshot:
         self.bus.snapshot = snap = self._latest()
@@ -262,50 +240,36 @@ class ALMotion(Service[MotionConfig]):
         else:
             self._see_again()  # a tick came: the DCM is there
         snap = self._take_snapshot()
-        if not self._judged:
-            if not self._judge_start(snap):
-                return
-            self._falls_seen = self.fall.falls
+        if not self.fall.judged and not self._judge_start(snap):
+            return
         # the fall check ran on each frame since the last cycle (on_frame_unlocked): take up the
         # falls it began, by their count (one may have come and gone to Fallen since the last
         # cycle; the bus has dropped their tasks' commands since)
-        was, self._falls_seen = self._falls_seen, self.fall.falls
-        decide_ns = self._fall_ns
+        decide_ns = self.fall.decide_ns
         ended = self.bus.tasks.expire(snap.time_ms)
-        if self._falls_seen != was:
-            ended += self.bus.tasks.preempt(self._falls_seen)  # the reflex owns the joints now
+        if self.fall.new_falls():
+            ended += self.bus.tasks.preempt(self.fall.falls)  # the reflex owns the joints now
             self.awake = False
         if ended:
             self.bus.publish_tasks()
         self.walk.cycle()
         self.idle.cycle()
         self.smart.cycle()
-        self._publish_keys(decide_ns)
+        self.ctx.memory_insert(self.fall.keys(decide_ns))
         self.exec_ns.append(decide_ns)
         if len(self.exec_ns) > 2000:
             del self.exec_ns[:1000]
         self.bus.cond.notify_all()
 
     def _judge_start(self, snap: Snapshot) -> bool:
-        """The first cycles: is the robot on its feet or on the floor (fall_manager/start.py)?
-        False while a pose is awaited (nothing is commanded before the robot is known)."""
-        if self._judging_since is None:
-            self._judging_since = snap.time_ms
-        tilt = trunk_tilt(snap.value(K.inertial("AngleX")), snap.value(K.inertial("AngleY")))
-        verdict = judge_start(snap.raw_pose if snap.pose_fresh else None, tilt, snap.time_ms - self._judging_since,
-                              self.config.fall_manager.pose_timeout_s * 1000.0)
+        """The first cycles: the fall manager judges how it finds the robot (False while a pose
+        is awaited: nothing is commanded before the robot is known)."""
+        verdict = self.fall.judge_start(snap.raw_pose if snap.pose_fresh else None, snap.value(K.inertial("AngleX")),
+                                        snap.value(K.inertial("AngleY")), snap.time_ms)
         if verdict is None:
             return False
-        self._judged = True
         # a restarted ALMotion finds the robot stiff or not: robotIsWakeUp says what is so
         self.awake = verdict == "Monitoring" and min(snap.stiffness(j) for j in names("Body")) >= 0.5
-        if verdict == "Fallen":
-            log.warning("found the robot on the floor (pose %s, trunk tilt %.2f rad): Fallen", snap.raw_pose, tilt)
-            with self._fall_lock:
-                out = self.fall.found_fallen(snap.time_ms)
-                self.bus.send_reflex(out.commands)
-            for name, value in out.events.items():
-                self._event(name, value)
         return True
 
     def _event(self, name: str, value: Any) -> None:
@@ -316,20 +280,6 @@ class ALMotion(Service[MotionConfig]):
             detail = value[0] if isinstance(value, list) and value else value
             self.ctx.raise_event(K.EV_NOTIFICATION_ADDED, {"message": text.format(detail), "severity": severity,
                                                            "source": name})
-
-    def _publish_keys(self, decide_ns: int) -> None:
-        f, s = self.fall, self.pipeline.support
-        keys: dict[str, Any] = {K.FM_STATE: f.state, K.FM_ENABLED: f.enabled, K.FM_CYCLE_MS: decide_ns / 1e6,
-                                K.FM_FIRST_POLYGON: s.first_polygon.tolist() if s else [],
-                                K.FM_VIRTUAL_POLYGON: s.virtual_polygon.tolist() if s else [],
-                                K.FM_COM_PROJECTION: s.com.tolist() if s else [],
-                                K.FM_NEAR_CONTACT: s.near if s else [], K.FM_FOOT_TILT: s.tilt if s else 0.0}
-        for n, d in f.decisions.items():
-            keys[K.fm_detector(n)] = d.to_dict()
-        if f.fall_time_ms is not None:
-            keys.update({K.FM_DIRECTION: f.fall_direction, K.FM_SECTOR: f.fall_sector,
-                         K.FM_DECISION_TIME: f.fall_time_ms / 1000.0})
-        self.ctx.memory_insert(keys)
 
     def _stop_all(self, reason: str) -> None:
         """Every task ended with ``reason`` and every joint held where it is."""
@@ -750,20 +700,14 @@ class ALMotion(Service[MotionConfig]):
     @rpc
     def getFallManagerState(self) -> dict[str, Any]:
         """Everything the fall manager decided in the last cycle."""
-        f, s = self.fall, self.pipeline.support
-        return {"state": f.state, "enabled": f.enabled, "acting": f.acting, "support": s.to_dict() if s else None,
-                "decisions": {n: d.to_dict() for n, d in f.decisions.items()},
-                "fall": {"time": (f.fall_time_ms or 0) / 1000.0, "direction": f.fall_direction,
-                         "sector": f.fall_sector} if f.fall_time_ms is not None else None,
-                "pose": self.snap.pose}
+        return self.fall.summary(self.snap.pose)
 
     @rpc
     def getSupportPolygon(self, space: int = FRAME_ROBOT, useSensorValues: bool = True) -> list[list[float]]:
         """The polygon of the feet in contact, in the ground frame (FRAME_ROBOT; others refused)."""
         if space != FRAME_ROBOT:
             raise BadArgumentsError("ALMotion.getSupportPolygon: only FRAME_ROBOT (2) is supported")
-        s = self.pipeline.support
-        return s.first_polygon.tolist() if s else []
+        return self.fall.support_polygon()
 
     @rpc_unlocked
     def getCOM(self, name: str = "Body", space: int = FRAME_TORSO, useSensorValues: bool = True) -> list[float]:

@@ -151,7 +151,10 @@ class Supervisor:
         with self._lock:
             child = self.children[name]
             if child.proc is not None and child.proc.poll() is None:
-                raise RuntimeError(f"{name} is running (pid {child.proc.pid})")
+                try:  # one just killed may still be on its way out (its sockets close before it ends)
+                    child.proc.wait(timeout=5.0)
+                except subprocess.TimeoutExpired:
+                    raise RuntimeError(f"{name} is running (pid {child.proc.pid})") from None
             if child.proc is not None:
                 child.proc.wait()
             child.restarts += 1
