@@ -146,3 +146,22 @@ def test_numbers_still_pass_as_numbers_and_0_1_as_flags(stack):
     motion.setStiffnesses("Head", 1)  # an int for a float
     with pytest.raises(BadArgumentsError):
         motion.getAngles("Head", 0.5)
+
+
+def test_almotion_before_any_frame_neither_reads_nor_moves_the_robot(tmp_path):
+    """No DCM yet, so the robot has not been read: a query says so instead of answering zeros
+    (a made-up posture), and a motion is refused (a plan from zero angles would jump)."""
+    from conftest import running_stack
+
+    from shared_memory import connect
+    from shared_memory.errors import MotionRefused
+    with running_stack(tmp_path, ["ALMemory", "ALMotion"], clock="wall") as (cfg, _):
+        with connect(f"tcp/127.0.0.1:{cfg.ports['ALMemory']}") as s:
+            m = s.service("ALMotion")
+            calls = [("getAngles", ["Body", True]), ("getStiffnesses", ["Body"]), ("getPosition", ["LArm", 0, False]),
+                     ("getCOM", ["Body", 0, True]), ("setAngles", ["HeadYaw", 0.3, 0.2]),
+                     ("setStiffnesses", ["Head", 1.0]), ("angleInterpolation", ["HeadYaw", [0.2], [1.0]])]
+            for method, args in calls:
+                with pytest.raises(MotionRefused, match="no sensor frame from the DCM yet"):
+                    getattr(m, method)(*args)
+            assert m.getTaskList() == [] and m.getJointNames("Head") == ["HeadYaw", "HeadPitch"]  # the service is up

@@ -16,6 +16,7 @@ from pydantic import ValidationError
 
 from services.runtime.config import RealtimeConfig
 from shared_memory import connect
+from shared_memory.errors import MotionRefused
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -169,6 +170,14 @@ def test_a_long_inverse_kinematics_call_does_not_stop_the_motion_cycle(tmp_path)
             end = time.monotonic() + 15
             while not mem.getDataList("ALMotion/CycleStats/Skipped") and time.monotonic() < end:
                 time.sleep(0.1)
+            # the robot read: on a busy machine the first frames may come after ALMotion's first
+            # cycles (positions asked before them are refused, not zeros)
+            while time.monotonic() < end + 15:
+                try:
+                    m.getAngles("Body", False)
+                    break
+                except MotionRefused:
+                    time.sleep(0.1)
             names = ["LArm", "RArm", "Head"]
             paths = []
             for n in names:

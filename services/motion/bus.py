@@ -55,8 +55,20 @@ class MotionBus:
 
     # -- what may move now ------------------------------------------------------------------
     def refuse_if_blind(self, what: str) -> None:
+        """No motion without frames: in the safe state, nor before the first frame (a plan from
+        a robot not yet read would start from zero angles: a jump)."""
         if (why := self.blind()) is not None:
             raise MotionRefused(f"ALMotion.{what}: refused in the safe state: {why}")
+        if not self.snapshot.values:
+            raise MotionRefused(f"ALMotion.{what}: refused: no sensor frame from the DCM yet")
+
+    def read(self, what: str) -> Snapshot:
+        """The snapshot a query answers from; refused before the first DCM frame (a robot not yet
+        read has no angles to give, and zeros would be a made-up posture)."""
+        snap = self.snapshot
+        if not snap.values:
+            raise MotionRefused(f"ALMotion.{what}: no sensor frame from the DCM yet: nothing to read")
+        return snap
 
     def refuse_if_reflex(self, what: str) -> None:
         if self.fall_state() == "Falling":

@@ -61,7 +61,9 @@ class JointControl:
         self.bus.send(task, [c for j, s in zip(joints, vals) for c in dcm.stiffness([j], s, now)])
 
     def get_stiffnesses(self, joint_names: Any) -> list[float]:
-        return [self.bus.snapshot.stiffness(j) for j in names(joint_names)]
+        joints = names(joint_names)
+        snap = self.bus.read("getStiffnesses")
+        return [snap.stiffness(j) for j in joints]
 
     def stiffness_interpolation(self, joint_names: Any, stiffness_lists: Any, time_lists: Any) -> None:
         joints = names(joint_names)
@@ -167,8 +169,9 @@ class JointControl:
         return snap.time_ms, end
 
     def get_angles(self, joint_names: Any, use_sensors: bool) -> list[float]:
-        a = self.bus.snapshot.angles(sensors=bool(use_sensors))
-        return [a[j] for j in names(joint_names)]
+        joints = names(joint_names)
+        a = self.bus.read("getAngles").angles(sensors=bool(use_sensors))
+        return [a[j] for j in joints]
 
     def limits_of(self, joint_names: Any) -> list[list[float]]:
         """Per joint: [min angle, max angle, max velocity, max torque] as in NAOqi."""

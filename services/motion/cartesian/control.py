@@ -84,8 +84,8 @@ class CartesianControl:
         self.model_lock = threading.Lock()
 
     # -- where things are --------------------------------------------------------------------------
-    def _posed(self, use_sensors: bool) -> EffectorModel:
-        self.model.set(self.bus.snapshot.angles(sensors=bool(use_sensors)))
+    def _posed(self, use_sensors: bool, what: str = "getPosition") -> EffectorModel:
+        self.model.set(self.bus.read(what).angles(sensors=bool(use_sensors)))
         return self.model
 
     def space_from_torso(self, space: Any, use_sensors: bool, what: str) -> np.ndarray:
@@ -108,7 +108,7 @@ class CartesianControl:
         """An effector's pose, or, as NAOqi's getPosition takes them, a joint's (its body) or a
         sensor's (CameraTop, LFoot/FSR/FrontLeft, ...)."""
         with self.model_lock:
-            m = self._posed(use_sensors)
+            m = self._posed(use_sensors, what)
             T = m.transform(name) if name in EFFECTORS else \
                 m.frame_transform(name) if isinstance(name, str) and name else None
             if T is None:
@@ -124,7 +124,7 @@ class CartesianControl:
 
     def com(self, space: Any, use_sensors: bool) -> list[float]:
         with self.model_lock:
-            m = self._posed(use_sensors)
+            m = self._posed(use_sensors, "getCOM")
             c = self.space_from_torso(space, use_sensors, "getCOM") @ np.append(m.com(), 1.0)
         return c[:3].tolist()
 
@@ -234,9 +234,9 @@ class CartesianControl:
             except ValueError as exc:
                 raise BadArgumentsError(f"ALMotion.{what}: {e}: {exc}") from None
         self.bus.check_joint_command(what)
-        self._posed(True)
+        self._posed(True, what)
         spaces_now = {s: self.space_from_torso(s, True, what) for s in spaces_l}  # where each space is now
-        m = self._posed(False)  # NAOqi plans on the commanded model
+        m = self._posed(False, what)  # NAOqi plans on the commanded model
         plan = []
         for e, space, mask, path, t in zip(effs, spaces_l, masks_l, targets, times):
             S = spaces_now[space]
