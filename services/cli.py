@@ -95,7 +95,7 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
-def _session(args: argparse.Namespace):
+def session_for(args: argparse.Namespace):
     from shared_memory.client import Session
     stack = _stack(args)
     password = None
@@ -130,7 +130,7 @@ def _stack(args: argparse.Namespace) -> StackConfig:
 
 # -- commands ---------------------------------------------------------------------------
 def cmd_memory(args: argparse.Namespace) -> int:
-    with _session(args) as s:
+    with session_for(args) as s:
         mem = s.service("ALMemory")
         if args.op == "get":
             values = mem.getListData(args.keys)
@@ -152,7 +152,7 @@ def cmd_memory(args: argparse.Namespace) -> int:
 def cmd_watch(args: argparse.Namespace) -> int:
     done = threading.Event()
     count = [0]
-    with _session(args) as s:
+    with session_for(args) as s:
         mem = s.service("ALMemory")
 
         def on_change(key: str, value: Any, _msg: str) -> None:
@@ -172,7 +172,7 @@ def cmd_watch(args: argparse.Namespace) -> int:
 
 
 def cmd_call(args: argparse.Namespace) -> int:
-    with _session(args) as s:
+    with session_for(args) as s:
         result = s.call(args.service, args.method, *[parse_value(a) for a in args.args])
         _show(args, result)
     return 0
@@ -184,7 +184,7 @@ SCHED_KEYS = ("SchedPolicy", "SchedPriority", "MemoryLocked", "Cpu", "RealtimeRe
 
 def cmd_services(args: argparse.Namespace) -> int:
     """The live services and how each one's cycle is scheduled (its CycleStats keys)."""
-    with _session(args) as s:
+    with session_for(args) as s:
         names = s.services()
         sched: dict[str, dict] = {n: {} for n in names}
         if "ALMemory" in names:

@@ -220,6 +220,11 @@ FM_FOOT_TILT = f"{FALL_MANAGER}/FootTilt"
 FM_DIRECTION = f"{FALL_MANAGER}/Direction"
 FM_SECTOR = f"{FALL_MANAGER}/Sector"
 FM_DECISION_TIME = f"{FALL_MANAGER}/DecisionTime"
+#: the ground frame the polygons are in, as the torso sees it (4x4, row-major nested lists):
+#: what places them in 3D (the live view draws ALMotion's own polygons with it)
+FM_GROUND_FRAME = f"{FALL_MANAGER}/GroundFrame"
+#: the extrapolated CoM's ground point (the acting detector's), [] when there is none
+FM_XCOM = f"{FALL_MANAGER}/ExtrapolatedCoM"
 
 
 def fm_detector(name: str) -> str:

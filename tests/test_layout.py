@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("services", "robot_sim", "shared_memory")
+PACKAGES = ("services", "robot_sim", "shared_memory", "lab")
 
 
 def _module(path: Path) -> str:
@@ -153,16 +153,19 @@ def test_every_topic_is_spelled_in_zconf_only():
     assert len(_topic_spellings(ROOT / "shared_memory/zconf.py")) > 10, "the check finds no topic in zconf itself"
 
 
+def test_nothing_that_runs_imports_the_offline_tools():
+    assert not _violations(_files("services", "robot_sim", "shared_memory"), ("lab",))
+
+
 def test_the_simulator_imports_no_service():
     assert not _violations(_files("robot_sim"), ("services",))
 
 
 def test_controllers_and_the_lola_backend_load_no_simulator():
-    files = [p for p in _files("services/motion") if "keyframe_search" not in p.name and "searches" not in p.parts]
-    files += [ROOT / "services/dcm/backends/lola.py", ROOT / "robot_sim/description/lola.py"]
-    # at import time nothing of the simulator; the posture graph's filming tool and the keyframe
-    # search with its specs (offline tools that play moves on the simulator) import it inside their functions
-    assert not _violations(files, ("robot_sim", "mujoco"), ("robot_sim.description",), top=True)
+    files = _files("services/motion") + [ROOT / "services/dcm/backends/lola.py", ROOT / "robot_sim/description/lola.py"]
+    # nothing of the simulator, not even inside a function: the tools that play moves on it
+    # (the keyframe search, the transitions' filmstrips) live in lab/
+    assert not _violations(files, ("robot_sim", "mujoco"), ("robot_sim.description",))
     code = ("import sys, services.motion.service, services.dcm.backends.lola; "
             "print(sorted(m for m in sys.modules if m.startswith(('robot_sim.sim', 'robot_sim.render', 'mujoco'))))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)

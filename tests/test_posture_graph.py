@@ -3,6 +3,7 @@ each keyframed transition played open-loop on the simulated NAO."""
 import numpy as np
 import pytest
 
+from lab.transitions import expectations, run_open_loop
 from robot_sim.description.postures import both_sides
 from robot_sim.sim import NaoSim, rpy_from_quat
 from services.motion.postures.graph import (
@@ -11,10 +12,8 @@ from services.motion.postures.graph import (
     PostureGraph,
     Transition,
     default_graph,
-    expectations,
     keyframe_trajectory,
     load,
-    run_open_loop,
 )
 
 G = default_graph()

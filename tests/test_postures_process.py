@@ -8,7 +8,7 @@ for a fall. (What silences the acting one here is the pre-filter: see docs/POSTU
 """
 import pytest
 
-from services.bench.falls import Rig
+from services.bench.harness import Rig
 from shared_memory import keys as K
 
 

@@ -7,8 +7,9 @@ from conftest import CONFIGS, write_stack
 
 from robot_sim.sim import NaoSim
 from services.robotpose.classifier import JOINTS, Classifier, Reference, load_references, sample
+from services.robotpose.config import RobotPoseConfig
+from services.robotpose.estimator import PoseEstimator, PoseTracker
 from services.robotpose.references import CLASSES, record, rest_references
-from services.robotpose.service import ALRobotPose, PoseTracker, RobotPoseConfig
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from shared_memory.client import Session
@@ -18,7 +19,7 @@ REFS = CONFIGS / "robot_pose_references.yaml"
 
 @pytest.fixture(scope="module")
 def pose_service():
-    return ALRobotPose(RobotPoseConfig(), StackConfig(), config_dir=CONFIGS)
+    return PoseEstimator(RobotPoseConfig(), CONFIGS)
 
 
 def test_reference_file_is_what_the_script_records():

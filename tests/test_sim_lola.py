@@ -18,7 +18,7 @@ from conftest import wait_for, write_stack
 from robot_sim.description import lola as P
 from robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sensor_fields
 from robot_sim.sim import NaoSim
-from services.bench.falls import SUPPORT_BODIES
+from services.bench.harness import SUPPORT_BODIES
 from services.bench.lola import SimLolaProcess
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor

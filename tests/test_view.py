@@ -104,6 +104,38 @@ def test_ground_frame_points_land_on_the_floor_under_the_feet():
     assert np.allclose(poly[:, 2], 0.002)
 
 
+def test_live_the_view_draws_the_polygons_almotion_publishes():
+    """Live, the scene has no pipeline of its own: it lays ALMotion's published polygons on the
+    floor with the ground frame ALMotion publishes beside them (a recomputed polygon, without
+    ALMotion's walking and landing inputs, could disagree with the margins it shows)."""
+    import threading
+
+    import rerun as rr
+
+    from robot_sim.sim import NaoSim
+    from services.motion.fall_manager.config import FallManagerConfig
+    from services.motion.fall_manager.guard import FallGuard
+    from services.view.scene import Scene
+    from shared_memory import keys as K
+    sim = NaoSim(seed=2)
+    sim.set_posture("StandInit")
+    sim.set_stiffness(1.0)
+    guard = FallGuard(FallManagerConfig(), threading.Lock(), lambda _c: None, lambda *_a: None)
+    assert guard.judge_start("Stand", 0.0, 0.0, 0.0) == "Monitoring"
+    values = sim.read_sensors()
+    guard.on_frame(values, 10.0, {"pose": "Stand", "raw": "Stand"}, False, None)
+    keys = guard.keys(0)
+    assert len(keys[K.FM_GROUND_FRAME]) == 4 and len(keys[K.FM_FIRST_POLYGON]) >= 4
+    scene = Scene(rr.RecordingStream("zenoqi-test"), None)  # no pipeline: it must not need one
+    scene.memory(keys)
+    scene.frame(0.01, values, sim.d.qpos.tolist())
+    first, virtual, com, _xcom, to_torso = scene._published
+    assert np.allclose(first, keys[K.FM_FIRST_POLYGON]) and np.allclose(virtual, keys[K.FM_VIRTUAL_POLYGON])
+    assert np.allclose(to_torso, guard.pipeline.support.to_torso) and np.allclose(com, keys[K.FM_COM_PROJECTION])
+    scene.memory({**keys, K.FM_GROUND_FRAME: "not a matrix"})  # a bad key draws nothing new, and breaks nothing
+    scene.frame(0.02, values, sim.d.qpos.tolist())
+
+
 @needs_browser
 def test_live_view_in_a_browser_shows_the_robot_polygons_and_com(tmp_path):
     shot = tmp_path / "view.png"

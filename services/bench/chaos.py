@@ -40,7 +40,7 @@ import numpy as np
 from shared_memory import keys as K
 from shared_memory.errors import ZenoqiError
 
-from .falls import SUPPORT_BODIES
+from .harness import SUPPORT_BODIES
 from .rig import FOUR, Stack, stack
 
 VICTIMS = ("ALMotion", "ALRobotPose", "ALMemory", "DCM")

@@ -17,7 +17,7 @@ from collections import Counter
 
 from shared_memory import keys as K
 
-from .falls import Rig
+from .harness import Rig
 
 #: the torso over the floor [m] above which the robot stands (standing: about 0.33)
 STANDING_Z = 0.28

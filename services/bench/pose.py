@@ -7,11 +7,12 @@ import numpy as np
 
 from robot_sim.description.postures import Posture, get
 from robot_sim.sim import NaoSim
+from services.robotpose.config import RobotPoseConfig
+from services.robotpose.estimator import PoseEstimator
 from services.robotpose.references import CLASSES
-from services.robotpose.service import ALRobotPose, RobotPoseConfig
 from shared_memory import keys as K
 
-from ..runtime.config import StackConfig, config_dir
+from ..runtime.config import config_dir
 from .rig import pct
 
 
@@ -40,7 +41,7 @@ def bench_pose(per_posture: int = 40) -> None:
     let settle; samples where the robot ended elsewhere (torso attitude over 0.35 rad from the
     unperturbed settle: it fell or rolled) are counted apart, not labelled.
     """
-    svc = ALRobotPose(RobotPoseConfig(), StackConfig(), config_dir=config_dir())
+    svc = PoseEstimator(RobotPoseConfig(), config_dir())
     names = list(CLASSES)
     truth = {n: CLASSES[n][1] for n in names}
     labels = sorted(set(truth.values())) + ["Unknown"]

@@ -1,6 +1,6 @@
 """``zenoqi bench soak``: the four services for minutes under remote clients, with real-time
 scheduling off and then as configured: cycles (overruns, skipped, start jitter) against the
-targets of issue #17, memory, frames lost."""
+real-time targets, memory, frames lost."""
 from __future__ import annotations
 
 import os
@@ -18,7 +18,7 @@ from .figures import histograms
 from .rig import FOUR, STANDING, Hammer, Stack, progress, stack
 from .timing import NO_REALTIME, phase_figures, read_stats, report_phases
 
-#: issue #17's targets under the 3-client load: DCM overruns, and per cycle service the p99
+#: the real-time targets under the 3-client load: DCM overruns, and per cycle service the p99
 #: and the max of the start jitter [ms]
 TARGET_DCM_OVERRUNS, TARGET_P99_MS, TARGET_MAX_MS = 0, 0.5, 2.0
 CYCLES = FOUR[1:]

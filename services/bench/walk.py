@@ -32,13 +32,13 @@ import numpy as np
 
 from services.motion.walk.engine import MoveConfig
 
-from .falls import ACTING, Rig
+from .harness import ACTING, Rig
 from .walk_sim import odometry_error
 
 #: how long each speed run walks [DCM ms], and the window its speed is taken over
 SPEED_S = 10.0
 WINDOW_FROM_S = 2.0
-#: the issue's targets: forward, backward, sideways [m/s], turning [rad/s]
+#: the walk's targets: forward, backward, sideways [m/s], turning [rad/s]
 TARGETS = {"forward": 0.25, "backward": 0.1, "left": 0.1, "right": 0.1, "turn left": 0.5, "turn right": 0.5}
 DIRECTIONS = {"forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0), "left": (0.0, 1.0, 0.0),
               "right": (0.0, -1.0, 0.0), "turn left": (0.0, 0.0, 1.0), "turn right": (0.0, 0.0, -1.0)}

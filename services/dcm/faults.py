@@ -10,6 +10,7 @@ every later frame).
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -110,3 +111,52 @@ def fault_params(kind: Any, params: Any) -> dict[str, Any]:
         except ValueError as exc:
             raise BadArgumentsError(f"injectFault({kind}): {name} must be {exc}") from None
     return out
+
+
+#: the faults the DCM applies to its own frames; every other kind is the backend's
+FRAME_FAULTS = ("clear", "fsr_dropout", "inertial_spike", "drop_frames", "late_frame")
+
+
+class FrameFaults:
+    """The DCM-level faults each frame goes through before it is published (parameters checked
+    by :func:`fault_params`): zeroed FSRs, an inertial spike for some cycles, dropped frames,
+    one late frame."""
+
+    def __init__(self) -> None:
+        self.active: dict[str, Any] = {}
+
+    def add(self, kind: str, params: dict[str, Any]) -> None:
+        if kind == "clear":
+            self.active.clear()
+        elif kind == "fsr_dropout":
+            pts = [params["point"]] if "point" in params else list(K.FSR_POINTS)
+            self.active[f"fsr_dropout:{params['foot']}"] = pts
+        elif kind == "inertial_spike":
+            self.active["inertial_spike"] = [params["sensor"], params["value"], params["cycles"]]
+        elif kind == "drop_frames":
+            self.active["drop_frames"] = params["count"]
+        elif kind == "late_frame":
+            self.active["late_frame"] = params["ms"]
+        else:
+            raise ValueError(f"not a frame fault: {kind!r} (one of {', '.join(FRAME_FAULTS)})")
+
+    def apply(self, values: dict[str, Any]) -> bool:
+        """Apply the faults to a frame's ``values`` in place; False when the frame is dropped."""
+        for name, pts in list(self.active.items()):
+            if name.startswith("fsr_dropout:"):
+                foot = name.split(":", 1)[1]
+                for p in pts:
+                    values[K.fsr(foot, p)] = 0.0
+                values[K.fsr_total(foot)] = sum(values.get(K.fsr(foot, p), 0.0) for p in K.FSR_POINTS)
+        spike = self.active.get("inertial_spike")
+        if spike:
+            values[K.inertial(spike[0])] = values.get(K.inertial(spike[0]), 0.0) + spike[1]
+            spike[2] -= 1
+            if spike[2] <= 0:
+                del self.active["inertial_spike"]
+        if "late_frame" in self.active:
+            time.sleep(self.active.pop("late_frame") / 1000.0)
+        if self.active.get("drop_frames", 0) > 0:
+            self.active["drop_frames"] -= 1
+            return False
+        return True

@@ -18,7 +18,6 @@ import zenoh
 from pydantic import Field
 
 from robot_sim.description.geometry import trunk_tilt
-from robot_sim.description.postures import get as posture
 from robot_sim.description.table import joint_limits as description_limits
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
@@ -33,8 +32,8 @@ from ..runtime.rpc import rpc, rpc_unlocked
 from ..runtime.shell import Context, Service
 from . import backends
 from .commands import CommandError, Timeline, parse_commands
-from .faults import fault_params
-from .watchdog import LOST, Watchdog, WatchdogConfig
+from .faults import FRAME_FAULTS, FrameFaults, fault_params
+from .watchdog import LOST, Watchdog, WatchdogConfig, safe_action
 
 log = logging.getLogger("zenoqi.dcm")
 PREFIX = K.DEV + "/"
@@ -101,7 +100,7 @@ class DCM(Service[DCMConfig]):
         self.aliases: dict[str, list[str]] = {}
         self.status = "starting"
         self.clamped = 0
-        self.faults: dict[str, Any] = {}
+        self.faults = FrameFaults()
         self._t0_wall = time.monotonic()
         self._now_ms = 0.0
         #: where a restarted DCM's clock goes on from (the last frame ALMemory saw): DCM time
@@ -443,7 +442,7 @@ class DCM(Service[DCMConfig]):
     @rpc
     def getStatus(self) -> dict[str, Any]:
         return {"status": self.status, "backend": self.config.backend, "clamped": self.clamped,
-                "faults": sorted(self.faults), "time_ms": self.getTime(), "backend_stats": self.backend.stats(),
+                "faults": sorted(self.faults.active), "time_ms": self.getTime(), "backend_stats": self.backend.stats(),
                 "commander": self.watchdog.state}
 
     @rpc
@@ -481,46 +480,15 @@ class DCM(Service[DCMConfig]):
                 time.sleep(0.005)
 
     def _inject(self, kind: str, params: dict[str, Any]) -> float:
-        if kind == "clear":
-            self.faults.clear()
-        elif kind == "fsr_dropout":  # params checked by fault_params (services/dcm/faults.py)
-            pts = [params["point"]] if "point" in params else list(K.FSR_POINTS)
-            self.faults[f"fsr_dropout:{params['foot']}"] = pts
-        elif kind == "inertial_spike":
-            self.faults["inertial_spike"] = [params["sensor"], params["value"], params["cycles"]]
-        elif kind == "drop_frames":
-            self.faults["drop_frames"] = params["count"]
-        elif kind == "late_frame":
-            self.faults["late_frame"] = params["ms"]
-        else:
-            settle = self.backend.inject(kind, params) or 0.0
-            if kind == "posture":  # the robot was put somewhere else: hold it there
-                self._sync_timelines()
-            return settle
-        return 0.0
+        if kind in FRAME_FAULTS:
+            self.faults.add(kind, params)
+            return 0.0
+        settle = self.backend.inject(kind, params) or 0.0
+        if kind == "posture":  # the robot was put somewhere else: hold it there
+            self._sync_timelines()
+        return settle
 
     # -- the cycle -----------------------------------------------------------------------
-    def _faulted(self, values: dict[str, Any]) -> bool:
-        """Apply DCM-level faults to a frame; False when the frame is to be dropped."""
-        for name, pts in list(self.faults.items()):
-            if name.startswith("fsr_dropout:"):
-                foot = name.split(":", 1)[1]
-                for p in pts:
-                    values[K.fsr(foot, p)] = 0.0
-                values[K.fsr_total(foot)] = sum(values.get(K.fsr(foot, p), 0.0) for p in K.FSR_POINTS)
-        spike = self.faults.get("inertial_spike")
-        if spike:
-            values[K.inertial(spike[0])] = values.get(K.inertial(spike[0]), 0.0) + spike[1]
-            spike[2] -= 1
-            if spike[2] <= 0:
-                del self.faults["inertial_spike"]
-        if "late_frame" in self.faults:
-            time.sleep(self.faults.pop("late_frame") / 1000.0)
-        if self.faults.get("drop_frames", 0) > 0:
-            self.faults["drop_frames"] -= 1
-            return False
-        return True
-
     def step(self, cycle: int, t: float) -> None:
         now_ms = self._base_ms + (
             t * 1000.0 if self.stack.clock == "sim" else (time.monotonic() - self._t0_wall) * 1000.0
@@ -533,7 +501,7 @@ class DCM(Service[DCMConfig]):
             return
         try:
             values = finite_frame(self.backend.read())
-            publish = self._faulted(values)
+            publish = self.faults.apply(values)
             if publish:
                 schema = self._publish_schema(values, now_ms)
                 self._last_bytes = encode(pack_frame(cycle, now_ms / 1000.0, values, schema))
@@ -581,7 +549,7 @@ class DCM(Service[DCMConfig]):
             action = wd.action if self.watchdog.state == LOST else "none (the legs are limp)"
             log.error("commander %s lost (%s) with the legs at stiffness %.2f: %s", name, why, legs, action)
             if self.watchdog.state == LOST:
-                self._safe_action(values, now_ms)
+                safe_action(self.timelines, values, now_ms, wd, LEG_MOTORS)
             noticed = self._commander_change_ms if not self._commander_alive else now_ms
             self.ctx.raise_event(K.EV_COMMANDER_LOST, {"commander": name, "action": action, "time": now_ms / 1000.0,
                                                   "noticed": noticed / 1000.0, "why": why})
@@ -593,22 +561,6 @@ class DCM(Service[DCMConfig]):
             log.warning("commander %s is back: the joints are its own again", name)
             self.ctx.raise_event(K.EV_COMMANDER_RETURNED, {"commander": name, "time": now_ms / 1000.0})
         self.ctx.memory_insert({K.DCM_COMMANDER: self.watchdog.state})
-
-    def _safe_action(self, values: dict[str, Any], now_ms: float) -> None:
-        """Every joint's pending commands dropped; ``hold``: where the robot is; ``crouch``: a
-        slow move to Crouch from there, the legs softened."""
-        wd = self.config.watchdog
-        target: dict[str, float] = {}
-        if wd.action == "crouch":
-            target = posture("Crouch").angles
-        end = now_ms + wd.move_s * 1000.0
-        for j in K.MOTOR_JOINTS:
-            here = float(values.get(K.joint_position_sensor(j), self.timelines[K.joint_position_actuator(j)].value))
-            cmds = [(now_ms, here)] + ([(end, target[j])] if j in target else [])
-            self.timelines[K.joint_position_actuator(j)].add(K.CLEAR_ALL, cmds, now_ms)
-            if j in LEG_MOTORS:
-                stiff = self.timelines[K.joint_hardness_actuator(j)]
-                stiff.add(K.CLEAR_ALL, [(now_ms + 100.0, min(wd.leg_stiffness, stiff.value_at(now_ms)))], now_ms)
 
     def _try_recover(self) -> None:
         """In the error state, each cycle asks the backend for a frame again: when it has one

@@ -22,9 +22,15 @@ DCM turns the orders into its own timed commands); the tilt is
 from __future__ import annotations
 
 import math
-from typing import Literal
+from collections.abc import Iterable, Mapping
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from robot_sim.description.postures import get as posture
+from shared_memory import keys as K
+
+from .commands import Timeline
 
 #: the watchdog's states, as published in ALMemory under ``DCM/Commander``
 COMMANDED, LOST, LIMP, NONE = "commanded", "lost", "limp", "none"
@@ -88,3 +94,20 @@ class Watchdog:
             self.state = LIMP
             return "limp"
         return None
+
+
+def safe_action(timelines: Mapping[str, Timeline], values: Mapping[str, Any], now_ms: float, cfg: WatchdogConfig,
+                legs: Iterable[str]) -> None:
+    """The lost commander's safe action, as timed commands on the DCM's ``timelines``: every
+    joint's pending commands dropped; ``hold``: where the robot is (``values``, the frame);
+    ``crouch``: a slow move to Crouch from there; the ``legs`` softened to ``leg_stiffness``."""
+    target: dict[str, float] = posture("Crouch").angles if cfg.action == "crouch" else {}
+    end = now_ms + cfg.move_s * 1000.0
+    legs = set(legs)
+    for j in K.MOTOR_JOINTS:
+        here = float(values.get(K.joint_position_sensor(j), timelines[K.joint_position_actuator(j)].value))
+        cmds = [(now_ms, here)] + ([(end, target[j])] if j in target else [])
+        timelines[K.joint_position_actuator(j)].add(K.CLEAR_ALL, cmds, now_ms)
+        if j in legs:
+            stiff = timelines[K.joint_hardness_actuator(j)]
+            stiff.add(K.CLEAR_ALL, [(now_ms + 100.0, min(cfg.leg_stiffness, stiff.value_at(now_ms)))], now_ms)

@@ -1,4 +1,4 @@
-"""The live view (issue #21): the robot, its support polygons and its fall manager in a browser.
+"""The live view: the robot, its support polygons and its fall manager in a browser.
 
 ``body`` poses the simulator's geometry from a frame (pure), ``scene`` says what is logged to
 Rerun, ``sources`` feeds it from a running stack or a DCM recording, ``server`` serves Rerun's

@@ -34,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _stack_parts(args: argparse.Namespace):
     """The stack, and ALMotion's and ALRobotPose's configs (for a log: their pipeline and classifier)."""
     from services.motion.config import MotionConfig
-    from services.robotpose.service import RobotPoseConfig
+    from services.robotpose.config import RobotPoseConfig
     from services.runtime.config import StackConfig, load_model, resolve_file
     path = resolve_file(args.stack, "stack.yaml")
     stack = load_model(path, StackConfig)
@@ -60,7 +60,9 @@ def cmd_view(args: argparse.Namespace) -> int:
         return 2
     stack, config_dir, motion, robotpose = _stack_parts(args)
     view = serve(args.web_port, args.grpc_port, args.save, open_browser=args.open)
-    scene = Scene(view.recording, FallPipeline(motion.fall_manager), local_decisions=bool(args.log))
+    # live, the polygons and decisions are ALMotion's own; a log has only frames: its pipeline is ours
+    scene = Scene(view.recording, FallPipeline(motion.fall_manager) if args.log else None,
+                  local_decisions=bool(args.log))
     done = threading.Event()
     signal.signal(signal.SIGINT, lambda *_: done.set())
     signal.signal(signal.SIGTERM, lambda *_: done.set())
@@ -68,20 +70,13 @@ def cmd_view(args: argparse.Namespace) -> int:
     session = None
     try:
         if args.log:
-            from services.robotpose.service import ALRobotPose
-            pose = ALRobotPose(robotpose, stack, config_dir)
-
-            def classify(values: dict, now_ms: float) -> str:
-                raw, _d, _ref = pose.classify_frame(values)
-                pose.tracker.update(raw, now_ms)
-                return pose.tracker.pose or raw
-
-            n = play_log(args.log, scene, classify, args.until, args.every)
+            from services.robotpose.estimator import PoseEstimator
+            n = play_log(args.log, scene, PoseEstimator(robotpose, config_dir).pose_of, args.until, args.every)
             print(f"zenoqi view: {n} frames of {args.log} logged", flush=True)
             print(f"zenoqi view: open {view.url}", flush=True)
         else:
-            from services.cli import _session
-            session = _session(args)
+            from services.cli import session_for
+            session = session_for(args)
             source = LiveSource(session, scene, args.rate)
             print(f"zenoqi view: open {view.url}", flush=True)
         start = time.monotonic()

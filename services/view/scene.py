@@ -5,8 +5,8 @@ Entities (Rerun paths), on the ``dcm_time`` timeline (the DCM's clock, seconds):
 - ``world/robot/<Body>``: each body's pose; its collision primitives under it (static);
 - ``world/ground/first_polygon``, ``world/ground/virtual_polygon``: the patent's two support
   polygons laid on the floor; ``world/ground/com`` and ``world/ground/xcom``: the CoM's ground
-  projection and the extrapolated CoM (the same :class:`FallPipeline` ALMotion runs, on the
-  same frames);
+  projection and the extrapolated CoM (live: ALMotion's own, as it publishes them with their
+  ground frame; from a log: the same :class:`FallPipeline` run on the recorded frames);
 - ``world/status``: a label over the robot: posture, fall manager state, fall sector;
 - ``events``: every ALMemory event as a text log (the timeline of what happened);
 - ``fall_manager/<detector>``: each detector's margin outside its polygon [m] (tilt: rad);
@@ -95,6 +95,8 @@ class Scene:
         self.state = "Monitoring"
         self.sector: str | None = None
         self._overruns: dict[str, int] = {}
+        #: live: ALMotion's latest support (first, virtual, com, xcom, ground frame), or None
+        self._published: tuple | None = None
         for name in self.body.bodies:
             for sub, arch in _shapes(self.body, name):
                 self.rec.log(f"world/robot/{name}/{sub}", arch, static=True)
@@ -106,30 +108,21 @@ class Scene:
         self.rec.set_time("dcm_time", duration=self.time_s)
 
     def frame(self, time_s: float, values: Mapping[str, Any], qpos: list[float] | None = None) -> None:
-        """One DCM frame: the bodies, the polygons, the CoM and the extrapolated CoM."""
+        """One DCM frame: the bodies, the polygons, the CoM and the extrapolated CoM (live:
+        ALMotion's latest, as it published them; from a log: the local pipeline's)."""
         self.at(time_s)
         rec = self.rec
         poses = self.body.pose(values, self.odometry, qpos)
         for name, (pos, quat) in poses.items():
             rec.log(f"world/robot/{name}", rr.Transform3D(translation=pos, quaternion=rr.Quaternion(xyzw=quat)))
-        event = self.pipeline.step(values, time_s * 1000.0, self.pose)
-        s = self.pipeline.support
-        if s is not None and s.to_torso is not None:
-            torso = self.body.torso_transform()
-            first = ground_to_world(torso, s.to_torso, s.first_polygon)
-            virtual = ground_to_world(torso, s.to_torso, s.virtual_polygon, lift=0.004)
-            rec.log("world/ground/first_polygon", rr.LineStrips3D([_loop(first)], colors=[FIRST_RGB], radii=0.004))
-            rec.log("world/ground/virtual_polygon",
-                    rr.LineStrips3D([_loop(virtual)], colors=[VIRTUAL_RGB], radii=0.003))
-            rec.log("world/ground/com", rr.Points3D(ground_to_world(torso, s.to_torso, s.com, 0.006),
-                                                    colors=[COM_RGB], radii=0.012))
+        if self.local_decisions:
+            event = self.pipeline.step(values, time_s * 1000.0, self.pose)
+            s = self.pipeline.support
             xcom = self.pipeline.manager.detectors["xcom"].point
-            if xcom is not None:
-                rec.log("world/ground/xcom", rr.Points3D(ground_to_world(torso, s.to_torso, xcom, 0.006),
-                                                         colors=[XCOM_RGB], radii=0.009))
-        else:  # off its feet: no support polygon to draw
-            for e in ("first_polygon", "virtual_polygon", "com", "xcom"):
-                rec.log(f"world/ground/{e}", rr.Clear(recursive=False))
+            support = (s.first_polygon, s.virtual_polygon, s.com, xcom, s.to_torso) if s is not None else None
+        else:
+            support = self._published
+        self._support(support)
         if self.local_decisions:
             m = self.pipeline.manager
             for n, d in m.decisions.items():
@@ -142,6 +135,26 @@ class Scene:
         self._status(poses["Torso"][0])
         self.frames += 1
 
+    def _support(self, support: tuple | None) -> None:
+        """The two polygons, the CoM's projection and the extrapolated CoM, laid on the floor
+        from their ground frame (``support``: first, virtual, com, xcom or None, to_torso)."""
+        rec = self.rec
+        if support is None or support[4] is None:  # off its feet: no support polygon to draw
+            for e in ("first_polygon", "virtual_polygon", "com", "xcom"):
+                rec.log(f"world/ground/{e}", rr.Clear(recursive=False))
+            return
+        first_p, virtual_p, com, xcom, to_torso = support
+        torso = self.body.torso_transform()
+        first = ground_to_world(torso, to_torso, first_p)
+        virtual = ground_to_world(torso, to_torso, virtual_p, lift=0.004)
+        rec.log("world/ground/first_polygon", rr.LineStrips3D([_loop(first)], colors=[FIRST_RGB], radii=0.004))
+        rec.log("world/ground/virtual_polygon", rr.LineStrips3D([_loop(virtual)], colors=[VIRTUAL_RGB], radii=0.003))
+        rec.log("world/ground/com", rr.Points3D(ground_to_world(torso, to_torso, com, 0.006),
+                                                colors=[COM_RGB], radii=0.012))
+        if xcom is not None:
+            rec.log("world/ground/xcom", rr.Points3D(ground_to_world(torso, to_torso, xcom, 0.006),
+                                                     colors=[XCOM_RGB], radii=0.009))
+
     def memory(self, batch: Mapping[str, Any]) -> None:
         """Values inserted into ALMemory: the fall manager's, the posture's, the cycles'."""
         self.at(self.time_s)
@@ -150,6 +163,7 @@ class Scene:
         if isinstance(batch.get(K.ROBOT_POSE), str):
             self.pose = batch[K.ROBOT_POSE]
         if not self.local_decisions:
+            self._take_support(batch)
             if isinstance(batch.get(K.FM_STATE), str):
                 self.state = batch[K.FM_STATE]
             if isinstance(batch.get(K.FM_SECTOR), str):
@@ -165,6 +179,23 @@ class Scene:
             over = batch.get(K.cycle_stats(service, "Overruns"))
             if isinstance(over, int):
                 self.rec.log(f"cycles/overruns/{service}", rr.Scalars(float(over)))
+
+    def _take_support(self, batch: Mapping[str, Any]) -> None:
+        """ALMotion's published polygons, CoM and ground frame (its fall check's own)."""
+        if K.FM_GROUND_FRAME not in batch:
+            return
+        frame = batch.get(K.FM_GROUND_FRAME)
+        try:
+            to_torso = np.asarray(frame, float).reshape(4, 4) if frame else None
+            first = np.asarray(batch.get(K.FM_FIRST_POLYGON) or [], float).reshape(-1, 2)
+            virtual = np.asarray(batch.get(K.FM_VIRTUAL_POLYGON) or [], float).reshape(-1, 2)
+            com = np.asarray(batch.get(K.FM_COM_PROJECTION) or [0.0, 0.0], float).reshape(2)
+            xcom_v = batch.get(K.FM_XCOM)
+            xcom = np.asarray(xcom_v, float).reshape(2) if xcom_v else None
+        except (TypeError, ValueError):  # not what ALMotion publishes: nothing drawn from it
+            return
+        ok = to_torso is not None and len(first) >= 1 and len(virtual) >= 1
+        self._published = (first, virtual, com, xcom, to_torso) if ok else None
 
     def event(self, time_s: float, name: str, value: Any) -> None:
         self.at(max(time_s, self.time_s))

@@ -127,12 +127,18 @@ class FallGuard:
             K.FM_FIRST_POLYGON: s.first_polygon.tolist() if s else [],
             K.FM_VIRTUAL_POLYGON: s.virtual_polygon.tolist() if s else [],
             K.FM_COM_PROJECTION: s.com.tolist() if s else [],
-            K.FM_NEAR_CONTACT: s.near if s else [], K.FM_FOOT_TILT: s.tilt if s else 0.0}
+            K.FM_NEAR_CONTACT: s.near if s else [], K.FM_FOOT_TILT: s.tilt if s else 0.0,
+            K.FM_GROUND_FRAME: s.to_torso.tolist() if s is not None and s.to_torso is not None else [],
+            K.FM_XCOM: xcom.tolist() if s is not None and (xcom := self._xcom()) is not None else []}
         for n, d in f.decisions.items():
             keys[K.fm_detector(n)] = d.to_dict()
         if (t := f.fall_time_ms) is not None:
             keys.update({K.FM_DIRECTION: f.fall_direction, K.FM_SECTOR: f.fall_sector, K.FM_DECISION_TIME: t / 1000.0})
         return keys
+
+    def _xcom(self) -> Any:
+        d = self.manager.detectors.get("xcom")
+        return getattr(d, "point", None)
 
     def summary(self, pose: str | None) -> dict[str, Any]:
         """getFallManagerState's: everything the fall manager decided on the last frame."""

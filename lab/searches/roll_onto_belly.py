@@ -1,8 +1,8 @@
-"""Keyframe search spec (services/motion/keyframe_search.py) that found RollOntoBelly:
+"""Keyframe search spec (lab/keyframe_search.py) that found RollOntoBelly:
 from LyingBack, three asymmetric keyframes then LyingBelly, scored on how far the chest faces
 the floor at the end (1 on the belly, -1 on the back), less a little for the head's contact.
 
-    .venv/bin/python -m services.motion.postures.keyframe_search services/motion/searches/roll_onto_belly.py --seed 6
+    .venv/bin/python -m lab.keyframe_search lab/searches/roll_onto_belly.py --seed 6
 """
 import mujoco
 import numpy as np

@@ -18,7 +18,7 @@ candidate open-loop on :class:`robot_sim.sim.NaoSim` from a start posture. What 
   ``AFTER`` [s], ``POP``, ``ELITE``, ``ITERS``, ``JITTER``/``JIT_FROM``/``SEEDS`` (score the mean
   over copies whose durations and angles are jittered by up to ``JITTER``, for robustness).
 
-``python -m services.motion.postures.keyframe_search SPEC.py`` prints each generation and then the best
+``python -m lab.keyframe_search SPEC.py`` prints each generation and then the best
 keyframes as YAML. A run of 400 candidates takes a few minutes on two cores.
 """
 from __future__ import annotations
@@ -95,8 +95,9 @@ class Spec:
 
     def play(self, kfs: list[dict[str, Any]]):
         from robot_sim.sim import NaoSim
+        from services.motion.postures.graph import Transition, _keyframe
 
-        from .graph import Transition, _keyframe, run_open_loop
+        from .transitions import run_open_loop
         t = Transition("search", self.ns["START"], "?", tuple(_keyframe("search", i, k) for i, k in enumerate(kfs)))
         sim = NaoSim()
         sim.set_posture(self.ns["START"])
