@@ -19,8 +19,8 @@ class World:
         self.sent: list = []
         self.state, self.falls = "Monitoring", 0
         self.bus = MotionBus(self.sent.extend, lambda _d: None, lambda *_a: None,
-                             threading.Condition(threading.RLock()), 5.0, 20.0)
-        self.bus.fall_state, self.bus.falls = (lambda: self.state), (lambda: self.falls)
+                             threading.Condition(threading.RLock()), 5.0, 20.0,
+                             fall_state=lambda: self.state, falls=lambda: self.falls)
         self.bus.cond.acquire()  # as the shell's cycle and RPCs hold it
         values = {K.joint_position_sensor(j): 0.1 for j in K.BODY_JOINTS}
         self.bus.snapshot = Snapshot(values, 1000.0, {"pose": "Stand"}, True)

@@ -7,9 +7,9 @@ Zenoh session, the lock or another part's attributes.
 Who may write a joint is enforced here, at the send: :meth:`MotionBus.send` takes the task the
 commands belong to and refuses a key the task does not own; what a task sends once it has
 ended, or once a fall began after it, is dropped. Two writers go without a task, each by a
-named path: the fall manager's reflex (:meth:`MotionBus.send_reflex`, which owns every joint
-while it runs) and the hold of joints nobody owns (:meth:`MotionBus.hold`: a task ended or
-replaced, the safe state).
+named path: the fall manager's reflex (``FallGuard``'s own send, under the same
+:attr:`MotionBus.reflex_lock`; it owns every joint while it runs) and the hold of joints
+nobody owns (:meth:`MotionBus.hold`: a task ended or replaced, the safe state).
 """
 from __future__ import annotations
 
@@ -31,7 +31,13 @@ class OwnershipError(MotionRefused):
 class MotionBus:
     def __init__(self, send: Callable[[list], None], insert: Callable[[dict], None],
                  event: Callable[[str, Any], None], cond: threading.Condition, timeout_s: float,
-                 period_ms: float, reflex_lock: threading.Lock | None = None) -> None:
+                 period_ms: float, reflex_lock: threading.Lock | None = None, *,
+                 latest: Callable[[], Snapshot] | None = None, blind: Callable[[], str | None] | None = None,
+                 fall_state: Callable[[], str] | None = None, falls: Callable[[], int] | None = None) -> None:
+        """The shell's I/O (``send`` to the DCM, ``insert`` into ALMemory, ``event``), its lock
+        (``cond``), and what it knows that the parts must ask: ``latest`` (the frame and pose
+        as they are now, not a cycle behind), ``blind`` (why the robot is in the safe state, or
+        None), ``fall_state`` and ``falls`` (the fall manager's state and its count of falls)."""
         self.send_raw, self.insert, self.event = send, insert, event
         #: held by the fall check while it decides and sends a reflex: no part's command can
         #: slip in after the reflex's (a stiff leg after the cut) once the fall is decided
@@ -41,17 +47,12 @@ class MotionBus:
         self.period_ms = period_ms
         #: the last cycle's snapshot: what a motion plans on (angles and time of one frame)
         self.snapshot = Snapshot()
-        #: set by the shell: the latest frame and ALRobotPose's latest pose, for decisions about
-        #: where the robot is now (a plan's start posture), which must not lag a cycle behind
-        self.latest: Callable[[], Snapshot] = lambda: self.snapshot
+        self.latest: Callable[[], Snapshot] = latest or (lambda: self.snapshot)
         self.tasks = TaskArbiter()
-        #: set by the shell: why the robot is in the safe state (None when not), and the
-        #: fall manager's state
-        self.blind: Callable[[], str | None] = lambda: None
-        self.fall_state: Callable[[], str] = lambda: "Monitoring"
-        #: set by the shell: how many falls the fall manager has begun (a task begun before
-        #: the latest is over, even before the cycle sees the fall)
-        self.falls: Callable[[], int] = lambda: 0
+        self.blind: Callable[[], str | None] = blind or (lambda: None)
+        self.fall_state: Callable[[], str] = fall_state or (lambda: "Monitoring")
+        #: a task begun before the latest fall is over, even before the cycle sees the fall
+        self.falls: Callable[[], int] = falls or (lambda: 0)
 
     # -- what may move now ------------------------------------------------------------------
     def refuse_if_blind(self, what: str) -> None:
@@ -113,12 +114,6 @@ class MotionBus:
         with self.reflex_lock:
             if task.running and task.epoch == self.falls() and self.fall_state() != "Falling":
                 self.send_raw(cmds)
-
-    def send_reflex(self, cmds: list) -> None:
-        """The fall manager's commands (the reflex, the limp robot found on the floor): no task,
-        every joint. The caller holds :attr:`reflex_lock` while it decides and sends."""
-        if cmds:
-            self.send_raw(cmds)
 
     # -- who holds what -------------------------------------------------------------------------
     def busy(self, joints: list[str] | tuple[str, ...], kind: str | None = None) -> list[Task]:

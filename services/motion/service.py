@@ -96,12 +96,13 @@ class ALMotion(Service[MotionConfig]):
         self.notifications = True
         # the fall check runs on each DCM frame as it arrives (on_frame_unlocked); this lock of
         # its own orders its reflex commands against every other command (MotionBus.send)
+        def command(cmds: list) -> None:
+            ctx.command(actuators, cmds)
         reflex_lock = threading.Lock()
-        self.bus = bus = MotionBus(lambda cmds: ctx.command(actuators, cmds), ctx.memory_insert, self._event,
-                                   threading.Condition(ctx.lock), cfg.blocking_timeout_s, cfg.period_ms, reflex_lock)
-        self.fall = fall = FallGuard(cfg.fall_manager, reflex_lock, bus.send_reflex, self._event)
-        bus.blind, bus.fall_state, bus.latest = (lambda: self.blind), (lambda: fall.state), self._latest
-        bus.falls = lambda: fall.falls
+        self.fall = fall = FallGuard(cfg.fall_manager, reflex_lock, command, self._event)
+        self.bus = bus = MotionBus(command, ctx.memory_insert, self._event, threading.Condition(ctx.lock),
+                                   cfg.blocking_timeout_s, cfg.period_ms, reflex_lock, latest=self._latest,
+                                   blind=lambda: self.blind, fall_state=lambda: fall.state, falls=lambda: fall.falls)
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)

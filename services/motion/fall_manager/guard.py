@@ -63,7 +63,8 @@ class FallGuard:
         raw = pose_state.get("raw") if pose_state is not None else None
         with self.lock:
             out = self.pipeline.step(values, time_ms, pose, None, raw, landing, walking)
-            self._send(out.commands)
+            if out.commands:
+                self._send(out.commands)
         for name, value in out.events.items():
             self._event(name, value)
         self.decide_ns = time.perf_counter_ns() - t0
@@ -85,7 +86,8 @@ class FallGuard:
             log.warning("found the robot on the floor (pose %s, trunk tilt %.2f rad): Fallen", raw_pose, tilt)
             with self.lock:
                 out = self.manager.found_fallen(time_ms)
-                self._send(out.commands)
+                if out.commands:
+                    self._send(out.commands)
             for name, value in out.events.items():
                 self._event(name, value)
         self._falls_seen = self.manager.falls
