@@ -82,8 +82,8 @@ def test_dcm_level_faults():
     dcm.injectFault("fsr_dropout", {"foot": "LFoot"})
     dcm.injectFault("drop_frames", {"count": 1})
     v = {K.fsr("LFoot", p): 1.0 for p in K.FSR_POINTS}
-    assert dcm._faulted(v) is False and v[K.fsr_total("LFoot")] == 0.0
-    assert dcm._faulted(dict(v)) is True
+    assert dcm.faults.apply(v) is False and v[K.fsr_total("LFoot")] == 0.0
+    assert dcm.faults.apply(dict(v)) is True
     with pytest.raises(BadArgumentsError, match="foot"):
         dcm.injectFault("fsr_dropout", {"foot": "Tail"})
 

@@ -157,6 +157,18 @@ def test_nothing_that_runs_imports_the_offline_tools():
     assert not _violations(_files("services", "robot_sim", "shared_memory"), ("lab",))
 
 
+def test_the_motion_shell_writes_no_part_s_attributes():
+    """ALMotion's shell wires its parts and calls them; it does not set their state from
+    outside (a part's attribute is the part's)."""
+    parts = {"walk", "joints", "postures", "cartesian", "smart", "idle", "collision", "posture"}
+    tree = ast.parse((ROOT / "services/motion/service.py").read_text())
+    bad = [(n.lineno, ast.unparse(t)) for n in ast.walk(tree) if isinstance(n, (ast.Assign, ast.AugAssign))
+           for t in (n.targets if isinstance(n, ast.Assign) else [n.target])
+           if isinstance(t, ast.Attribute) and isinstance(t.value, ast.Attribute) and t.value.attr in parts
+           and isinstance(t.value.value, ast.Name) and t.value.value.id == "self"]
+    assert not bad, f"the shell sets its parts' attributes: {bad}"
+
+
 def test_the_simulator_imports_no_service():
     assert not _violations(_files("robot_sim"), ("services",))
 

@@ -137,6 +137,14 @@ class MotionBus:
         """Wake the callers waiting on their tasks or on DCM time (the caller holds the lock)."""
         self.cond.notify_all()
 
+    def stop_all(self, reason: str) -> None:
+        """Every task ended with ``reason`` (their callers answered) and every joint held where
+        it is: stopMove when not walking, the safe state."""
+        self.tasks.kill_all(reason)
+        self.publish_tasks()
+        self.hold(list(K.BODY_JOINTS))
+        self.cond.notify_all()
+
     def publish_tasks(self) -> None:
         self.insert({K.MOTION_TASKS: self.tasks.rows()})
 

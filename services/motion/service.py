@@ -24,10 +24,9 @@ from typing import Any
 
 import zenoh
 
-from robot_sim.description.postures import LIMP_ARMS
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from shared_memory.errors import BadArgumentsError
 from shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
 from shared_memory.zconf import refuse_wide
 
@@ -42,10 +41,10 @@ from .idle import BREATH, POSTURE, IdleControl
 from .joints import JointControl, names
 from .postures.robot_posture import ALRobotPosture
 from .postures.runner import PostureRunner
+from .safe_state import SafeState
 from .self_collision import CollisionProtection
 from .smart_stiffness import SmartStiffness
 from .snapshot import Snapshot
-from .tasks import POSITION, STIFFNESS, resources
 from .walk.controller import WALK_POSTURE, WalkController
 
 log = logging.getLogger("zenoqi.motion")
@@ -79,8 +78,6 @@ class ALMotion(Service[MotionConfig]):
         self._frame_wall = 0.0
         self.awake = False
         self.exec_ns: list[int] = []
-        #: why the robot is in the safe state (no sensor frames), or None
-        self.blind: str | None = None
         self._decl: list = []
         self._posture_rpc: RpcServer | None = None  # ALRobotPosture's surface, from start()
 
@@ -102,15 +99,16 @@ class ALMotion(Service[MotionConfig]):
         self.fall = fall = FallGuard(cfg.fall_manager, reflex_lock, command, self._event)
         self.bus = bus = MotionBus(command, ctx.memory_insert, self._event, threading.Condition(ctx.lock),
                                    cfg.blocking_timeout_s, cfg.period_ms, reflex_lock, latest=self._latest,
-                                   blind=lambda: self.blind, fall_state=lambda: fall.state, falls=lambda: fall.falls)
+                                   blind=lambda: self.safe.why, fall_state=lambda: fall.state, falls=lambda: fall.falls)
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
         self.walk = WalkController(bus, cfg.walk, fall.feet_placements, self.goToPosture, cfg.blocking_timeout_s)
         self.cartesian = CartesianControl(bus, self.joints, self.walk.position)
         self.smart = SmartStiffness(bus)
-        self.idle = IdleControl(bus, self.joints.limits, lambda: self.fall.state == "Monitoring" and self.blind is None
-                                and not self.walk.active)
+        self.safe = SafeState(bus, self.walk.abort, cfg.sensor_timeout_ms)
+        self.idle = IdleControl(bus, self.joints.limits,
+                                lambda: fall.state == "Monitoring" and self.safe.why is None and not self.walk.active)
         self._decl.append(ctx.z.declare_subscriber(ctx.keys.pose(), self._on_pose))
         self._decl.append(ctx.z.liveliness().declare_subscriber(ctx.keys.alive("DCM"), self._on_alive))
         self._heartbeat = ctx.publisher(ctx.keys.heartbeat(self.name), "command")
@@ -173,7 +171,7 @@ class ALMotion(Service[MotionConfig]):
         write (ALMotion's 20 ms cycle would add up to a period of sampling delay). Not in the
         safe state: the cycle decides that."""
         values, t = frame.get("values"), frame.get("time")
-        if self.blind is not None or not isinstance(values, dict) or not isinstance(t, (int, float)):
+        if self.safe.why is not None or not isinstance(values, dict) or not isinstance(t, (int, float)):
             return
         self.fall.on_frame(values, float(t) * 1000.0, self._fresh_pose(), self.walk.active, self.walk.landing())
 
@@ -195,33 +193,6 @@ class ALMotion(Service[MotionConfig]):
         self.bus.snapshot = snap = self._latest()
         return snap
 
-    def _watch_frames(self) -> bool:
-        """Wall clock: the safe state while DCM frames are missing. True when blind."""
-        gap_ms = (time.monotonic() - self._frame_wall) * 1000.0
-        if gap_ms > self.config.sensor_timeout_ms:
-            self._go_blind(f"no sensor frame from the DCM for {gap_ms:.0f} ms", gap_ms)
-            return True
-        self._see_again()
-        return False
-
-    def _go_blind(self, why: str, gap_ms: float | None) -> None:
-        """The safe state: every motion ended (blocking callers answered), joints held."""
-        if self.blind is not None:
-            return
-        self.blind = why
-        log.error("safe state: %s; motion stopped", why)
-        self.walk.abort(f"safe state: {why}")  # no frames, no balance: no walk
-        self._stop_all(f"safe state: {why}")
-        self.ctx.memory_insert({K.MOTION_SAFE_STATE: why})
-        self._event(K.EV_SENSOR_FRAMES_LOST, {"gap_ms": gap_ms, "why": why})
-
-    def _see_again(self) -> None:
-        if self.blind is not None:
-            log.warning("sensor frames are back after the safe state (%s)", self.blind)
-            self.blind = None
-            self.ctx.memory_insert({K.MOTION_SAFE_STATE: ""})
-            self.ctx.raise_event(K.EV_SENSOR_FRAMES_RESUMED, True)
-
     def _on_alive(self, sample: zenoh.Sample) -> None:
         """The DCM's liveliness: gone, it is the safe state at once, on either clock (under the
         sim clock no tick would come to notice the gap: blocking callers would wait on a time
@@ -229,17 +200,17 @@ class ALMotion(Service[MotionConfig]):
         if str(sample.key_expr) != self.ctx.keys.alive("DCM") or sample.kind != zenoh.SampleKind.DELETE:
             return
         with self.ctx.lock:
-            self._go_blind("the DCM is gone", None)
+            self.safe.enter("the DCM is gone")
 
     def step(self, cycle: int, t: float) -> None:
         self._heartbeat.put(b"")  # every cycle, blind or not: the DCM's watchdog listens
         if self.frame is None:
             return
         if self.stack.clock == "wall":
-            if self._watch_frames():
+            if self.safe.watch((time.monotonic() - self._frame_wall) * 1000.0):
                 return
         else:
-            self._see_again()  # a tick came: the DCM is there
+            self.safe.leave()  # a tick came: the DCM is there
         snap = self._take_snapshot()
         if not self.fall.judged and not self._judge_start(snap):
             return
@@ -281,13 +252,6 @@ class ALMotion(Service[MotionConfig]):
             detail = value[0] if isinstance(value, list) and value else value
             self.ctx.raise_event(K.EV_NOTIFICATION_ADDED, {"message": text.format(detail), "severity": severity,
                                                            "source": name})
-
-    def _stop_all(self, reason: str) -> None:
-        """Every task ended with ``reason`` and every joint held where it is."""
-        self.bus.tasks.kill_all(reason)
-        self.bus.publish_tasks()
-        self.bus.hold(list(K.BODY_JOINTS))
-        self.bus.cond.notify_all()
 
     # -- stiffness ------------------------------------------------------------------------
     @rpc
@@ -470,27 +434,8 @@ class ALMotion(Service[MotionConfig]):
     @rpc
     def rest(self) -> None:
         """To the rest posture (Crouch), the arms down by the knees, then every joint limp;
-        returns once the frames say limp. The geared joints hold the limp crouch."""
-        crouched = False
-        if self.fall.state == "Monitoring" and self._latest().pose in (None, "Stand", "Crouch"):
-            self.goToPosture(self.config.rest_posture, 0.6)  # sitting or lying, it just goes limp
-            crouched = self.config.rest_posture == "Crouch"
-        self.bus.refuse_if_reflex("rest")
-        body = names("Body")
-        task = self.bus.start("rest", resources(body, POSITION, STIFFNESS), exclusive=True)
-        try:
-            if crouched:  # the arms laid down where they hang limp, so that they do not drop
-                arms = list(LIMP_ARMS)
-                self.joints.play_under(task, arms, [[LIMP_ARMS[j]] for j in arms], [[1.0]] * len(arms), "rest")
-            self.bus.send(task, dcm.stiffness(body, 0.0, self.snap.time_ms))
-            # blocking, as NAOqi's: a call right after (goToPosture stiffens what the frame
-            # says is limp) must see the joints limp
-            if not self.bus.wait_for(lambda: not task.running or max(self.snap.stiffness(j) for j in body) <= 0.0):
-                raise MotionRefused("ALMotion.rest: the DCM's frames did not show the joints limp")
-            if not task.running:
-                raise MotionRefused(f"ALMotion.rest: {task.ended}")
-        finally:
-            self.bus.end(task)
+        returns once the frames say limp (postures/runner.py)."""
+        self.postures.rest(self.config.rest_posture, walking=self.walk.active)
         self.awake = False
         self.ctx.raise_event(K.EV_ROBOT_IS_WAKE_UP, False)
 
@@ -556,7 +501,7 @@ class ALMotion(Service[MotionConfig]):
     def stopMove(self) -> None:
         """Stop the walk in double support (or, not walking, every task, joints held where they are)."""
         if not self.walk.stop():
-            self._stop_all("stopped by stopMove")
+            self.bus.stop_all("stopped by stopMove")
 
     @rpc
     def moveIsActive(self) -> bool:
@@ -826,7 +771,7 @@ class ALMotion(Service[MotionConfig]):
             if not isinstance(value, bool):
                 raise BadArgumentsError(f"ALMotion.setMotionConfig: {name} takes true or false, got {value!r}")
         for _name, value in pairs:
-            self.walk.foot_contact_protection = value
+            self.walk.protect_foot_contact(value)
 
     @rpc
     def getSummary(self) -> str:

@@ -15,13 +15,14 @@ from __future__ import annotations
 
 import logging
 
-from robot_sim.description.postures import POSES, lying_pose, of_pose
+from robot_sim.description.postures import LIMP_ARMS, POSES, lying_pose, of_pose
 from robot_sim.description.postures import postures as posture_table
 from shared_memory import keys as K
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
+from .. import commands as dcm
 from ..bus import MotionBus
-from ..joints import JointControl
+from ..joints import JointControl, names
 from ..tasks import POSITION, STIFFNESS, Task, resources
 from .graph import PostureGraph, Step, default_graph, keyframe_trajectory
 
@@ -83,6 +84,33 @@ class PostureRunner:
             finally:
                 self.bus.end(task)
         return False
+
+    def rest(self, posture: str, walking: bool = False) -> None:
+        """NAOqi's rest: to ``posture`` (Crouch) when the robot is on its feet, the arms laid
+        down by the knees where they hang limp (so that they do not drop), then every joint
+        limp; blocking until the frames say limp, as NAOqi's (a call right after, goToPosture,
+        stiffens what the frame says is limp). Sitting or lying, it just goes limp; the geared
+        joints hold the limp crouch."""
+        crouched = False
+        if self.bus.fall_state() == "Monitoring" and self.bus.latest().pose in (None, "Stand", "Crouch"):
+            self.go(posture, 0.6, walking=walking)
+            crouched = posture == "Crouch"
+        self.bus.refuse_if_reflex("rest")
+        body = names("Body")
+        task = self.bus.start("rest", resources(body, POSITION, STIFFNESS), exclusive=True)
+        try:
+            if crouched:
+                arms = list(LIMP_ARMS)
+                self.joints.play_under(task, arms, [[LIMP_ARMS[j]] for j in arms], [[1.0]] * len(arms), "rest")
+            self.bus.send(task, dcm.stiffness(body, 0.0, self.bus.snapshot.time_ms))
+            limp = self.bus.wait_for(lambda: not task.running
+                                     or max(self.bus.snapshot.stiffness(j) for j in body) <= 0.0)
+            if not task.running:
+                raise MotionRefused(f"ALMotion.rest: {task.ended}")
+            if not limp:
+                raise MotionRefused("ALMotion.rest: the DCM's frames did not show the joints limp")
+        finally:
+            self.bus.end(task)
 
     def _start_pose(self, pose: str) -> str:
         """``pose``, or for a robot on the floor in a pose no plan starts from (Unknown, a side),

@@ -143,6 +143,10 @@ class WalkController:
         if self.walker.active:
             self._fail(why, "aborted")
 
+    def protect_foot_contact(self, on: bool) -> None:
+        """NAOqi's ENABLE_FOOT_CONTACT_PROTECTION: no walk with the feet off the ground."""
+        self.foot_contact_protection = bool(on)
+
     def _on_ground(self) -> bool:
         snap = self.bus.snapshot
         load = sum(snap.value(K.fsr_total(f)) for f in K.FEET)
