@@ -23,6 +23,10 @@ from shared_memory.errors import MotionRefused
 from .snapshot import Snapshot
 from .tasks import DONE, POSITION, Task, TaskArbiter, resource_of
 
+#: how long a call made before ALMotion's first DCM frame waits for it before it is refused
+#: (a script started with the stack; a DCM that is not there at all is said so after this)
+FIRST_FRAME_WAIT_S = 2.0
+
 
 class OwnershipError(MotionRefused):
     """A part sent a command for a resource its task does not own (a bug in that part)."""
@@ -60,16 +64,25 @@ class MotionBus:
         a robot not yet read would start from zero angles: a jump)."""
         if (why := self.blind()) is not None:
             raise MotionRefused(f"ALMotion.{what}: refused in the safe state: {why}")
-        if not self.snapshot.values:
-            raise MotionRefused(f"ALMotion.{what}: refused: no sensor frame from the DCM yet")
+        if not self._first_frame():
+            raise MotionRefused(f"ALMotion.{what}: refused: no sensor frame from the DCM yet "
+                                f"(waited {FIRST_FRAME_WAIT_S:g} s)")
 
     def read(self, what: str) -> Snapshot:
         """The snapshot a query answers from; refused before the first DCM frame (a robot not yet
         read has no angles to give, and zeros would be a made-up posture)."""
-        snap = self.snapshot
-        if not snap.values:
-            raise MotionRefused(f"ALMotion.{what}: no sensor frame from the DCM yet: nothing to read")
-        return snap
+        if not self._first_frame():
+            raise MotionRefused(f"ALMotion.{what}: no sensor frame from the DCM yet: nothing to read "
+                                f"(waited {FIRST_FRAME_WAIT_S:g} s)")
+        return self.snapshot
+
+    def _first_frame(self) -> bool:
+        """Whether the cycle has read the robot, waiting up to :data:`FIRST_FRAME_WAIT_S` for
+        it (the lock is released while waiting: the cycle takes it to read the frame)."""
+        if self.snapshot.values:
+            return True
+        with self.cond:
+            return self.cond.wait_for(lambda: bool(self.snapshot.values), FIRST_FRAME_WAIT_S)
 
     def refuse_if_reflex(self, what: str) -> None:
         if self.fall_state() == "Falling":

@@ -191,6 +191,7 @@ class ALMotion(Service[MotionConfig]):
 
     def _take_snapshot(self) -> Snapshot:
         self.bus.snapshot = snap = self._latest()
+        self.bus.notify()  # a call made before the first frame waits for one
         return snap
 
     def _on_alive(self, sample: zenoh.Sample) -> None:
