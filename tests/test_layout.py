@@ -157,6 +157,38 @@ def test_nothing_that_runs_imports_the_offline_tools():
     assert not _violations(_files("services", "robot_sim", "shared_memory"), ("lab",))
 
 
+#: what ALMotion's parts may import of the motion package: the bus and what it speaks of (tasks,
+#: snapshots, commands, config), joint control (the one motion part others play their moves
+#: through), the pure helpers of their own folder; never the shell, never another part
+MOTION_SHARED = ("services.motion.bus", "services.motion.tasks", "services.motion.snapshot",
+                 "services.motion.commands", "services.motion.config", "services.motion.joints")
+#: the part-to-part imports kept, each for a pure piece the other part owns
+MOTION_SHARED_BY = {
+    ("services.motion.cartesian.control", "services.motion.fall_manager.support"): "the inertial vertical",
+    ("services.motion.self_collision", "services.motion.cartesian.ik"): "the arms' kinematic model",
+}
+MOTION_PARTS = ("services.motion.walk", "services.motion.postures", "services.motion.cartesian",
+                "services.motion.fall_manager", "services.motion.idle", "services.motion.smart_stiffness",
+                "services.motion.safe_state", "services.motion.self_collision")
+
+
+def test_motion_parts_import_no_other_part_and_not_the_shell():
+    bad = []
+    for p in _files("services/motion"):
+        mod = _module(p)
+        if mod in ("services.motion.service", "services.motion", "services.motion.__main__", "services.motion.config"):
+            continue  # the shell and its entry point, and the config that gathers every part's
+        own = next((part for part in MOTION_PARTS if mod == part or mod.startswith(part + ".")), None)
+        for m in _imports(p, False):
+            if not m.startswith("services.motion") or m.startswith(MOTION_SHARED) or m == "services.motion":
+                continue
+            if any(mod == a and m.startswith(b) for a, b in MOTION_SHARED_BY):
+                continue
+            if m.startswith("services.motion.service") or own is None or not (m == own or m.startswith(own + ".")):
+                bad.append((mod, m))
+    assert not bad, f"motion parts importing another part or the shell: {bad}"
+
+
 def test_the_motion_shell_writes_no_part_s_attributes():
     """ALMotion's shell wires its parts and calls them; it does not set their state from
     outside (a part's attribute is the part's)."""
