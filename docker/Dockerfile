@@ -23,6 +23,7 @@ COPY pyproject.toml README.md ./
 COPY shared_memory shared_memory
 COPY robot_sim robot_sim
 COPY services services
+COPY lab lab
 COPY configs configs
 # editable: the simulator's model files and the default configs stay where the code looks.
 # The wheelhouse is mounted for this step only: it does not stay in the image.
