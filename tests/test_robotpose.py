@@ -39,7 +39,6 @@ def test_reference_file_is_what_the_script_records():
 def test_every_reference_posture_is_recognised_in_the_simulator(name, pose_service):
     sim = NaoSim(seed=1)
     sim.set_posture(name, settle=2.0)
-    pose_service.contacts.state = {f: False for f in pose_service.contacts.state}
     pose, ratio, _ = pose_service.classify_frame(sim.read_sensors())
     assert pose == CLASSES[name][1], f"{name}: {pose} ({ratio:.2f})"
 
@@ -64,7 +63,6 @@ def test_held_robot_is_unknown(pose_service):
     sim.set_posture("StandInit")
     sim.hold(True, lift=0.2)
     sim.step(0.5)
-    pose_service.contacts.state = {f: False for f in pose_service.contacts.state}
     assert pose_service.classify_frame(sim.read_sensors())[0] == "Unknown"
 
 
@@ -78,7 +76,7 @@ def test_tracker_reports_a_change_once_after_the_stable_time():
 
 
 def test_bad_classifier_input():
-    with pytest.raises(ValueError, match="lacks joint 'HeadYaw'"):
+    with pytest.raises(ValueError, match="lacks joint 'LHipYawPitch'"):
         sample({}, {}, 0, 0)
     with pytest.raises(ValueError, match="threshold"):
         Classifier([Reference("a", "Stand", "Standing", np.zeros(28))], threshold=0)
@@ -111,3 +109,21 @@ def test_robotpose_process_events_once(tmp_path):
     finally:
         s.close()
         sup.stop()
+
+
+def test_the_arms_and_the_head_do_not_change_the_posture(pose_service):
+    """What carries the robot tells its posture: the arm NAOqi's almotion_move example raises,
+    and the head and arms anywhere in their range (a few seeded draws a posture, as `bench pose`
+    draws more), leave every posture the legs and the trunk say."""
+    import math
+
+    from services.bench.pose import limbs_anywhere
+    sim = NaoSim(seed=1)
+    sim.set_posture("StandInit")
+    sim.set_targets({"LShoulderPitch": math.radians(-40), "LShoulderRoll": math.radians(25), "LElbowYaw": 0.0,
+                     "LElbowRoll": math.radians(-40)})
+    sim.step(1.0)
+    assert pose_service.classify_frame(sim.read_sensors())[0] == "Stand"
+    names, labels, M, _left = limbs_anywhere(pose_service, per_posture=4, seed=3)
+    for i, name in enumerate(names):
+        assert M[i].sum() == 4 and M[i, labels.index(CLASSES[name][1])] == 4, (name, dict(zip(labels, M[i])))

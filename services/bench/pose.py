@@ -9,7 +9,7 @@ from robot_sim.description.postures import Posture, get
 from robot_sim.sim import NaoSim
 from services.robotpose.config import RobotPoseConfig
 from services.robotpose.estimator import PoseEstimator
-from services.robotpose.references import CLASSES
+from services.robotpose.references import CLASSES, move_limbs, random_limbs
 from shared_memory import keys as K
 
 from ..runtime.config import config_dir
@@ -32,14 +32,57 @@ def _confusion(title: str, names: list[str], labels: list[str], M: np.ndarray, t
     )
 
 
-def bench_pose(per_posture: int = 40) -> None:
+#: a sample whose trunk ended farther than this from the posture's own vertical left it [rad]
+LEFT_RAD = 0.35
+
+
+def _up(v: dict) -> np.ndarray:
+    from services.motion.fall_manager.support import imu_vertical
+    return imu_vertical(v[K.inertial("AngleX")], v[K.inertial("AngleY")])
+
+
+def limbs_anywhere(svc: PoseEstimator, per_posture: int = 100, seed: int = 1, max_tries: int = 20,
+                   progress=None) -> tuple[list[str], list[str], np.ndarray, dict[str, int]]:
+    """(c): in each reference posture, the head and the arms driven (position control, over
+    1 s, as a user's move) to angles drawn uniformly over their whole range, held 0.5 s, and
+    the frame classified. Samples whose trunk the arms pushed over (more than ``LEFT_RAD`` from
+    the posture's vertical: a lying robot rolled by its own arms, a kneeling one tipped) left
+    the posture and are counted apart; draws go on until ``per_posture`` stayed, or
+    ``max_tries`` times that many were drawn. Returns postures, labels, the confusion matrix
+    (rows postures, columns labels) and the count that left, per posture."""
+    names = list(CLASSES)
+    labels = sorted({CLASSES[n][1] for n in names}) + ["Unknown"]
+    M = np.zeros((len(names), len(labels)), int)
+    left = {n: 0 for n in names}
+    rng = np.random.default_rng(seed)
+    sim = NaoSim(seed=seed, encoder_noise=0.005, fsr_noise=0.02)
+    for i, name in enumerate(names):
+        kept = tries = 0
+        while kept < per_posture and tries < max_tries * per_posture:
+            tries += 1
+            sim.set_posture(name, settle=1.0)
+            up0 = _up(sim.read_sensors())
+            move_limbs(sim, random_limbs(rng))
+            v = sim.read_sensors()
+            if np.arccos(np.clip(float(np.dot(_up(v), up0)), -1.0, 1.0)) > LEFT_RAD:
+                left[name] += 1
+                continue
+            M[i, labels.index(svc.classify_frame(v)[0])] += 1
+            kept += 1
+        if progress:
+            progress(i, name)
+    return names, labels, M, left
+
+
+def bench_pose(per_posture: int = 40, limbs_per_posture: int = 100) -> None:
     """ALRobotPose confusion matrices over perturbed postures, and the cost per cycle.
 
     (a) sensor perturbation: the robot at rest in the posture, its readings perturbed (joint
     offsets N(0, 0.05 rad), inertial angles N(0, 0.05 rad), FSR noise); (b) physical
     perturbation: the posture set with joints N(0, 0.05 rad) and torso N(0, 0.03 rad) off and
     let settle; samples where the robot ended elsewhere (torso attitude over 0.35 rad from the
-    unperturbed settle: it fell or rolled) are counted apart, not labelled.
+    unperturbed settle: it fell or rolled) are counted apart, not labelled; (c) the head and
+    the arms anywhere in their range (:func:`limbs_anywhere`).
     """
     svc = PoseEstimator(RobotPoseConfig(), config_dir())
     names = list(CLASSES)
@@ -55,7 +98,6 @@ def bench_pose(per_posture: int = 40) -> None:
     imu_keys = [K.inertial("AngleX"), K.inertial("AngleY")]
 
     def classify(v: dict) -> str:
-        svc.contacts.state = {f: False for f in svc.contacts.state}
         t0 = time.perf_counter()
         pose = svc.classify_frame(v)[0]
         costs.append(time.perf_counter() - t0)
@@ -90,3 +132,15 @@ def bench_pose(per_posture: int = 40) -> None:
     print("(b) samples that left the posture while settling: "
           + ", ".join(f"{n} {c}" for n, c in left.items() if c) + f" (of {per_posture} each)")
     print(f"classification per cycle: {pct(costs)}")
+    def step(i: int, n: str) -> None:
+        print(f"  (c) [{i + 1}/{len(names)}] {n}", flush=True)
+
+    names, labels, C, gone = limbs_anywhere(svc, limbs_per_posture, progress=step)
+    _confusion("(c) the head and the arms anywhere in their range, in each posture", names, labels, C, truth)
+    print(f"{'posture':12s} {'right':>7s} {'of':>4s} {'share':>7s} {'left the posture':>17s}")
+    for i, name in enumerate(names):
+        n = int(C[i].sum())
+        ok = int(C[i, labels.index(truth[name])])
+        print(f"{name:12s} {ok:7d} {n:4d} {100 * ok / max(n, 1):6.1f}% {gone[name]:17d}")
+    worst = min(C[i, labels.index(truth[n])] / max(1, C[i].sum()) for i, n in enumerate(names))
+    print(f"(c) lowest share right in a posture: {100 * worst:.1f}% (target >= 99 % in each)")

@@ -1,6 +1,9 @@
 r"""Posture classification by minimum distance to reference postures (patent claim 6, Figs. 9-10).
 
-A sample is a vector of data: the body's joint angles, the two feet's contacts (0 or 1) and
+A sample is a vector of data: the legs' joint angles (not the arms' nor the head's: what
+carries the robot tells its posture), the two feet's loads (each foot's FSR total as a share of ``full_kg``,
+capped at 1: a foot flat under a standing robot is 1, toes touching while lying a fraction;
+graded, so a load near any threshold is no coin toss between 0 and 1) and
 the inertial unit's AngleX and AngleY, taken as the gravity direction they give in the torso
 frame (three components: unlike the angles it has no gimbal lock when lying). Its distance to a reference
 :math:`r` is the
@@ -24,7 +27,11 @@ import yaml
 from services.motion.fall_manager.support import imu_vertical
 from shared_memory import keys as K
 
-JOINTS: tuple[str, ...] = tuple(j for j in K.BODY_JOINTS if j not in ("LHand", "RHand", "RHipYawPitch"))
+#: the joints compared: the legs' and the pelvis's, what carries the robot. The arms and the head
+#: are left out: a standing robot waving an arm is standing (with them, the arm that NAOqi's
+#: almotion_move example raises made a robot on both flat feet Unknown, and the fall manager's
+#: pre-filter blind); the trunk's attitude comes from the inertial unit
+JOINTS: tuple[str, ...] = tuple(j for j in K.CHAINS["Legs"] if j != "RHipYawPitch")
 CONTACTS: tuple[str, ...] = ("LFoot", "RFoot")
 IMU: tuple[str, ...] = ("UpX", "UpY", "UpZ")
 DATA: tuple[str, ...] = JOINTS + tuple(f"contact:{f}" for f in CONTACTS) + tuple(f"imu:{a}" for a in IMU)
@@ -60,14 +67,20 @@ class Weights:
         return w, s
 
 
+def contact_share(kg: float, full_kg: float) -> float:
+    """A foot's load as a share of ``full_kg``, in [0, 1]."""
+    return min(max(float(kg) / full_kg, 0.0), 1.0)
+
+
 def sample(joints: Mapping[str, float], contacts: Mapping[str, bool | float],
            angle_x: float, angle_y: float) -> np.ndarray:
-    """The data vector of one observation (missing joints are an error, named)."""
+    """The data vector of one observation: ``contacts`` each foot's load share (see
+    :func:`contact_share`; True is 1). Missing joints are an error, named."""
     try:
         q = [float(joints[j]) for j in JOINTS]
     except KeyError as exc:
         raise ValueError(f"sample lacks joint {exc.args[0]!r}") from None
-    c = [1.0 if contacts.get(f) else 0.0 for f in CONTACTS]
+    c = [min(max(float(contacts.get(f, 0.0)), 0.0), 1.0) for f in CONTACTS]
     return np.concatenate([q, c, imu_vertical(float(angle_x), float(angle_y))])
 
 

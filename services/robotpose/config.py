@@ -1,8 +1,8 @@
 """ALRobotPose's configuration: the references, the acceptance threshold, the distance's
-weights, the debouncing and the foot contact's hysteresis."""
+weights, the debouncing and the feet's full load."""
 from __future__ import annotations
 
-from pydantic import Field, model_validator
+from pydantic import Field
 
 from ..runtime.config import ServiceConfig, Strict
 
@@ -24,11 +24,6 @@ class RobotPoseConfig(ServiceConfig):
     weights: WeightsConfig = Field(default_factory=WeightsConfig)
     #: a new pose is reported once it has held this long (NAOqi: 500 ms)
     stable_ms: float = Field(default=500.0, ge=0, le=10000)
-    contact_on_kg: float = Field(default=0.3, ge=0)
-    contact_off_kg: float = Field(default=0.15, ge=0)
-
-    @model_validator(mode="after")
-    def _contacts(self):
-        if self.contact_off_kg > self.contact_on_kg:
-            raise ValueError("contact_off_kg must be <= contact_on_kg")
-        return self
+    #: a foot's load is compared as a share of this [kg] (capped at 1): standing, each foot
+    #: carries about 2.7 kg; sitting 0.7; lying on the belly the toes 0.2-0.4
+    contact_full_kg: float = Field(default=1.0, gt=0, le=10)

@@ -1,5 +1,5 @@
 """One sensor frame in, ALRobotPose's pose out: the classifier over the reference postures,
-the feet's contact with hysteresis, and the debouncing (:class:`PoseTracker`). Pure but for
+the feet's loads, and the debouncing (:class:`PoseTracker`). Pure but for
 that state; the service, the view (replaying a log) and the benchmark run the same one."""
 from __future__ import annotations
 
@@ -8,9 +8,8 @@ from typing import Any
 
 from shared_memory import keys as K
 
-from ..motion.fall_manager.detectors import FootContact
 from ..runtime.config import ConfigError
-from .classifier import Classifier, Weights, load_references, sample
+from .classifier import Classifier, Weights, contact_share, load_references, sample
 from .config import RobotPoseConfig
 
 UNKNOWN = "Unknown"
@@ -46,7 +45,7 @@ class PoseTracker:
 
 
 class PoseEstimator:
-    """The classifier, the feet's contacts and the tracker of one robot, from its config
+    """The classifier and the tracker of one robot, from its config
     (``references`` relative to ``config_dir``)."""
 
     def __init__(self, config: RobotPoseConfig, config_dir: Path) -> None:
@@ -58,14 +57,14 @@ class PoseEstimator:
         except (OSError, ValueError) as exc:
             raise ConfigError(f"references: {exc}") from None
         self.classifier = Classifier(refs, Weights(**config.weights.model_dump()), config.threshold)
-        self.contacts = FootContact(config.contact_on_kg, config.contact_off_kg)
+        self.full_kg = config.contact_full_kg
         self.tracker = PoseTracker(config.stable_ms)
 
     def classify_frame(self, values: dict[str, Any]) -> tuple[str, float, str | None]:
         """Pose, normalised distance and reference name of one sensor frame."""
         joints = {j: values.get(K.joint_position_sensor(j), 0.0) for j in K.BODY_JOINTS}
-        feet = self.contacts.update({f: values.get(K.fsr_total(f), 0.0) for f in K.FEET})
-        x = sample(joints, {f: f in feet for f in K.FEET},
+        loads = {f: contact_share(values.get(K.fsr_total(f), 0.0), self.full_kg) for f in K.FEET}
+        x = sample(joints, loads,
                    values.get(K.inertial("AngleX"), 0.0), values.get(K.inertial("AngleY"), 0.0))
         ref, ratio = self.classifier.classify(x)
         return (ref.pose if ref else UNKNOWN), ratio, (ref.name if ref else None)

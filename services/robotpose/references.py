@@ -2,7 +2,8 @@
 
 ``python -m services.robotpose.references`` rewrites ``configs/robot_pose_references.yaml``:
 for each posture of ``robot_sim/description/data/postures.yaml`` the robot is put down, left to settle,
-checked to be at rest, and its joint angles, foot contacts and inertial angles recorded.
+checked to be at rest, and its legs' joint angles, the feet's loads (shares of the full load) and
+inertial angles recorded.
 """
 from __future__ import annotations
 
@@ -17,7 +18,8 @@ from robot_sim.description.postures import POSES
 from shared_memory import keys as K
 
 from ..runtime.config import config_dir
-from .classifier import JOINTS
+from .classifier import JOINTS, contact_share
+from .config import RobotPoseConfig
 
 #: the patent's Fig. 9 class of each posture of the simulator
 FIG9: dict[str, str] = {
@@ -34,7 +36,6 @@ FAMILIES: dict[str, str] = {"Stand": "Standing", "Crouch": "Crouching", "Frog": 
                             "Right": "LyingRight", "Unknown": "Unknown"}
 PATH_NAME = "robot_pose_references.yaml"
 REST_TOLERANCE = 0.03  # rad (and m) of motion over the last second that still counts as at rest
-CONTACT_KG = 0.3
 
 
 #: extra references per posture: the posture set a little off (joints, torso) and settled, so
@@ -45,12 +46,39 @@ VARIANT_TORSO_SD = 0.03   # rad
 #: a variant whose torso ends farther than this from the nominal attitude left the posture
 VARIANT_MAX_TILT = 0.35   # rad
 SEED = 100
+#: extra references per posture with the head and the arms anywhere in their range: the arms
+#: are not compared, but where they rest moves the trunk (a lying robot propped on an elbow)
+#: and the feet's loads (a seated robot leaning on its hands lifts a heel)
+LIMB_VARIANTS = 12
+#: the joints a limb variant sets anywhere: the head's and the arms' (not the hands)
+FREE_JOINTS: tuple[str, ...] = K.CHAINS["Head"] + tuple(j for j in K.CHAINS["Arms"] if j not in ("LHand", "RHand"))
+#: the loads are recorded as shares of the shipped configuration's full load
+FULL_KG = RobotPoseConfig().contact_full_kg
+
+
+def move_limbs(sim, goal: dict[str, float], seconds: float = 1.0, hold: float = 0.5) -> None:
+    """Drive joints to ``goal`` as a user's move does: position targets ramped over ``seconds``,
+    then held ``hold`` s (set at once, an arm in the floor would throw the robot)."""
+    start = sim.joint_angles()
+    steps = max(1, round(seconds / 0.02))
+    for k in range(1, steps + 1):
+        sim.set_targets({j: start[j] + (goal[j] - start[j]) * k / steps for j in goal})
+        sim.step(0.02)
+    sim.step(hold)
+
+
+def random_limbs(rng: np.random.Generator) -> dict[str, float]:
+    """The head and the arms at angles drawn uniformly over their whole range."""
+    from robot_sim.description.table import joint_limits
+    limits = joint_limits()
+    return {j: float(rng.uniform(limits[j][0], limits[j][1])) for j in FREE_JOINTS}
 
 
 def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], float, float] | None = None,
-           label: str | None = None, limp: bool = False) -> dict:
+           label: str | None = None, limp: bool = False, limbs: dict[str, float] | None = None) -> dict:
     """One reference entry, from the simulator at rest in posture ``name`` (optionally set off by
-    ``offsets`` = (joint offsets, torso roll offset, torso pitch offset), and left limp)."""
+    ``offsets`` = (joint offsets, torso roll offset, torso pitch offset), left limp, or with the
+    head and arms then moved to ``limbs``)."""
     from robot_sim.description.postures import Posture, get
     from robot_sim.sim import NaoSim
     sim = NaoSim()
@@ -63,6 +91,8 @@ def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], floa
     if limp:
         sim.set_stiffness(0.0)
         sim.settle(settle)
+    if limbs is not None:
+        move_limbs(sim, limbs)
     before = sim.d.qpos.copy()
     sim.step(1.0)
     moved = float(np.abs(sim.d.qpos - before).max())
@@ -73,7 +103,7 @@ def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], floa
     return {
         "name": label or name, "class": cls, "pose": pose, "family": FAMILIES[pose],
         "joints": {j: round(r[K.joint_position_sensor(j)], 4) for j in JOINTS},
-        "contacts": {f: bool(r[K.fsr_total(f)] > CONTACT_KG) for f in K.FEET},
+        "contacts": {f: round(contact_share(r[K.fsr_total(f)], FULL_KG), 3) for f in K.FEET},
         "imu": {a: round(r[K.inertial(a)], 4) for a in ("AngleX", "AngleY")},
     }
 
@@ -100,6 +130,25 @@ def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VA
     return out
 
 
+def limb_variants(name: str, nominal: dict, rng: np.random.Generator, count: int = LIMB_VARIANTS) -> list[dict]:
+    """Up to ``count`` settles of ``name`` with the head and arms anywhere (a few tries each)
+    that stayed in the posture."""
+    from services.motion.fall_manager.support import imu_vertical
+    up0 = imu_vertical(nominal["imu"]["AngleX"], nominal["imu"]["AngleY"])
+    out: list = []
+    for _attempt in range(4 * count):
+        if len(out) == count:
+            break
+        try:
+            e = record(name, limbs=random_limbs(rng), label=f"{name}~{len(out) + 1}")
+        except RuntimeError:
+            continue
+        up = imu_vertical(e["imu"]["AngleX"], e["imu"]["AngleY"])
+        if np.arccos(np.clip(float(np.dot(up, up0)), -1.0, 1.0)) <= VARIANT_MAX_TILT:
+            out.append(e)
+    return out
+
+
 def rest_references(rng: np.random.Generator, count: int = VARIANTS) -> list[dict]:
     """The Crouch rest() leaves: the arms laid down by the knees, every joint limp."""
     from robot_sim.description.postures import LIMP_ARMS, get
@@ -115,6 +164,7 @@ def build(names: list[str] | None = None, count: int = VARIANTS, progress=None) 
         nominal = record(n)
         refs.append(nominal)
         refs += variants(n, nominal, rng, count)
+        refs += limb_variants(n, nominal, rng)
         if n == "Crouch":
             refs += rest_references(rng, count)
         if progress:
@@ -128,6 +178,7 @@ def write(path: Path | None = None) -> Path:
         "# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
         f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, "
         f"{VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
+        f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range, moved there and settled.\n"
         "# Regenerate with: python -m services.robotpose.references\n"
     )
     data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
