@@ -24,8 +24,12 @@ def pose_service():
 
 def test_reference_file_is_what_the_script_records():
     refs = {r.name: r for r in load_references(REFS)}
-    assert {n.split("#")[0].split("~")[0] for n in refs} == set(CLASSES) | {"CrouchRest"}  # and the Crouch rest() leaves
-    assert all(refs[n].pose == CLASSES[n.split("#")[0].split("~")[0]][1] for n in refs if not n.startswith("CrouchRest"))
+
+    def posture(n):  # "Sit#3" a variant set off, "Sit~3" one with the limbs anywhere
+        return n.split("#")[0].split("~")[0]
+
+    assert {posture(n) for n in refs} == set(CLASSES) | {"CrouchRest"}  # and the Crouch rest() leaves
+    assert all(refs[n].pose == CLASSES[posture(n)][1] for n in refs if not n.startswith("CrouchRest"))
     assert all(refs[n].pose == "Crouch" for n in refs if n.startswith("CrouchRest"))
     again = record("Crouch")
     assert np.allclose(sample(again["joints"], again["contacts"], again["imu"]["AngleX"], again["imu"]["AngleY"]),
