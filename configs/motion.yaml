@@ -16,7 +16,10 @@ fall_manager:
   margin_m: 0.0
   confirm_cycles: 1
   tilt_threshold: 0.6        # rad, the tilt baseline
-  detection_poses: [Stand, Crouch]
+  upright_rad: 0.5           # the pre-filter: detect while a foot carries weight or the trunk is this near vertical
+  lifted_ms: 500             # ... unless lifted: no foot loaded this long, the trunk held within lifted_tilt_rad
+  lifted_tilt_rad: 0.35
+  rearm_poses: [Stand, Crouch]   # a fallen robot seen in one of these poses rearm_ms is monitored again
   pose_timeout_s: 1.0
   extremities:
     default: [LFoot, RFoot, LHand, RHand, LFingers, RFingers, LElbow, RElbow, LKnee, RKnee, Buttocks]

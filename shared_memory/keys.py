@@ -225,6 +225,16 @@ FM_DECISION_TIME = f"{FALL_MANAGER}/DecisionTime"
 FM_GROUND_FRAME = f"{FALL_MANAGER}/GroundFrame"
 #: the extrapolated CoM's ground point (the acting detector's), [] when there is none
 FM_XCOM = f"{FALL_MANAGER}/ExtrapolatedCoM"
+#: the pre-filter's verdict on the last frame: "detecting", "deliberate move", "lifted" or
+#: "on the floor" (docs/FALL_MANAGER.md)
+FM_PREFILTER = f"{FALL_MANAGER}/PreFilter"
+#: the robot is lifted (no foot loaded, the trunk held upright): raised (True, then False) on change
+EV_LIFTED = f"{FALL_MANAGER}/Lifted"
+#: NAOqi's: 1.0 while a foot carries weight; per foot; the event when it changes (a bool)
+FOOT_CONTACT = "footContact"
+LEFT_FOOT_CONTACT = "leftFootContact"
+RIGHT_FOOT_CONTACT = "rightFootContact"
+EV_FOOT_CONTACT_CHANGED = "footContactChanged"
 
 
 def fm_detector(name: str) -> str:

@@ -361,3 +361,74 @@ def test_while_walking_the_xcom_has_its_walking_margin():
         o = obs([edge + past, 0.0])
         assert x.raw(o).falling is standing
         assert x.raw(Observation(o.time_ms, o.support, 0.0, 0.0, True, walking=True)).falling is walking
+
+
+ALMOTION_MOVE_ARM = {"LShoulderPitch": np.radians(-40), "LShoulderRoll": np.radians(25), "LElbowYaw": 0.0,
+                     "LElbowRoll": np.radians(-40)}  # where NAOqi's almotion_move example holds the left arm
+
+
+def _run(sim, pipe, frames, pose="Stand", deliberate=False, t0=0.0, push_at=None):
+    """Step ``sim`` and ``pipe`` (every 20 ms) for ``frames`` 10 ms frames; the first detection
+    of the acting detector's decision, the events and the pre-filter verdicts seen."""
+    first, events, verdicts = None, {}, set()
+    for k in range(frames):
+        if push_at is not None and k == push_at:
+            sim.push(0.0, 6.0)
+        if k % 2 == 0:
+            out = pipe.step(sim.read_sensors(), t0 + k * 10.0, pose, deliberate=deliberate)
+            events.update(out.events)
+            verdicts.add(pipe.prefilter)
+            if first is None and pipe.manager.decisions["xcom"].falling:
+                first = t0 + k * 10.0
+        sim.step(0.01)
+    return first, events, verdicts
+
+
+@pytest.mark.parametrize("pose", ["Stand", "Unknown", None])
+def test_the_prefilter_does_not_ask_the_pose_an_arm_raised_robot_is_watched(pose):
+    """What carries the robot decides, not the classifier: an arm held as NAOqi's example holds
+    it, ALRobotPose's verdict whatever it is, and a forward push is caught."""
+    sim = NaoSim()
+    sim.set_posture("StandInit")
+    sim.set_targets(ALMOTION_MOVE_ARM)
+    sim.step(1.0)
+    pipe = FallPipeline(FallManagerConfig())
+    first, _, verdicts = _run(sim, pipe, 40, pose)
+    assert first is None and verdicts == {"detecting"}  # standing: quiet, watched
+    first, events, _ = _run(sim, pipe, 120, pose, t0=400.0, push_at=0)
+    assert first is not None and K.EV_ROBOT_IS_FALLING in events
+
+
+def test_a_deliberate_move_is_let_go_and_a_lifted_robot_is_said_lifted():
+    sim = NaoSim()
+    sim.set_posture("StandInit")
+    pipe = FallPipeline(FallManagerConfig())
+    first, _, verdicts = _run(sim, pipe, 120, deliberate=True, push_at=10)
+    assert first is None and verdicts == {"deliberate move"}
+    sim.set_posture("StandInit")
+    pipe = FallPipeline(FallManagerConfig())
+    _run(sim, pipe, 20)
+    sim.hold(True, lift=0.1)
+    first, events, verdicts = _run(sim, pipe, 100, t0=200.0)
+    # the feet unload at once; for lifted_ms (500) it could be a push knocking the robot off
+    # them: detecting, then lifted, said once by each event
+    assert first is None and pipe.prefilter == "lifted" and verdicts == {"detecting", "lifted"}
+    assert events == {K.EV_FOOT_CONTACT_CHANGED: False, K.EV_LIFTED: True}
+    sim.hold(False)
+    _, events, _ = _run(sim, pipe, 60, t0=1200.0)
+    assert events[K.EV_LIFTED] is False and events[K.EV_FOOT_CONTACT_CHANGED] is True
+    assert pipe.prefilter == "detecting"
+
+
+def test_a_robot_lying_is_on_the_floor_and_one_sitting_upright_is_watched():
+    sim = NaoSim()
+    sim.set_posture("LyingBack")
+    pipe = FallPipeline(FallManagerConfig())
+    first, _, verdicts = _run(sim, pipe, 60, "Back")
+    assert first is None and verdicts == {"on the floor"}
+    sim.set_posture("Sit")
+    pipe = FallPipeline(FallManagerConfig())
+    first, _, verdicts = _run(sim, pipe, 100, "Sit")
+    # the feet carry some weight, the trunk is upright: watched, and the buttocks within h0
+    # keep the CoM inside the virtual polygon
+    assert first is None and verdicts == {"detecting"}

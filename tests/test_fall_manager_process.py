@@ -4,6 +4,7 @@ Each case resets the simulated robot to StandInit, waits for the fall manager to
 wakes the robot with ALMotion and then pushes it (or holds it, or loses a foot's FSRs).
 Impact is read from the simulator's ground truth, which only the test sees.
 """
+import math
 import threading
 import time
 
@@ -12,6 +13,7 @@ from conftest import write_stack
 
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
+from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.errors import BadArgumentsError, MotionRefused
 
@@ -160,13 +162,70 @@ def test_held_robot_and_lost_foot_contact_raise_no_alarm(rig):
     assert st["decisions"]["prior_art"]["falling"] and not st["decisions"]["virtual"]["falling"]
     rig.dcm.injectFault("clear")
     rig.wait(200)
+    lifted = []
+    rig.mem.subscriber(K.EV_LIFTED).signal.connect(lifted.append)
+    rig.mem.subscriber(K.EV_FOOT_CONTACT_CHANGED).signal.connect(lambda v: lifted.append(("contact", v)))
     rig.dcm.injectFault("hold", {"on": True, "lift": 0.15})
     rig.wait(1500)
     assert rig.pose.getPosture() == "Unknown"
     st = rig.motion.getFallManagerState()
     assert st["support"] is None and st["state"] == "Monitoring"
+    assert st["lifted"] is True and st["prefilter"] == "lifted" and rig.mem.getData(K.FOOT_CONTACT) == 0.0
     rig.dcm.injectFault("hold", {"on": False})
+    rig.wait_for(lambda: len(lifted) >= 4, 2000, "put down")
+    # NAOqi's footContactChanged, and ours, once each way (the two of one frame in either order)
+    assert len(lifted) == 4 and set(lifted[:2]) == {("contact", False), True} \
+        and set(lifted[2:]) == {("contact", True), False}, lifted
     assert rig.events == []
+
+
+ALMOTION_MOVE_ARM = {"LShoulderPitch": math.radians(-40), "LShoulderRoll": math.radians(25), "LElbowYaw": 0.0,
+                     "LElbowRoll": math.radians(-40)}  # where NAOqi's almotion_move example holds the left arm
+
+
+def test_a_pushed_robot_with_an_arm_raised_is_caught(rig):
+    """The arm does not blind the fall manager: ALRobotPose still says Stand (the legs and the
+    trunk tell the posture) and the pre-filter asks what carries the robot, not the pose."""
+    rig.standing()
+    rig.motion.setAngles(list(ALMOTION_MOVE_ARM), list(ALMOTION_MOVE_ARM.values()), 0.3)
+    rig.wait(1500)  # the arm there, and ALRobotPose's 500 ms debouncing past
+    assert rig.pose.getPosture() == "Stand" and rig.mem.getData(K.FM_PREFILTER) == "detecting"
+    assert rig.motion.getAngles("LShoulderPitch", True)[0] == pytest.approx(ALMOTION_MOVE_ARM["LShoulderPitch"],
+                                                                            abs=0.05)
+    rig.dcm.injectFault("push", {"direction": 0, "impulse": 6.0})
+    rig.wait_for(lambda: any(e == "robotHasFallen" for e, _ in rig.events), 4000, "robotHasFallen")
+    rig.wait_for(lambda: rig.impact_ms is not None, 3000, "impact")
+    falling = [v for e, v in rig.events if e == "ALMotion/RobotIsFalling"]
+    assert len(falling) == 1 and falling[0]["sector"] == "Forward"
+    assert falling[0]["time"] * 1000.0 < rig.impact_ms, "detected after impact"
+
+
+def test_sitting_down_and_getting_up_are_let_go_and_a_seated_robot_is_watched(rig):
+    """ALMotion's own moves to and from the floor are the pre-filter's one exception: nothing
+    raised while they run; once seated, upright on its loaded feet, the robot is watched again."""
+    rig.standing()
+    seen: set = set()
+
+    def go(posture):
+        done = threading.Event()
+        t = threading.Thread(target=lambda: (rig.motion.goToPosture(posture, 0.8), done.set()), daemon=True)
+        t.start()
+        while not done.is_set():
+            seen.add(rig.mem.getData(K.FM_PREFILTER))
+            time.sleep(0.02)
+        t.join()
+
+    go("Sit")
+    assert rig.pose.getPosture() == "Sit" and "deliberate move" in seen
+    rig.wait(1000)
+    assert rig.mem.getData(K.FM_PREFILTER) == "detecting" and rig.events == []
+    seen.clear()
+    go("Stand")
+    assert "deliberate move" in seen
+    rig.wait(1000)
+    assert rig.pose.getPosture() == "Stand"
+    assert rig.mem.getData(K.FM_PREFILTER) == "detecting" and rig.events == []
+    assert rig.motion.getFallManagerState()["state"] == "Monitoring"
 
 
 def test_disabled_fall_manager_does_nothing(rig):

@@ -2,7 +2,7 @@
 
 The robot sits down from standing with its forearms braking (the patent's Fig. 1e), sits up
 straight, lies back, lies on its belly; every move is physically run by the DCM's MuJoCo NAO.
-The acting fall manager (virtual polygon behind the posture pre-filter) must stay silent
+The acting fall manager (behind the pre-filter, which lets ALMotion's own moves to the floor go) must stay silent
 throughout, while the prior-art feet-polygon detector, in shadow mode, does take the sit-down
 for a fall. (What silences the acting one here is the pre-filter: see docs/POSTURES.md.)
 """

@@ -173,7 +173,8 @@ class ALMotion(Service[MotionConfig]):
         values, t = frame.get("values"), frame.get("time")
         if self.safe.why is not None or not isinstance(values, dict) or not isinstance(t, (int, float)):
             return
-        self.fall.on_frame(values, float(t) * 1000.0, self._fresh_pose(), self.walk.active, self.walk.landing())
+        self.fall.on_frame(values, float(t) * 1000.0, self._fresh_pose(), self.walk.active, self.walk.landing(),
+                           self.postures.floor_move)
 
     def _fresh_pose(self) -> dict[str, Any] | None:
         """ALRobotPose's latest state, or None when there is none within the pose timeout."""

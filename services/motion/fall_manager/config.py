@@ -48,8 +48,16 @@ class FallManagerConfig(Strict):
     xcom_velocity: Literal["inertial", "support"] = "inertial"
     #: baseline: inertial tilt threshold [rad]
     tilt_threshold: float = Field(default=0.6, gt=0, lt=1.5)
-    #: the posture pre-filter: poses (ALRobotPose) in which detection runs
-    detection_poses: list[str] = Field(default_factory=lambda: ["Stand", "Crouch"])
+    #: the pre-filter (docs/FALL_MANAGER.md): detection runs while a foot carries weight or the
+    #: trunk is within this of vertical [rad], whatever ALRobotPose says ...
+    upright_rad: float = Field(default=0.5, gt=0, lt=1.5)
+    #: ... but not while the robot is lifted: no foot has carried weight for this long [ms] and
+    #: the trunk is held within ``lifted_tilt_rad`` of vertical (a push unloads both feet for
+    #: up to about 200 ms while the robot tips: that is not a lift)
+    lifted_ms: float = Field(default=500.0, gt=0, le=10000)
+    lifted_tilt_rad: float = Field(default=0.35, gt=0, lt=1.5)
+    #: poses (ALRobotPose's raw pose) in which a fallen robot counts as up again (re-arm)
+    rearm_poses: list[str] = Field(default_factory=lambda: ["Stand", "Crouch"])
     #: with no pose from ALRobotPose for this long, detect anyway (fail towards protection)
     pose_timeout_s: float = Field(default=1.0, gt=0)
     #: extremities tested for near contact, per pose ("default" for the others)
@@ -57,7 +65,7 @@ class FallManagerConfig(Strict):
     sectors: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_SECTORS))
     #: protective postures per sector (joint -> rad); missing sectors use the built-in ones
     reflexes: dict[str, dict[str, float]] = Field(default_factory=dict)
-    #: a fallen robot seen upright (raw pose in detection_poses) this long re-arms [ms]
+    #: a fallen robot seen upright (raw pose in rearm_poses) this long re-arms [ms]
     rearm_ms: float = Field(default=1000.0, ge=0, le=60000)
     move_ms: float = Field(default=300.0, gt=0, le=5000)
     #: per sector: (how long the protective movement takes, how long it holds the posture once

@@ -52,17 +52,18 @@ class FallGuard:
 
     # -- the frame thread ----------------------------------------------------------------------
     def on_frame(self, values: dict[str, Any], time_ms: float, pose_state: dict[str, Any] | None, walking: bool,
-                 landing: Any) -> None:
+                 landing: Any, deliberate: bool = False) -> None:
         """One frame's fall check: ``pose_state`` ALRobotPose's latest (None: none fresh);
         ``walking`` and ``landing`` the walk's (a walking robot is on its feet, whatever the
-        classifier makes of a stride). Not before the robot is judged."""
+        classifier makes of a stride); ``deliberate``: ALMotion moves the robot to or from the
+        floor (the pre-filter's one exception it is told of). Not before the robot is judged."""
         if not self.judged:
             return
         t0 = time.perf_counter_ns()
         pose = "Stand" if walking else (pose_state["pose"] if pose_state is not None else None)
         raw = pose_state.get("raw") if pose_state is not None else None
         with self.lock:
-            out = self.pipeline.step(values, time_ms, pose, None, raw, landing, walking)
+            out = self.pipeline.step(values, time_ms, pose, None, raw, landing, walking, deliberate)
             if out.commands:
                 self._send(out.commands)
         for name, value in out.events.items():
@@ -131,7 +132,11 @@ class FallGuard:
             K.FM_COM_PROJECTION: s.com.tolist() if s else [],
             K.FM_NEAR_CONTACT: s.near if s else [], K.FM_FOOT_TILT: s.tilt if s else 0.0,
             K.FM_GROUND_FRAME: s.to_torso.tolist() if s is not None and s.to_torso is not None else [],
-            K.FM_XCOM: xcom.tolist() if s is not None and (xcom := self._xcom()) is not None else []}
+            K.FM_XCOM: xcom.tolist() if s is not None and (xcom := self._xcom()) is not None else [],
+            K.FM_PREFILTER: self.pipeline.prefilter}
+        contact = self.pipeline.contact.state
+        keys.update({K.FOOT_CONTACT: float(any(contact.values())), K.LEFT_FOOT_CONTACT: float(contact["LFoot"]),
+                     K.RIGHT_FOOT_CONTACT: float(contact["RFoot"])})
         for n, d in f.decisions.items():
             keys[K.fm_detector(n)] = d.to_dict()
         if (t := f.fall_time_ms) is not None:
@@ -150,7 +155,7 @@ class FallGuard:
                 "decisions": {n: d.to_dict() for n, d in f.decisions.items()},
                 "fall": {"time": (f.fall_time_ms or 0) / 1000.0, "direction": f.fall_direction,
                          "sector": f.fall_sector} if f.fall_time_ms is not None else None,
-                "pose": pose}
+                "pose": pose, "prefilter": self.pipeline.prefilter, "lifted": self.pipeline.lifted}
 
     def support_polygon(self) -> list[list[float]]:
         s = self.pipeline.support

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from robot_sim.description.geometry import trunk_tilt
 from shared_memory import keys as K
 
 from .config import FallManagerConfig
@@ -29,6 +30,8 @@ from .support import FEET, Support, analyse, imu_vertical, inertial_offset, proj
 
 #: the extremity name of a step under way (the walk's planned landing)
 LANDING = "Landing"
+#: what the pre-filter says (:attr:`FallPipeline.prefilter`): detecting, or why not
+DETECTING, DELIBERATE, LIFTED, ON_THE_FLOOR = "detecting", "deliberate move", "lifted", "on the floor"
 
 
 class FallPipeline:
@@ -50,26 +53,54 @@ class FallPipeline:
         self.com = np.zeros(3)
         self._upright_since: float | None = None
         self._last_contact: dict[str, float] = {}
+        #: DCM time a foot last carried weight (None before the first frame)
+        self._loaded_ms: float | None = None
+        #: the pre-filter's verdict on the last frame, and the lifted state
+        self.prefilter = DETECTING
+        self.lifted = False
+        #: whether a foot was in contact on the last frame (NAOqi's footContact)
+        self.foot_contact = False
 
     def observe(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
-                landing: np.ndarray | None = None, walking: bool | None = None) -> Observation:
-        """Geometry of one frame; ``pose`` None means no pre-filter is available (detect).
+                landing: np.ndarray | None = None, walking: bool | None = None,
+                deliberate: bool = False) -> Observation:
+        """Geometry of one frame and the pre-filter's verdict. ``pose``: ALRobotPose's, which
+        picks the extremities tested (None: the default ones); it does not gate detection.
         ``landing``: while walking, the swing foot's sole corners where the walk will put it
         ((k, 3), torso frame): a step under way is support to come, tested as an extremity
         (within h0 of the ground it joins the virtual polygon). ``walking`` (default: a landing
-        given): the XCoM's walking margin applies."""
+        given): the XCoM's walking margin applies. ``deliberate``: ALMotion itself is moving the
+        robot to or from the floor (sit, lie down, get up).
+
+        The pre-filter (:attr:`prefilter`): detection runs while a foot carries weight or the
+        trunk is within ``upright_rad`` of vertical, except during a deliberate move and while
+        the robot is lifted (no foot loaded for ``lifted_ms``, the trunk within
+        ``lifted_tilt_rad`` of vertical)."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
         weights = {f: float(values.get(K.fsr_total(f), 0.0)) for f in FEET}
         feet = self.contact.update(weights)
+        self.foot_contact = bool(feet)
+        if feet or self._loaded_ms is None:
+            self._loaded_ms = now_ms
         for f in feet:
             self._last_contact[f] = now_ms
         if not feet:  # knocked off its feet, or lifted: judge it on the feet it just stood on
             feet = [f for f in FEET if 0.0 <= now_ms - self._last_contact.get(f, -np.inf) <= fm.contact_memory_ms]
-        allowed = pose is None or pose in fm.detection_poses
-        tested = fm.extremities.get(pose or "default", fm.extremities["default"])
         ax, ay = float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0))
+        tilt_trunk = trunk_tilt(ax, ay)
+        self.lifted = now_ms - self._loaded_ms >= fm.lifted_ms and tilt_trunk <= fm.lifted_tilt_rad
+        if deliberate:
+            self.prefilter = DELIBERATE
+        elif self.lifted:
+            self.prefilter = LIFTED
+        elif not feet and tilt_trunk > fm.upright_rad:
+            self.prefilter = ON_THE_FLOOR
+        else:
+            self.prefilter = DETECTING
+        allowed = self.prefilter == DETECTING
+        tested = fm.extremities.get(pose or "default", fm.extremities["default"])
         support: Support | None = None  # built whole, then published: a reader on another thread never sees half of it
         if feet:
             foot = max(feet, key=lambda f: (weights[f], self._last_contact[f]))
@@ -87,13 +118,17 @@ class FallPipeline:
 
     def step(self, values: Mapping[str, Any], now_ms: float, pose: str | None,
              commanded: Mapping[str, float] | None = None, raw_pose: str | None = None,
-             landing: np.ndarray | None = None, walking: bool | None = None) -> FallEvent:
+             landing: np.ndarray | None = None, walking: bool | None = None,
+             deliberate: bool = False) -> FallEvent:
         """One cycle. ``raw_pose``: ALRobotPose's undebounced pose; a fallen robot re-arms once
-        it has been seen in a detection pose for ``rearm_ms`` (put back on its feet)."""
-        obs = self.observe(values, now_ms, pose, landing, walking)
+        it has been seen in a pose of ``rearm_poses`` for ``rearm_ms`` (put back on its feet).
+        Raises NAOqi's ``footContactChanged`` when the feet's contact changes, and
+        ``ALMotion/FallManager/Lifted`` when the robot is lifted or put down."""
+        was_lifted, had_contact = self.lifted, self.foot_contact
+        obs = self.observe(values, now_ms, pose, landing, walking, deliberate)
         m = self.manager
         if m.state == "Fallen":
-            if raw_pose in self.cfg.detection_poses:
+            if raw_pose in self.cfg.rearm_poses:
                 self._upright_since = now_ms if self._upright_since is None else self._upright_since
                 if now_ms - self._upright_since >= self.cfg.rearm_ms:
                     m.rearm()
@@ -101,4 +136,9 @@ class FallPipeline:
                 self._upright_since = None
         if commanded is None:
             commanded = {j: float(values.get(K.joint_position_actuator(j), 0.0)) for j in K.BODY_JOINTS}
-        return m.step(obs, commanded)
+        out = m.step(obs, commanded)
+        if self.foot_contact != had_contact:
+            out.events[K.EV_FOOT_CONTACT_CHANGED] = self.foot_contact
+        if self.lifted != was_lifted:
+            out.events[K.EV_LIFTED] = self.lifted
+        return out

@@ -31,6 +31,9 @@ log = logging.getLogger("zenoqi.motion.postures")
 HOLD_S = 0.3
 #: the joints a posture move commands (the hands and the slaved RHipYawPitch are not)
 POSTURE_JOINTS = [j for j in K.BODY_JOINTS if j not in ("LHand", "RHand", "RHipYawPitch")]
+#: the poses of a robot on its feet: a move from or to any other is a deliberate move to or
+#: from the floor, which the fall manager's pre-filter lets go (docs/FALL_MANAGER.md)
+ON_FEET = frozenset({"Stand", "Crouch"})
 
 
 class PostureRunner:
@@ -41,6 +44,9 @@ class PostureRunner:
         self.graph = graph or default_graph()
         #: plans goToPosture tries before it gives up (NAOqi's setMaxTryNumber)
         self.max_tries = 3
+        #: a move to or from the floor is under way (sit, lie down, get up). Written by the RPC
+        #: thread that runs the move, read by the frame thread's fall check: one bool
+        self.floor_move = False
 
     @property
     def names(self) -> list[str]:
@@ -78,10 +84,12 @@ class PostureRunner:
                 moves = ", ".join(f"{t.name} ({t.source} to {t.target})" for t in g.transitions)
                 raise MotionRefused(f"ALMotion.{what} from pose {pose}: {exc}; the transitions are {moves}") from None
             task = self.bus.start(what, resources(POSTURE_JOINTS, POSITION, STIFFNESS), exclusive=True)
+            self.floor_move = pose not in ON_FEET or POSES.get(posture) not in ON_FEET
             try:
                 if self._play(task, posture, steps, speed):
                     return True
             finally:
+                self.floor_move = False
                 self.bus.end(task)
         return False
 
