@@ -159,12 +159,13 @@ def rest_references(rng: np.random.Generator, count: int = VARIANTS) -> list[dic
 
 def build(names: list[str] | None = None, count: int = VARIANTS, progress=None) -> dict:
     rng = np.random.default_rng(SEED)
+    limbs_rng = np.random.default_rng(SEED + 1)  # its own draws: the variants above stay as they were
     refs = []
     for n in names or list(CLASSES):
         nominal = record(n)
         refs.append(nominal)
         refs += variants(n, nominal, rng, count)
-        refs += limb_variants(n, nominal, rng)
+        refs += limb_variants(n, nominal, limbs_rng)
         if n == "Crouch":
             refs += rest_references(rng, count)
         if progress:
@@ -178,7 +179,7 @@ def write(path: Path | None = None) -> Path:
         "# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
         f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, "
         f"{VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
-        f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range, moved there and settled.\n"
+        f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range (seed {SEED + 1}), moved there and settled.\n"
         "# Regenerate with: python -m services.robotpose.references\n"
     )
     data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
