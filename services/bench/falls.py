@@ -42,6 +42,7 @@ class Run:
     action: Callable[[Any], None]  # what happens to the robot (given the rig)
     seconds: float = 3.0
     push_deg: float | None = None  # expected direction of a push (clockwise positive, x forward)
+    category: str = "standing"     # the state the robot is in when it is disturbed
     result: dict = field(default_factory=dict)
 
 
@@ -59,7 +60,7 @@ def probes() -> list[Run]:
     """Disturbances whose outcome the simulator decides (reflex off): pushes near the
     threshold in 16 directions, and pushes while one foot is in the air during a walk."""
     def push(d, imp):
-        return lambda r: r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+        return lambda r: r.push(d, imp)
 
     def in_single_support(d, imp):
         def act(r):
@@ -68,13 +69,147 @@ def probes() -> list[Run]:
             lifted = lambda: min(r.values.get(K.fsr_total(f), 9.0) for f in K.FEET) < LIFTED_KG  # noqa: E731
             r.wait_for(lifted, 2000)
             r.push_loads = {f: r.values.get(K.fsr_total(f), 0.0) for f in K.FEET}  # what the push met
-            r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+            r.push(d, imp)
         return act
 
     out = [Run(f"probe {d:+.1f} deg {imp:g} N*s", "probe", push(d, imp), 3.0, push_deg=d)
            for d in PROBE_DIRECTIONS for imp in PROBE_IMPULSES]
-    out += [Run(f"single support, push {d:+.0f} deg {imp:g} N*s", "probe", in_single_support(d, imp), 3.0, push_deg=d)
-            for d, imp in SINGLE_SUPPORT]
+    out += [Run(f"single support, push {d:+.0f} deg {imp:g} N*s", "probe", in_single_support(d, imp), 3.0, push_deg=d,
+                category="walking") for d, imp in SINGLE_SUPPORT]
+    return out
+
+
+#: arm poses from NAOqi's examples and documentation [rad], held with setAngles before a push
+ARM_POSES: dict[str, dict[str, float]] = {
+    "left arm as almotion_move": {"LShoulderPitch": -0.698, "LShoulderRoll": 0.436, "LElbowYaw": 0.0,
+                                  "LElbowRoll": -0.698},
+    "both arms up": {"LShoulderPitch": -1.4, "RShoulderPitch": -1.4, "LShoulderRoll": 0.15, "RShoulderRoll": -0.15,
+                     "LElbowRoll": -0.05, "RElbowRoll": 0.05},
+    "both arms forward": {"LShoulderPitch": 0.0, "RShoulderPitch": 0.0, "LShoulderRoll": 0.05, "RShoulderRoll": -0.05,
+                          "LElbowYaw": 0.0, "RElbowYaw": 0.0, "LElbowRoll": -0.05, "RElbowRoll": 0.05},
+    "right arm forward": {"RShoulderPitch": 0.0, "RShoulderRoll": -0.05, "RElbowYaw": 0.0, "RElbowRoll": 0.05},
+    "arms out to the sides": {"LShoulderPitch": 0.0, "RShoulderPitch": 0.0, "LShoulderRoll": 1.3,
+                              "RShoulderRoll": -1.3, "LElbowRoll": -0.05, "RElbowRoll": 0.05},
+    "hands on the hips": {"LShoulderPitch": 1.7, "RShoulderPitch": 1.7, "LShoulderRoll": 0.9, "RShoulderRoll": -0.9,
+                          "LElbowYaw": -0.4, "RElbowYaw": 0.4, "LElbowRoll": -1.5, "RElbowRoll": 1.5},
+}
+#: walking at full speed (moveToward's normalised velocities), each direction
+FULL_SPEED = {"forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0), "left": (0.0, 1.0, 0.0),
+              "right": (0.0, -1.0, 0.0)}
+#: two pushes in one run: (direction, impulse) twice, and the gap between them [ms]
+DOUBLE_PUSHES = (((0, 1.5), (0, 1.5), 300), ((0, 2.0), (180, 2.0), 400), ((90, 1.5), (90, 1.5), 300),
+                 ((90, 2.0), (-90, 2.0), 400), ((180, 1.5), (180, 1.5), 300), ((45, 2.0), (-135, 2.0), 400))
+
+
+def _in_background(call: Callable[[], Any]) -> None:
+    """A blocking NAOqi call made from a thread of its own (a move under way while the run
+    pushes); its refusal is printed, not raised."""
+    import threading
+
+    def run() -> None:
+        try:
+            call()
+        except Exception as exc:  # part of the result, as in play()
+            print(f"    (background call: {type(exc).__name__}: {exc})", file=sys.stderr)
+    threading.Thread(target=run, daemon=True).start()
+
+
+def states() -> list[Run]:
+    """The states a user's script puts the robot in, each disturbed as the simulator decides
+    (reflex off) and left alone (benign): arm poses, Cartesian moves, posture transitions and
+    full-speed walks under way, crouched, double pushes."""
+    out: list[Run] = []
+
+    def arms_then_push(angles, d, imp):
+        def act(r):
+            r.motion.setAngles(list(angles), list(angles.values()), 0.3)
+            r.wait(1500)
+            r.push(d, imp)
+        return act
+
+    for name, angles in ARM_POSES.items():
+        out += [Run(f"{name}, push {d:+d} deg {imp:g} N*s", "probe", arms_then_push(angles, d, imp), 3.0, push_deg=d,
+                    category="arm poses") for d, imp in ((0, 3.0), (90, 3.0), (180, 3.0), (-90, 3.0), (0, 1.5))]
+
+    def full_speed(v, push=None):
+        def act(r):
+            r.motion.moveToward(*v)
+            r.wait(1500)
+            if push is not None:
+                r.push(*push)
+            else:
+                r.wait(1500)
+                r.motion.stopMove()
+        return act
+
+    for name, v in FULL_SPEED.items():
+        out.append(Run(f"full speed {name}", "benign", full_speed(v), 1.0, category="walking at full speed"))
+        d = {"forward": 0, "backward": 180, "left": -90, "right": 90}[name]
+        out.append(Run(f"full speed {name}, push {d:+d} deg 2 N*s", "probe", full_speed(v, (d, 2.0)), 3.0, push_deg=d,
+                       category="walking at full speed"))
+
+    def crouched(d, imp):
+        def act(r):
+            r.motion.goToPosture("Crouch", 0.8)
+            r.wait(500)
+            r.push(d, imp)
+        return act
+
+    out += [Run(f"crouched, push {d:+d} deg 3 N*s", "probe", crouched(d, 3.0), 3.0, push_deg=d, category="crouched")
+            for d in (0, 90, 180, -90)]
+
+    def mid_transition(to, d, imp, start=None):
+        def act(r):
+            if start is not None:
+                r.motion.goToPosture(start, 0.8)
+                r.wait(500)
+            _in_background(lambda: r.motion.goToPosture(to, 0.8))
+            r.wait(400)
+            r.push(d, imp)
+        return act
+
+    out += [Run(f"Stand to Crouch under way, push {d:+d} deg 2 N*s", "probe", mid_transition("Crouch", d, 2.0), 3.0,
+                push_deg=d, category="transitions") for d in (0, 180)]
+    out += [Run(f"Crouch to Stand under way, push {d:+d} deg 2 N*s", "probe",
+                mid_transition("StandInit", d, 2.0, start="Crouch"), 3.0, push_deg=d, category="transitions")
+            for d in (0, 180)]
+
+    def sit_and_stand(r):
+        r.motion.goToPosture("Sit", 0.8)
+        r.wait(500)
+        r.motion.goToPosture("Stand", 0.8)
+
+    out.append(Run("sit down, then stand up", "benign", sit_and_stand, 1.0, category="transitions"))
+
+    def cartesian(effector, change, d=None, imp=0.0):
+        def act(r):
+            if effector == "Torso":  # the torso over fixed feet: positionInterpolation blocks
+                _in_background(lambda: r.motion.positionInterpolation("Torso", 2, change, 63, 1.5, False))
+            else:
+                r.motion.changePosition(effector, 0, change, 0.3, 7)
+            r.wait(500)
+            if d is not None:
+                r.push(d, imp)
+        return act
+
+    for label, eff, change in (("left arm reaching forward", "LArm", [0.06, 0.0, 0.02, 0, 0, 0]),
+                               ("right arm reaching up", "RArm", [0.0, 0.0, 0.06, 0, 0, 0]),
+                               ("torso going down 3 cm", "Torso", [0.0, 0.0, -0.03, 0, 0, 0])):
+        out.append(Run(f"{label} (Cartesian)", "benign", cartesian(eff, change), 2.0, category="Cartesian moves"))
+        for d in (0, 90):
+            out.append(Run(f"{label} (Cartesian), push {d:+d} deg 3 N*s", "probe", cartesian(eff, change, d, 3.0), 3.0,
+                           push_deg=d, category="Cartesian moves"))
+
+    def twice(a, b, gap):
+        def act(r):
+            r.push(*a)
+            r.wait(gap)
+            r.push(*b)
+        return act
+
+    out += [Run(f"double push {a[0]:+d} then {b[0]:+d} deg, {a[1]:g} and {b[1]:g} N*s, {gap} ms apart", "probe",
+                twice(a, b, gap), 3.0, push_deg=None if a[0] != b[0] else a[0], category="double pushes")
+            for a, b, gap in DOUBLE_PUSHES]
     return out
 
 
@@ -87,7 +222,7 @@ def runs() -> list[Run]:
         def act(r):
             r.motion.move(*v)
             r.wait(1500)
-            r.dcm.injectFault("push", {"direction": d, "impulse": imp})
+            r.push(d, imp)
         return act
 
     def posture(name):
@@ -124,29 +259,33 @@ def runs() -> list[Run]:
     def walk(x, y, th):
         return lambda r: r.s.call("ALMotion", "moveTo", x, y, th, _timeout=300)
 
+    floor, walking = "floor moves and lifts", "walking"
     out = [
         Run("stand still", "benign", lambda r: r.wait(3000), 0.5),
-        Run("walk forward 20 steps", "benign", walk(0.8, 0.0, 0.0), 0.5),
-        Run("walk sideways 20 steps", "benign", walk(0.0, 0.4, 0.0), 0.5),
-        Run("turn in place 180 deg", "benign", walk(0.0, 0.0, math.pi), 0.5),
-        Run("crouch and stand", "benign", crouch, 1.0),
-        Run("sit down, hand brake (Fig. 1e)", "benign", go("Sit"), 1.0),
-        Run("kneeling (placed)", "benign", posture("Knee"), 2.0),
-        Run("lie down on the back", "benign", go("LyingBack"), 1.0),
-        Run("lie down on the belly", "benign", go("LyingBelly"), 1.0),
-        Run("belly, then get up", "benign", down_and_up("LyingBelly"), 1.0),
-        Run("back, roll over, get up", "benign", down_and_up("LyingBack"), 1.0),
-        Run("held in the air", "benign", held, 1.0),
+        Run("walk forward 20 steps", "benign", walk(0.8, 0.0, 0.0), 0.5, category=walking),
+        Run("walk sideways 20 steps", "benign", walk(0.0, 0.4, 0.0), 0.5, category=walking),
+        Run("turn in place 180 deg", "benign", walk(0.0, 0.0, math.pi), 0.5, category=walking),
+        Run("crouch and stand", "benign", crouch, 1.0, category="transitions"),
+        Run("sit down, hand brake (Fig. 1e)", "benign", go("Sit"), 1.0, category=floor),
+        Run("kneeling (placed)", "benign", posture("Knee"), 2.0, category=floor),
+        Run("lie down on the back", "benign", go("LyingBack"), 1.0, category=floor),
+        Run("lie down on the belly", "benign", go("LyingBelly"), 1.0, category=floor),
+        Run("belly, then get up", "benign", down_and_up("LyingBelly"), 1.0, category=floor),
+        Run("back, roll over, get up", "benign", down_and_up("LyingBack"), 1.0, category=floor),
+        Run("held in the air", "benign", held, 1.0, category=floor),
         Run("light push, survived", "benign", push(0, 1.5), 3.0),
         Run("a foot on partial contact", "benign", partial, 2.0),
     ]
     for d in (0, 45, 90, 135, 180, -135, -90, -45):
         for imp in (3.0, 6.0):
             out.append(Run(f"push {d:+d} deg {imp:g} N*s", "fall", push(d, imp), 3.0, push_deg=d))
-    out.append(Run("push forward while walking", "fall", walk_then_push((0.1, 0, 0), 0, 6.0), 3.0, push_deg=0))
+    out.append(Run("push forward while walking", "fall", walk_then_push((0.1, 0, 0), 0, 6.0), 3.0, push_deg=0,
+                   category=walking))
     out += probes()
-    out.append(Run("push left while walking", "fall", walk_then_push((0.1, 0, 0), -90, 6.0), 3.0, push_deg=-90))
+    out.append(Run("push left while walking", "fall", walk_then_push((0.1, 0, 0), -90, 6.0), 3.0, push_deg=-90,
+                   category=walking))
     out.append(Run("ankle encoder fault", "fall", encoder, 3.0))
+    out += states()
     return out
 
 
@@ -164,6 +303,7 @@ def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
     rig.wait(run.seconds * 1000.0)
     with rig.lock:
         return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms, "limp": rig.limp_ms,
+                "push": rig.push_ms,
                 "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed,
                 "trace": list(rig.trace), "snapshots": list(rig.snapshots)}
 
@@ -253,6 +393,49 @@ def confusion(suite: list[Run]) -> None:
         print(f"  survived, yet alarmed: {r.name}: {', '.join(sorted(r.result['first']))}")
 
 
+def lead_share(r: Run, det: str = ACTING) -> float | None:
+    """The detector's lead as a share of the time the fall took, push to impact (the push is
+    the physical limit: 1 is a decision at the push); None without a push, a catch or a fall."""
+    res = r.result
+    f, push, impact = res["first"].get(det), res.get("push"), res.get("impact")
+    if f is None or push is None or impact is None or impact <= push or f[0] > impact:
+        return None
+    return (impact - f[0]) / (impact - push)
+
+
+def by_category(suite: list[Run], det: str = ACTING) -> None:
+    """The acting detector per state the robot was in, and overall: falls caught before impact,
+    missed, false alarms among the runs without a fall, the lead and its share of the fall's
+    time, and sectors (15 degrees of tolerance at a boundary)."""
+    cats = list(dict.fromkeys(r.category for r in suite))
+    print(f"\nthe acting detector ({det}) per state: falls are the runs that hit the floor (falls and disturbances, "
+          f"reflex off); a false alarm is any detection in a run without a fall")
+    print(f"{'state':24s} {'runs':>5s} {'falls':>6s} {'caught':>7s} {'missed':>7s} {'quiet':>6s} {'false alarms':>13s} "
+          f"{'lead p50':>9s} {'share p50':>10s} {'sectors':>8s}")
+
+    def row(name: str, runs: list[Run]) -> None:
+        falls = [r for r in runs if r.kind in ("fall", "probe") and r.result.get("impact") is not None]
+        quiet = [r for r in runs if r.kind == "benign" or (r.kind == "probe" and r.result.get("impact") is None)]
+        leads, right, judged = scored(falls, det, lambda got, push: got in sectors_allowed(push))
+        shares = [x for r in falls if (x := lead_share(r, det)) is not None]
+        alarms = sum(det in r.result["first"] for r in quiet)
+        lead = f"{np.median(leads):6.0f} ms" if leads else f"{'-':>9s}"
+        share = f"{np.median(shares):10.2f}" if shares else f"{'-':>10s}"
+        print(f"{name:24s} {len(runs):5d} {len(falls):6d} {len(leads):7d} {len(falls) - len(leads):7d} {len(quiet):6d} "
+              f"{alarms:13d} {lead} {share} {right:4d}/{judged:<3d}")
+
+    for c in cats:
+        row(c, [r for r in suite if r.category == c])
+    row("overall", suite)
+    for r in suite:
+        quiet = r.kind == "benign" or (r.kind == "probe" and r.result.get("impact") is None)
+        if quiet and det in r.result["first"]:
+            print(f"  false alarm: {r.name} ({r.category})")
+        elif not quiet and r.kind != "benign" and r.result.get("impact") is not None and (
+                det not in r.result["first"] or r.result["first"][det][0] > r.result["impact"]):
+            print(f"  missed: {r.name} ({r.category})")
+
+
 def report(suite: list[Run], out: Path) -> None:
     benign = [r for r in suite if r.kind == "benign"]
     falls = [r for r in suite if r.kind == "fall"]
@@ -310,6 +493,7 @@ def report(suite: list[Run], out: Path) -> None:
             f"{np.median(on) / max(np.median(off), 1e-9) * 100:.0f} %"
         )
     confusion(suite)
+    by_category(suite)
     p = histograms({d: leads[d] for d in DETECTORS}, out / "bench_falls_lead.png",
                    "Lead time: impact minus detection, per detector (falls that hit the floor)",
                    "lead time [ms]", bins=24, xrange=(0, 1200), marks={"200 ms target": 200})

@@ -71,6 +71,8 @@ class Rig:
     def clear(self) -> None:
         with self.lock:
             self.first: dict[str, tuple[float, float | None]] = {}
+            #: DCM time of the run's first push (what the lead is a share of: push to impact)
+            self.push_ms: float | None = None
             self.impact_ms: float | None = None
             self.cut_ms: float | None = None
             self.limp_ms: float | None = None
@@ -139,6 +141,13 @@ class Rig:
         for c in cmds:
             if isinstance(c, list) and c and c[0] == CUT_KEY and c[2][-1][0] == 0.0:
                 self.cut_ms = float(c[2][-1][1])  # the command's own DCM time: exact
+
+    def push(self, direction: float, impulse: float) -> None:
+        """The simulator's torso impulse [N*s] towards ``direction`` (clockwise deg, x forward);
+        the first of a run is timed."""
+        if self.push_ms is None:
+            self.push_ms = self.now_ms
+        self.dcm.injectFault("push", {"direction": direction, "impulse": impulse})
 
     def wait(self, ms: float) -> None:
         t0 = self.dcm.getTime()
