@@ -117,7 +117,29 @@ def summary(res: Mapping[str, list[Landing]]) -> str:
             f"and {touched[1]}; peak head acceleration, median {med(on_a):.0f} and {med(off_a):.0f} m/s^2")
 
 
+def per_sector(res: Mapping[str, list[Landing]], pushes: list[tuple[float, float]] = PUSHES) -> list[str]:
+    """One line per sector the pushes fell towards (the patent's sectors of the push's
+    direction): the falls, the median head speed with and without the fall manager and their
+    ratio, and the median peak head acceleration with and without."""
+    from services.motion.fall_manager.sectors import sector
+    med = lambda xs: float(np.median(xs)) if xs else math.nan  # noqa: E731
+    lines = [f"{'sector':8s} {'falls':>6s} {'head on':>8s} {'off':>6s} {'ratio':>6s} {'peak on':>8s} {'off':>6s}"]
+    for name in ("Forward", "Right", "Back", "Left"):
+        falls = [i for i, off in enumerate(res["off"]) if off.fell and sector(pushes[i][0]) == name]
+        on_s, off_s = med([res["on"][i].head_speed for i in falls]), med([res["off"][i].head_speed for i in falls])
+        on_a = med([res["on"][i].head_peak_accel for i in falls])
+        off_a = med([res["off"][i].head_peak_accel for i in falls])
+        lines.append(f"{name:8s} {len(falls):6d} {on_s:8.2f} {off_s:6.2f} {100 * on_s / off_s:5.0f}% "
+                     f"{on_a:8.0f} {off_a:6.0f}")
+    return lines
+
+
 def bench_protect(seed: int = 0) -> None:
     print(f"protect: {len(PUSHES)} pushes from StandInit, each with the shipped fall manager and without, "
           f"one process (seed {seed})")
-    print(summary(compare(FallManagerConfig(), seed=seed)))
+    res = compare(FallManagerConfig(), seed=seed)
+    print(summary(res))
+    print("per sector of the push (head speed into the floor [m/s], median; peak head acceleration [m/s^2], "
+          "median):")
+    for line in per_sector(res):
+        print(line)
