@@ -79,3 +79,42 @@ def test_the_suite_covers_what_the_issue_lists():
     assert any("walking" in n for n in names) and any("encoder" in n for n in names)
     assert {"walk forward 20 steps", "walk sideways 20 steps", "turn in place 180 deg", "held in the air",
             "sit down, hand brake (Fig. 1e)", "lie down on the back", "lie down on the belly"} <= set(names)
+
+
+def test_the_suite_covers_the_states_a_robot_can_fall_from():
+    suite = ev.runs()
+    cats = {}
+    for r in suite:
+        cats.setdefault(r.category, []).append(r)
+    assert len(suite) >= 150
+    assert {"arm poses", "Cartesian moves", "transitions", "walking at full speed", "crouched", "double pushes",
+            "floor moves and lifts"} <= set(cats)
+    assert len(ev.ARM_POSES) >= 6 and len(cats["arm poses"]) >= 6 * 4
+    assert {n for n in ev.FULL_SPEED} == {"forward", "backward", "left", "right"}
+    # every state but the floor moves both disturbs the robot and leaves it alone, or pushes it
+    # hard enough for the simulator to decide
+    for c, runs in cats.items():
+        if c != "floor moves and lifts":
+            assert any(r.kind in ("fall", "probe") for r in runs), c
+
+
+def test_the_per_state_table_scores_each_state_and_the_lead_as_a_share(capsys):
+    def run(name, kind, cat, first, impact, push=None, push_deg=0.0):
+        r = ev.Run(name, kind, lambda _r: None, push_deg=push_deg, category=cat)
+        r.result = {"first": first, "impact": impact, "push": push}
+        return r
+    a = ev.ACTING
+    suite = [run("arm fell", "probe", "arm poses", {a: (200.0, 0.0)}, 600.0, push=100.0),   # lead 400 of 500
+             run("arm missed", "probe", "arm poses", {a: (700.0, 0.0)}, 600.0, push=100.0),  # after the impact
+             run("arm survived", "probe", "arm poses", {a: (300.0, 0.0)}, None, push=100.0),  # a false alarm
+             run("crouched", "probe", "crouched", {a: (150.0, 90.0)}, 500.0, push=100.0, push_deg=90.0)]
+    assert ev.lead_share(suite[0]) == pytest.approx(0.8) and ev.lead_share(suite[1]) is None
+    ev.by_category(suite)
+    out = capsys.readouterr().out
+    rows = {line[:24].strip(): line[24:].split() for line in out.splitlines() if line[:24].strip() in
+            ("arm poses", "crouched", "overall")}
+    assert rows["arm poses"][:6] == ["3", "2", "1", "1", "1", "1"]  # runs falls caught missed quiet alarms
+    assert rows["arm poses"][6:9] == ["400", "ms", "0.80"]
+    assert rows["crouched"][:6] == ["1", "1", "1", "0", "0", "0"] and rows["crouched"][-1] == "1/1"
+    assert rows["overall"][:6] == ["4", "3", "2", "1", "1", "1"]
+    assert "false alarm: arm survived (arm poses)" in out and "missed: arm missed (arm poses)" in out

@@ -192,7 +192,7 @@ def states() -> list[Run]:
                 r.push(d, imp)
         return act
 
-    for label, eff, change in (("left arm reaching forward", "LArm", [0.06, 0.0, 0.02, 0, 0, 0]),
+    for label, eff, change in (("left arm reaching forward", "LArm", [0.04, 0.0, 0.03, 0, 0, 0]),
                                ("right arm reaching up", "RArm", [0.0, 0.0, 0.06, 0, 0, 0]),
                                ("torso going down 3 cm", "Torso", [0.0, 0.0, -0.03, 0, 0, 0])):
         out.append(Run(f"{label} (Cartesian)", "benign", cartesian(eff, change), 2.0, category="Cartesian moves"))
