@@ -1,6 +1,7 @@
 # Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,
 # then 16 variants set a little off (joints N(0, 0.05), torso N(0, 0.03) rad, seed 100) and settled.
-# Then 12 with the head and arms anywhere in their range (seed 101), moved there and settled.
+# Then 12 with the head and arms anywhere in their range (seed 101), moved there
+# and settled.
 # Regenerate with: python -m services.robotpose.references
 references:
 - name: StandInit

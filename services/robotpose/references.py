@@ -179,7 +179,8 @@ def write(path: Path | None = None) -> Path:
         "# Reference postures of ALRobotPose, recorded from the simulated NAO at rest: each posture,\n"
         f"# then {VARIANTS} variants set a little off (joints N(0, {VARIANT_JOINT_SD}), torso N(0, "
         f"{VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
-        f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range (seed {SEED + 1}), moved there and settled.\n"
+        f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range (seed {SEED + 1}), moved there\n"
+        "# and settled.\n"
         "# Regenerate with: python -m services.robotpose.references\n"
     )
     data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
