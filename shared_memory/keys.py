@@ -242,6 +242,13 @@ def fm_detector(name: str) -> str:
     return f"{FALL_MANAGER}/Detector/{name}"
 
 
+#: the whole-body balancer (wbEnable): on; holding the legs now; the CoM's distance from its
+#: target [m] (-1 while idle); its margin inside the support polygon [m]
+WB_ENABLED = "ALMotion/WholeBody/Enabled"
+WB_BALANCING = "ALMotion/WholeBody/Balancing"
+WB_BALANCE_ERROR = "ALMotion/WholeBody/BalanceError"
+WB_COM_MARGIN = "ALMotion/WholeBody/CoMMargin"
+
 MOTION_SAFE_STATE = "ALMotion/SafeState"
 WALK_ACTIVE = "ALMotion/Walk/Active"
 WALK_ODOMETRY = "ALMotion/Walk/Odometry"

@@ -16,6 +16,7 @@
     zenoqi bench getup      goToPosture("Stand") after 40 seeded falls (not in all)
     zenoqi bench flood      the cycles and ALMotion's frames under a telemetry flood (not in all)
     zenoqi bench protect    the protective movement alone, in one process: the head into the floor
+    zenoqi bench wholebody  50 seeded arm and torso targets, the whole-body balancer on and off
     zenoqi bench chaos      SIGKILL each service in turn mid-motion, 40 kills (not in all)
     zenoqi bench lola       the DCM against `zenoqi sim lola`: cycle resampled vs locked to frames
     zenoqi bench view       the cycles without and with `zenoqi view` and a browser watching
@@ -80,6 +81,9 @@ def run(args: argparse.Namespace) -> int:
     if what == "protect":  # the fall reflex alone, in one process (bench falls: through the processes)
         from .protect import bench_protect
         bench_protect(args.seed)
+    if what == "wholebody":  # minutes: not part of "all"
+        from .wholebody import bench_wholebody
+        bench_wholebody(args.targets, args.seed)
     if what == "getup":  # minutes: not part of "all"
         from .getup import bench_getup
         bench_getup(args.runs, args.seed)
@@ -118,6 +122,7 @@ def register(sub: argparse._SubParsersAction) -> None:
             "getup",
             "flood",
             "protect",
+            "wholebody",
             "all",
         ],
     )
@@ -140,9 +145,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--seed",
         type=int,
         default=0,
-        help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes",
+        help="bench chaos: the seed of the kill moments; bench getup and protect: of the pushes; bench wholebody: "
+             "of the targets",
     )
     p.add_argument("--runs", type=int, default=40, help="bench getup and walk: how many seeded pushes to get up from")
+    p.add_argument("--targets", type=int, default=50, help="bench wholebody: how many seeded arm and torso targets")
     p.add_argument("--victims", default="ALMotion,ALRobotPose,ALMemory,DCM", help="bench chaos: who is killed, in turn")
     p.add_argument("--watchdog", choices=["on", "off"], default="on", help="bench chaos: the DCM's watchdog")
     p.add_argument("--flood", type=int, default=0,

@@ -26,7 +26,7 @@ import zenoh
 
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode
-from shared_memory.errors import BadArgumentsError
+from shared_memory.errors import BadArgumentsError, MotionRefused
 from shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
 from shared_memory.zconf import refuse_wide
 
@@ -34,7 +34,9 @@ from ..runtime.rpc import RpcServer, rpc, rpc_methods, rpc_unlocked
 from ..runtime.shell import Context, Service
 from . import commands as dcm
 from .bus import MotionBus
+from .cartesian import frames as F
 from .cartesian.control import CartesianControl
+from .cartesian.wholebody import WholeBody
 from .config import MotionConfig
 from .fall_manager.guard import FallGuard
 from .idle import BREATH, POSTURE, IdleControl
@@ -48,6 +50,8 @@ from .snapshot import Snapshot
 from .walk.controller import WALK_POSTURE, WalkController
 
 log = logging.getLogger("zenoqi.motion")
+#: wbGoToBalance says it fell short beyond this distance of the CoM from its target [m]
+WB_REACHED_M = 0.01
 #: postures on the feet (the only ones wakeUp and rest may end in)
 ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
 #: the events ALMotion also tells a person of, when notifications are on (NAOqi's default)
@@ -106,6 +110,7 @@ class ALMotion(Service[MotionConfig]):
         self.walk = WalkController(bus, cfg.walk, fall.feet_placements, self.goToPosture, cfg.blocking_timeout_s)
         self.cartesian = CartesianControl(bus, self.joints, self.walk.position)
         self.smart = SmartStiffness(bus)
+        self.wholebody = WholeBody(bus)
         self.safe = SafeState(bus, self.walk.abort, cfg.sensor_timeout_ms)
         self.idle = IdleControl(bus, self.joints.limits,
                                 lambda: fall.state == "Monitoring" and self.safe.why is None and not self.walk.active)
@@ -229,7 +234,8 @@ class ALMotion(Service[MotionConfig]):
         self.walk.cycle()
         self.idle.cycle()
         self.smart.cycle()
-        self.ctx.memory_insert(self.fall.keys(decide_ns))
+        self.wholebody.cycle()
+        self.ctx.memory_insert({**self.fall.keys(decide_ns), **self.wholebody.keys()})
         self.exec_ns.append(decide_ns)
         if len(self.exec_ns) > 2000:
             del self.exec_ns[:1000]
@@ -668,10 +674,11 @@ class ALMotion(Service[MotionConfig]):
     def updateTrackerTarget(self, pTargetPositionWy: float, pTargetPositionWz: float, pTimeSinceDetectionMS: int,
                             pUseOfWholeBody: bool) -> None:
         """Point the head at a target seen at torso-frame angles wy (pitch) and wz (yaw), as
-        ALTracker feeds it; the whole-body variant is refused (no whole-body balancer here)."""
-        if pUseOfWholeBody:
-            raise BadArgumentsError("ALMotion.updateTrackerTarget: not supported with pUseOfWholeBody: zenoqi has "
-                                    "no whole-body balancer (track with the head: False)")
+        ALTracker feeds it; the whole-body variant needs the balancer on (it keeps the CoM over
+        the feet while the head turns)."""
+        if pUseOfWholeBody and not self.wholebody.balancing:
+            raise MotionRefused("ALMotion.updateTrackerTarget: pUseOfWholeBody needs the whole-body balancer: "
+                                "call wbEnable(True) and wbEnableBalanceConstraint(True, 'Legs') first")
         self.joints.set_angles("Head", [pTargetPositionWz, pTargetPositionWy], 0.5, True, "updateTrackerTarget")
 
     @rpc
@@ -698,8 +705,115 @@ class ALMotion(Service[MotionConfig]):
     @rpc_unlocked
     def setPositions(self, effectorNames: str | list[str], frames: int | list[int], positions: Any,
                      fractionMaxSpeed: float, axisMasks: int | list[int]) -> None:
-        """Non-blocking: effectors to Position6D targets (the mask's axes) at a fraction of speed."""
+        """Non-blocking: effectors to Position6D targets (the mask's axes) at a fraction of speed.
+        With the whole-body balancer on, a Torso target sets its height and orientation and the
+        balancer places it over the feet (NAOqi's whole-body torso control)."""
+        names_l = [effectorNames] if isinstance(effectorNames, str) else effectorNames
+        if self.wholebody.balancing and isinstance(names_l, (list, tuple)) and "Torso" in names_l:
+            names_l, frames, positions, axisMasks = self._torso_to_balancer(list(names_l), frames, positions,
+                                                                            axisMasks)
+            if not names_l:
+                return
+            effectorNames = names_l
         self.cartesian.set_positions(effectorNames, frames, positions, fractionMaxSpeed, axisMasks)
+        if self.wholebody.balancing:
+            self._hold_for_balancer(effectorNames, frames, positions, axisMasks)
+
+    def _hold_for_balancer(self, names: Any, frames: Any, positions: Any, masks: Any) -> None:
+        """While balancing, the FRAME_ROBOT Position6D targets just sent are held there as the
+        torso moves (the balancer's holds); other frames are not."""
+        names_l = [names] if isinstance(names, str) else list(names)
+        one = len(names_l) == 1
+        for k, name in enumerate(names_l):
+            frame = frames if not isinstance(frames, (list, tuple)) else frames[k]
+            target = positions if one else positions[k]
+            mask = masks if not isinstance(masks, (list, tuple)) else masks[k]
+            if frame == FRAME_ROBOT and isinstance(target, (list, tuple)) and len(target) == 6:
+                with self.ctx.lock:
+                    self.wholebody.hold(name, F.transform_of([float(v) for v in target]), mask)
+
+    def _torso_to_balancer(self, names_l: list, frames: Any, positions: Any, masks: Any) -> tuple:
+        """Take the Torso's target out of a setPositions call for the balancer; the rest stays."""
+        i = names_l.index("Torso")
+        one = len(names_l) == 1
+
+        def pick(v: Any, nested: bool) -> Any:
+            if one:
+                return v
+            return v[i] if isinstance(v, (list, tuple)) and (nested or len(v) == len(names_l)) else v
+
+        frame, target = pick(frames, False), pick(positions, True)
+        if frame != FRAME_ROBOT:
+            raise BadArgumentsError(f"ALMotion.setPositions: with the whole-body balancer on, a Torso target is "
+                                    f"in FRAME_ROBOT (2), got {frame!r}")
+        vals = dcm.finite(target if isinstance(target, (list, tuple)) else [], "setPositions", "Torso")
+        if len(vals) != 6:
+            raise BadArgumentsError(f"ALMotion.setPositions: a Torso target is a Position6D (6 numbers), "
+                                    f"got {target!r}")
+        with self.ctx.lock:
+            self.wholebody.set_torso(F.transform_of(vals))
+        rest = [n for k, n in enumerate(names_l) if k != i]
+
+        def drop(v: Any) -> Any:
+            return [x for k, x in enumerate(v) if k != i] if isinstance(v, (list, tuple)) and len(v) == len(names_l) \
+                else v
+        return rest, drop(frames), drop(positions) if not one else [], drop(masks)
+
+    # -- the whole-body balancer (NAOqi's wb* methods) ------------------------------------------------
+    @rpc
+    def wbEnable(self, isEnabled: bool) -> None:
+        """The whole-body balancer on or off (``cartesian/wholebody.py``)."""
+        self.wholebody.set_enabled(isEnabled)
+
+    @rpc
+    def wbFootState(self, stateName: str, supportLeg: str) -> None:
+        """A foot's state: Fixed or Plane (kept where it is); Free is refused."""
+        self.wholebody.set_foot_state(stateName, supportLeg)
+
+    @rpc
+    def wbEnableBalanceConstraint(self, isEnable: bool, supportLeg: str) -> None:
+        """Keep the CoM over the support polygon of ``supportLeg`` (Legs, LLeg, RLeg)."""
+        self.wholebody.set_balance(isEnable, supportLeg)
+
+    @rpc
+    def wbGoToBalance(self, supportLeg: str, duration: float) -> None:
+        """Blocking: the CoM over ``supportLeg``'s sole (or between both) in ``duration`` seconds."""
+        end = self.wholebody.go_to_balance(supportLeg, duration)
+        self.bus.wait_for(lambda: self.bus.snapshot.time_ms >= end + 2 * self.config.period_ms)
+        err = self.wholebody.error
+        if err is not None and err > WB_REACHED_M:  # as NAOqi: as near as it can, and said
+            log.warning("wbGoToBalance(%s): the CoM is %.3f m from the support's centre (a joint at its limit): "
+                        "as near as the legs can", supportLeg, err)
+
+    @rpc
+    def wbEnableEffectorControl(self, effectorName: str, isEnabled: bool) -> None:
+        """Put Head, LArm or RArm under whole-body control (wbSetEffectorControl's targets)."""
+        self.wholebody.set_effector_control(effectorName, isEnabled)
+
+    @rpc
+    def wbEnableEffectorOptimization(self, effectorName: str, isActive: bool) -> None:
+        """An effector's target as a soft goal: an unreachable one is gone to as near as the
+        arm can, said in the log, rather than refused."""
+        self.wholebody.set_optimization(effectorName, isActive)
+
+    @rpc_unlocked
+    def wbSetEffectorControl(self, effectorName: str, targetCoordinate: Any) -> None:
+        """Non-blocking: an arm's hand to [x, y, z], or the head to [wx, wy, wz], in FRAME_ROBOT,
+        the balancer keeping the CoM over the feet."""
+        with self.ctx.lock:
+            self.wholebody.check_effector_control(effectorName)
+            soft = self.wholebody.optimization[effectorName]
+        vals = dcm.finite(targetCoordinate if isinstance(targetCoordinate, (list, tuple)) else [],
+                          "wbSetEffectorControl", effectorName)
+        if len(vals) != 3:
+            raise BadArgumentsError(f"ALMotion.wbSetEffectorControl: {effectorName} takes 3 numbers "
+                                    f"({'[wx, wy, wz]' if effectorName == 'Head' else '[x, y, z]'}), got "
+                                    f"{targetCoordinate!r}")
+        target, mask = ([0.0, 0.0, 0.0, *vals], 56) if effectorName == "Head" else ([*vals, 0.0, 0.0, 0.0], 7)
+        self.cartesian.set_positions(effectorName, FRAME_ROBOT, target, 0.5, mask, "wbSetEffectorControl",
+                                     nearest=soft)
+        with self.ctx.lock:
+            self.wholebody.hold(effectorName, F.transform_of(target), mask)
 
     @rpc_unlocked
     def setTransforms(self, effectorNames: str | list[str], frames: int | list[int], transforms: Any,

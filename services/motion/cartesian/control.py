@@ -14,6 +14,7 @@ with the effector and the distance left, and nothing is sent.
 """
 from __future__ import annotations
 
+import logging
 import threading
 import time
 from collections.abc import Callable, Sequence
@@ -32,6 +33,7 @@ from . import frames as F
 from .effectors import EFFECTORS, Effector, effector
 from .ik import AXIS_BITS, EffectorModel, Task, mask_rows
 
+log = logging.getLogger("zenoqi.motion.cartesian")
 #: what IK may leave of a target and still call it reached
 REACH_M, REACH_RAD = 0.005, 0.05
 #: a Cartesian path is followed through IK points at most this far apart in time [s]
@@ -130,13 +132,14 @@ class CartesianControl:
 
     # -- commands ------------------------------------------------------------------------------------
     def set_positions(self, names: Any, spaces: Any, targets: Any, fraction: float, masks: Any,
-                      what: str = "setPositions", relative: bool = False) -> None:
-        """Non-blocking: every effector to its target at ``fraction`` of its joints' speed."""
+                      what: str = "setPositions", relative: bool = False, nearest: bool = False) -> None:
+        """Non-blocking: every effector to its target at ``fraction`` of its joints' speed
+        (``nearest``: an unreachable target is gone to as near as the chain can, and logged)."""
         effs = self._names(names, what)
         with self.model_lock:
             paths = self._paths(effs, spaces, [[t] for t in self._each(targets, names, what)],
                                 [[1.0]] * len(effs), masks, what, relative)
-            angles = self._solve([(p, 0.0) for p in paths], what)
+            angles = self._solve([(p, 0.0) for p in paths], what, nearest=nearest)
         joints = [j for j in angles if j != "RHipYawPitch"]
         with self.bus.planning():  # booked and sent on one snapshot
             self.joints.set_angles(joints, [angles[j] for j in joints], fraction, True, what)
@@ -266,9 +269,11 @@ class CartesianControl:
         return T
 
     # -- solving -------------------------------------------------------------------------------------
-    def _solve(self, points: list[tuple[Path, float]], what: str, keep_seed: bool = False) -> dict[str, float]:
+    def _solve(self, points: list[tuple[Path, float]], what: str, keep_seed: bool = False,
+               nearest: bool = False) -> dict[str, float]:
         """The joint angles that put each path's effector at its pose ``f`` along; from the
-        commanded angles, or (``keep_seed``) from the model's last solution."""
+        commanded angles, or (``keep_seed``) from the model's last solution. Out of reach:
+        refused, or (``nearest``) the nearest pose, logged."""
         m = self.model
         if not keep_seed:
             m.set(self.bus.snapshot.angles(sensors=False))
@@ -284,7 +289,9 @@ class CartesianControl:
         # would fling a joint at full speed), and is refused where that branch cannot follow
         sol = m.solve(tasks, enough=np.inf if keep_seed else min(REACH_M, REACH_RAD))
         for name, (dp, dr) in sol.left.items():
-            if dp > REACH_M or dr > REACH_RAD:
+            if (dp > REACH_M or dr > REACH_RAD) and nearest:
+                log.warning("ALMotion.%s: %s goes as near as it can: %.3f m and %.2f rad left", what, name, dp, dr)
+            elif dp > REACH_M or dr > REACH_RAD:
                 who = "Torso" if any(p.effector.name == "Torso" for p, _ in points) else name
                 raise MotionRefused(f"ALMotion.{what}: {who} cannot reach its target: {dp:.3f} m and {dr:.2f} rad "
                                     "left on the axes of its mask")
