@@ -9,7 +9,7 @@ between the soles, z along their normal) and moves the torso over the fixed feet
 .. math:: \Delta = \operatorname{clip}\big(k\,(c^* - c_{xy}),\ \Delta_{max}\big)
 
 per cycle, a proportional step on the CoM's error from its target :math:`c^*`: the middle of
-both soles (``Legs``), or one sole's centre (``LLeg``/``RLeg``, :meth:`WholeBody.go_to_balance`).
+both soles' FSR points (``Legs``), or of one sole's (``LLeg``/``RLeg``, :meth:`WholeBody.go_to_balance`).
 The torso's new pose is solved for the legs with the feet held where they are (the same damped
 least-squares IK as the Cartesian moves, on the commanded angles, so each cycle's step adds to
 the last). A torso target (``setPositions("Torso", ...)`` while balancing) sets the torso's
@@ -195,9 +195,17 @@ class WholeBody:
         return robot_T_torso, convex_hull(np.array(pts))
 
     def _centre(self, support: str, robot_T_torso: np.ndarray) -> np.ndarray:
+        """The middle of ``support``'s soles: the centre of their FSR points (a sole reaches
+        farther ahead of the ankle than behind it; the ankle's point would leave the CoM near
+        the heels)."""
         m = self.measured
-        legs = ("LLeg", "RLeg") if support == "Legs" else (support,)
-        return np.mean([(robot_T_torso @ m.transform(leg)[:, 3])[:2] for leg in legs], axis=0)
+        feet = K.FEET if support == "Legs" else (f"{support[0]}Foot",)
+        pts = []
+        for p in SOLE_POINTS:
+            T = m.frame_transform(p)
+            if T is not None and p.split("/")[0] in feet:
+                pts.append((robot_T_torso @ T[:, 3])[:2])
+        return np.mean(pts, axis=0)
 
     def _target(self, robot_T_torso: np.ndarray, now_ms: float) -> np.ndarray:
         """The CoM's target on the ground: the support's centre, or on the way to it."""
