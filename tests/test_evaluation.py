@@ -54,7 +54,7 @@ def test_the_confusion_table_scores_against_what_happened(capsys):
              run("probe up", "probe", {"prior_art": (80.0, 0.0)}, None, 0.0)]
     ev.confusion(suite)
     out = capsys.readouterr().out
-    assert "2 pushes" in out and "1 fell, 1 survived" in out
+    assert "2 (2 from StandInit" in out and "0 in the other states" in out and "1 fell, 1 survived" in out
     rows = {
         line.split()[0]: line.split()
         for line in out.splitlines()

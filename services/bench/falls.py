@@ -375,9 +375,12 @@ def confusion(suite: list[Run]) -> None:
     falls = [r for r in suite if r.kind == "fall" and r.result["impact"] is not None] + fell
     benign = [r for r in suite if r.kind == "benign"]
     quiet = benign + survived
-    print(f"\ndisturbances decided by the simulator (reflex off): {len(probes)} pushes ({len(PROBE_DIRECTIONS)} "
-          f"directions x {', '.join(f'{i:g}' for i in PROBE_IMPULSES)} N*s, and {len(SINGLE_SUPPORT)} in the walk's "
-          f"single support): {len(fell)} fell, {len(survived)} survived")
+    standing = sum(r.name.startswith("probe ") for r in probes)
+    single = sum(r.name.startswith("single support") for r in probes)
+    print(f"\ndisturbances decided by the simulator (reflex off): {len(probes)} ({standing} from StandInit in "
+          f"{len(PROBE_DIRECTIONS)} directions x {', '.join(f'{i:g}' for i in PROBE_IMPULSES)} N*s, {single} in the "
+          f"walk's single support, {len(probes) - standing - single} in the other states): {len(fell)} fell, "
+          f"{len(survived)} survived")
     print(f"confusion per detector over {len(falls)} falls and {len(quiet)} runs without one "
           f"({len(benign)} benign, {len(survived)} survived disturbances):")
     print(f"{'detector':10s} {'caught':>7s} {'missed':>7s} {'false alarms':>13s} {'silences':>9s} {'lead p50':>9s} "
