@@ -30,3 +30,24 @@ def test_the_naoqi_script_runs_unchanged(tmp_path):
             assert max(s.service("ALMotion").getStiffnesses("Body")) == 0.0
             falls = [e for e in s.service("ALMemory").getEventList() if e == "robotHasFallen"]
             assert not falls or s.service("ALMemory").getEventHistory("robotHasFallen") == []
+
+
+WHOLEBODY = ROOT / "tests" / "naoqi_scripts" / "almotion_wholebody.py"
+
+
+def test_the_naoqi_whole_body_script_runs_without_a_fall(tmp_path):
+    """The torso example, an arm and the head under whole-body control, the CoM over each
+    foot: the robot stays up throughout (the fall manager never acts), then rests."""
+    with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim") as (cfg, _):
+        url = f"tcp/127.0.0.1:{cfg.ports['ALMemory']}"
+        r = subprocess.run([sys.executable, str(WHOLEBODY), url], cwd=ROOT, capture_output=True, text=True,
+                           timeout=600)
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+        assert int(r.stdout.strip().splitlines()[-1].split()[-1]) >= 20
+        torso = next(line for line in r.stdout.splitlines() if line.startswith("getPosition Torso"))
+        assert abs(float(torso.split("[")[1].split(",")[2]) - 0.25) < 0.01, torso
+        with connect(url) as s:
+            mem = s.service("ALMemory")
+            for ev in ("ALMotion/RobotIsFalling", "robotHasFallen"):  # never raised: no such event
+                assert ev not in mem.getEventList() or mem.getEventHistory(ev) == [], r.stdout[-1500:]
+            assert s.service("ALRobotPosture").getPosture() == "Crouch"
