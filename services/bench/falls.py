@@ -536,7 +536,7 @@ def polygon_figure(suite: list[Run], path: Path) -> Path | None:
             series = margins(r.result["trace"], t0)
             off = next((t for t, _, _, _, applied, _ in r.result["trace"] if not applied), None)
             if off is not None:
-                marks["pose pre-filter: detection off"] = (off - t0) / 1000.0
+                marks["pre-filter: detection off"] = (off - t0) / 1000.0
             if r.result.get("impact") is not None and r.kind == "fall":
                 marks["impact"] = end = (r.result["impact"] - t0) / 1000.0
                 series = {k: ([t for t in ts if t <= end + 0.4], ys[:sum(t <= end + 0.4 for t in ts)])
