@@ -111,3 +111,15 @@ def running_stack(tmp_path: Path, services: list[str], clock: str = "wall", **kw
         yield load_model(path, StackConfig), sup
     finally:
         sup.stop()
+
+
+@pytest.fixture(scope="module")
+def bench_rig():
+    """The benchmarks' harness (the four services on the simulated NAO, sim clock, taps on its
+    truth), one for a test module."""
+    from services.bench.harness import Rig
+    r = Rig()
+    try:
+        yield r
+    finally:
+        r.close()

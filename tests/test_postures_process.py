@@ -8,17 +8,12 @@ for a fall. (What silences the acting one here is the pre-filter: see docs/POSTU
 """
 import pytest
 
-from services.bench.harness import Rig
 from shared_memory import keys as K
 
 
 @pytest.fixture(scope="module")
-def rig():
-    r = Rig()
-    try:
-        yield r
-    finally:
-        r.close()
+def rig(bench_rig):
+    return bench_rig
 
 
 def _settled(rig, pose, ms=3000):

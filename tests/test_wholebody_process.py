@@ -4,7 +4,6 @@ reaching out is balanced, the CoM goes over one foot and back, the balancer yiel
 and bad calls are clear errors."""
 import pytest
 
-from services.bench.harness import Rig
 from shared_memory import keys as K
 from shared_memory import motion
 from shared_memory.errors import BadArgumentsError, MotionRefused
@@ -14,12 +13,8 @@ TORSO_EXAMPLE = ("Torso", motion.FRAME_ROBOT, [0.0, 0.0, 0.25, 0.0, 0.0, 0.0], 0
 
 
 @pytest.fixture(scope="module")
-def rig():
-    r = Rig()
-    try:
-        yield r
-    finally:
-        r.close()
+def rig(bench_rig):
+    return bench_rig
 
 
 @pytest.fixture
