@@ -188,6 +188,8 @@ def test_bad_fall_manager_configs():
         FallManagerConfig(reflex_timing={"Up": (200, 0)})
     with pytest.raises(ValueError, match=r"reflex_timing.Back: \(move_ms, hold_ms\) need 0 < move_ms"):
         FallManagerConfig(reflex_timing={"Back": (0, 100)})
+    with pytest.raises(ValueError, match="detection_poses is gone.*rearm_poses"):
+        FallManagerConfig(detection_poses=["Stand"])  # an old config: told what replaced it
 
 
 def test_foot_contact_hysteresis():

@@ -73,6 +73,15 @@ class FallManagerConfig(Strict):
     reflex_timing: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_TIMING))
     settle_ms: float = Field(default=200.0, ge=0, le=5000)
 
+    @model_validator(mode="before")
+    @classmethod
+    def _renamed(cls, v):
+        if isinstance(v, dict) and "detection_poses" in v:
+            raise ValueError("detection_poses is gone: detection no longer depends on the pose (it runs while a "
+                             "foot carries weight or the trunk is upright, docs/FALL_MANAGER.md); the poses that "
+                             "re-arm a fallen robot are rearm_poses")
+        return v
+
     @field_validator("sectors")
     @classmethod
     def _sectors(cls, v):
