@@ -77,8 +77,10 @@ def test_an_arm_reaching_out_is_balanced_and_goes_as_near_as_it_can(rig, balance
     near = [q[0] - 0.03, q[1], q[2] - 0.03]
     m.wbSetEffectorControl("LArm", near)
     rig.wait(1500)
+    # commanded there (the IK's reach tolerance); measured, the arm's servos sag up to about 1 cm
+    assert m.getPosition("LArm", motion.FRAME_ROBOT, False)[:3] == pytest.approx(near, abs=0.006)
     q = m.getPosition("LArm", motion.FRAME_ROBOT, True)
-    assert q[:3] == pytest.approx(near, abs=0.01)
+    assert q[:3] == pytest.approx(near, abs=0.015)
     z = m.getPosition("Torso", motion.FRAME_ROBOT, True)[2]
     m.setPositions("Torso", motion.FRAME_ROBOT, [0.0, 0.0, z - 0.04, 0.0, 0.0, 0.0], 0.2, motion.AXIS_MASK_ALL)
     rig.wait(3000)
