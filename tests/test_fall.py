@@ -422,6 +422,16 @@ def test_a_deliberate_move_is_let_go_and_a_lifted_robot_is_said_lifted():
     assert pipe.prefilter == "detecting"
 
 
+def test_a_kneeling_robot_is_not_said_lifted():
+    """Its feet carry nothing and its trunk is upright, as a lifted robot's; ALRobotPose's Knee
+    tells them apart (the classifier may only keep detection on, never switch it off here)."""
+    sim = NaoSim()
+    sim.set_posture("Knee", settle=2.0)
+    pipe = FallPipeline(FallManagerConfig())
+    _, events, verdicts = _run(sim, pipe, 120, "Knee")
+    assert verdicts == {"detecting"} and K.EV_LIFTED not in events and not pipe.lifted
+
+
 def test_a_robot_lying_is_on_the_floor_and_one_sitting_upright_is_watched():
     sim = NaoSim()
     sim.set_posture("LyingBack")

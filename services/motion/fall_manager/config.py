@@ -51,9 +51,10 @@ class FallManagerConfig(Strict):
     #: the pre-filter (docs/FALL_MANAGER.md): detection runs while a foot carries weight or the
     #: trunk is within this of vertical [rad], whatever ALRobotPose says ...
     upright_rad: float = Field(default=0.5, gt=0, lt=1.5)
-    #: ... but not while the robot is lifted: no foot has carried weight for this long [ms] and
-    #: the trunk is held within ``lifted_tilt_rad`` of vertical (a push unloads both feet for
-    #: up to about 200 ms while the robot tips: that is not a lift)
+    #: ... but not while the robot is lifted: no foot has carried weight for this long [ms], the
+    #: trunk is held within ``lifted_tilt_rad`` of vertical and the pose is none that rests on
+    #: the floor, such as Knee (a push unloads both feet for up to about 200 ms while the robot
+    #: tips: that is not a lift)
     lifted_ms: float = Field(default=500.0, gt=0, le=10000)
     lifted_tilt_rad: float = Field(default=0.35, gt=0, lt=1.5)
     #: poses (ALRobotPose's raw pose) in which a fallen robot counts as up again (re-arm)

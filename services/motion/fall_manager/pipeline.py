@@ -32,6 +32,9 @@ from .support import FEET, Support, analyse, imu_vertical, inertial_offset, proj
 LANDING = "Landing"
 #: what the pre-filter says (:attr:`FallPipeline.prefilter`): detecting, or why not
 DETECTING, DELIBERATE, LIFTED, ON_THE_FLOOR = "detecting", "deliberate move", "lifted", "on the floor"
+#: ALRobotPose's poses of a robot resting on the floor with no weight on its feet: such a robot
+#: is not lifted, whatever its FSRs say (a kneeling robot's trunk is upright, its feet unloaded)
+RESTING_POSES = frozenset({"Knee", "Sit", "Frog", "Back", "Belly", "Left", "Right"})
 
 
 class FallPipeline:
@@ -75,7 +78,8 @@ class FallPipeline:
         The pre-filter (:attr:`prefilter`): detection runs while a foot carries weight or the
         trunk is within ``upright_rad`` of vertical, except during a deliberate move and while
         the robot is lifted (no foot loaded for ``lifted_ms``, the trunk within
-        ``lifted_tilt_rad`` of vertical)."""
+        ``lifted_tilt_rad`` of vertical, and not in a pose that rests on the floor: a kneeling
+        robot is not lifted)."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
@@ -90,7 +94,8 @@ class FallPipeline:
             feet = [f for f in FEET if 0.0 <= now_ms - self._last_contact.get(f, -np.inf) <= fm.contact_memory_ms]
         ax, ay = float(values.get(K.inertial("AngleX"), 0.0)), float(values.get(K.inertial("AngleY"), 0.0))
         tilt_trunk = trunk_tilt(ax, ay)
-        self.lifted = now_ms - self._loaded_ms >= fm.lifted_ms and tilt_trunk <= fm.lifted_tilt_rad
+        self.lifted = (now_ms - self._loaded_ms >= fm.lifted_ms and tilt_trunk <= fm.lifted_tilt_rad
+                       and pose not in RESTING_POSES)
         if deliberate:
             self.prefilter = DELIBERATE
         elif self.lifted:
