@@ -108,6 +108,17 @@ def test_the_balancer_yields_to_a_walk_and_bad_calls_are_clear(rig, balancer):
     assert m.moveTo(0.1, 0.0, 0.0) is True  # the walk takes the legs; the balancer leaves them
     rig.wait(500)
     assert _memory(rig, K.WB_BALANCING) is True  # and takes them back
+    # one call for the torso and an arm: the torso's target to the balancer, the arm's to the IK
+    z = m.getPosition("Torso", motion.FRAME_ROBOT, True)[2]
+    p = m.getPosition("LArm", motion.FRAME_ROBOT, True)
+    arm = [p[0] + 0.03, p[1], p[2] + 0.03, 0.0, 0.0, 0.0]
+    m.setPositions(["Torso", "LArm"], motion.FRAME_ROBOT, [[0.0, 0.0, z - 0.02, 0.0, 0.0, 0.0], arm], 0.3,
+                   [motion.AXIS_MASK_ALL, motion.AXIS_MASK_VEL])
+    rig.wait(2500)
+    assert m.getPosition("Torso", motion.FRAME_ROBOT, True)[2] == pytest.approx(z - 0.02, abs=0.01)
+    assert m.getPosition("LArm", motion.FRAME_ROBOT, False)[:3] == pytest.approx(arm[:3], abs=0.006)
+    with pytest.raises(BadArgumentsError, match="2 effectors but 1 values"):
+        m.setPositions(["Torso", "LArm"], motion.FRAME_ROBOT, [arm], 0.3, motion.AXIS_MASK_VEL)
     with pytest.raises(MotionRefused, match="'Free' is not supported"):
         m.wbFootState("Free", "LLeg")
     with pytest.raises(BadArgumentsError, match="unknown support leg 'Arms'"):

@@ -708,41 +708,26 @@ class ALMotion(Service[MotionConfig]):
         """Non-blocking: effectors to Position6D targets (the mask's axes) at a fraction of speed.
         With the whole-body balancer on, a Torso target sets its height and orientation and the
         balancer places it over the feet (NAOqi's whole-body torso control)."""
-        names_l = [effectorNames] if isinstance(effectorNames, str) else effectorNames
-        if self.wholebody.balancing and isinstance(names_l, (list, tuple)) and "Torso" in names_l:
-            names_l, frames, positions, axisMasks = self._torso_to_balancer(list(names_l), frames, positions,
-                                                                            axisMasks)
-            if not names_l:
-                return
-            effectorNames = names_l
-        self.cartesian.set_positions(effectorNames, frames, positions, fractionMaxSpeed, axisMasks)
-        if self.wholebody.balancing:
-            self._hold_for_balancer(effectorNames, frames, positions, axisMasks)
-
-    def _hold_for_balancer(self, names: Any, frames: Any, positions: Any, masks: Any) -> None:
-        """While balancing, the FRAME_ROBOT Position6D targets just sent are held there as the
-        torso moves (the balancer's holds); other frames are not."""
-        names_l = [names] if isinstance(names, str) else list(names)
-        one = len(names_l) == 1
-        for k, name in enumerate(names_l):
-            frame = frames if not isinstance(frames, (list, tuple)) else frames[k]
-            target = positions if one else positions[k]
-            mask = masks if not isinstance(masks, (list, tuple)) else masks[k]
+        if not self.wholebody.balancing:
+            self.cartesian.set_positions(effectorNames, frames, positions, fractionMaxSpeed, axisMasks)
+            return
+        items = self.cartesian.split(effectorNames, frames, positions, axisMasks)
+        for name, frame, target, _mask in items:
+            if name == "Torso":
+                self._torso_to_balancer(frame, target)
+        rest = [it for it in items if it[0] != "Torso"]
+        if not rest:
+            return
+        names_l, frames_l, targets_l, masks_l = (list(c) for c in zip(*rest))
+        self.cartesian.set_positions(names_l, frames_l, targets_l, fractionMaxSpeed, masks_l)
+        for name, frame, target, mask in rest:  # held there as the torso moves (FRAME_ROBOT targets)
             if frame == FRAME_ROBOT and isinstance(target, (list, tuple)) and len(target) == 6:
                 with self.ctx.lock:
                     self.wholebody.hold(name, F.transform_of([float(v) for v in target]), mask)
 
-    def _torso_to_balancer(self, names_l: list, frames: Any, positions: Any, masks: Any) -> tuple:
-        """Take the Torso's target out of a setPositions call for the balancer; the rest stays."""
-        i = names_l.index("Torso")
-        one = len(names_l) == 1
-
-        def pick(v: Any, nested: bool) -> Any:
-            if one:
-                return v
-            return v[i] if isinstance(v, (list, tuple)) and (nested or len(v) == len(names_l)) else v
-
-        frame, target = pick(frames, False), pick(positions, True)
+    def _torso_to_balancer(self, frame: Any, target: Any) -> None:
+        """A Torso target of setPositions, while balancing: its height and orientation to the
+        balancer, which places the torso over the feet."""
         if frame != FRAME_ROBOT:
             raise BadArgumentsError(f"ALMotion.setPositions: with the whole-body balancer on, a Torso target is "
                                     f"in FRAME_ROBOT (2), got {frame!r}")
@@ -752,12 +737,6 @@ class ALMotion(Service[MotionConfig]):
                                     f"got {target!r}")
         with self.ctx.lock:
             self.wholebody.set_torso(F.transform_of(vals))
-        rest = [n for k, n in enumerate(names_l) if k != i]
-
-        def drop(v: Any) -> Any:
-            return [x for k, x in enumerate(v) if k != i] if isinstance(v, (list, tuple)) and len(v) == len(names_l) \
-                else v
-        return rest, drop(frames), drop(positions) if not one else [], drop(masks)
 
     # -- the whole-body balancer (NAOqi's wb* methods) ------------------------------------------------
     @rpc

@@ -204,6 +204,25 @@ class CartesianControl:
             raise BadArgumentsError(f"ALMotion.{what}: an effector is named twice in {out}")
         return out
 
+    @classmethod
+    def split(cls, names: Any, spaces: Any, targets: Any, masks: Any,
+              what: str = "setPositions") -> list[tuple[str, Any, Any, Any]]:
+        """A setPositions call as one (effector, space, target, mask) per effector, its lists
+        checked as the call itself checks them."""
+        effs = cls._names(names, what)
+        spaces_l, masks_l = cls._spaces_masks(effs, spaces, masks, what)
+        return list(zip(effs, spaces_l, cls._each(targets, names, what), masks_l))
+
+    @staticmethod
+    def _spaces_masks(effs: list[str], spaces: Any, masks: Any, what: str) -> tuple[list, list]:
+        """One space and one axis mask per effector (a single one serves them all)."""
+        spaces_l = list(spaces) if isinstance(spaces, (list, tuple)) else [spaces] * len(effs)
+        masks_l = list(masks) if isinstance(masks, (list, tuple)) else [masks] * len(effs)
+        if len(spaces_l) != len(effs) or len(masks_l) != len(effs):
+            raise BadArgumentsError(f"ALMotion.{what}: {len(effs)} effectors, {len(spaces_l)} spaces and "
+                                    f"{len(masks_l)} axis masks")
+        return spaces_l, masks_l
+
     @staticmethod
     def _each(values: Any, names: Any, what: str) -> list:
         """One value per effector: a single name (a string) takes its value bare, as in NAOqi."""
@@ -226,11 +245,7 @@ class CartesianControl:
 
     def _paths(self, effs: list[str], spaces: Any, targets: list, times: list, masks: Any, what: str,
                relative: bool) -> list[Path]:
-        spaces_l = list(spaces) if isinstance(spaces, (list, tuple)) else [spaces] * len(effs)
-        masks_l = list(masks) if isinstance(masks, (list, tuple)) else [masks] * len(effs)
-        if len(spaces_l) != len(effs) or len(masks_l) != len(effs):
-            raise BadArgumentsError(f"ALMotion.{what}: {len(effs)} effectors, {len(spaces_l)} spaces and "
-                                    f"{len(masks_l)} axis masks")
+        spaces_l, masks_l = self._spaces_masks(effs, spaces, masks, what)
         for e, mask in zip(effs, masks_l):
             try:
                 mask_rows(mask)

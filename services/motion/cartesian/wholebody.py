@@ -186,26 +186,20 @@ class WholeBody:
         m.set(self.bus.snapshot.angles(sensors=True))
         lf, rf = m.transform("LLeg"), m.transform("RLeg")
         robot_T_torso = F.robot_from_torso(lf, rf, lf[:3, 2] + rf[:3, 2])
-        feet = K.FEET if self.support == "Legs" else (f"{self.support[0]}Foot",)
-        pts = []
-        for p in SOLE_POINTS:
-            T = m.frame_transform(p)
-            if T is not None and p.split("/")[0] in feet:
-                pts.append((robot_T_torso @ T[:, 3])[:2])
-        return robot_T_torso, convex_hull(np.array(pts))
+        return robot_T_torso, convex_hull(self._sole_points(self.support, robot_T_torso))
+
+    def _sole_points(self, support: str, robot_T_torso: np.ndarray) -> np.ndarray:
+        """The FSR points of ``support``'s soles on the ground of the robot frame, (n, 2)."""
+        feet = K.FEET if support == "Legs" else (f"{support[0]}Foot",)
+        pts = [(robot_T_torso @ T[:, 3])[:2] for p in SOLE_POINTS
+               if p.split("/")[0] in feet and (T := self.measured.frame_transform(p)) is not None]
+        return np.array(pts)
 
     def _centre(self, support: str, robot_T_torso: np.ndarray) -> np.ndarray:
         """The middle of ``support``'s soles: the centre of their FSR points (a sole reaches
         farther ahead of the ankle than behind it; the ankle's point would leave the CoM near
         the heels)."""
-        m = self.measured
-        feet = K.FEET if support == "Legs" else (f"{support[0]}Foot",)
-        pts = []
-        for p in SOLE_POINTS:
-            T = m.frame_transform(p)
-            if T is not None and p.split("/")[0] in feet:
-                pts.append((robot_T_torso @ T[:, 3])[:2])
-        return np.mean(pts, axis=0)
+        return self._sole_points(support, robot_T_torso).mean(axis=0)
 
     def _target(self, robot_T_torso: np.ndarray, now_ms: float) -> np.ndarray:
         """The CoM's target on the ground: the support's centre, or on the way to it."""
