@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from robot_sim.description.geometry import locate
 from robot_sim.sim import NaoSim
 from services.motion.fall_manager.config import FallManagerConfig
 from services.motion.fall_manager.detectors import (
@@ -17,6 +18,7 @@ from services.motion.fall_manager.detectors import (
 )
 from services.motion.fall_manager.kinematics import Kinematics, relative
 from services.motion.fall_manager.pipeline import FallPipeline
+from services.motion.fall_manager.sectors import sector
 from services.motion.fall_manager.support import Support
 from shared_memory import keys as K
 
@@ -259,10 +261,13 @@ def _push_frames(unload_from: int | None = None) -> list[tuple[float, dict]]:
     return frames
 
 
-def _first_virtual(frames, memory_ms: float) -> float | None:
+def _first_virtual(frames, memory_ms: float, feet: set | None = None) -> float | None:
+    """The virtual detector's first decision; ``feet`` collects the feet the supports stood on."""
     pipe = FallPipeline(FallManagerConfig(contact_memory_ms=memory_ms))
     for t, v in frames[::2]:
         pipe.step(v, t, "Stand")
+        if feet is not None and pipe.support is not None:
+            feet.add(tuple(pipe.support.contact_feet))
         if pipe.manager.decisions["virtual"].falling:
             return t
     return None
@@ -273,8 +278,13 @@ def test_a_robot_knocked_off_its_feet_is_judged_on_the_feet_it_just_stood_on():
     assert t_loaded is not None
     # both feet unload 60 ms before the CoM would have left the polygon
     frames = _push_frames(unload_from=int(t_loaded / 10) - 6)
-    assert _first_virtual(frames, 0.0) is None  # without the memory: no support, no decision
-    assert _first_virtual(frames, 150.0) == pytest.approx(t_loaded, abs=20.0)
+    kept, floor = set(), set()
+    assert _first_virtual(frames, 150.0, kept) == pytest.approx(t_loaded, abs=20.0)
+    assert () not in kept  # the memory: judged on the feet throughout
+    # without the memory the trunk is still upright: judged on what touches the floor (the
+    # soles hang lowest), which decides as well
+    assert _first_virtual(frames, 0.0, floor) == pytest.approx(t_loaded, abs=20.0)
+    assert () in floor
 
 
 def _recorded(tmp_path, name, frames):
@@ -444,3 +454,48 @@ def test_a_robot_lying_is_on_the_floor_and_one_sitting_upright_is_watched():
     # the feet carry some weight, the trunk is upright: watched, and the buttocks within h0
     # keep the CoM inside the virtual polygon
     assert first is None and verdicts == {"detecting"}
+
+
+def _kneeling_push(direction: float, impulse: float):
+    """Kneel, push at 400 ms; the acting detector's first decision (ms, sector) and the impact
+    (ms of the first floor contact of a body that did not touch at the push, hands aside)."""
+    sim = NaoSim()
+    sim.set_posture("Knee", settle=2.0)
+    pipe = FallPipeline(FallManagerConfig())
+    first = impact = base = None
+    for k in range(250):
+        touching = {b for b, f in sim.floor_contacts().items() if f > 1.0}
+        if k == 40:
+            base = touching | {"LWristYaw", "RWristYaw"}
+            sim.push(direction, impulse)
+        elif base is not None and impact is None and touching - base:
+            impact = k * 10.0
+        if k % 2 == 0:
+            pipe.step(sim.read_sensors(), k * 10.0, "Knee")
+            d = pipe.manager.decisions["xcom"]
+            if first is None and d.falling:
+                first = (k * 10.0, sector(d.direction or 0.0))
+            assert first is not None or pipe.prefilter == "detecting"  # watched until it goes
+        sim.step(0.01)
+    return first, impact
+
+
+@pytest.mark.parametrize("direction, name", [(0.0, "Forward"), (90.0, "Right"), (-90.0, "Left")])
+def test_a_kneeling_robot_is_judged_on_what_touches_the_floor(direction, name):
+    """No foot carries weight: the knees and insteps make the support, along the inertial
+    vertical; a push that topples it is caught before it lands, in the sector it falls to."""
+    first, impact = _kneeling_push(direction, 3.0)
+    assert impact is not None and first is not None and first[0] < impact and first[1] == name
+    assert _kneeling_push(direction, 1.0) == (None, None)  # rocked, not felled: quiet
+
+
+def test_a_kneeling_robots_support_is_its_knees_and_insteps():
+    sim = NaoSim()
+    sim.set_posture("Knee", settle=2.0)
+    pipe = FallPipeline(FallManagerConfig())
+    pipe.step(sim.read_sensors(), 0.0, "Knee")
+    s = pipe.support
+    assert s is not None and s.contact_feet == []
+    assert {"LKnee", "RKnee", "LAnkle", "RAnkle"} <= set(s.near) and s.heights["LKnee"] < 0.015
+    assert len(s.first_polygon) == 4 and locate(s.first_polygon, s.com)[0] < -0.02  # the CoM well inside
+    assert 0.15 < s.com_height < 0.25

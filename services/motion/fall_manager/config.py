@@ -63,6 +63,11 @@ class FallManagerConfig(Strict):
     pose_timeout_s: float = Field(default=1.0, gt=0)
     #: extremities tested for near contact, per pose ("default" for the others)
     extremities: dict[str, list[str]] = Field(default_factory=lambda: {"default": list(_ALL_TESTED)})
+    #: with no foot carrying weight (kneeling, on all fours) the support is what touches the floor
+    #: (``support.analyse_floor``): these are tested too (the insteps a kneeling robot rests on),
+    #: and an extremity within ``floor_touch_m`` [m] of the lowest one carries the robot
+    floor_extremities: list[str] = Field(default_factory=lambda: ["LAnkle", "RAnkle"])
+    floor_touch_m: float = Field(default=0.015, gt=0, le=0.1)
     sectors: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_SECTORS))
     #: protective postures per sector (joint -> rad); missing sectors use the built-in ones
     reflexes: dict[str, dict[str, float]] = Field(default_factory=dict)
@@ -99,6 +104,15 @@ class FallManagerConfig(Strict):
             for n in names:
                 if n not in known:
                     raise ValueError(f"extremities.{pose}: unknown extremity {n!r}; known: {', '.join(sorted(known))}")
+        return v
+
+    @field_validator("floor_extremities")
+    @classmethod
+    def _floor_extremities(cls, v):
+        known = default_extremities()
+        for n in v:
+            if n not in known:
+                raise ValueError(f"floor_extremities: unknown extremity {n!r}; known: {', '.join(sorted(known))}")
         return v
 
     @field_validator("reflexes")

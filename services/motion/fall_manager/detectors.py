@@ -196,6 +196,8 @@ class ExtrapolatedComDetector(Detector):
     """
 
     name = "xcom"
+    #: on a support without feet, the direction is the velocity's above this speed [m/s]
+    DIRECTION_SPEED = 0.05
 
     def __init__(self, margin_m: float = 0.0, confirm_cycles: int = 1, tau_ms: float = 30.0,
                  gravity: float = 9.81, velocity_from: str = "inertial", max_speed: float = 3.0,
@@ -242,6 +244,11 @@ class ExtrapolatedComDetector(Detector):
         w0 = np.sqrt(self.gravity / max(s.com_height, 0.05))
         self.point = s.com + self.velocity / w0
         m, direction = locate(s.virtual_polygon, self.point)
+        if not s.contact_feet and float(np.linalg.norm(self.velocity)) > self.DIRECTION_SPEED:
+            # on the floor's support (kneeling) the CoM stands at the knees' edge of a long
+            # polygon (knees ahead, insteps behind): any exit is near a knee and bends towards
+            # forward; where the body goes is the motion's direction
+            direction = clockwise_angle(self.velocity)
         return Decision(m > (self.walk_margin_m if obs.walking else self.margin_m), direction, m)
 
     def reset(self) -> None:

@@ -45,7 +45,8 @@ def _sole_corners(foot: str) -> tuple[tuple[float, float, float], ...]:
 
 
 def default_extremities() -> dict[str, Extremity]:
-    """The NAO's extremities: soles (4 corners each), hands, fingers, elbows, knees, buttocks, shoulders, head."""
+    """The NAO's extremities: soles (4 corners each), hands, fingers, elbows, knees, ankles, buttocks, shoulders,
+    head."""
     ex: list[Extremity] = [
         Extremity("LFoot", "LAnkleRoll", _sole_corners("L")),
         Extremity("RFoot", "RAnkleRoll", _sole_corners("R")),
@@ -58,6 +59,8 @@ def default_extremities() -> dict[str, Extremity]:
             Extremity(f"{s}Fingers", f"{s}WristYaw", ((0.08, 0.0, -0.005),), 0.01),
             Extremity(f"{s}Elbow", f"{s}ElbowRoll", ((0.0, 0.0, 0.0),), 0.036),
             Extremity(f"{s}Knee", f"{s}KneePitch", ((0.0, 0.0, 0.0),), 0.047),
+            # the ankle's collision sphere: the instep a kneeling robot rests on
+            Extremity(f"{s}Ankle", f"{s}AnklePitch", ((0.01, -sign * 0.005, 0.01),), 0.05),
             Extremity(f"{s}Shoulder", f"{s}ShoulderPitch", ((0.0, sign * 0.01, 0.0),), 0.04),
         ]
     return {e.name: e for e in ex}

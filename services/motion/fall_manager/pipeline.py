@@ -26,7 +26,7 @@ from .detectors import (
     VirtualPolygonDetector,
 )
 from .kinematics import Kinematics
-from .support import FEET, Support, analyse, imu_vertical, inertial_offset, projection_axis
+from .support import FEET, Support, analyse, analyse_floor, imu_vertical, inertial_offset, projection_axis
 
 #: the extremity name of a step under way (the walk's planned landing)
 LANDING = "Landing"
@@ -79,7 +79,9 @@ class FallPipeline:
         trunk is within ``upright_rad`` of vertical, except during a deliberate move and while
         the robot is lifted (no foot loaded for ``lifted_ms``, the trunk within
         ``lifted_tilt_rad`` of vertical, and not in a pose that rests on the floor: a kneeling
-        robot is not lifted)."""
+        robot is not lifted). With no foot loaded and the trunk upright, the support is what
+        touches the floor along the inertial vertical (:func:`analyse_floor`: a kneeling robot's
+        knees and insteps)."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
@@ -118,6 +120,13 @@ class FallPipeline:
             if support is not None:
                 support.tilt = tilt
                 support.com_inertial = inertial_offset(self.com, points, imu_up)
+        elif tilt_trunk <= fm.upright_rad:  # upright on other extremities (kneeling): what touches the floor
+            up = imu_vertical(ax, ay)
+            points = self.kin.points()
+            support = analyse_floor(points, self.kin.radii(), self.com, up, [*FEET, *tested, *fm.floor_extremities],
+                                    fm.h0, fm.floor_touch_m)
+            if support is not None:
+                support.com_inertial = inertial_offset(self.com, points, up)
         self.support = support
         return Observation(now_ms, support, ax, ay, allowed, landing is not None if walking is None else walking)
 

@@ -11,6 +11,10 @@ origin under the support sole(s); the ground level is the lowest corner of a sol
   near-contact extremities (every corner for a foot);
 - CoM projection: :math:`\Pi_G(c)` along :math:`u`.
 
+With no foot in contact (a robot on its knees, on all fours) there is no sole to stand the
+frame on: :func:`analyse_floor` takes the inertial vertical as the axis and the lowest
+extremity as the ground level; what touches it (within ``touch_m``) is the first polygon.
+
 Claim 7: with a foot not flat on the ground the trunk-foot chain no longer gives the
 vertical; when the inertial unit's vertical and the sole's normal differ by more than a
 tolerance, the projection axis is the inertial vertical.
@@ -149,3 +153,43 @@ def analyse(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: n
     to_torso[:3, :3], to_torso[:3, 3] = R, origin + R[:, 2] * level
     return Support(feet, first, virtual, cg[:2], float(cg[2] - level), heights, near,
                    0.0, R[:, 2], centre, to_torso)
+
+
+def analyse_floor(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: np.ndarray,
+                  up: np.ndarray, tested: Iterable[str], h0: float, touch_m: float) -> Support | None:
+    r"""The support of a robot carried by other extremities than its feet (None without ``tested``).
+
+    No sole gives the vertical or the ground level, so both come from the body: the axis is the
+    inertial vertical ``up`` and the ground level :math:`z_0` is the lowest point of the tested
+    extremities (the robot rests on the floor: lifted, it is judged on what hangs lowest). The
+    first polygon is the hull of the extremities within ``touch_m`` of :math:`z_0` (what
+    carries the robot: knees and insteps when kneeling, hands and knees on all fours), the
+    virtual polygon that of those within ``h0``; a sole counts with its corners.
+    """
+    names = [n for n in dict.fromkeys(tested) if n in points]
+    if not names:
+        return None
+    R = ground_rotation(up)
+    counts = [len(points[n]) for n in names]
+    allg = np.vstack([points[n] for n in names]) @ R  # torso -> ground axes (origin set below)
+    parts, start = {}, 0
+    for name, c in zip(names, counts):
+        parts[name] = allg[start:start + c]
+        start += c
+    lows = {n: float(p[:, 2].min() - radii.get(n, 0.0)) for n, p in parts.items()}
+    level = min(lows.values())
+    heights = {n: v - level for n, v in lows.items()}
+    touching = [n for n in names if heights[n] <= touch_m]
+    near = [n for n in names if heights[n] < h0]
+    origin = np.mean(np.vstack([parts[n] for n in touching]), axis=0)
+    origin[2] = level
+    first = convex_hull(np.vstack([parts[n][:, :2] for n in touching]) - origin[:2])
+    virtual = convex_hull(np.vstack([parts[n][:, :2] for n in near]) - origin[:2])
+    cg = np.asarray(com, float) @ R - origin
+    centre = None
+    if "LFoot" in points and "RFoot" in points:
+        mid = (np.mean(points["LFoot"], axis=0) + np.mean(points["RFoot"], axis=0)) / 2.0
+        centre = (mid @ R - origin)[:2]
+    to_torso = np.eye(4)
+    to_torso[:3, :3], to_torso[:3, 3] = R, R @ origin
+    return Support([], first, virtual, cg[:2], float(cg[2]), heights, near, 0.0, R[:, 2], centre, to_torso)
