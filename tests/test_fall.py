@@ -496,6 +496,6 @@ def test_a_kneeling_robots_support_is_its_knees_and_insteps():
     pipe.step(sim.read_sensors(), 0.0, "Knee")
     s = pipe.support
     assert s is not None and s.contact_feet == []
-    assert {"LKnee", "RKnee", "LAnkle", "RAnkle"} <= set(s.near) and s.heights["LKnee"] < 0.015
+    assert set(s.near) == {"LKnee", "RKnee", "LAnkle", "RAnkle"} and s.heights["LFoot"] > 0.02
     assert len(s.first_polygon) == 4 and locate(s.first_polygon, s.com)[0] < -0.02  # the CoM well inside
     assert 0.15 < s.com_height < 0.25

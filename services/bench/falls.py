@@ -4,7 +4,8 @@ Seeded runs on the simulated NAO under the sim clock, each from StandInit with t
 benign ones (no fall may be detected) and falls. ALMotion runs all three detectors on every
 cycle and publishes each one's decision (``ALMotion/FallManager/Detector/<name>``); the
 benchmark reads them off ALMotion's batched inserts, and the simulator's ground truth, which
-only it sees: impact is the first floor contact of a body other than the feet and hands. Per
+only it sees: impact is the first floor contact of a body other than the feet and hands (from
+a run's first push on, of a body that did not touch the floor at the push). Per
 run and detector it scores the first detection, its lead on the impact and its direction
 sector; the acting detector's leg-stiffness cut is read on the DCM's actuator topic. Every
 fall is run twice, the fall manager on and off, to compare how hard the head lands.
@@ -43,7 +44,13 @@ class Run:
     seconds: float = 3.0
     push_deg: float | None = None  # expected direction of a push (clockwise positive, x forward)
     category: str = "standing"     # the state the robot is in when it is disturbed
+    #: the direction a sector is judged against: the push's, or where the simulator's robot fell
+    #: (a kneeling robot pushed back rocks onto its heels and falls forward)
+    sector_by: str = "push"
     result: dict = field(default_factory=dict)
+
+    def expected_deg(self) -> float | None:
+        return self.push_deg if self.sector_by == "push" else self.result.get("fall_deg")
 
 
 #: the disturbances near the threshold: 16 directions, four impulses each [N*s]
@@ -96,6 +103,8 @@ ARM_POSES: dict[str, dict[str, float]] = {
 #: walking at full speed (moveToward's normalised velocities), each direction
 FULL_SPEED = {"forward": (1.0, 0.0, 0.0), "backward": (-1.0, 0.0, 0.0), "left": (0.0, 1.0, 0.0),
               "right": (0.0, -1.0, 0.0)}
+#: pushes on a kneeling robot [N*s] (each of four directions)
+KNEELING_IMPULSES = (1.0, 2.0, 3.0)
 #: two pushes in one run: (direction, impulse) twice, and the gap between them [ms]
 DOUBLE_PUSHES = (((0, 1.5), (0, 1.5), 300), ((0, 2.0), (180, 2.0), 400), ((90, 1.5), (90, 1.5), 300),
                  ((90, 2.0), (-90, 2.0), 400), ((180, 1.5), (180, 1.5), 300), ((45, 2.0), (-135, 2.0), 400))
@@ -117,7 +126,7 @@ def _in_background(call: Callable[[], Any]) -> None:
 def states() -> list[Run]:
     """The states a user's script puts the robot in, each disturbed as the simulator decides
     (reflex off) and left alone (benign): arm poses, Cartesian moves, posture transitions and
-    full-speed walks under way, crouched, double pushes."""
+    full-speed walks under way, crouched, kneeling, double pushes."""
     out: list[Run] = []
 
     def arms_then_push(angles, d, imp):
@@ -199,6 +208,19 @@ def states() -> list[Run]:
         for d in (0, 90):
             out.append(Run(f"{label} (Cartesian), push {d:+d} deg 3 N*s", "probe", cartesian(eff, change, d, 3.0), 3.0,
                            push_deg=d, category="Cartesian moves"))
+
+    def kneeling(d, imp):
+        def act(r):
+            r.dcm.injectFault("posture", {"name": "Knee"})
+            r.wait_for(lambda: r.pose.getPosture() == POSES["Knee"], 3000)
+            r.wait(1000)
+            if imp:
+                r.push(d, imp)
+        return act
+
+    out.append(Run("kneeling, left alone", "benign", kneeling(0, 0.0), 2.0, category="kneeling"))
+    out += [Run(f"kneeling, push {d:+d} deg {imp:g} N*s", "probe", kneeling(d, imp), 3.0, push_deg=d,
+                category="kneeling", sector_by="fall") for d in (0, 90, 180, -90) for imp in KNEELING_IMPULSES]
 
     def twice(a, b, gap):
         def act(r):
@@ -303,7 +325,7 @@ def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
     rig.wait(run.seconds * 1000.0)
     with rig.lock:
         return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms, "limp": rig.limp_ms,
-                "push": rig.push_ms,
+                "push": rig.push_ms, "fall_deg": rig.fall_deg,
                 "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed,
                 "trace": list(rig.trace), "snapshots": list(rig.snapshots)}
 
@@ -351,9 +373,9 @@ def scored(falls: list[Run], det: str, right: Callable[[str | None, float], bool
         if f is None or f[0] > r.result["impact"]:
             continue
         leads.append(r.result["impact"] - f[0])
-        if r.push_deg is not None:
+        if (expected := r.expected_deg()) is not None:
             judged += 1
-            ok += right(sector_of(f[1]), r.push_deg)
+            ok += right(sector_of(f[1]), expected)
     return leads, ok, judged
 
 

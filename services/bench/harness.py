@@ -73,6 +73,14 @@ class Rig:
             self.first: dict[str, tuple[float, float | None]] = {}
             #: DCM time of the run's first push (what the lead is a share of: push to impact)
             self.push_ms: float | None = None
+            #: the bodies whose floor contact is no impact: the soles and hands, and from the first
+            #: push on whatever touched the floor then (a kneeling robot's knees and shins)
+            self.not_impact = set(SUPPORT_BODIES)
+            self._rebase = False
+            #: the torso (x, y, heading) at the first push, and where it fell from there: clockwise
+            #: degrees in the robot's frame at the push (x forward), the simulator's fall direction
+            self.push_pose: tuple[float, float, float] | None = None
+            self.fall_deg: float | None = None
             self.impact_ms: float | None = None
             self.cut_ms: float | None = None
             self.limp_ms: float | None = None
@@ -107,8 +115,17 @@ class Rig:
                 self.snapshots.append((t, gt["qpos"]))
             self.head.append((t, gt["bodies"]["HeadPitch"][2]))
             touching = {b for b, f in gt["contacts"].items() if f > 1.0}
-            if self.impact_ms is None and touching - SUPPORT_BODIES:
+            if self._rebase:  # the first push: an impact is a new contact since
+                self._rebase, self.impact_ms = False, None
+                self.not_impact = SUPPORT_BODIES | touching
+                self.push_pose = self.torso_pose
+            if self.impact_ms is None and touching - self.not_impact:
                 self.impact_ms = t
+                if self.push_pose is not None:
+                    x0, y0, yaw = self.push_pose
+                    dx, dy = self.torso_pose[0] - x0, self.torso_pose[1] - y0
+                    fwd, left = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
+                    self.fall_deg = math.degrees(math.atan2(-left, fwd))
             if self.head_impact_speed is None and {"HeadPitch", "HeadYaw"} & touching and len(self.head) > 3:
                 (t0, z0), (t1, z1) = self.head[-4], self.head[-2]
                 self.head_impact_speed = max(0.0, (z0 - z1) / max(1e-3, (t1 - t0) / 1000.0))
@@ -144,9 +161,10 @@ class Rig:
 
     def push(self, direction: float, impulse: float) -> None:
         """The simulator's torso impulse [N*s] towards ``direction`` (clockwise deg, x forward);
-        the first of a run is timed."""
+        the first of a run is timed, and from it on an impact is a new contact."""
         if self.push_ms is None:
-            self.push_ms = self.now_ms
+            with self.lock:
+                self.push_ms, self._rebase = self.now_ms, True
         self.dcm.injectFault("push", {"direction": direction, "impulse": impulse})
 
     def wait(self, ms: float) -> None:
