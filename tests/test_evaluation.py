@@ -88,7 +88,9 @@ def test_the_suite_covers_the_states_a_robot_can_fall_from():
         cats.setdefault(r.category, []).append(r)
     assert len(suite) >= 150
     assert {"arm poses", "Cartesian moves", "transitions", "walking at full speed", "crouched", "double pushes",
-            "floor moves and lifts"} <= set(cats)
+            "floor moves and lifts", "kneeling"} <= set(cats)
+    names = {r.name for r in suite}
+    assert all(r.alone in names for r in cats["double pushes"])  # each first push alone is a run too
     assert len(ev.ARM_POSES) >= 6 and len(cats["arm poses"]) >= 6 * 4
     assert {n for n in ev.FULL_SPEED} == {"forward", "backward", "left", "right"}
     # every state but the floor moves both disturbs the robot and leaves it alone, or pushes it
@@ -118,3 +120,30 @@ def test_the_per_state_table_scores_each_state_and_the_lead_as_a_share(capsys):
     assert rows["crouched"][:6] == ["1", "1", "1", "0", "0", "0"] and rows["crouched"][-1] == "1/1"
     assert rows["overall"][:6] == ["4", "3", "2", "1", "1", "1"]
     assert "false alarm: arm survived (arm poses)" in out and "missed: arm missed (arm poses)" in out
+
+
+def test_a_decision_a_second_push_proved_wrong_and_a_kneeling_fall_judged_where_it_went(capsys):
+    a = ev.ACTING
+
+    def run(name, cat, first, impact, pushes=(100.0,), alone=None, push_deg=0.0, fall_deg=None, by="push"):
+        r = ev.Run(name, "probe", lambda _r: None, push_deg=push_deg, category=cat, alone=alone, sector_by=by)
+        r.result = {"first": first, "impact": impact, "push": pushes[0], "pushes": list(pushes), "fall_deg": fall_deg}
+        return r
+    suite = [run("alone fell", "standing", {a: (200.0, 0.0)}, 700.0),
+             run("alone stood", "standing", {}, None),
+             # decided before the second push, whose first push alone fells the robot: right at the time
+             run("saved", "double pushes", {a: (200.0, 0.0)}, None, (100.0, 500.0), "alone fell"),
+             # decided after the second push: a false alarm
+             run("late", "double pushes", {a: (600.0, 0.0)}, None, (100.0, 500.0), "alone fell"),
+             # the first push alone does not fell it: a false alarm
+             run("wrong", "double pushes", {a: (200.0, 0.0)}, None, (100.0, 500.0), "alone stood"),
+             # pushed back, fell forward: the sector is judged on where it fell
+             run("kneeling", "kneeling", {a: (300.0, 2.0)}, 600.0, push_deg=180.0, fall_deg=1.0, by="fall")]
+    assert [ev.rescued(r, a, suite) for r in suite[2:5]] == [True, False, False]
+    ev.by_category(suite)
+    out = capsys.readouterr().out
+    rows = {line[:24].strip(): line[24:].split() for line in out.splitlines()}
+    assert rows["double pushes"][:6] == ["3", "0", "0", "0", "3", "2"]  # runs falls caught missed quiet alarms
+    assert rows["kneeling"][-1] == "1/1"
+    assert "  false alarm: late" in out and "  false alarm: wrong" in out and "  false alarm: saved" not in out
+    assert "alone fells the robot (alone fell: on the floor)" in out

@@ -47,6 +47,9 @@ class Run:
     #: the direction a sector is judged against: the push's, or where the simulator's robot fell
     #: (a kneeling robot pushed back rocks onto its heels and falls forward)
     sector_by: str = "push"
+    #: a double push: the run of the first push alone (which tells whether a decision taken
+    #: before the second push was right when it was taken)
+    alone: str | None = None
     result: dict = field(default_factory=dict)
 
     def expected_deg(self) -> float | None:
@@ -61,6 +64,10 @@ SINGLE_SUPPORT = ((0.0, 1.5), (0.0, 3.0), (90.0, 1.5), (90.0, 3.0), (180.0, 1.5)
                   (-90.0, 1.5), (-90.0, 3.0))
 #: a foot carrying less than this [kg] is in the air: the other one is the single support
 LIFTED_KG = 0.3
+
+
+def probe_name(direction: float, impulse: float) -> str:
+    return f"probe {direction:+.1f} deg {impulse:g} N*s"
 
 
 def probes() -> list[Run]:
@@ -79,7 +86,7 @@ def probes() -> list[Run]:
             r.push(d, imp)
         return act
 
-    out = [Run(f"probe {d:+.1f} deg {imp:g} N*s", "probe", push(d, imp), 3.0, push_deg=d)
+    out = [Run(probe_name(d, imp), "probe", push(d, imp), 3.0, push_deg=d)
            for d in PROBE_DIRECTIONS for imp in PROBE_IMPULSES]
     out += [Run(f"single support, push {d:+.0f} deg {imp:g} N*s", "probe", in_single_support(d, imp), 3.0, push_deg=d,
                 category="walking") for d, imp in SINGLE_SUPPORT]
@@ -230,7 +237,8 @@ def states() -> list[Run]:
         return act
 
     out += [Run(f"double push {a[0]:+d} then {b[0]:+d} deg, {a[1]:g} and {b[1]:g} N*s, {gap} ms apart", "probe",
-                twice(a, b, gap), 3.0, push_deg=None if a[0] != b[0] else a[0], category="double pushes")
+                twice(a, b, gap), 3.0, push_deg=None if a[0] != b[0] else a[0], category="double pushes",
+                alone=probe_name(a[0], a[1]))
             for a, b, gap in DOUBLE_PUSHES]
     return out
 
@@ -311,6 +319,21 @@ def runs() -> list[Run]:
     return out
 
 
+def rescued(r: Run, det: str, suite: list[Run]) -> bool:
+    """A run without a fall whose detection came after a first push that alone fells the robot
+    (its run in ``suite`` hit the floor) and before a second push that saved it: the decision
+    was right when it was taken; no fall manager sees the next push coming."""
+    f, pushes = r.result["first"].get(det), r.result.get("pushes") or []
+    alone = next((x for x in suite if x.name == r.alone), None) if r.alone else None
+    return (f is not None and len(pushes) >= 2 and f[0] < pushes[1] and alone is not None
+            and alone.result.get("impact") is not None)
+
+
+def alarmed(r: Run, det: str, suite: list[Run]) -> bool:
+    """A false alarm: a detection in a run without a fall, unless it was :func:`rescued`."""
+    return det in r.result["first"] and not rescued(r, det, suite)
+
+
 def sector_of(deg: float | None) -> str | None:
     return None if deg is None else sector(deg)
 
@@ -325,7 +348,7 @@ def play(rig: Rig, run: Run, fall_manager: bool = True) -> dict:
     rig.wait(run.seconds * 1000.0)
     with rig.lock:
         return {"t0": t0, "first": dict(rig.first), "impact": rig.impact_ms, "cut": rig.cut_ms, "limp": rig.limp_ms,
-                "push": rig.push_ms, "fall_deg": rig.fall_deg,
+                "push": rig.push_ms, "pushes": list(rig.pushes), "fall_deg": rig.fall_deg,
                 "fell": rig.torso_z < 0.2, "head_speed": rig.head_impact_speed,
                 "trace": list(rig.trace), "snapshots": list(rig.snapshots)}
 
@@ -409,7 +432,7 @@ def confusion(suite: list[Run]) -> None:
           f"{'lead p5':>8s} {'sectors (15 deg)':>17s}")
     for det in DETECTORS:
         leads, right, judged = scored(falls, det, lambda got, push: got in sectors_allowed(push))
-        alarms = sum(det in r.result["first"] for r in quiet)
+        alarms = sum(alarmed(r, det, suite) for r in quiet)
         p50, p5 = (np.median(leads), np.percentile(leads, 5)) if leads else (np.nan, np.nan)
         print(f"{det:10s} {len(leads):7d} {len(falls) - len(leads):7d} {alarms:13d} {len(quiet) - alarms:9d} "
               f"{p50:6.0f} ms {p5:5.0f} ms {right:10d}/{judged:<3d}")
@@ -443,7 +466,7 @@ def by_category(suite: list[Run], det: str = ACTING) -> None:
         quiet = [r for r in runs if r.kind == "benign" or (r.kind == "probe" and r.result.get("impact") is None)]
         leads, right, judged = scored(falls, det, lambda got, push: got in sectors_allowed(push))
         shares = [x for r in falls if (x := lead_share(r, det)) is not None]
-        alarms = sum(det in r.result["first"] for r in quiet)
+        alarms = sum(alarmed(r, det, suite) for r in quiet)
         lead = f"{np.median(leads):6.0f} ms" if leads else f"{'-':>9s}"
         share = f"{np.median(shares):10.2f}" if shares else f"{'-':>10s}"
         print(f"{name:24s} {len(runs):5d} {len(falls):6d} {len(leads):7d} {len(falls) - len(leads):7d} {len(quiet):6d} "
@@ -454,8 +477,11 @@ def by_category(suite: list[Run], det: str = ACTING) -> None:
     row("overall", suite)
     for r in suite:
         quiet = r.kind == "benign" or (r.kind == "probe" and r.result.get("impact") is None)
-        if quiet and det in r.result["first"]:
+        if quiet and alarmed(r, det, suite):
             print(f"  false alarm: {r.name} ({r.category})")
+        elif quiet and det in r.result["first"]:
+            print(f"  decided on a first push that alone fells the robot ({r.alone}: on the floor), before a "
+                  f"second push that saved it, not counted as a false alarm: {r.name} ({r.category})")
         elif not quiet and r.kind != "benign" and r.result.get("impact") is not None and (
                 det not in r.result["first"] or r.result["first"][det][0] > r.result["impact"]):
             print(f"  missed: {r.name} ({r.category})")

@@ -73,6 +73,8 @@ class Rig:
             self.first: dict[str, tuple[float, float | None]] = {}
             #: DCM time of the run's first push (what the lead is a share of: push to impact)
             self.push_ms: float | None = None
+            #: DCM time of every push of the run
+            self.pushes: list[float] = []
             #: the bodies whose floor contact is no impact: the soles and hands, and from the first
             #: push on whatever touched the floor then (a kneeling robot's knees and shins)
             self.not_impact = set(SUPPORT_BODIES)
@@ -162,9 +164,10 @@ class Rig:
     def push(self, direction: float, impulse: float) -> None:
         """The simulator's torso impulse [N*s] towards ``direction`` (clockwise deg, x forward);
         the first of a run is timed, and from it on an impact is a new contact."""
-        if self.push_ms is None:
-            with self.lock:
+        with self.lock:
+            if self.push_ms is None:
                 self.push_ms, self._rebase = self.now_ms, True
+            self.pushes.append(self.now_ms)
         self.dcm.injectFault("push", {"direction": direction, "impulse": impulse})
 
     def wait(self, ms: float) -> None:
