@@ -65,8 +65,8 @@ class FallManagerConfig(Strict):
     extremities: dict[str, list[str]] = Field(default_factory=lambda: {"default": list(_ALL_TESTED)})
     #: with no foot carrying weight (kneeling, on all fours) the support is what touches the floor
     #: (``support.analyse_floor``): these are tested too (the insteps a kneeling robot rests on),
-    #: and an extremity within ``floor_touch_m`` [m] of the lowest one carries the robot (both
-    #: polygons: what hangs within h0 there, the soles' rims, did not catch a robot pushed over)
+    #: and an extremity within ``floor_touch_m`` [m] of the lowest one carries the robot (the
+    #: first polygon; the virtual one adds what lies within h0, but for an unloaded sole)
     floor_extremities: list[str] = Field(default_factory=lambda: ["LAnkle", "RAnkle"])
     floor_touch_m: float = Field(default=0.015, gt=0, le=0.1)
     sectors: dict[str, tuple[float, float]] = Field(default_factory=lambda: dict(DEFAULT_SECTORS))

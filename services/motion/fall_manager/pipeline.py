@@ -124,7 +124,7 @@ class FallPipeline:
             up = imu_vertical(ax, ay)
             points = self.kin.points()
             support = analyse_floor(points, self.kin.radii(), self.com, up, [*FEET, *tested, *fm.floor_extremities],
-                                    fm.floor_touch_m)
+                                    fm.h0, fm.floor_touch_m)
             if support is not None:
                 support.com_inertial = inertial_offset(self.com, points, up)
         self.support = support

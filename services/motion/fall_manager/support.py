@@ -13,7 +13,7 @@ origin under the support sole(s); the ground level is the lowest corner of a sol
 
 With no foot in contact (a robot on its knees, on all fours) there is no sole to stand the
 frame on: :func:`analyse_floor` takes the inertial vertical as the axis and the lowest
-extremity as the ground level; what touches it (within ``touch_m``) makes both polygons.
+extremity as the ground level; what touches it (within ``touch_m``) is the first polygon.
 
 Claim 7: with a foot not flat on the ground the trunk-foot chain no longer gives the
 vertical; when the inertial unit's vertical and the sole's normal differ by more than a
@@ -156,16 +156,19 @@ def analyse(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: n
 
 
 def analyse_floor(points: Mapping[str, np.ndarray], radii: Mapping[str, float], com: np.ndarray,
-                  up: np.ndarray, tested: Iterable[str], touch_m: float) -> Support | None:
+                  up: np.ndarray, tested: Iterable[str], h0: float, touch_m: float) -> Support | None:
     r"""The support of a robot carried by other extremities than its feet (None without ``tested``).
 
     No sole gives the vertical or the ground level, so both come from the body: the axis is the
     inertial vertical ``up`` and the ground level :math:`z_0` is the lowest point of the tested
-    extremities (the robot rests on the floor: lifted, it is judged on what hangs lowest). Both
-    polygons are the hull of the extremities within ``touch_m`` of :math:`z_0`, what carries the
-    robot (knees and insteps when kneeling; a sole counts with its corners): what hangs within
-    ``h0`` is no support to come here, as the soles' rims 3 cm up beside a kneeling robot's
-    insteps, which it rolls past when pushed sideways.
+    extremities (the robot rests on the floor: lifted, it is judged on what hangs lowest).
+
+    - first polygon: the hull of the extremities within ``touch_m`` of :math:`z_0`, what carries
+      the robot (knees and insteps when kneeling; a sole counts with its corners);
+    - virtual polygon: the first one and the extremities within ``h0`` (a seated robot's
+      buttocks), but for a sole that does not touch: its FSRs say it carries nothing, and the
+      soles' rims 3 cm up beside a kneeling robot's insteps are no support to come (pushed
+      sideways it rolls past them; with them the decision came 180 ms later).
     """
     names = [n for n in dict.fromkeys(tested) if n in points]
     if not names:
@@ -181,9 +184,11 @@ def analyse_floor(points: Mapping[str, np.ndarray], radii: Mapping[str, float], 
     level = min(lows.values())
     heights = {n: v - level for n, v in lows.items()}
     touching = [n for n in names if heights[n] <= touch_m]
+    near = touching + [n for n in names if n not in touching and n not in FEET and heights[n] < h0]
     origin = np.mean(np.vstack([parts[n] for n in touching]), axis=0)
     origin[2] = level
-    polygon = convex_hull(np.vstack([parts[n][:, :2] for n in touching]) - origin[:2])
+    first = convex_hull(np.vstack([parts[n][:, :2] for n in touching]) - origin[:2])
+    virtual = convex_hull(np.vstack([parts[n][:, :2] for n in near]) - origin[:2])
     cg = np.asarray(com, float) @ R - origin
     centre = None
     if "LFoot" in points and "RFoot" in points:
@@ -191,4 +196,4 @@ def analyse_floor(points: Mapping[str, np.ndarray], radii: Mapping[str, float], 
         centre = (mid @ R - origin)[:2]
     to_torso = np.eye(4)
     to_torso[:3, :3], to_torso[:3, 3] = R, R @ origin
-    return Support([], polygon, polygon, cg[:2], float(cg[2]), heights, touching, 0.0, R[:, 2], centre, to_torso)
+    return Support([], first, virtual, cg[:2], float(cg[2]), heights, near, 0.0, R[:, 2], centre, to_torso)
