@@ -178,7 +178,7 @@ def cmd_call(args: argparse.Namespace) -> int:
     return 0
 
 
-SCHED_KEYS = ("SchedPolicy", "SchedPriority", "MemoryLocked", "Cpu", "RealtimeRefused", "FramesRefused",
+SCHED_KEYS = ("SchedPolicy", "SchedPriority", "MemoryLocked", "Cpu", "RealtimeRefused", "FramesRefused", "Stalled",
               "LastFrameRefusal")
 
 
@@ -203,6 +203,8 @@ def cmd_services(args: argparse.Namespace) -> int:
             how += ", memory locked" if d.get("MemoryLocked") else ""
             how += f", cpu {d['Cpu']}" if d.get("Cpu", -1) >= 0 else ""
             how += f" (refused: {d['RealtimeRefused']})" if d.get("RealtimeRefused") else ""
+            if d.get("Stalled"):  # its cycle stopped while frames came (said, and recovered under the sim clock)
+                how += f"; CYCLE STALLED: {d['Stalled']}"
             if d.get("FramesRefused"):  # forged or broken frames it would not believe
                 how += f"; {d['FramesRefused']} sensor frames refused (last: {d.get('LastFrameRefusal', '?')})"
             lines.append(f"{n:14s} {how}")

@@ -185,7 +185,9 @@ class FrameJudge:
     The same frame again (``c == c0``, ``t == t0``: the DCM resends a tick whose ack was lost)
     is ``"again"``: not refused, not believed twice. A DCM that restarted with a new clock (its
     cycles from 0) is followed once ``resync_after`` refused frames in a row go forward among
-    themselves as a DCM's do, or 3 of them after ``resync_quiet_s`` with no frame believed.
+    themselves as a DCM's do, or 3 of them after ``resync_quiet_s`` with no frame believed; a
+    refused frame sent again counts in the row (the sim clock's DCM resends the tick it waits
+    for, and that wait would otherwise never end).
     """
 
     max_speedup: float = 50.0
@@ -197,6 +199,8 @@ class FrameJudge:
     last: tuple[int, float, float] | None = None     # (cycle, time, when received)
     refused: int = 0
     last_refusal: str = ""
+    #: how many times a new clock was followed
+    resyncs: int = 0
     _run: list = None  # type: ignore[assignment]    # refused frames that follow each other
 
     def __post_init__(self) -> None:
@@ -242,8 +246,9 @@ class FrameJudge:
             if why is None:
                 self.last, self._run = (c, t, now), []
                 return None
-            # a DCM that restarted on a clock of its own: refused frames that follow each other
-            if self._run and self._follows(self._run[-1], c, t, now) is not None:
+            # a DCM that restarted on a clock of its own: refused frames that follow each other,
+            # or the same one again (under the sim clock it resends the tick it waits an ack for)
+            if self._run and self._run[-1][:2] != (c, t) and self._follows(self._run[-1], c, t, now) is not None:
                 self._run = []
             self._run.append((c, t, now))
             # 25 in a row, or (under the sim clock, whose DCM waits for acks that refused ticks
@@ -253,6 +258,7 @@ class FrameJudge:
             if len(self._run) >= self.resync_after or quiet:
                 log.warning("frames: following the DCM's new clock from cycle %d at %.3f s (%s)", c, t, why)
                 self.last, self._run = (c, t, now), []
+                self.resyncs += 1
                 return None
         self.refused += 1
         self.last_refusal = why

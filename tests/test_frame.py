@@ -194,3 +194,34 @@ def test_a_forged_frame_stalls_no_cycle_through_the_processes(tmp_path):
                 sub.undeclare()
             s.close()
             z.close()
+
+
+def test_a_dcm_restarted_on_its_own_zero_is_followed_and_no_cycle_stalls(tmp_path):
+    """The DCM killed, ALMemory's record of its clock gone, the DCM started again: its time
+    starts from 0, behind what ALMotion last saw. ALMotion's frame judge follows the new clock
+    and so do its sim clock and its schedule (before, the cycle waited for the old clock's
+    next deadline for good while the new frames came): the head still moves, and the restart
+    of the schedule is counted."""
+    with running_stack(tmp_path, ["ALMemory", "DCM", "ALMotion"], clock="sim",
+                       service_configs={"ALMotion": {"stats_every_s": 0.2}}) as (stack, sup):
+        s = Session(stack.client_zenoh().open(), timeout=10.0)
+        try:
+            motion, mem, dcm = s.service("ALMotion"), s.service("ALMemory"), s.service("DCM")
+            assert wait_for(lambda: dcm.getTime() > 3000, 30.0)  # well past what the new clock starts from
+            sup.kill("DCM")
+            time.sleep(0.5)
+            mem.removeData(K.DCM_TIME)
+            mem.removeData(K.DCM_CYCLE)
+            sup.respawn("DCM")
+            assert wait_for(lambda: 0 < (dcm.getTime() or 0) < 3000, 30.0)  # the new DCM, from 0
+            assert wait_for(lambda: mem.getData(K.MOTION_SAFE_STATE) == "", 30.0), (
+                f"ALMotion's cycle is stalled: still in the safe state ({mem.getData(K.MOTION_SAFE_STATE)})"
+            )
+            motion.setStiffnesses("Head", 1.0)
+            motion.setAngles("HeadYaw", 0.4, 0.3)
+            assert wait_for(lambda: abs(motion.getAngles("HeadYaw", True)[0] - 0.4) < 0.05, 30.0), (
+                "the head never moved: ALMotion's cycle is stalled"
+            )
+            assert wait_for(lambda: (mem.getData("ALMotion/CycleStats/ClockRestarts") or 0) >= 1, 10.0)
+        finally:
+            s.close()

@@ -142,3 +142,61 @@ def test_a_sim_clock_waits_out_a_paused_dcm_and_says_so(caplog):
     assert time.monotonic() - t0 >= 0.25 and clock.now() == pytest.approx(0.02)
     stalls = [r for r in caplog.records if "is the DCM paused?" in r.getMessage()]
     assert len(stalls) == 1  # once per stall, not once per timeout
+
+
+def test_a_sim_clock_that_follows_a_new_clock_starts_the_schedule_again():
+    """A DCM restarted on its own zero: once its frames are believed the clock follows them,
+    the wait for the old clock's deadline ends and the schedule starts again from the new
+    time (before, the cycle waited for t = 100 s for good while the new frames came)."""
+    import threading
+    acks: list[int] = []
+    clock = SimClock(acks.append, timeout=1.0)
+    sched = Scheduler(0.02, clock)
+    ran: list[float] = []
+    th = threading.Thread(target=sched.run, args=(lambda k, t: ran.append(round(t, 3)),), kwargs={"max_cycles": 4})
+    th.start()
+    clock.on_tick(5000, 100.0)
+    for _ in range(200):
+        if ran:
+            break
+        threading.Event().wait(0.005)
+    clock.on_tick(5001, 100.01)
+    assert ran == [100.0]
+    for n in range(3):  # the old clock's later ticks: stale, not taken
+        clock.on_tick(n, n * 0.01)
+    threading.Event().wait(0.05)
+    assert ran == [100.0]
+    clock.follow(3, 0.03)
+    for n in range(4, 12):
+        for _ in range(100):  # tick n + 1 once tick n - 1 is acked, as the DCM does
+            if acks[-1] == n - 1 or len(ran) == 4:
+                break
+            threading.Event().wait(0.005)
+        clock.on_tick(n, n * 0.01)
+    th.join(2)
+    assert ran == [100.0, 0.03, 0.05, 0.07] and sched.stats.restarts == 1
+    assert 3 in acks  # the followed tick was acknowledged: the DCM is not left waiting for it
+
+
+def test_a_cycle_that_stops_while_frames_arrive_is_said_and_its_clock_follows_the_frames(caplog):
+    """The shell's watch on its own cycle (under the sim clock, in DCM time): believed frames a
+    second past the last cycle make it say so once and follow them, which ends the cycle's
+    wait; the next cycle says it runs again."""
+    from services.runtime.config import ServiceConfig, StackConfig
+    from services.runtime.shell import Service, Shell
+    shell = Shell(Service(ServiceConfig(period_ms=20), StackConfig(clock="sim")))
+    shell.clock = clock = SimClock(lambda c: None, timeout=1.0)
+    shell.scheduler = Scheduler(0.02, clock)
+    clock.on_tick(100, 1.0)
+    shell._stepped(1.0)
+    with caplog.at_level("INFO", logger="zenoqi"):
+        for c in range(101, 200):  # 0.99 s of frames with no cycle: not yet
+            shell._watch_cycle(c, c * 0.01)
+        assert not shell._stall_said and clock.now() == pytest.approx(1.0)
+        for c in range(200, 260):
+            shell._watch_cycle(c, c * 0.01)
+        assert shell._stall_said and clock.now() == pytest.approx(2.0)  # followed at the stall, once
+        shell._stepped(2.6)
+    said = [r.getMessage() for r in caplog.records]
+    assert sum("cycle stalled: no cycle for 1.0 s while sensor frames arrive" in m for m in said) == 1
+    assert any("the cycle runs again" in m for m in said) and not shell._stall_said

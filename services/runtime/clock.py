@@ -101,6 +101,18 @@ class SimClock(Clock):
         self._cycle = -1
         self._acked = -1
         self._stopped = False
+        #: bumped by :meth:`follow`: a sleep begun on the old clock ends
+        self._epoch = 0
+
+    def follow(self, cycle: int, t: float) -> None:
+        """Take ``(cycle, t)`` as the time now, even behind the last tick: a DCM restarted on a
+        clock of its own (from cycle 0) whose frames the frame judge now believes, or a cycle
+        found stalled while frames arrive. A sleep under way ends (the scheduler starts its
+        schedule again from here if time went back)."""
+        with self._cond:
+            self._cycle, self._time, self._acked = cycle, t, min(self._acked, cycle - 1)
+            self._epoch += 1
+            self._cond.notify_all()
 
     def on_tick(self, cycle: int, t: float) -> None:
         with self._cond:
@@ -135,10 +147,12 @@ class SimClock(Clock):
 
     def sleep_until(self, t: float) -> None:
         with self._cond:
-            waited = 0.0
+            waited, epoch = 0.0, self._epoch
             while True:
                 if self._stopped:
                     raise ClockStopped()
+                if self._epoch != epoch:  # followed a new clock: the deadline was the old one's
+                    return
                 # the tick that reaches the deadline is acknowledged at the next sleep, once
                 # the step has run on it and sent its commands: acknowledging it before would
                 # let the DCM step on without them (a load-dependent one-tick delay)

@@ -50,6 +50,8 @@ class CycleStats:
     count: int = 0
     overruns: int = 0
     skipped: int = 0
+    #: schedules started again on a clock that went back
+    restarts: int = 0
     jitter: RingBuffer = field(default_factory=RingBuffer)
     exec_time: RingBuffer = field(default_factory=RingBuffer)
     #: cumulative start-jitter counts since the start (differences between two readings give
@@ -63,7 +65,7 @@ class CycleStats:
     def summary(self) -> dict[str, Any]:
         """Counts and p50/p99/max of start jitter and execution time, in milliseconds."""
         out: dict[str, float | int] = {
-            "Count": self.count, "Overruns": self.overruns, "Skipped": self.skipped,
+            "Count": self.count, "Overruns": self.overruns, "Skipped": self.skipped, "ClockRestarts": self.restarts,
             "PeriodMs": self.period * 1e3,
             "JitterHistogram": self.jitter_hist.tolist(), "JitterHistogramBinMs": HIST_BIN_S * 1e3,
         }
@@ -110,6 +112,11 @@ class Scheduler:
                 deadline = t0 + k * T
                 self.clock.sleep_until(deadline)
                 start = self.clock.now()
+                if start < deadline - T:
+                    # the clock went back (a restarted DCM's, from its own zero): the schedule
+                    # starts again from now, or it would wait for the old clock's time for good
+                    self.stats.restarts += 1
+                    t0, k, deadline = start, 0, start
                 late = start - deadline
                 if late >= T:
                     # woke a whole slot late: count it and go to the first future slot

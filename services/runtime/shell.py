@@ -193,6 +193,9 @@ class Service(Generic[C]):
 class Shell:
     """Runs one :class:`Service` until SIGINT/SIGTERM or :meth:`stop`."""
 
+    #: a cycle that has not run for this long [s] while frames arrive is stalled
+    STALL_S = 1.0
+
     def __init__(self, service: Service) -> None:
         self.service = service
         self.stack = service.stack
@@ -205,6 +208,10 @@ class Shell:
         self.judge = FrameJudge()
         self._unknown_said = False
         self._refusal_said = 0.0
+        self._resyncs = 0
+        #: when the cycle last ran (DCM time under the sim clock), and whether its stall was said
+        self._stepped_at: float | None = None
+        self._stall_said = False
         cfg = service.config
         #: Zenoh's threads delivering the frames (and what else a cycle needs), real-time under
         #: the cycle's priority on the wall clock
@@ -255,7 +262,49 @@ class Shell:
         with self.lock:
             self.service.on_frame(frame)
         if isinstance(self.clock, SimClock):
-            self.clock.on_tick(cycle, t)
+            if self.judge.resyncs != self._resyncs:  # a DCM on a new clock: followed, not waited past
+                self._resyncs = self.judge.resyncs
+                self.clock.follow(cycle, t)
+            else:
+                self.clock.on_tick(cycle, t)
+        self._watch_cycle(cycle, t)
+
+    def _watch_cycle(self, cycle: int, t: float) -> None:
+        """A cycle that stops advancing while believed frames arrive: said (log, and
+        ``<Service>/CycleStats/Stalled``, which ``zenoqi services`` shows) and, under the sim
+        clock, recovered: the clock follows the frame, which ends whatever wait the cycle is in.
+        Measured in DCM time under the sim clock, in this machine's otherwise."""
+        if self.scheduler is None:
+            return
+        now = t if isinstance(self.clock, SimClock) else time.monotonic()
+        last = self._stepped_at
+        if last is None or now < last:  # no cycle yet, or a clock that went back (followed above)
+            self._stepped_at = now if last is None else min(last, now)
+            return
+        if now - last < self.STALL_S or self._stall_said:
+            return
+        self._stall_said = True
+        why = f"no cycle for {now - last:.1f} s while sensor frames arrive (frame cycle {cycle} at {t:.3f} s)"
+        log.warning("%s: cycle stalled: %s%s", self.service.name, why,
+                    "; the clock follows the frames again" if isinstance(self.clock, SimClock) else "")
+        self._say_stall(why)
+        if isinstance(self.clock, SimClock):
+            self.clock.follow(cycle, t)
+
+    def _say_stall(self, why: str) -> None:
+        if self.service.started:
+            try:
+                self.service.ctx.memory_insert({K.cycle_stats(self.service.name, "Stalled"): why})
+            except Exception as exc:  # ALMemory away: the log said it
+                log.debug("could not say the stall: %s", exc)
+
+    def _stepped(self, t: float) -> None:
+        """A cycle ran (on the cycle thread): a stall said is over."""
+        self._stepped_at = t if isinstance(self.clock, SimClock) else time.monotonic()
+        if self._stall_said:
+            self._stall_said = False
+            log.info("%s: the cycle runs again", self.service.name)
+            self._say_stall("")
 
     def _say_refusal(self, why: str) -> None:
         """A refused frame is logged at most once a second (a flood of them is counted, in
@@ -309,6 +358,7 @@ class Shell:
         def step(k: int, t: float) -> None:
             with self.lock:
                 svc.step(k, t)
+            self._stepped(t)
 
         transport: set[int] = set()
         #: stats publications left to look for Zenoh's transport threads in /proc (they start
