@@ -54,7 +54,9 @@ def decode(data: bytes | bytearray | memoryview, max_bytes: int = MAX_PAYLOAD_BY
     except msgpack.StackError as exc:  # says nothing of itself
         raise CodecError("malformed msgpack: nested deeper than the decoder's limit (1024 levels)") from exc
     except (msgpack.UnpackException, ValueError, TypeError) as exc:
-        raise CodecError(f"malformed msgpack: {exc}") from exc
+        # some of msgpack's errors carry no text (a byte no type begins with): name it and the bytes
+        why = str(exc) or f"{type(exc).__name__} in the bytes {bytes(data[:16]).hex(' ')}{' ...' if n > 16 else ''}"
+        raise CodecError(f"malformed msgpack: {why}") from exc
 
 
 def type_name(value: Any) -> str:

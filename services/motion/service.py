@@ -207,7 +207,10 @@ class ALMotion(Service[MotionConfig]):
         if str(sample.key_expr) != self.ctx.keys.alive("DCM") or sample.kind != zenoh.SampleKind.DELETE:
             return
         with self.ctx.lock:
-            self.safe.enter("the DCM is gone")
+            try:
+                self.safe.enter("the DCM is gone")
+            except zenoh.ZError as exc:  # this session is closing (the stack stops): nothing to tell
+                log.debug("safe state not said: %s", exc)
 
     def step(self, cycle: int, t: float) -> None:
         self._heartbeat.put(b"")  # every cycle, blind or not: the DCM's watchdog listens
@@ -779,15 +782,15 @@ class ALMotion(Service[MotionConfig]):
     def wbSetEffectorControl(self, effectorName: str, targetCoordinate: Any) -> None:
         """Non-blocking: an arm's hand to [x, y, z], or the head to [wx, wy, wz], in FRAME_ROBOT,
         the balancer keeping the CoM over the feet."""
-        with self.ctx.lock:
-            self.wholebody.check_effector_control(effectorName)
-            soft = self.wholebody.optimization[effectorName]
         vals = dcm.finite(targetCoordinate if isinstance(targetCoordinate, (list, tuple)) else [],
                           "wbSetEffectorControl", effectorName)
         if len(vals) != 3:
             raise BadArgumentsError(f"ALMotion.wbSetEffectorControl: {effectorName} takes 3 numbers "
                                     f"({'[wx, wy, wz]' if effectorName == 'Head' else '[x, y, z]'}), got "
                                     f"{targetCoordinate!r}")
+        with self.ctx.lock:
+            self.wholebody.check_effector_control(effectorName)
+            soft = self.wholebody.optimization[effectorName]
         target, mask = ([0.0, 0.0, 0.0, *vals], 56) if effectorName == "Head" else ([*vals, 0.0, 0.0, 0.0], 7)
         self.cartesian.set_positions(effectorName, FRAME_ROBOT, target, 0.5, mask, "wbSetEffectorControl",
                                      nearest=soft)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import inspect
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -112,11 +113,18 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
             raise BadPayloadError(f"{service}.{method}: {exc}") from None
         if isinstance(req, list):
             args = req
-        elif isinstance(req, dict) and set(req) <= {"args", "kwargs", "deadline"}:
+        elif isinstance(req, dict):
+            if unknown := sorted(map(str, set(req) - {"args", "kwargs", "deadline"})):
+                raise BadPayloadError(f"{service}.{method}: unknown request field(s) {', '.join(map(repr, unknown))}; "
+                                      f"a request is a map {{args, kwargs, deadline}} or a list of arguments")
             args = req.get("args", [])
             kwargs = req.get("kwargs", {})
             deadline = req.get("deadline")
-            if isinstance(deadline, (int, float)) and not isinstance(deadline, bool) and time.time() > deadline:
+            if deadline is not None and (isinstance(deadline, bool) or not isinstance(deadline, (int, float))
+                                         or not math.isfinite(deadline)):
+                raise BadPayloadError(f"{service}.{method}: 'deadline' must be a finite time in seconds since the "
+                                      f"epoch, got {deadline!r}")
+            if deadline is not None and time.time() > deadline:
                 # the caller has given up: running it now would move the robot for nobody
                 raise CallTimeoutError(f"{service}.{method}: dropped unrun, its caller's time was up "
                                        f"{time.time() - deadline:.2f} s before it could start")

@@ -138,11 +138,12 @@ class WholeBody:
         """Move the CoM target to ``support``'s centre over ``duration_s``; the DCM time [ms] it
         is there (the caller waits for it)."""
         self._legs(support, "wbGoToBalance")
+        # the caller's arguments first: a wrong one is said as such whatever the balancer's state
+        if not isinstance(duration_s, (int, float)) or isinstance(duration_s, bool) or not 0 < duration_s <= 60:
+            raise BadArgumentsError(f"ALMotion.wbGoToBalance: a duration in (0, 60] s, got {duration_s!r}")
         if not self.balancing:
             raise MotionRefused("ALMotion.wbGoToBalance: the balancer is off: call wbEnable(True) and "
                                 f"wbEnableBalanceConstraint(True, {support!r}) first")
-        if not isinstance(duration_s, (int, float)) or isinstance(duration_s, bool) or not 0 < duration_s <= 60:
-            raise BadArgumentsError(f"ALMotion.wbGoToBalance: a duration in (0, 60] s, got {duration_s!r}")
         now = self.bus.snapshot.time_ms
         start = self._target(self._support_frame()[0], now)  # from where the target is now
         self.support = support

@@ -10,6 +10,7 @@ manager's reflex (or the safe state) ends the task, which ends the walk.
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -292,14 +293,16 @@ class WalkController:
                                     f"and {steps!r}")
         c = self.default  # no moveConfig here: NAOqi's setFootSteps walks with the defaults
         if fraction is not None:
-            f = self._velocity(fraction, 0, 0, what)[0]
-            if not 0.0 < f <= 1.0:
-                raise BadArgumentsError(f"ALMotion.{what}: fractionMaxSpeed must be in (0, 1], got {f}")
+            f = fraction
+            if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 < f <= 1.0:  # NaN fails too
+                raise BadArgumentsError(f"ALMotion.{what}: fractionMaxSpeed must be a number in (0, 1], got {f!r}")
             durations = [c.period() / f] * len(legs)
         else:
             ts = list(times) if isinstance(times, (list, tuple)) else [times]
-            if len(ts) != len(legs) or not np.all(np.isfinite(np.asarray(ts, float))):
-                raise BadArgumentsError(f"ALMotion.{what}: one finite time per step, got {times!r}")
+            numbers = all(isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t) for t in ts)
+            if len(ts) != len(legs) or not numbers:
+                raise BadArgumentsError(f"ALMotion.{what}: timeList must hold one finite number of seconds per step, "
+                                        f"got {times!r}")
             durations = np.diff(np.concatenate([[0.0], np.asarray(ts, float)])).tolist()
         queued, prev = [], None
         for i, (leg, step, T) in enumerate(zip(legs, steps, durations)):
