@@ -54,6 +54,26 @@ def positive_seconds(text: str) -> float:
     return v
 
 
+def namespace(text: str) -> str:
+    """``--namespace``: a robot's namespace, as the key layout takes it."""
+    from shared_memory.zconf import Keys
+    try:
+        return Keys(text).ns
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"{exc}: one name, without '/', spaces or wildcards") from None
+
+
+def count_of(text: str) -> int:
+    """``--count``: a whole number >= 0 (0: no limit)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 (no limit) or more, got {text!r}")
+    return v
+
+
 #: Zenoh's endpoint form: protocol/address (``tcp/192.168.1.12:7447``, ``tls/robot.local:7447``)
 ENDPOINT_PROTOCOLS = ("tcp", "udp", "tls", "quic", "ws", "unixsock-stream", "unixpipe", "serial", "vsock")
 
@@ -100,7 +120,10 @@ def session_for(args: argparse.Namespace):
     stack = _stack(args)
     password = None
     if args.password_file:
-        password = Path(args.password_file).read_text().strip()
+        try:
+            password = Path(args.password_file).read_text().strip()
+        except OSError as exc:
+            raise UsageError(f"cannot read --password-file {args.password_file}: {exc.strerror or exc}") from None
     settings = stack.client_zenoh(args.user, password) if args.user else stack.client_zenoh()
     if args.connect:
         settings = settings.model_copy(update={"connect": [args.connect]})
@@ -290,7 +313,7 @@ def _common(p: argparse.ArgumentParser, suppress: bool = False) -> None:
     p.add_argument(
         "--connect", type=endpoint, default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447"
     )
-    p.add_argument("--namespace", default=d(None), help="robot namespace (default from the stack file)")
+    p.add_argument("--namespace", type=namespace, default=d(None), help="robot namespace (default from the stack file)")
     p.add_argument("--timeout", type=positive_seconds, default=d(5.0), help="seconds to wait for a reply")
     p.add_argument("--json", action="store_true", default=d(False), help="machine-readable output")
     p.add_argument("--user", default=d(None), help="log in as this user (a stack with security)")
@@ -328,8 +351,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     w = sub.add_parser("watch", help="print a key's changes or an event's occurrences")
     w.add_argument("key")
-    w.add_argument("--count", type=int, default=0, help="stop after N updates")
-    w.add_argument("--seconds", type=float, default=None, help="stop after S seconds")
+    w.add_argument("--count", type=count_of, default=0, help="stop after N updates")
+    w.add_argument("--seconds", type=positive_seconds, default=None, help="stop after S seconds")
     w.set_defaults(func=cmd_watch)
 
     c = sub.add_parser("call", help="call a service method")

@@ -11,6 +11,7 @@ import zenoh
 from .codec import CodecError, decode
 from .posts import _POOL, _Task
 from .proxy import Caller, ServiceProxy
+from .store import KeyStore
 
 
 class Signal:
@@ -117,6 +118,7 @@ class ALMemoryProxy(ServiceProxy):
                 t.finish()
 
     def _listen(self, name: str, callback: Callable[[str, Any, str], None], message: str = "") -> zenoh.Subscriber:
+        KeyStore.check_key(name)  # a name, not a pattern: ALMemory's own rule, said before Zenoh sees it
         keys = self._session.keys
 
         def on_sample(sample: zenoh.Sample) -> None:

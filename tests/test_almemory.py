@@ -140,7 +140,7 @@ def test_bad_input_gets_clear_errors_and_nothing_is_lost(almemory):
     with pytest.raises(UnknownServiceError, match="NoSuchService"):
         s.service("NoSuchService").getData("x")
     # raw malformed and oversized payloads straight on the queryable
-    for payload, pattern in [(b"\xc1\xc1", "malformed"), (encode({"bogus": 1}), "request must be"),
+    for payload, pattern in [(b"\xc1\xc1", "malformed"), (encode({"bogus": 1}), "unknown request field(s) 'bogus'"),
                              (encode({"args": "x"}), "'args' must be a list")]:
         replies = list(s.z.get("nao/ALMemory/rpc/getData", payload=payload, timeout=3))
         assert replies and replies[0].err is not None

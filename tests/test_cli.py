@@ -77,6 +77,21 @@ def test_a_users_mistakes_get_one_line_and_no_traceback(almemory, tmp_path):
         (["--timeout", "soon", "services"], 2, "'soon' is not a number of seconds"),
         (["--connect", "tcp/127.0.0.1:1", "services"], 1, "nothing answered at tcp/127.0.0.1:1"),
         (["call", "ALMotion", "setAngles", "[HeadYaw", "0.1", "0.1"], 2, "argument '[HeadYaw' is not valid YAML"),
+        (["--namespace", "a/b", "services"], 2, "bad robot namespace 'a/b': one name, without '/'"),
+        (["--user", "u", "--password-file", str(tmp_path / "none"), "services"], 2, "cannot read --password-file"),
+        (["watch", "a*", "--seconds", "2"], 1, "invalid key 'a*': '*' may not appear in a key name"),
+        (["watch", "k", "--count", "-1"], 2, "--count: must be 0 (no limit) or more, got '-1'"),
+        (["watch", "k", "--count", "x"], 2, "--count: 'x' is not a whole number"),
+        (["watch", "k", "--seconds", "0"], 2, "--seconds: must be a number of seconds above 0"),
+        (["memory", "set", "k", "[1,"], 2, "argument '[1,' is not valid YAML"),
+        (["memory", "set", "a*b", "1"], 1, "invalid key 'a*b'"),
+        (["memory", "remove", "k"], 2, "invalid choice: 'remove' (choose from 'get', 'list', 'set')"),
+        (["call", "ALMemory", "getData"], 1, "ALMemory.getData: argument key: Missing required argument"),
+        (["call", "ALMemory", "getData", "k", "extra"], 1, "argument 1: Unexpected positional argument"),
+        (["call", "ALMemory", "nope"], 1, "ALMemory has no method 'nope'"),
+        (["--json", "call", "ALMemory", "getData", "no/key"], 1, "ALMemory has no key 'no/key'"),
+        (["bogus"], 2, "invalid choice: 'bogus'"),
+        (["bench", "nosuch"], 2, "invalid choice: 'nosuch'"),
     ]
     for argv, code, said in cases:
         r = cli(*argv, stack=stack)
