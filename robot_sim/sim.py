@@ -135,6 +135,15 @@ class NaoSim:
     def timestep(self) -> float:
         return float(self.m.opt.timestep)
 
+    @property
+    def resets(self) -> int:
+        """How many times MuJoCo has reset the simulation because a position, velocity or
+        acceleration was not finite or was huge (it warns and starts again from the model's
+        rest pose: the robot jumps there); 0 in a sound run."""
+        w = self.d.warning
+        return sum(int(w[k].number) for k in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                               mujoco.mjtWarning.mjWARN_BADQACC))
+
     def step(self, dt: float = 0.01) -> None:
         """Advance ``dt`` seconds (a whole number of physics steps)."""
         n = max(1, int(round(dt / self.timestep)))

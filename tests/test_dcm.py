@@ -281,3 +281,34 @@ def test_a_frame_that_is_not_finite_puts_the_dcm_in_its_error_state_until_the_ba
     broken["on"] = False
     dcm.step(2, 0.02)
     assert dcm.status == "ok"
+
+
+def test_a_simulator_that_goes_unstable_is_the_dcms_error_state_until_the_robot_is_placed_again(tmp_path, monkeypatch):
+    """MuJoCo resets a simulation whose velocities blow up and goes on from the model's rest
+    pose: finite frames of a robot that jumped. The backend says so at that step and refuses to
+    read until the robot is placed again, so the DCM stays in its error state (not "ok"),
+    publishing nothing and taking no command, until then."""
+    from services.dcm.backends.base import BackendError
+    from services.dcm.commands import CommandError
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes its warning to MUJOCO_LOG.TXT in the working directory
+    dcm = DCM(DCMConfig(backend="mujoco", backend_params={"posture": "StandInit", "settle_s": 0.2}), StackConfig())
+    b = dcm.backend
+    b.configure(dcm.config.backend_params)
+    b.activate()
+    prime(dcm)
+    b.step(0.01)
+    assert b.read()  # sound
+    b.sim.d.qvel[6] = 1e12  # a joint's velocity blown up
+    with pytest.raises(BackendError, match="simulator unstable: MuJoCo reset its state"):
+        b.step(0.01)
+    with pytest.raises(BackendError, match="place the simulated robot again"):
+        b.read()  # finite again (MuJoCo's rest pose), but not a robot's
+    dcm._set_status("error: simulator unstable")  # as the cycle sets it on that BackendError
+    for c in (2, 3):
+        dcm.step(c, c * 0.01)
+        assert dcm.status.startswith("error")  # not recovered: no frame is read
+    with pytest.raises(CommandError, match="error state"):
+        dcm._apply(K.joint_position_actuator("HeadYaw"), "Merge", [(0.1, 0.0)], 0.0)
+    dcm._inject("posture", {"name": "StandInit"})
+    dcm.step(4, 0.04)
+    assert dcm.status == "ok"

@@ -1,7 +1,7 @@
 """``mujoco``: the simulated NAO of robot_sim, in the posture and scenario of the config."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -29,6 +29,8 @@ class MujocoBackend(Backend):
         from robot_sim.description.postures import get
         get(self.params.posture)  # fails now, with the list, on an unknown posture
         self._sim: NaoSim | None = None
+        #: MuJoCo's resets seen, and why the simulation is unsound (None: it is sound)
+        self._resets, self._unstable = 0, cast("str | None", None)
 
     @property
     def sim(self) -> NaoSim:
@@ -43,8 +45,12 @@ class MujocoBackend(Backend):
         # settle holding the posture, then leave the stiffness the config asks for
         self.sim.set_posture(p.posture, settle=p.settle_s, stiffness=1.0)
         self.sim.set_stiffness(p.stiffness)
+        self._resets, self._unstable = self.sim.resets, None
 
     def read(self) -> dict[str, Any]:
+        if self._unstable is not None:  # until the robot is placed again: its state is MuJoCo's restart, not a robot's
+            raise BackendError(f"{self._unstable}; place the simulated robot again (injectFault posture) or "
+                               f"restart the DCM")
         try:
             return self.sim.read_sensors()
         except Exception as exc:  # a MuJoCo error is the robot failing
@@ -59,6 +65,11 @@ class MujocoBackend(Backend):
             self.sim.step(dt)
         except Exception as exc:
             raise BackendError(f"simulator step failed: {exc}") from exc
+        if self.sim.resets != self._resets:
+            self._resets = self.sim.resets
+            self._unstable = (f"simulator unstable: MuJoCo reset its state at t={self.sim.time:.3f} s (a position, "
+                              f"velocity or acceleration not finite)")
+            raise BackendError(self._unstable)
         if not all(abs(x) < 1e3 for x in self.sim.d.qpos[:3]):
             raise BackendError("simulator diverged (torso position not finite)")
 
@@ -73,6 +84,7 @@ class MujocoBackend(Backend):
         elif kind == "posture":
             # placed here, settled by the DCM's own cycles (holding the posture), not in this call
             s.set_posture(str(params["name"]), settle=0.0)
+            self._resets, self._unstable = s.resets, None  # a sound robot again
             return float(params.get("settle", 1.0))
         else:
             raise ValueError(f"mujoco backend: unknown fault or scenario {kind!r} (push, encoder, hold, posture)")
