@@ -425,6 +425,7 @@ def test_a_deliberate_move_is_let_go_and_a_lifted_robot_is_said_lifted():
     # the feet unload at once; for lifted_ms (500) it could be a push knocking the robot off
     # them: detecting, then lifted, said once by each event
     assert first is None and pipe.prefilter == "lifted" and verdicts == {"detecting", "lifted"}
+    assert pipe.support is None  # nothing touches the floor: no support drawn from what hangs lowest
     assert events == {K.EV_FOOT_CONTACT_CHANGED: False, K.EV_LIFTED: True}
     sim.hold(False)
     _, events, _ = _run(sim, pipe, 60, t0=1200.0)

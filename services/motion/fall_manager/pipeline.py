@@ -79,9 +79,9 @@ class FallPipeline:
         trunk is within ``upright_rad`` of vertical, except during a deliberate move and while
         the robot is lifted (no foot loaded for ``lifted_ms``, the trunk within
         ``lifted_tilt_rad`` of vertical, and not in a pose that rests on the floor: a kneeling
-        robot is not lifted). With no foot loaded and the trunk upright, the support is what
-        touches the floor along the inertial vertical (:func:`analyse_floor`: a kneeling robot's
-        knees and insteps)."""
+        robot is not lifted). With no foot loaded and the trunk upright, detecting, the support is
+        what touches the floor along the inertial vertical (:func:`analyse_floor`: a kneeling
+        robot's knees and insteps); a lifted robot has none."""
         fm = self.cfg
         self.kin.update_from_frame(values)
         self.com = self.kin.com()
@@ -120,7 +120,8 @@ class FallPipeline:
             if support is not None:
                 support.tilt = tilt
                 support.com_inertial = inertial_offset(self.com, points, imu_up)
-        elif tilt_trunk <= fm.upright_rad:  # upright on other extremities (kneeling): what touches the floor
+        elif self.prefilter == DETECTING:  # upright on other extremities (kneeling): what touches the floor;
+            # not for a robot lifted (nothing touches) or let go
             up = imu_vertical(ax, ay)
             points = self.kin.points()
             support = analyse_floor(points, self.kin.radii(), self.com, up, [*FEET, *tested, *fm.floor_extremities],
