@@ -22,6 +22,7 @@ import logging
 import math
 import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -106,10 +107,14 @@ def pack_frame(cycle: int, time_s: float, values: Mapping[str, Any], schema: Sch
 class FrameReader:
     """Reads frames of either form; schemas come from :meth:`add` (the schema topic, a query).
     A frame whose schema is not known yet is refused, and ``request()`` is called (at most once
-    a second) to go and get it."""
+    a second) to go and get it. It keeps the ``max_schemas`` used or added last (anyone may
+    put a schema: content-addressed, a forged one misreads no frame, but kept for ever they
+    grew each service by 50 MB per 100 of them)."""
+
+    max_schemas: int = 8
 
     def __init__(self, request: Callable[[], None] | None = None) -> None:
-        self._schemas: dict[int, Schema] = {}
+        self._schemas: OrderedDict[int, Schema] = OrderedDict()
         self.request = request
         self._asked = -1.0
         self._lock = threading.Lock()
@@ -119,6 +124,13 @@ class FrameReader:
     def add(self, schema: Schema) -> None:
         with self._lock:
             self._schemas.setdefault(schema.id, schema)
+            self._schemas.move_to_end(schema.id)
+            while len(self._schemas) > self.max_schemas:
+                oldest = next(iter(self._schemas))
+                if self.latest is not None and oldest == self.latest.id:  # the DCM's own, in use: kept
+                    self._schemas.move_to_end(oldest)
+                    oldest = next(iter(self._schemas))
+                del self._schemas[oldest]
 
     def add_wire(self, msg: Any) -> Schema:
         schema = Schema.from_wire(msg)
@@ -128,6 +140,8 @@ class FrameReader:
     def schema(self, sid: int) -> Schema | None:
         with self._lock:
             found = self._schemas.get(sid)
+            if found is not None:
+                self._schemas.move_to_end(sid)
             request = self.request if found is None and time.monotonic() - self._asked >= 1.0 else None
             if request is not None:
                 self._asked = time.monotonic()
@@ -270,8 +284,12 @@ def follow_schemas(z, key: str, reader: FrameReader, wait_s: float = 0.5) -> Any
     most, on a thread of its own: nothing waits for it) now and whenever a frame names an unknown
     schema. Returns the subscriber (undeclare it to stop)."""
     from .codec import CodecError, decode
+    from .zconf import refuse_wide
 
-    def take(payload) -> None:
+    def take(key_expr, payload) -> None:
+        if why := refuse_wide(str(key_expr), key):  # a schema put on a wildcard over the topic
+            log.warning("ignored a frame schema: %s", why)
+            return
         try:
             reader.add_wire(decode(payload.to_bytes()))
         except (CodecError, FrameError) as exc:
@@ -281,11 +299,11 @@ def follow_schemas(z, key: str, reader: FrameReader, wait_s: float = 0.5) -> Any
         try:
             for reply in z.get(key, timeout=wait_s):
                 if reply.ok is not None:
-                    take(reply.ok.payload)
+                    take(reply.ok.key_expr, reply.ok.payload)
         except Exception as exc:  # a closing session: the next frame asks again
             log.debug("frame schema query failed: %s", exc)
 
-    sub = z.declare_subscriber(key, lambda sample: take(sample.payload))
+    sub = z.declare_subscriber(key, lambda sample: take(sample.key_expr, sample.payload))
     reader.request = lambda: threading.Thread(target=query, name="frame-schema", daemon=True).start()
     reader.request()
     return sub

@@ -12,6 +12,7 @@ from .codec import CodecError, decode
 from .posts import _POOL, _Task
 from .proxy import Caller, ServiceProxy
 from .store import KeyStore
+from .zconf import refuse_wide
 
 
 class Signal:
@@ -122,6 +123,8 @@ class ALMemoryProxy(ServiceProxy):
         keys = self._session.keys
 
         def on_sample(sample: zenoh.Sample) -> None:
+            if refuse_wide(str(sample.key_expr), keys.event(name)):  # a put on a wildcard over the event
+                return
             try:
                 value = decode(sample.payload.to_bytes())
             except CodecError:

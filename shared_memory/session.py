@@ -18,7 +18,7 @@ from .frame import FrameError, FrameReader, follow_schemas
 from .identity import Identities, replier_of
 from .memory_proxy import ALMemoryProxy
 from .proxy import BLOCKING_CALLS, BLOCKING_TIMEOUT_S, ServiceProxy
-from .zconf import Keys, is_concrete
+from .zconf import Keys, is_concrete, refuse_wide
 
 log = logging.getLogger("zenoqi.client")
 #: the error reply Zenoh makes itself when a query's time is up
@@ -269,8 +269,13 @@ class Session:
         come unpacked, as ``{"cycle", "time", "values"}`` (on the wire they are packed with a
         key schema: shared_memory/frame.py)."""
         frames = self._frame_reader() if key_expr == self.keys.sensors() else None
+        expected = key_expr if is_concrete(key_expr) else None
 
         def on_sample(sample: zenoh.Sample) -> None:
+            # a put on a wildcard over the key (nao/*/sensors, nao/**) reaches this subscriber
+            # too: only the concrete key subscribed to, or concrete keys under a pattern, are taken
+            if refuse_wide(str(sample.key_expr), expected):
+                return
             try:
                 value = decode(sample.payload.to_bytes())
                 if frames is not None:

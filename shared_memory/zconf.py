@@ -20,6 +20,11 @@ class ZenohSettings(BaseModel):
     #: how long opening waits for the connect endpoints: -1 retries for ever (services, which
     #: start in any order), 0 fails at once (a CLI client); None: -1 for peers, 0 for clients
     connect_timeout_ms: int | None = None
+    #: the largest message this session takes off a link [bytes]: a bigger one is dropped by
+    #: Zenoh's transport as its fragments come, before it is reassembled or decoded, and the link
+    #: stays up (Zenoh's own default is 1 GiB: one 64 MB message took 100 ms from the cycles of the
+    #: service it reached). Above the services' payload limit (4 MiB), which says why it refuses
+    max_message_bytes: int = Field(default=8 * 1024 * 1024, ge=64 * 1024, le=1024 ** 3)
     #: extra Zenoh configuration merged in as JSON5 paths, e.g. {"transport/link/tls": {...}}
     extra: dict[str, object] = Field(default_factory=dict)
 
@@ -36,6 +41,7 @@ class ZenohSettings(BaseModel):
         conf = zenoh.Config()
         conf.insert_json5("mode", json.dumps(self.mode))
         conf.insert_json5("scouting/multicast/enabled", json.dumps(self.multicast_scouting))
+        conf.insert_json5("transport/link/rx/max_message_size", json.dumps(self.max_message_bytes))
         if self.listen:
             conf.insert_json5("listen/endpoints", json.dumps(self.listen))
         if self.connect:

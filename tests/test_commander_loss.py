@@ -209,3 +209,29 @@ def test_a_wedged_almotion_keeps_its_token_but_its_silent_heartbeat_is_a_command
     assert took < 2.0, f"noticed {took:.1f} s after the stop"
     w.event("DCM/CommanderReturned", timeout=5)
     assert w.dcm.getStatus()["commander"] == "commanded"
+
+
+@pytest.mark.parametrize("forged", ["nao/heartbeat/*", "nao/heartbeat/ALM$*", "nao/**"])
+def test_a_heartbeat_put_on_a_wildcard_does_not_hide_a_wedged_almotion(watch, forged):
+    """As the wedged ALMotion above, while someone puts an empty payload every 5 ms on a
+    wildcard key over the heartbeat's: it reached the DCM's subscriber and kept the stopped
+    ALMotion "commanded". Only the commander's own concrete key counts now."""
+    w = watch(clock="wall")
+    w.motion.wakeUp()
+    stop = threading.Event()
+
+    def forge():
+        while not stop.is_set():
+            w.s.z.put(forged, b"")
+            time.sleep(0.005)
+    forger = threading.Thread(target=forge, daemon=True)
+    forger.start()
+    pid = w.sup.pids()["ALMotion"]
+    os.kill(pid, signal.SIGSTOP)
+    try:
+        lost = w.event("DCM/CommanderLost", timeout=5)[0]
+    finally:
+        os.kill(pid, signal.SIGCONT)
+        stop.set()
+        forger.join(2)
+    assert lost["why"].startswith("no heartbeat for") and lost["action"] == "crouch"

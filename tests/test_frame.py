@@ -225,3 +225,52 @@ def test_a_dcm_restarted_on_its_own_zero_is_followed_and_no_cycle_stalls(tmp_pat
             assert wait_for(lambda: (mem.getData("ALMotion/CycleStats/ClockRestarts") or 0) >= 1, 10.0)
         finally:
             s.close()
+
+
+def test_the_schema_cache_keeps_a_few_and_never_the_dcms_own_out():
+    """Anyone may put a schema (content-addressed: a forged one misreads no frame); a reader keeps
+    the few used or added last, and the one the DCM's frames use stays."""
+    reader = FrameReader()
+    own = Schema.of({"a": 1.0, "b": 2.0})
+    reader.add(own)
+    reader.read(pack_frame(1, 0.01, {"a": 1.0, "b": 2.0}, own))  # in use
+    for i in range(100):
+        reader.add(Schema.of({f"forged{i}/{j}": 0.0 for j in range(30)}))
+    assert len(reader._schemas) == reader.max_schemas
+    assert reader.read(pack_frame(2, 0.02, {"a": 1.5, "b": 2.5}, own))["values"] == {"a": 1.5, "b": 2.5}
+
+
+def test_a_client_takes_no_frame_or_event_put_on_a_wildcard_over_its_key(tmp_path):
+    """The services refused samples on a wildcard over their keys; the client's subscribers
+    (Session.subscribe: the view's live source, the bench rig, users' scripts) and its event
+    callbacks took them. Forged frames on nao/*/sensors and nao/DCM/sens$*, and an event on a
+    wildcard over its name, reach none of them; the real ones still come."""
+    with running_stack(tmp_path, ["ALMemory", "DCM"], clock="wall") as (stack, _):
+        s = Session(stack.client_zenoh().open(), timeout=10.0)
+        forger = stack.client_zenoh().open()
+        try:
+            frames: list[dict] = []
+            heard: list = []
+            sub = s.subscribe(s.keys.sensors(), lambda _k, f: frames.append(f))
+            mem = s.service("ALMemory")
+            mem.subscribeToEvent("forge/ev", lambda k, v, m: heard.append(v))
+            assert wait_for(lambda: len(frames) > 5, 20.0)
+            reader = s._frames
+            assert reader is not None and reader.latest is not None
+            real = frames[-1]
+            for i in range(50):
+                forged = encode(pack_frame(10**9 + i, 1e7 + i, real["values"], reader.latest))
+                forger.put("nao/*/sensors", forged)
+                forger.put("nao/DCM/sens$*", forged)
+            forger.put("nao/ALMemory/event/forge/*", encode("forged"))
+            forger.put("nao/ALMemory/event/**", encode("forged"))
+            mem.raiseEvent("forge/ev", "real")
+            assert wait_for(lambda: "real" in heard, 10.0)
+            n = len(frames)
+            assert wait_for(lambda: len(frames) > n + 5, 10.0)  # real frames still come
+            assert not [f for f in frames if f["cycle"] >= 10**9], "a forged frame was taken"
+            assert heard == ["real"]
+            sub.undeclare()
+        finally:
+            forger.close()
+            s.close()

@@ -228,6 +228,9 @@ class ALMemory(Service[ALMemoryConfig]):
             self._bad_input(f"sensor frame refused ({self.judge.refused} so far)", ValueError(why))
 
     def _on_insert_sample(self, sample: zenoh.Sample) -> None:
+        if why := refuse_wide(str(sample.key_expr), self.ctx.keys.insert()):  # nao/*/insert reached it before
+            self._bad_input("insert rejected", ValueError(why))
+            return
         try:
             values = decode(sample.payload.to_bytes(), self.config.max_payload_bytes)
             if not isinstance(values, dict):

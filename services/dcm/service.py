@@ -268,7 +268,11 @@ class DCM(Service[DCMConfig]):
         if self._lockstep is not None:
             self._lockstep.set_alive(name, alive)
 
-    def _on_heartbeat(self, _sample: zenoh.Sample) -> None:
+    def _on_heartbeat(self, sample: zenoh.Sample) -> None:
+        # only the commander's own concrete key: a put on nao/heartbeat/* (or nao/**) reached this
+        # subscriber too, and kept a wedged ALMotion "commanded"
+        if refuse_wide(str(sample.key_expr), self.ctx.keys.heartbeat(self.config.watchdog.commander)):
+            return
         self._heartbeat_at = time.monotonic()
 
     def _commander_state(self) -> tuple[bool, str]:
