@@ -235,3 +235,32 @@ def test_a_heartbeat_put_on_a_wildcard_does_not_hide_a_wedged_almotion(watch, fo
         stop.set()
         forger.join(2)
     assert lost["why"].startswith("no heartbeat for") and lost["action"] == "crouch"
+
+
+def test_a_restarted_dcm_takes_its_clock_only_from_almemory(watch):
+    """A queryable over ALMemory's data keys (``nao/*/data/DCM/*``), replying on the concrete
+    keys the restarted DCM reads its clock from, is not ALMemory: its answer is ignored, and DCM
+    time goes on from the last frame ALMemory holds (before: "time goes on from 1000000.000 s")."""
+    from shared_memory.codec import encode
+    w = watch()
+    w.sim_sleep(1.0)
+
+    def answer(query) -> None:
+        key = str(query.key_expr)
+        if key.endswith("DCM/Time") or key.endswith("DCM/Cycle"):
+            query.reply(key, encode(1_000_000.0 if key.endswith("Time") else 100_000_000))
+    rogue = w.s.z.declare_queryable("nao/*/data/DCM/*", answer)
+    try:
+        before = w.frames[-1]
+        w.sup.kill("DCM")
+        w.sup.respawn("DCM")
+        w.sup.wait_alive(["DCM"], 60)
+        seen = len(w.frames)
+        assert wait_for(lambda: len(w.frames) > seen + 20, 30)
+        after = w.frames[seen:]
+        assert before["time"] < after[0]["time"] < before["time"] + 30, after[0]["time"]
+        assert after[0]["cycle"] < 10**6
+        log = (w.sup.log_dir / "DCM.log").read_text()
+        assert "not ALMemory's" in log and "time goes on from 1000000" not in log
+    finally:
+        rogue.undeclare()

@@ -22,6 +22,7 @@ import zenoh
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
 from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
+from shared_memory.identity import Identities, replier_of
 from shared_memory.zconf import Keys, refuse_wide
 
 from . import realtime
@@ -92,13 +93,26 @@ class Context:
     def memory_get(self, keys: list[str], timeout: float = 0.5) -> dict[str, Any]:
         """The values ALMemory holds for ``keys`` (those it has), read through its data
         queryable; empty when it does not answer within ``timeout`` s (it may be down too).
-        For start-up only: never on a cycle."""
+        Only ALMemory's own replies count: on the concrete key asked, from the session holding
+        ALMemory's identity token (a queryable on ``nao/*/data/DCM/*`` had answered a restarted
+        DCM's read of its clock). For start-up only: never on a cycle."""
+        identities = Identities(self.z, self.keys)
         found: dict[str, Any] = {}
         for key in keys:
+            wanted = self.keys.data(key)
             try:
-                for reply in self.z.get(self.keys.data(key), timeout=timeout):
-                    if reply.ok is not None:
-                        found[key] = decode(reply.ok.payload.to_bytes())
+                # every reply (Zenoh's default keeps one per key, the latest: an impostor's could
+                # have hidden ALMemory's), then only ALMemory's taken
+                for reply in self.z.get(wanted, timeout=timeout, target=zenoh.QueryTarget.ALL,
+                                        consolidation=zenoh.ConsolidationMode.NONE):
+                    if reply.ok is None:
+                        continue
+                    where, who = str(reply.ok.key_expr), replier_of(reply)
+                    if where != wanted or not identities.trusts("ALMemory", who):
+                        log.warning("%s: ignored a reply to its read of %s from %s on %s: not ALMemory's",
+                                    self.name, key, who, where)
+                        continue
+                    found[key] = decode(reply.ok.payload.to_bytes())
             except (CodecError, zenoh.ZError):
                 continue
         return found
