@@ -32,6 +32,12 @@ def test_access_control_block_lets_only_almotion_command_the_dcm():
     assert "user:almotion" not in denied and {"user:dcm", "user:operator", "user:gateway"} <= set(denied)
     assert "user:gateway" not in pol["writers write"]["subjects"]  # the gateway is read-only
     assert pol["only the DCM publishes sensors"]["subjects"].count("user:dcm") == 0
+    # switching the safety off: nobody by default, a safety user when named
+    assert {"user:operator", "user:almotion"} <= set(pol["only the safety users switch the safety off"]["subjects"])
+    named = access_control(Security(ca_certificate="ca.pem", users_file="u", safety_users=["tech"]), SERVICES)
+    pol = {p["id"]: p for p in named["policies"]}
+    assert "user:tech" not in pol["only the safety users switch the safety off"]["subjects"]
+    assert "user:tech" in pol["writers write"]["subjects"]
 
 
 @pytest.fixture(scope="module")
@@ -136,6 +142,17 @@ def test_publishing_actuator_commands_is_denied_to_all_but_almotion(secure):
                     other.service("DCM").set([HEAD_CMD, "ClearAll", [[start - 0.6, 0]]])
         assert abs(head_after(s) - start) < 0.02  # the robot did not move
         assert len(s.service("DCM").getCommandTrace(1024)) == traced  # nothing reached the DCM
+
+
+def test_an_operator_cannot_switch_the_fall_manager_or_collision_protection_off(secure):
+    cfg, users, _ = secure
+    with session(cfg, "operator", users["operator"]) as s:
+        motion = s.service("ALMotion")
+        for method, args in (("setFallManagerEnabled", [False]), ("setCollisionProtectionEnabled", ["Arms", False])):
+            with pytest.raises(ZenoqiError):
+                s.call("ALMotion", method, *args)
+        assert motion.getFallManagerEnabled() is True and motion.getCollisionProtectionEnabled("Arms") is True
+        motion.setStiffnesses("Head", 0.8)  # the rest of ALMotion is the operator's still
 
 
 def test_no_login_no_entry_and_a_wrong_password_neither(secure):

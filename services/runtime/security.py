@@ -12,7 +12,8 @@ router is where the rules hold:
 - **Access control** (:func:`access_control`, Zenoh's ACL, deny by default): everybody may
   subscribe and call the read-only methods (``get*``); the services and the operators may
   publish and call the rest; only the ``actuator_users`` (ALMotion) may publish DCM actuator
-  commands or call the DCM's command methods; only the DCM may publish sensor frames; only a
+  commands or call the DCM's command methods; only the ``safety_users`` (nobody by default)
+  may switch the fall manager or collision protection; only the DCM may publish sensor frames; only a
   service's login may be that service (declare its queryable, reply under its keys, hold its
   alive and identity tokens, publish what it alone publishes).
 - **A read-only gateway** (``public_listen``, :mod:`.gateway`): in the router process, a
@@ -31,6 +32,9 @@ from shared_memory.zconf import Keys
 
 #: the DCM's RPC methods that move the robot (the actuator topic's other door)
 DCM_COMMAND_METHODS = ("set", "setAlias", "createAlias", "injectFault")
+#: what switches off what keeps the robot safe: only ``safety_users`` may call these (on or
+#: off: the router sees the method, not its arguments)
+SAFETY_METHODS = {"ALMotion": ("setFallManagerEnabled", "setCollisionProtectionEnabled")}
 #: read-only RPC methods besides get*: open to every login, the gateway included
 READ_METHODS = ("robotIsWakeUp", "getSummary")
 GATEWAY_USER = "gateway"
@@ -51,6 +55,9 @@ class Security(BaseModel):
     operators: list[str] = Field(default_factory=lambda: ["operator"])
     #: the only users who may command the DCM (actuator topic and command methods)
     actuator_users: list[str] = Field(default_factory=lambda: ["almotion"])
+    #: the only users who may switch the fall manager or collision protection (SAFETY_METHODS):
+    #: nobody by default, operators included (a person who must, gets a login named here)
+    safety_users: list[str] = Field(default_factory=list)
     #: endpoints of the read-only gateway for clients without a login (none: no gateway)
     public_listen: list[str] = Field(default_factory=list)
 
@@ -92,6 +99,7 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
     k = Keys(ns)
     service_users = [s.lower() for s in services]
     writers = sorted(set(service_users) | set(sec.operators) | set(sec.actuator_users))
+    writers = sorted(set(writers) | set(sec.safety_users))
     everyone = sorted(set(writers) | {GATEWAY_USER})
     rules = [
         # what anyone logged in may receive and ask for: subscriptions, liveliness, replies
@@ -108,6 +116,8 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
         _rule("no-actuators", "deny", ["put", "delete"], [k.actuators()], ["ingress"]),
         _rule("no-dcm-commands", "deny", ["query"], [k.rpc("DCM", m) for m in DCM_COMMAND_METHODS], ["ingress"]),
         _rule("no-sensors", "deny", ["put", "delete"], [k.sensors(), k.frame_schema()], ["ingress"]),
+        _rule("no-safety-switches", "deny", ["query"],
+              [k.rpc(svc, m) for svc, methods in SAFETY_METHODS.items() for m in methods], ["ingress"]),
     ]
     # only a service may be that service: its calls' queryable and replies, its alive and
     # identity tokens, and what it alone publishes, are its own login's
@@ -135,6 +145,8 @@ def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[
         {"id": "writers write", "rules": ["write"], "subjects": ids(writers)},
         {"id": "only ALMotion commands the DCM", "rules": ["no-actuators", "no-dcm-commands"],
          "subjects": ids([u for u in everyone if u not in sec.actuator_users])},
+        {"id": "only the safety users switch the safety off", "rules": ["no-safety-switches"],
+         "subjects": ids([u for u in everyone if u not in sec.safety_users])},
         {"id": "only the DCM publishes sensors", "rules": ["no-sensors"],
          "subjects": ids([u for u in everyone if u != "dcm"])},
         *({"id": f"only {s} is {s}", "rules": [f"be-{s}", f"publish-as-{s}"],
