@@ -8,11 +8,13 @@ import time
 import certs
 import pytest
 import yaml
+import zenoh
 from conftest import free_ports, write_stack
 
 from services.runtime.config import StackConfig, load_model
 from services.runtime.launcher import Supervisor
 from services.runtime.security import Security, access_control
+from shared_memory import keys as K
 from shared_memory.client import Session
 from shared_memory.codec import encode
 from shared_memory.errors import AccessDenied, ZenoqiError
@@ -184,6 +186,40 @@ def test_unauthenticated_clients_read_through_the_gateway_but_cannot_write(secur
         assert abs(head_after(op) - start) < 0.02  # the robot did not move
         with pytest.raises(ZenoqiError, match="anon"):
             op.service("ALMemory").getData("security/anon")  # and nothing was written
+
+
+def test_anonymous_clients_cannot_speak_to_each_other_as_services(secure):
+    """On the gateway's public side an anonymous client declares ALMemory's identity token and
+    a queryable for its getData, and publishes frames: another anonymous client believes none of
+    it (before: 6-8 of 8 calls and 10 of 10 frames, and a fake service listed)."""
+    cfg, users, port = secure
+    endpoint = [f"tcp/127.0.0.1:{port}"]
+    rogue = ZenohSettings(mode="client", connect=endpoint).open()
+    try:
+        fake = rogue.declare_queryable("nao/ALMemory/rpc/getData", lambda q: q.reply(q.key_expr, encode({"ok": 42})))
+        tokens = [rogue.liveliness().declare_token(f"nao/id/ALMemory/{rogue.zid()}"),
+                  rogue.liveliness().declare_token("nao/alive/Impostor")]
+        with Session(ZenohSettings(mode="client", connect=endpoint).open(), timeout=2) as anon:
+            frames: list = []
+            sub = anon.subscribe("nao/DCM/sensors", lambda _k, f: frames.append(f))
+            time.sleep(0.5)
+            for i in range(10):
+                rogue.put("nao/DCM/sensors", encode({"cycle": 10**9 + i, "time": 1e7, "values": {}}))
+            replies = list(anon.z.get("nao/ALMemory/rpc/getData", payload=encode([K.DCM_TIME]), timeout=2,
+                                      target=zenoh.QueryTarget.ALL, consolidation=zenoh.ConsolidationMode.NONE))
+            assert replies and all(r.replier_id is None or str(r.replier_id.zid) != str(rogue.zid()) for r in replies)
+            assert all(anon.service("ALMemory").getData(K.DCM_TIME) != 42 for _ in range(8))
+            assert "Impostor" not in anon.services()
+            held = [str(r.ok.key_expr) for r in anon.z.liveliness().get("nao/id/ALMemory/*", timeout=1) if r.ok]
+            assert not [k for k in held if k.endswith(str(rogue.zid()))]
+            time.sleep(0.5)
+            assert not [f for f in frames if f.get("cycle", 0) >= 10**9]
+            sub.undeclare()
+        fake.undeclare()
+        for t in tokens:
+            t.undeclare()
+    finally:
+        rogue.close()
 
 
 def test_security_config_errors_are_clear(tmp_path):

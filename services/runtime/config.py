@@ -179,6 +179,7 @@ class StackConfig(Strict):
         if s.router_certificate and s.router_private_key:  # a tls/ public endpoint shows the same certificate
             public_extra = sec.tls_server(self.path(s.ca_certificate), self.path(s.router_certificate),
                                           self.path(s.router_private_key))
+        public_extra["access_control"] = sec.public_access_control(self.namespace)
         public = ZenohSettings(mode="router", listen=list(s.public_listen), extra=public_extra)
         if not self.router:
             raise ConfigError("security.public_listen: the gateway needs the stack's router")

@@ -94,6 +94,29 @@ def _rule(rid: str, permission: str, messages: list[str], keys: list[str], flows
     return {"id": rid, "permission": permission, "messages": messages, "key_exprs": keys, "flows": flows}
 
 
+def public_access_control(ns: str = "nao") -> dict[str, Any]:
+    """The gateway's public router: what an anonymous client may send is subscriptions and
+    queries under the namespace (read calls, answered by the gateway, which refuses the rest),
+    nothing else: no publication, queryable, reply or liveliness token of its own, so no
+    anonymous client can speak to another as a service (before, one declared ALMemory's and
+    ALMotion's identity tokens and queryables there and was believed). What the gateway itself
+    sends (forwarded data, replies, the services' tokens) leaves from the router's own session."""
+    k = Keys(ns)
+    rules = [
+        _rule("anonymous-read", "allow",
+              ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query", "query"],
+              [k.everything()], ["ingress"]),
+        _rule("to-anonymous", "allow",
+              ["put", "delete", "reply", "query", "liveliness_token", "declare_subscriber", "declare_queryable",
+               "declare_liveliness_subscriber", "liveliness_query"],
+              [k.everything()], ["egress"]),
+    ]
+    subject = {"id": "anyone"}  # no attribute: every remote session of this router
+    return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": [subject],
+            "policies": [{"id": "anonymous clients read", "rules": ["anonymous-read", "to-anonymous"],
+                          "subjects": ["anyone"]}]}
+
+
 def access_control(sec: Security, services: list[str], ns: str = "nao") -> dict[str, Any]:
     """Zenoh's ``access_control`` block for the router (deny wins over allow; default deny)."""
     k = Keys(ns)
