@@ -312,3 +312,17 @@ def test_a_simulator_that_goes_unstable_is_the_dcms_error_state_until_the_robot_
     dcm._inject("posture", {"name": "StandInit"})
     dcm.step(4, 0.04)
     assert dcm.status == "ok"
+
+
+def test_inject_fault_is_refused_on_a_real_robot_whatever_the_config_says():
+    """LoLA with no simulator's control channel is a real NAO: injectFault is refused by name,
+    fault_injection on or not; the simulators (and a recording, a mock) take it."""
+    dcm = DCM(DCMConfig(backend="lola", fault_injection=True), StackConfig())
+    dcm.backend.configure({})
+    assert not dcm.backend.simulated
+    with pytest.raises(BadArgumentsError, match="the lola backend drives a real robot"):
+        dcm.injectFault("push", {"direction": 0.0, "impulse": 1.0})
+    dcm.backend.configure({"control_socket": "/tmp/nao.control"})
+    assert dcm.backend.simulated  # the simulated NAO behind LoLA's socket
+    for name in ("mujoco", "mock", "replay"):
+        assert create(name).simulated, name

@@ -472,6 +472,9 @@ class DCM(Service[DCMConfig]):
             raise BadArgumentsError("injectFault: fault injection is off in this DCM's configuration "
                                     "(fault_injection: false): faults are for simulated robots; set "
                                     "fault_injection: true in the DCM's config to use them")
+        if not self.backend.simulated:
+            raise BadArgumentsError(f"injectFault: the {self.config.backend} backend drives a real robot (no simulator "
+                                    f"behind it): faults are only for simulated robots")
         params = fault_params(kind, params)
         with self.ctx.lock if self.started else contextlib.nullcontext():
             settle = self._inject(kind, params)

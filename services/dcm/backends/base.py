@@ -31,6 +31,12 @@ class BackendError(RuntimeError):
 class Backend(ABC):
     #: True when the backend is the clock (simulation, replay): the DCM steps it
     owns_time: bool = False
+
+    @property
+    def simulated(self) -> bool:
+        """Whether no real robot is behind this backend (a simulator, a recording, a mock):
+        only then does the DCM take ``injectFault``. A real robot's is not."""
+        return False
     #: the LED actuator keys this robot has (the DCM accepts ``set`` on these)
     leds: tuple[str, ...] = ()
 

@@ -247,6 +247,11 @@ class LolaBackend(Backend):
             raise ValueError(f"sim lola: {reply.get('error', 'no reply')}")
         return reply
 
+    @property
+    def simulated(self) -> bool:
+        """The simulated NAO behind LoLA's socket has a control channel; a real NAO has none."""
+        return bool(self.params.control_socket)
+
     def inject(self, kind: str, params: dict[str, Any]) -> float:
         """push, hold, posture, encoder: as on the mujoco backend, through the control channel."""
         if kind not in ("push", "hold", "posture", "encoder"):

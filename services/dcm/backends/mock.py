@@ -10,6 +10,7 @@ from .base import Backend
 
 class MockBackend(Backend):
     owns_time = False
+    simulated = True  # type: ignore[assignment]  # no real robot behind it
     leds = K.LED_KEYS
 
     def configure(self, params: dict[str, Any]) -> None:

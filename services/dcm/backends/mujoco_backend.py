@@ -23,6 +23,7 @@ class MujocoParams(BaseModel):
 
 class MujocoBackend(Backend):
     owns_time = True
+    simulated = True  # type: ignore[assignment]  # no real robot behind it
 
     def configure(self, params: dict[str, Any]) -> None:
         self.params = parse_params("mujoco", MujocoParams, params)

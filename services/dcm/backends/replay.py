@@ -24,6 +24,7 @@ class ReplayParams(BaseModel):
 
 class ReplayBackend(Backend):
     owns_time = True
+    simulated = True  # type: ignore[assignment]  # no real robot behind it
 
     def configure(self, params: dict[str, Any]) -> None:
         self.params = parse_params("replay", ReplayParams, params)
