@@ -10,13 +10,14 @@ from anonymous clients go nowhere: there is no path back, whatever the ACL says.
 from __future__ import annotations
 
 import logging
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import zenoh
 
 from shared_memory.codec import encode
-from shared_memory.errors import AccessDenied
+from shared_memory.errors import AccessDenied, CallTimeoutError
 from shared_memory.identity import Identities, replier_of
 from shared_memory.zconf import Keys, is_concrete
 
@@ -38,8 +39,13 @@ def readable(ns: str, key: str) -> bool:
 
 
 class Gateway:
+    """``per_target``: the calls forwarded at once to one service (or to ALMemory's data), each
+    waiting at most ``timeout_s`` upstream; one more is refused at once, saying so. So a slow or
+    silent upstream holds at most that many of the ``workers``, and the others keep answering."""
+
     def __init__(
-        self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0
+        self, public: zenoh.Session, upstream: zenoh.Session, ns: str = "nao", timeout_s: float = 10.0,
+        workers: int = 8, per_target: int = 2,
     ) -> None:
         self.public, self.upstream, self.ns, self.timeout_s = public, upstream, ns, timeout_s
         self.tokens: dict[str, list] = {}
@@ -48,12 +54,54 @@ class Gateway:
         self._me = str(public.zid())
         self.identities = Identities(upstream, self.keys)
         self.forwarded = self.denied = 0
-        self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="gateway")
+        self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="gateway")
+        self.per_target = per_target
+        self._busy: dict[str, int] = {}
+        self._busy_lock = threading.Lock()
+        self.refused_busy = 0
         self._decl: list[Any] = [
             upstream.declare_subscriber(self.keys.everything(), self._forward),
             upstream.liveliness().declare_subscriber(self.keys.alive_any(), self._on_token, history=True),
-            public.declare_queryable(self.keys.everything(), lambda q: self._pool.submit(self._answer, q)),
+            public.declare_queryable(self.keys.everything(), self._admit),
         ]
+
+    @staticmethod
+    def target_of(key: str) -> str:
+        """What a query's in-flight calls are counted against: the service it names."""
+        parts = key.split("/")
+        return parts[1] if len(parts) > 1 else key
+
+    def _admit(self, query: zenoh.Query) -> None:
+        """On Zenoh's thread: a query whose target already has ``per_target`` calls in flight is
+        refused now (no worker taken); any other goes to a worker."""
+        key = str(query.key_expr)
+        target = self.target_of(key)
+        with self._busy_lock:
+            n = self._busy.get(target, 0)
+            if n < self.per_target:
+                self._busy[target] = n + 1
+        if n >= self.per_target:
+            self.refused_busy += 1
+            try:
+                query.reply_err(encode(CallTimeoutError(
+                    f"{key}: the gateway already has {n} calls to {target} waiting on it; try again").to_wire()))
+            finally:
+                query.drop()
+            return
+        try:
+            self._pool.submit(self._answer_counted, query, target)
+        except RuntimeError:  # shutting down
+            self._done(target)
+
+    def _done(self, target: str) -> None:
+        with self._busy_lock:
+            self._busy[target] -= 1
+
+    def _answer_counted(self, query: zenoh.Query, target: str) -> None:
+        try:
+            self._answer(query)
+        finally:
+            self._done(target)
 
     def _forward(self, sample: zenoh.Sample) -> None:
         if sample.kind == zenoh.SampleKind.PUT:
