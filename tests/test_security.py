@@ -222,6 +222,43 @@ def test_anonymous_clients_cannot_speak_to_each_other_as_services(secure):
         rogue.close()
 
 
+def test_an_operator_and_an_anonymous_client_cannot_reach_the_receivers(secure):
+    """Through the TLS router and the gateway: forged frames on wildcard keys over the sensor
+    topic reach no client's subscriber; 100 forged schemas leave a client's reader at its bound;
+    64 MB messages from an operator (to the router) and from an anonymous client (to the gateway)
+    are dropped by the transport, and the robot does not notice."""
+    from shared_memory.frame import pack_frame
+    cfg, users, port = secure
+    with session(cfg, "operator", users["operator"]) as op, \
+            Session(ZenohSettings(mode="client", connect=[f"tcp/127.0.0.1:{port}"]).open(), timeout=2) as anon:
+        frames: list = []
+        sub = op.subscribe("nao/DCM/sensors", lambda _k, f: frames.append(f))
+        events: list = []
+        evs = [op.subscribe(op.keys.event(e), lambda k, _v: events.append(k))
+               for e in (K.EV_SENSOR_FRAMES_LOST, K.EV_COMMANDER_LOST, K.EV_ROBOT_IS_FALLING)]
+        end = time.monotonic() + 20
+        while len(frames) < 5 and time.monotonic() < end:
+            time.sleep(0.05)
+        reader = op._frames
+        assert reader is not None and reader.latest is not None
+        real = frames[-1]["values"]
+        for i in range(50):
+            forged = encode(pack_frame(10**9 + i, 1e7, real, reader.latest))
+            op.z.put("nao/*/sensors", forged)
+            op.z.put("nao/DCM/sens$*", forged)
+        for i in range(100):
+            op.z.put("nao/*/schema", encode({"keys": [f"forged/{i}/{j}" for j in range(50)]}))
+        big = encode(["x" * (64 * 1024 * 1024)])
+        for z in (op.z, anon.z):
+            for _ in range(3):
+                z.put("nao/ALMemory/insert", big)
+        time.sleep(1.5)
+        assert not [f for f in frames if f["cycle"] >= 10**9] and len(reader._schemas) <= reader.max_schemas
+        assert events == [] and op.service("ALMotion").getFallManagerState()["state"] == "Monitoring"
+        for x in (sub, *evs):
+            x.undeclare()
+
+
 def test_security_config_errors_are_clear(tmp_path):
     from services.runtime.config import ConfigError
     bad = tmp_path / "stack.yaml"
