@@ -377,3 +377,19 @@ def test_garbage_on_the_topics_is_refused_counted_and_said(stack):
     assert any(w in mem.getData("ALMemory/LastError") for w in ("refused", "rejected"))  # the last one said
     assert not [k for k in mem.getDataList("") if "a*b" in k]
     _same(s, sup, pids)
+
+
+def test_the_dcms_clock_in_almemory_is_written_from_its_frames_alone(stack):
+    """A restarted DCM goes on from DCM/Time and DCM/Cycle as ALMemory holds them: no call, insert
+    or put may set or remove them (an operator's insertData while the DCM was down did)."""
+    s, sup, pids, _ = stack
+    mem = s.service("ALMemory")
+    for call in (lambda: mem.insertData("DCM/Time", 1e6), lambda: mem.insertListData([["DCM/Cycle", 10**8]]),
+                 lambda: mem.removeData("DCM/Time")):
+        with pytest.raises(BadArgumentsError, match="the DCM's clock, written from its sensor frames alone"):
+            call()
+    s.z.put(s.keys.insert(), encode({"DCM/Time": 1e6}))
+    s.z.put(s.keys.data("DCM/Time"), encode(1e6))
+    time.sleep(0.3)
+    assert mem.getData("DCM/Time") < 1e5 and mem.getData("DCM/Cycle") < 10**7
+    _same(s, sup, pids)

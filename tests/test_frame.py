@@ -197,7 +197,7 @@ def test_a_forged_frame_stalls_no_cycle_through_the_processes(tmp_path):
 
 
 def test_a_dcm_restarted_on_its_own_zero_is_followed_and_no_cycle_stalls(tmp_path):
-    """The DCM killed, ALMemory's record of its clock gone, the DCM started again: its time
+    """The DCM and ALMemory killed, ALMemory back empty, the DCM started again: its time
     starts from 0, behind what ALMotion last saw. ALMotion's frame judge follows the new clock
     and so do its sim clock and its schedule (before, the cycle waited for the old clock's
     next deadline for good while the new frames came): the head still moves, and the restart
@@ -209,9 +209,9 @@ def test_a_dcm_restarted_on_its_own_zero_is_followed_and_no_cycle_stalls(tmp_pat
             motion, mem, dcm = s.service("ALMotion"), s.service("ALMemory"), s.service("DCM")
             assert wait_for(lambda: dcm.getTime() > 3000, 30.0)  # well past what the new clock starts from
             sup.kill("DCM")
-            time.sleep(0.5)
-            mem.removeData(K.DCM_TIME)
-            mem.removeData(K.DCM_CYCLE)
+            sup.kill("ALMemory")  # no persistence: it comes back empty, with no record of the clock
+            sup.respawn("ALMemory")
+            sup.wait_alive(["ALMemory"], 60)
             sup.respawn("DCM")
             assert wait_for(lambda: 0 < (dcm.getTime() or 0) < 3000, 30.0)  # the new DCM, from 0
             assert wait_for(lambda: mem.getData(K.MOTION_SAFE_STATE) == "", 30.0), (

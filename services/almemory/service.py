@@ -36,6 +36,9 @@ log = logging.getLogger("zenoqi.almemory")
 
 KEY_ADDED, KEY_REMOVED = K.EV_KEY_ADDED, K.EV_KEY_REMOVED
 LAST_ERROR, FRAMES_REFUSED = K.ALMEMORY_LAST_ERROR, K.ALMEMORY_FRAMES_REFUSED
+#: the DCM's clock as ALMemory holds it, which a restarted DCM goes on from: written from the
+#: believed frames alone (an operator's insertData("DCM/Time", ...) while the DCM was down set it)
+CLOCK_KEYS = frozenset({K.DCM_CYCLE, K.DCM_TIME})
 
 
 class ALMemoryConfig(ServiceConfig):
@@ -170,9 +173,13 @@ class ALMemory(Service[ALMemoryConfig]):
                 self._keyexprs[key] = None
         return self._keyexprs[key]
 
-    def _write(self, pairs: list[tuple[str, Any]], ts: float | None = None, journal: bool = False) -> None:
+    def _write(self, pairs: list[tuple[str, Any]], ts: float | None = None, journal: bool = False,
+               frame: bool = False) -> None:
         """Insert pairs atomically, then tell subscribers (KeyAdded, forwarded changes);
-        ``journal``: an acknowledged write (an RPC's), journaled before it returns."""
+        ``journal``: an acknowledged write (an RPC's), journaled before it returns; ``frame``: a
+        believed sensor frame's, the only writer of the DCM's clock keys."""
+        if not frame and (clock := sorted(CLOCK_KEYS.intersection(k for k, _ in pairs))):
+            raise BadArgumentsError(f"{', '.join(clock)}: the DCM's clock, written from its sensor frames alone")
         with self.store.lock:
             if len(self.store) + len(pairs) > self.config.max_keys:
                 new = sum(1 for k, _ in pairs if k not in self.store)
@@ -209,7 +216,7 @@ class ALMemory(Service[ALMemoryConfig]):
                 return
             pairs = list(frame["values"].items())
             self._write(pairs)
-            self._write([(K.DCM_CYCLE, frame.get("cycle")), (K.DCM_TIME, frame.get("time"))])
+            self._write([(K.DCM_CYCLE, frame.get("cycle")), (K.DCM_TIME, frame.get("time"))], frame=True)
         except UnknownSchema:
             return  # just started: the schema has been asked for
         except Exception as exc:  # not a frame at all: refused and counted the same way
@@ -327,6 +334,8 @@ class ALMemory(Service[ALMemoryConfig]):
 
     @rpc
     def removeData(self, key: str) -> None:
+        if key in CLOCK_KEYS:
+            raise BadArgumentsError(f"{key}: the DCM's clock, written from its sensor frames alone")
         with self.store.lock:
             self.store.remove(key)
             self._log("r", key)
