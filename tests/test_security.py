@@ -42,6 +42,10 @@ def test_access_control_block_lets_only_almotion_command_the_dcm():
     assert "user:tech" in pol["writers write"]["subjects"]
 
 
+#: the secured stack's supervisor, for the attacks that stop or restart a service
+SUPERVISOR: dict = {}
+
+
 @pytest.fixture(scope="module")
 def secure(tmp_path_factory):
     if WHY:
@@ -66,6 +70,7 @@ def secure(tmp_path_factory):
     sup = Supervisor(stack, log_dir=tmp / "logs", restart=False)  # logs in as client_user (operator)
     sup.start(wait_timeout=60)
     cfg = load_model(stack, StackConfig)
+    SUPERVISOR["sup"] = sup  # the attacks that stop or restart a service need it
     yield cfg, users, public_port
     sup.stop()
     router.terminate()
@@ -411,3 +416,79 @@ def test_a_login_is_bound_to_its_password_and_names_no_one_else(secure):
     for user, password in (("almotion", users["operator"]), ("dcm", users["almotion"]), ("operator", users["dcm"])):
         with pytest.raises(Exception, match="Unable to connect"):
             _settings(cfg, login=(user, password)).open()
+
+
+# the two attacks below stop or restart a service of the shared stack: they come last, the
+# restart the very last
+
+
+def test_an_operators_heartbeat_on_a_wildcard_does_not_hide_a_wedged_almotion(secure):
+    """ALMotion stopped while an operator puts an empty payload every 5 ms on nao/heartbeat/*
+    (the ACL's rule names the concrete key; the wildcard passed it, and the DCM took it)."""
+    import os
+    import signal
+    import threading
+    cfg, users, _ = secure
+    sup = SUPERVISOR["sup"]
+    with session(cfg, "operator", users["operator"]) as op:
+        events: list = []
+        subs = [op.subscribe(op.keys.event(e), lambda k, v: events.append((k, v)))
+                for e in (K.EV_COMMANDER_LOST, K.EV_COMMANDER_RETURNED)]
+        stop = threading.Event()
+
+        def forge() -> None:
+            while not stop.is_set():
+                op.z.put("nao/heartbeat/*", b"")
+                time.sleep(0.005)
+        forger = threading.Thread(target=forge, daemon=True)
+        forger.start()
+        pid = sup.pids()["ALMotion"]
+        os.kill(pid, signal.SIGSTOP)
+        try:
+            end = time.monotonic() + 5
+            while not any(K.EV_COMMANDER_LOST in k for k, _ in events) and time.monotonic() < end:
+                time.sleep(0.05)
+        finally:
+            os.kill(pid, signal.SIGCONT)
+            stop.set()
+            forger.join(2)
+        lost = [v for k, v in events if K.EV_COMMANDER_LOST in k]
+        assert lost and lost[0]["why"].startswith("no heartbeat for"), events
+        end = time.monotonic() + 10
+        while not any(K.EV_COMMANDER_RETURNED in k for k, _ in events) and time.monotonic() < end:
+            time.sleep(0.05)
+        assert any(K.EV_COMMANDER_RETURNED in k for k, _ in events)
+        for sub in subs:
+            sub.undeclare()
+
+
+def test_a_restarted_dcm_takes_its_clock_from_almemory_not_from_an_operator(secure):
+    """An operator's queryable over ALMemory's data keys, and its insertData of the DCM's clock,
+    while the DCM restarts: the DCM's time goes on from ALMemory's record of its frames."""
+    cfg, users, _ = secure
+    sup = SUPERVISOR["sup"]
+    with session(cfg, "operator", users["operator"]) as op:
+        mem = op.service("ALMemory")
+        frames_in_memory(op)
+        before = mem.getData(K.DCM_TIME)
+
+        def answer(query) -> None:
+            key = str(query.key_expr)
+            query.reply(key, encode(1_000_000.0 if key.endswith("Time") else 100_000_000))
+        rogue = op.z.declare_queryable("nao/*/data/DCM/*", answer)
+        try:
+            sup.kill("DCM")
+            with pytest.raises(ZenoqiError, match="the DCM's clock"):
+                mem.insertData(K.DCM_TIME, 1_000_000.0)
+            sup.respawn("DCM")
+            sup.wait_alive(["DCM"], 60)
+            end = time.monotonic() + 20
+            while mem.getData(K.DCM_TIME) <= before and time.monotonic() < end:
+                time.sleep(0.05)
+            after = mem.getData(K.DCM_TIME)
+            assert before < after < before + 60, (before, after)
+        finally:
+            rogue.undeclare()
+    # the last test on the shared stack (keep it last): the DCM it respawned ends with the stack
+    # here, not as a process the test left behind
+    sup.stop()
