@@ -7,6 +7,11 @@
 FRAME_TORSO = 0
 FRAME_WORLD = 1
 FRAME_ROBOT = 2
+#: NAOqi's older names of the same spaces
+SPACE_TORSO, SPACE_WORLD, SPACE_NAO = FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT
+#: NAOqi's degree <-> radian factors
+TO_RAD = 0.017453292519943295
+TO_DEG = 57.29577951308232
 #: the axes a Cartesian command controls (bit mask)
 AXIS_MASK_X = 1
 AXIS_MASK_Y = 2

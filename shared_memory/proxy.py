@@ -44,7 +44,9 @@ class ServiceProxy:
     """Attribute access becomes a remote call: ``proxy.getData("k")``. As NAOqi's ALProxy:
     ``proxy.post.moveTo(1, 0, 0)`` starts a call and returns its id at once;
     ``proxy.wait(id, timeout_ms)`` and ``proxy.isRunning(id)`` follow it, and (zenoqi's own)
-    ``proxy.result(id)`` gives its value or raises its error."""
+    ``proxy.result(id)`` gives its value or raises its error. ``wait`` answers as NAOqi's does:
+    True when the time ran out with the call still running, False once it has returned, so a
+    ported ``while motion.wait(task, 100): ...`` loop runs while the call does."""
 
     #: how long a posted call may run [s] (blocking motion calls take a while)
     POST_TIMEOUT_S = 600.0
@@ -90,10 +92,14 @@ class ServiceProxy:
             raise ValueError(f"{self._name}: no posted task {task_id!r}") from None
 
     def wait(self, task_id: int, timeout_ms: int = 0) -> bool:
-        """True once the posted call has ended; ``timeout_ms`` 0 waits for ever (NAOqi)."""
-        ended = self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
+        """NAOqi's ``wait``: wait for the posted call to end, at most ``timeout_ms`` (0: for
+        ever); True if the time ran out first (the call still runs), False once it has returned."""
+        ended = self._ended(task_id, timeout_ms)
         self._prune(force=True)
-        return ended
+        return not ended
+
+    def _ended(self, task_id: int, timeout_ms: int) -> bool:
+        return self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
 
     def isRunning(self, task_id: int) -> bool:
         return not self._task(task_id).done.is_set()
@@ -101,7 +107,7 @@ class ServiceProxy:
     def result(self, task_id: int, timeout_ms: int = 0) -> Any:
         """The posted call's return value, waiting for it; its remote error is raised here."""
         t = self._task(task_id)
-        if not self.wait(task_id, timeout_ms):
+        if not self._ended(task_id, timeout_ms):
             raise CallTimeoutError(f"{self._name}: task {task_id} still running after {timeout_ms} ms")
         if t.error is not None:
             raise t.error

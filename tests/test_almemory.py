@@ -189,7 +189,7 @@ def test_post_wait_isrunning_and_result(almemory):
     ok = m.post.getData("posted")
     bad = m.post.getData("never/inserted")
     assert isinstance(ok, int) and ok != bad
-    assert m.wait(ok, 5000) is True and m.isRunning(ok) is False
+    assert m.wait(ok, 5000) is False and m.isRunning(ok) is False  # NAOqi's wait: False, it returned
     assert m.result(ok) == [1, 2]
     from shared_memory.errors import KeyNotFoundError
     with pytest.raises(KeyNotFoundError, match="never/inserted"):
@@ -202,7 +202,7 @@ def test_posted_inserts_are_pipelined_in_order_and_each_gets_its_answer(almemory
     _, s, _ = almemory
     m = s.service("ALMemory")
     ids = [m.post.insertData(f"pipe/k{i % 50}", i) for i in range(3000)]
-    assert m.wait(ids[-1], 30000) is True
+    assert m.wait(ids[-1], 30000) is False
     assert all(m.result(i, 10000) is None for i in ids[-200:])  # (older finished tasks are pruned, KEEP_DONE)
     assert m.getListData([f"pipe/k{i}" for i in range(50)]) == list(range(2950, 3000))  # the last of each, in order
     good, bad = m.post.insertData("pipe/ok", 1), m.post.insertData("", 2)  # an empty key: refused
@@ -210,3 +210,17 @@ def test_posted_inserts_are_pipelined_in_order_and_each_gets_its_answer(almemory
     with pytest.raises(ZenoqiError, match="key"):
         m.result(bad, 10000)
     assert m.result(good, 10000) is None and m.getData("pipe/ok") == 1  # its batch-mate went in
+
+
+def test_wait_answers_as_naoqi_false_once_the_call_returned(almemory):
+    """NAOqi's ``wait(id, timeout)``: True when the time ran out with the call still running
+    (``tests/test_walk_process.py`` waits on a walk that way), False once it returned; and the
+    ``motion`` module's TO_RAD, TO_DEG and older space names."""
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    m.insertData("slowly", 1)
+    task = m.post.getData("slowly")
+    assert m.wait(task, 0) is False  # 0: for ever, and it returned
+    from shared_memory import motion
+    assert motion.TO_RAD * 180 == pytest.approx(3.141592653589793) and motion.TO_DEG * motion.TO_RAD == 1.0
+    assert motion.SPACE_NAO == motion.FRAME_ROBOT

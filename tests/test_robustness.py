@@ -153,7 +153,7 @@ def test_the_safe_state_ends_a_walk_and_says_so(four):
     task = motion.post.moveTo(1.0, 0.0, 0.0)
     until(lambda: motion.moveIsActive(), 10, "walking")
     dcm.injectFault("drop_frames", {"count": 60})
-    assert motion.wait(task, 30000) and motion.result(task) is False
+    assert motion.wait(task, 30000) is False and motion.result(task) is False  # NAOqi's: False, it returned
     until(lambda: failed, 5, "MoveFailed")
     assert failed[0][0].startswith("safe state: no sensor frame")
     until(lambda: mem.getData("ALMotion/Walk/Active") is False, 5, "the walk key cleared")

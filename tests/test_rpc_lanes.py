@@ -91,7 +91,7 @@ def test_posted_calls_share_a_bounded_pool_and_finished_ones_are_pruned(busy):
     ids = [proxy.post.setAngles(f"p{i}") for i in range(300)]
     assert proxy.result(ids[-1], 10000) == "p299"
     for i in ids[-20:]:
-        assert proxy.wait(i, 10000)
+        assert proxy.wait(i, 10000) is False  # ended
     assert 1 <= sum(t.name == "zenoqi-post" for t in threading.enumerate()) <= 16  # not a thread per call
     assert len(proxy._tasks) <= proxy.KEEP_DONE + 20
     with pytest.raises(ValueError, match="no posted task"):

@@ -157,11 +157,12 @@ def test_stop_move_gets_through_with_every_worker_blocked(rig):
     waits = [m.post.waitUntilMoveIsFinished() for _ in range(4)]
     rig.wait(500)
     assert all(m.isRunning(w) for w in waits)  # (a plain call would queue behind them now)
+    assert m.wait(waits[0], 10) is True  # NAOqi's wait: True, the time ran out with the call running
     t = time.monotonic()
     m.stopMove()
     assert time.monotonic() - t < 1.0  # not queued behind the four
     for w in waits:
-        assert m.wait(w, 60000) is True
+        assert m.wait(w, 60000) is False  # NAOqi's wait: False, the call returned
     assert m.moveIsActive() is False
     no_alarm(rig)
 
