@@ -3,6 +3,7 @@
     zenoqi memory get KEY...          zenoqi memory list [SUBSTRING]
     zenoqi memory set KEY VALUE       zenoqi watch KEY_OR_EVENT
     zenoqi call SERVICE METHOD ARGS   zenoqi services
+    zenoqi info SERVICE [METHOD]      (qicli's info: methods, signatures, help)
     zenoqi up [--stack FILE]          zenoqi down
 
 Values and arguments are read as YAML scalars or flow collections (``1``, ``0.5``, ``true``,
@@ -194,6 +195,22 @@ def cmd_watch(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_info(args: argparse.Namespace) -> int:
+    """As qicli's info: a service's methods with their signatures, or one method's help."""
+    with session_for(args) as s:
+        if args.method:
+            help_ = s.call(args.service, "getMethodHelp", args.method)
+            _show(args, help_, f"{help_['signature']}\n\n{help_['doc']}".rstrip())
+            return 0
+        names = s.call(args.service, "getMethodList")
+        helps = [s.call(args.service, "getMethodHelp", n) for n in names]
+        version = s.call(args.service, "version")
+        text = "\n".join([f"{args.service} (zenoqi {version}), {len(names)} methods:"]
+                         + [f"  {h['signature']}" for h in helps])
+        _show(args, {"service": args.service, "version": version, "methods": helps}, text)
+    return 0
+
+
 def cmd_call(args: argparse.Namespace) -> int:
     with session_for(args) as s:
         result = s.call(args.service, args.method, *[parse_value(a) for a in args.args])
@@ -354,6 +371,11 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--count", type=count_of, default=0, help="stop after N updates")
     w.add_argument("--seconds", type=positive_seconds, default=None, help="stop after S seconds")
     w.set_defaults(func=cmd_watch)
+
+    i = sub.add_parser("info", help="a service's methods with their signatures (as qicli info), or one's help")
+    i.add_argument("service")
+    i.add_argument("method", nargs="?")
+    i.set_defaults(func=cmd_info)
 
     c = sub.add_parser("call", help="call a service method")
     c.add_argument("service")

@@ -4,7 +4,10 @@ import subprocess
 import sys
 import time
 
+import pytest
 from conftest import cli
+
+from shared_memory.errors import ZenoqiError
 
 
 def test_memory_set_get_list(almemory):
@@ -107,3 +110,23 @@ def test_a_users_mistakes_get_one_line_and_no_traceback(almemory, tmp_path):
         p = subprocess.run(["bash", "-c", f"set -o pipefail; {sys.executable} -m services.cli --stack {stack} "
                             f"memory list cli/ | {reader}"], capture_output=True, text=True, timeout=60)
         assert p.returncode == 0 and "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, (reader, p.stderr)
+
+
+def test_info_lists_a_services_methods_with_signatures_as_qicli_does(almemory):
+    """Introspection on every service (NAOqi's getMethodList, getMethodHelp, version), and
+    ``zenoqi info`` printing it, each run in a fresh subprocess."""
+    stack, s, _ = almemory
+    mem = s.service("ALMemory")
+    assert {"getData", "insertData", "getMethodList", "getMethodHelp", "version"} <= set(mem.getMethodList())
+    help_ = mem.getMethodHelp("insertData")
+    assert help_["signature"] == "insertData(key: str, value: Any) -> None"
+    with pytest.raises(ZenoqiError, match="ALMemory has no method 'nope'"):
+        mem.getMethodHelp("nope")
+    assert mem.version() == __import__("importlib.metadata").metadata.version("zenoqi")
+    listed = cli("info", "ALMemory", stack=stack)
+    assert listed.returncode == 0 and "  getData(key: str) -> Any" in listed.stdout, listed.stdout
+    assert listed.stdout.startswith("ALMemory (zenoqi ")
+    one = cli("info", "ALMemory", "getListData", stack=stack)
+    assert one.returncode == 0 and one.stdout.startswith("getListData(keys: list[str])"), one.stdout
+    bad = cli("info", "ALMemory", "nope", stack=stack)
+    assert bad.returncode == 1 and "ALMemory has no method 'nope'" in bad.stderr and "Traceback" not in bad.stderr

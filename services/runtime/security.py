@@ -36,7 +36,7 @@ DCM_COMMAND_METHODS = ("set", "setAlias", "createAlias", "injectFault")
 #: off: the router sees the method, not its arguments)
 SAFETY_METHODS = {"ALMotion": ("setFallManagerEnabled", "setCollisionProtectionEnabled")}
 #: read-only RPC methods besides get*: open to every login, the gateway included
-READ_METHODS = ("robotIsWakeUp", "getSummary")
+READ_METHODS = ("robotIsWakeUp", "getSummary", "version")
 GATEWAY_USER = "gateway"
 
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import argparse
 import gc
+import importlib.metadata
+import inspect
 import logging
 import signal
 import sys
@@ -21,6 +23,7 @@ import zenoh
 
 from shared_memory import keys as K
 from shared_memory.codec import CodecError, decode, encode
+from shared_memory.errors import UnknownMethodError
 from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
 from shared_memory.identity import Identities, replier_of
 from shared_memory.zconf import Keys, refuse_wide
@@ -29,7 +32,7 @@ from . import realtime
 from .clock import Clock, SimClock, WallClock
 from .config import ConfigError, ServiceConfig, StackConfig, load_model, resolve
 from .config import config_dir as default_config_dir
-from .rpc import RpcServer, rpc_methods
+from .rpc import RpcServer, rpc, rpc_methods
 from .scheduler import CycleStats, Scheduler
 
 log = logging.getLogger("zenoqi")
@@ -132,6 +135,25 @@ class Context:
 C = TypeVar("C", bound=ServiceConfig)
 
 
+def _signature(name: str, fn: Callable) -> str:
+    """``name(arg: type = default, ...) -> type`` as written in the source."""
+    def ann(a: Any) -> str:
+        return a if isinstance(a, str) else getattr(a, "__name__", str(a))
+    sig = inspect.signature(fn)
+    params = []
+    for p in sig.parameters.values():
+        if p.name == "self":
+            continue
+        text = p.name + (f": {ann(p.annotation)}" if p.annotation is not p.empty else "")
+        params.append(text + (f" = {p.default!r}" if p.default is not p.empty else ""))
+    ret = f" -> {ann(sig.return_annotation)}" if sig.return_annotation is not sig.empty else ""
+    return f"{name}({', '.join(params)}){ret}"
+
+
+def _rpc_names(cls: type) -> set[str]:
+    return {n for n in dir(cls) if getattr(getattr(cls, n, None), "__zenoqi_rpc__", False)}
+
+
 class Service(Generic[C]):
     """Base of the four services, each of its own config model ``C``."""
 
@@ -174,6 +196,28 @@ class Service(Generic[C]):
 
     def stop(self) -> None:
         pass
+
+    # introspection, on every service (NAOqi's ALModule methods; qicli info) -------------
+    @rpc
+    def getMethodList(self) -> list[str]:
+        """NAOqi's: the names of this service's methods."""
+        return sorted(_rpc_names(type(self)))
+
+    @rpc
+    def getMethodHelp(self, methodName: str) -> dict[str, str]:
+        """NAOqi's: a method's signature and documentation (``name``, ``signature``, ``doc``)."""
+        if methodName not in _rpc_names(type(self)):
+            raise UnknownMethodError(f"{self.name} has no method {methodName!r} (getMethodList names them)")
+        fn = getattr(type(self), methodName)
+        return {"name": methodName, "signature": _signature(methodName, fn), "doc": inspect.getdoc(fn) or ""}
+
+    @rpc
+    def version(self) -> str:
+        """NAOqi's: the version of the software serving this module (zenoqi's)."""
+        try:
+            return importlib.metadata.version("zenoqi")
+        except importlib.metadata.PackageNotFoundError:  # run from a checkout that is not installed
+            return "unknown"
 
     def on_frame(self, frame: dict) -> None:
         self.frame = frame
