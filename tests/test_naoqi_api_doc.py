@@ -54,3 +54,12 @@ def test_every_rpc_is_on_the_page():
 def test_at_least_80_percent_of_almotion_is_implemented():
     rows = tables()["ALMotion"]
     assert sum(s == "yes" for s in rows.values()) / len(rows) >= 0.8
+
+
+@pytest.mark.parametrize("service", list(SERVICES))
+def test_what_is_not_served_says_why_as_the_page_does(service):
+    """Every "no" row is a name the service refuses with its reason (``not_served``), and
+    every name it refuses so is a "no" row: a caller is told why, not only "no method"."""
+    rows = tables()[service]
+    missing = {n for n, status in rows.items() if status == "no"}
+    assert set(getattr(SERVICES[service], "not_served", {})) == missing

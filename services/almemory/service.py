@@ -57,6 +57,12 @@ class ALMemory(Service[ALMemoryConfig]):
     name = "ALMemory"
     config_model = ALMemoryConfig
     default_config = "almemory.yaml"
+    not_served = {
+        "getDataOnChange": "NAOqi 1.x's blocking wait for a change, deprecated: subscribe to the key instead",
+        "getDataPtr": "a pointer into the local process's memory: meaningless across Zenoh",
+        "getExtractorEvent": "NAOqi's extractor modules (vision, audio) are not part of zenoqi",
+        "unregisterModuleReference": "NAOqi's module lifetime bookkeeping; a zenoqi client holds no module reference",
+    }
 
     def __init__(self, config: ALMemoryConfig, stack, config_dir=None) -> None:
         super().__init__(config, stack, config_dir)

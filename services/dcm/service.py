@@ -79,6 +79,12 @@ def joint_limits() -> dict[str, tuple[float, float]]:
 class DCM(Service[DCMConfig]):
     name = "DCM"
     urgent_methods = ("set",)
+    not_served = {
+        "calibration": "the real robot's joint sensor calibration: no such step on the simulator or LoLA "
+                       "(LoLA's joints come calibrated)",
+        "preferences": "NAOqi's device preference files: zenoqi's devices are configured by its YAML configs",
+        "special": "NAOqi's hardware maintenance commands (chain reset); LoLA exposes none",
+    }
     config_model = DCMConfig
     default_config = "dcm.yaml"
 

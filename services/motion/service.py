@@ -60,6 +60,11 @@ NOTIFY = {K.EV_ROBOT_HAS_FALLEN: ("warning", "I have fallen."),
           K.EV_SENSOR_FRAMES_LOST: ("error", "My sensors are silent: I stopped moving.")}
 
 
+#: why NAOqi's names ALMotion does not serve are not served (``not_served``)
+NO_AVOIDANCE = "zenoqi's walk has no obstacle avoidance for it to configure"
+NO_DIAGNOSIS = "zenoqi has no ALDiagnosis (device temperature and error reports) for it to act on"
+
+
 class ALMotion(Service[MotionConfig]):
     name = "ALMotion"
     config_model = MotionConfig
@@ -69,6 +74,12 @@ class ALMotion(Service[MotionConfig]):
     bus: MotionBus
     urgent_methods = ("stopMove", "stopWalk", "killAll", "killMove", "killWalk", "killTask",
                       "killTasksUsingResources", "rest", "setFallManagerEnabled")
+    not_served = {
+        **dict.fromkeys(("setOrthogonalSecurityDistance", "getOrthogonalSecurityDistance",
+                         "setTangentialSecurityDistance", "getTangentialSecurityDistance"), NO_AVOIDANCE),
+        "getChainClosestObstaclePosition": "no obstacles are sensed",
+        **dict.fromkeys(("setDiagnosisEffectEnabled", "getDiagnosisEffectEnabled"), NO_DIAGNOSIS),
+    }
 
     def __init__(self, config: MotionConfig, stack, config_dir=None) -> None:
         super().__init__(config, stack, config_dir)

@@ -13,7 +13,7 @@ import logging
 import math
 import threading
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
@@ -98,9 +98,12 @@ def _explain(method: str, exc: ValidationError, params: list[str]) -> str:
 
 
 def dispatch(service: str, methods: dict[str, Callable], method: str, payload: bytes | None,
-             max_bytes: int, lock: threading.RLock | None = None) -> Any:
-    """Decode, validate and run one call; raise a typed :class:`ZenoqiError` on failure."""
+             max_bytes: int, lock: threading.RLock | None = None, not_served: Mapping[str, str] | None = None) -> Any:
+    """Decode, validate and run one call; raise a typed :class:`ZenoqiError` on failure.
+    ``not_served``: NAOqi's names this service does not serve, each with why."""
     fn = methods.get(method)
+    if fn is None and not_served and method in not_served:
+        raise UnknownMethodError(f"{service}.{method}: NAOqi's, not served by zenoqi: {not_served[method]}")
     if fn is None:
         raise UnknownMethodError(
             f"{service} has no method {method!r} (methods: {', '.join(sorted(methods))})")
@@ -165,8 +168,10 @@ class RpcServer:
 
     def __init__(self, session: zenoh.Session, key_expr: str, service: str,
                  methods: dict[str, Callable], lock: threading.RLock | None = None,
-                 workers: int = 4, max_bytes: int = 4 * 1024 * 1024, urgent: Iterable[str] = ()) -> None:
+                 workers: int = 4, max_bytes: int = 4 * 1024 * 1024, urgent: Iterable[str] = (),
+                 not_served: Mapping[str, str] | None = None) -> None:
         self.service = service
+        self._not_served = dict(not_served or {})
         self._urgent = frozenset(urgent) & set(methods)
         self._urgent_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix=f"{service}-urgent") \
             if self._urgent else None
@@ -202,7 +207,7 @@ class RpcServer:
         payload = query.payload.to_bytes() if query.payload is not None else None
         try:
             method = self.method_of(key)
-            result = dispatch(self.service, self.methods, method, payload, self._max, self._lock)
+            result = dispatch(self.service, self.methods, method, payload, self._max, self._lock, self._not_served)
             body = encode({"ok": result})
         except ZenoqiError as exc:
             query.reply_err(encode(exc.to_wire()))

@@ -164,6 +164,9 @@ class Service(Generic[C]):
     wants_frames: ClassVar[bool] = False
     #: stop and safety methods: answered in a lane of their own, never behind blocking calls
     urgent_methods: ClassVar[tuple[str, ...]] = ()
+    #: NAOqi's names of this module that zenoqi does not serve, each with why (said to a caller;
+    #: docs/NAOQI_API.md's "no" rows, which its test keeps the same)
+    not_served: ClassVar[dict[str, str]] = {}
 
     def __init__(self, config: C, stack: StackConfig, config_dir: Path | None = None) -> None:
         self.config: C = config
@@ -388,7 +391,8 @@ class Shell:
         # the identity token before the queryable: a reply must never come before its proof
         self._decl.append(z.liveliness().declare_token(self.keys.identity(svc.name, str(z.zid()))))
         self.rpc = RpcServer(z, self.keys.rpc(svc.name), svc.name, rpc_methods(svc), self.lock,
-                             workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes, urgent=svc.urgent_methods)
+                             workers=cfg.rpc_workers, max_bytes=cfg.max_payload_bytes, urgent=svc.urgent_methods,
+                             not_served=svc.not_served)
         # liveliness last: "alive" means ready to answer
         self._decl.append(z.liveliness().declare_token(self.keys.alive(svc.name)))
         log.info("%s up (clock %s, period %s ms)", svc.name, self.stack.clock, cfg.period_ms)
