@@ -62,6 +62,15 @@ def test_set_positions_moves_an_arm_to_its_target(rig):
     rig.motion.changePosition("LArm", motion.FRAME_TORSO, [-0.03, 0.0, -0.05, 0, 0, 0], 0.4, motion.AXIS_MASK_VEL)
     rig.wait(1500)
     assert measured(rig, "LArm")[:3] == pytest.approx(start[:3], abs=0.01)
+    # NAOqi's deprecated names, mapped to their successors as NAOqi did
+    rig.motion.setPosition("LArm", motion.FRAME_TORSO, target.tolist(), 0.4, motion.AXIS_MASK_VEL)
+    rig.wait(1500)
+    assert measured(rig, "LArm")[:3] == pytest.approx(target[:3], abs=0.01)
+    back = F.transform_of(start.tolist()).reshape(-1)[:12].tolist()
+    rig.motion.setTransform("LArm", motion.FRAME_TORSO, back, 0.4, motion.AXIS_MASK_VEL)
+    rig.wait(1500)
+    assert measured(rig, "LArm")[:3] == pytest.approx(start[:3], abs=0.01)
+    assert rig.motion.getFootGaitConfig("Max") == rig.motion.getMoveConfig("Max")
 
 
 def test_position_interpolations_follow_both_arms_paths_and_block(rig):

@@ -626,6 +626,11 @@ class ALMotion(Service[MotionConfig]):
         setting may take ("Min", "Max")."""
         return self.walk.move_config(config)
 
+    @rpc
+    def getFootGaitConfig(self, config: str = "Default") -> list[list[Any]]:
+        """NAOqi's deprecated name of getMoveConfig."""
+        return self.getMoveConfig(config)
+
     # -- idle ---------------------------------------------------------------------------------------
     @rpc
     def setIdlePostureEnabled(self, chainName: str, enable: bool) -> None:
@@ -813,6 +818,18 @@ class ALMotion(Service[MotionConfig]):
                       fractionMaxSpeed: float, axisMasks: int | list[int]) -> None:
         """setPositions with each target a transform (12 or 16 numbers, row-major)."""
         self.cartesian.set_positions(effectorNames, frames, transforms, fractionMaxSpeed, axisMasks, "setTransforms")
+
+    @rpc_unlocked
+    def setPosition(self, chainName: str, space: int, position: list[float], fractionMaxSpeed: float,
+                    axisMask: int) -> None:
+        """NAOqi's deprecated one-effector setPositions, mapped to it as NAOqi did."""
+        self.cartesian.set_positions(chainName, space, position, fractionMaxSpeed, axisMask, "setPosition")
+
+    @rpc_unlocked
+    def setTransform(self, chainName: str, space: int, transform: list[float], fractionMaxSpeed: float,
+                     axisMask: int) -> None:
+        """NAOqi's deprecated one-effector setTransforms, mapped to it as NAOqi did."""
+        self.cartesian.set_positions(chainName, space, transform, fractionMaxSpeed, axisMask, "setTransform")
 
     @rpc_unlocked
     def changePosition(self, effectorName: str, space: int, positionChange: list[float], fractionMaxSpeed: float,
