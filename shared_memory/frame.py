@@ -191,7 +191,9 @@ class FrameJudge:
 
     - every value is a finite number, and ``c`` an integer, ``t`` a finite number;
     - it goes forward: ``c > c0`` and ``t > t0``, at most ``max_period_s`` of DCM time per cycle
-      and at least ``min_period_s``;
+      and at least ``min_period_s`` (a DCM paced by LoLA's frames runs a burst of buffered
+      frames back to back, under a millisecond a cycle: the floor only keeps a frame from
+      jumping the cycle count far ahead of its time);
     - it does not run ahead: ``t - t0 <= max_speedup * w + slack_s`` (under the sim clock the
       DCM may run faster than the wall, never 50 times; a stalled DCM's frames come after as
       long a wait, so their jump is allowed).
@@ -206,7 +208,7 @@ class FrameJudge:
 
     max_speedup: float = 50.0
     slack_s: float = 0.05
-    min_period_s: float = 0.001
+    min_period_s: float = 0.0001
     max_period_s: float = 0.1
     resync_after: int = 25
     resync_quiet_s: float = 1.0

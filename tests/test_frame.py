@@ -111,6 +111,9 @@ def test_the_judge_believes_a_dcm_stream_and_refuses_jumps_stale_frames_and_nan(
     assert j.refused == 8 and "DCM time" in j.last_refusal
     assert j.judge(frame(12, 0.12), now=0.02) is None  # the real stream goes on, untouched
     assert j.last[:2] == (12, 0.12)
+    # a LoLA-paced DCM catching up on buffered frames: cycles 0.75 ms apart are believed
+    assert [j.judge(frame(13 + n, 0.13 + n * 0.00075), now=0.13) for n in range(4)] == [None] * 4
+    assert "ms a cycle" in j.judge(frame(10 ** 6, 0.14), now=0.14)  # not a cycle count far ahead
 
 
 def test_the_judge_lets_a_stalled_dcm_go_on_and_follows_a_restarted_one():

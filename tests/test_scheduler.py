@@ -200,3 +200,35 @@ def test_a_cycle_that_stops_while_frames_arrive_is_said_and_its_clock_follows_th
     said = [r.getMessage() for r in caplog.records]
     assert sum("cycle stalled: no cycle for 1.0 s while sensor frames arrive" in m for m in said) == 1
     assert any("the cycle runs again" in m for m in said) and not shell._stall_said
+
+
+def test_a_burst_of_frames_wakes_the_schedule_early_and_its_cycles_go_on_counting():
+    """A DCM paced by LoLA's frames wakes on each frame: after a stall the robot's buffered
+    frames come at once, each sleep ends early, and that is not a clock gone back (the DCM's
+    cycle numbers restarted from 0 mid-run, and every service refused its frames)."""
+
+    class BurstClock(FakeClock):
+        def __init__(self) -> None:
+            super().__init__()
+            self.buffered = 0
+
+        def sleep_until(self, t: float) -> None:
+            self.sleeps.append(t)
+            if self.buffered:  # a frame is there already: the wait ends now
+                self.buffered -= 1
+            elif t > self.t:
+                self.t = t
+
+    clock = BurstClock()
+    sched = Scheduler(0.012, clock, perf=clock.now)
+    cycles: list[int] = []
+
+    def step(k, t):
+        cycles.append(k)
+        clock.advance(0.001)
+        if k == 3:
+            clock.advance(0.05)  # a stall: four frames wait in the socket
+            clock.buffered = 4
+
+    sched.run(step, max_cycles=12)
+    assert cycles == sorted(set(cycles)) and sched.stats.restarts == 0, cycles

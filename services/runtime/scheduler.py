@@ -108,15 +108,19 @@ class Scheduler:
         try:
             t0 = self.clock.now()
             k = 0
+            last_start = -math.inf
             while not self._stop and (max_cycles is None or self.stats.count < max_cycles):
                 deadline = t0 + k * T
                 self.clock.sleep_until(deadline)
                 start = self.clock.now()
-                if start < deadline - T:
+                if start < last_start:
                     # the clock went back (a restarted DCM's, from its own zero): the schedule
-                    # starts again from now, or it would wait for the old clock's time for good
+                    # starts again from now, or it would wait for the old clock's time for good.
+                    # Waking before the deadline is not that: a clock paced by a robot's frames
+                    # wakes early on each frame of a burst, and its cycles go on counting
                     self.stats.restarts += 1
                     t0, k, deadline = start, 0, start
+                last_start = start
                 late = start - deadline
                 if late >= T:
                     # woke a whole slot late: count it and go to the first future slot
