@@ -22,7 +22,7 @@ test-deps:
 
 $(STAMP): pyproject.toml | $(BIN)/python
 	@t=$$(date +%s); $(BIN)/pip install -q -e '.[view]' 2>&1 | grep -v -e BuildBackendWarning -e '^ ' || true; \
-	  $(BIN)/python -c 'import services, mujoco, zenoh' && echo "make: zenoqi installed into $(VENV) in $$(( $$(date +%s) - t )) s"
+	  $(BIN)/python -c 'import zenoqi.services, mujoco, zenoh' && echo "make: zenoqi installed into $(VENV) in $$(( $$(date +%s) - t )) s"
 	@touch $@
 
 $(TESTSTAMP): pyproject.toml $(STAMP)
@@ -31,7 +31,7 @@ $(TESTSTAMP): pyproject.toml $(STAMP)
 	@touch $@
 
 run: system-deps $(STAMP)
-	$(BIN)/python -m services.demo $(if $(VIEW),--view)
+	$(BIN)/python -m zenoqi.services.demo $(if $(VIEW),--view)
 
 # the linter and the type checker first (seconds), then the suite
 test: system-deps test-deps $(TESTSTAMP)
@@ -45,10 +45,10 @@ image: test-deps $(STAMP)
 
 # the live view of the stack `make run` starts (in another terminal): prints the page's address
 view: $(STAMP)
-	$(BIN)/python -m services.cli view
+	$(BIN)/python -m zenoqi.services.cli view
 
 bench: $(STAMP)
-	$(BIN)/python -m services.cli bench all
+	$(BIN)/python -m zenoqi.services.cli bench all
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -2,7 +2,7 @@
 # then 16 variants set a little off (joints N(0, 0.05), torso N(0, 0.03) rad, seed 100) and settled.
 # Then 12 with the head and arms anywhere in their range (seed 101), moved there
 # and settled.
-# Regenerate with: python -m services.robotpose.references
+# Regenerate with: python -m zenoqi.services.robotpose.references
 references:
 - name: StandInit
   class: standing

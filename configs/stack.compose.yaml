@@ -5,7 +5,7 @@ namespace: nao
 clock: wall
 router: tcp/router:7447
 services:
-  ALMemory: {module: services.almemory, config: almemory.yaml}
-  DCM: {module: services.dcm, config: dcm.yaml}
-  ALRobotPose: {module: services.robotpose, config: robotpose.yaml}
-  ALMotion: {module: services.motion, config: motion.yaml}
+  ALMemory: {module: zenoqi.services.almemory, config: almemory.yaml}
+  DCM: {module: zenoqi.services.dcm, config: dcm.yaml}
+  ALRobotPose: {module: zenoqi.services.robotpose, config: robotpose.yaml}
+  ALMotion: {module: zenoqi.services.motion, config: motion.yaml}

@@ -9,8 +9,8 @@ ports:
   ALRobotPose: 7449
   ALMotion: 7450
 services:
-  ALMemory: {module: services.almemory, config: almemory.yaml}
-  DCM: {module: services.dcm, config: dcm.yaml}
-  ALRobotPose: {module: services.robotpose, config: robotpose.yaml}
-  ALMotion: {module: services.motion, config: motion.yaml}
+  ALMemory: {module: zenoqi.services.almemory, config: almemory.yaml}
+  DCM: {module: zenoqi.services.dcm, config: dcm.yaml}
+  ALRobotPose: {module: zenoqi.services.robotpose, config: robotpose.yaml}
+  ALMotion: {module: zenoqi.services.motion, config: motion.yaml}
 sim_participants: [ALRobotPose, ALMotion]

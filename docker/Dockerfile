@@ -25,7 +25,8 @@ COPY robot_sim robot_sim
 COPY services services
 COPY lab lab
 COPY configs configs
-# editable: the simulator's model files and the default configs stay where the code looks.
+COPY zenoqi zenoqi
+# editable: zenoqi/ links the folders above in as its subpackages (zenoqi.services, ...).
 # The wheelhouse is mounted for this step only: it does not stay in the image.
 RUN --mount=type=bind,source=docker/wheels,target=/wheels \
     if ls /wheels/*.whl >/dev/null 2>&1; then \
@@ -38,4 +39,4 @@ RUN --mount=type=bind,source=docker/wheels,target=/wheels \
 # the stack's configs are mounted here by compose (configs/ of the checkout, read-only)
 ENV ZENOQI_CONFIG_DIR=/etc/zenoqi
 EXPOSE 7447
-CMD ["python", "-m", "services.cli", "--help"]
+CMD ["python", "-m", "zenoqi.services.cli", "--help"]

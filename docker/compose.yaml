@@ -9,7 +9,7 @@ services:
     command:
     - python
     - -m
-    - services.cli
+    - zenoqi.services.cli
     - --stack
     - /etc/zenoqi/stack.compose.yaml
     - router
@@ -29,7 +29,7 @@ services:
     command:
     - python
     - -m
-    - services.almemory
+    - zenoqi.services.almemory
     - --stack
     - /etc/zenoqi/stack.compose.yaml
     - --config
@@ -53,7 +53,7 @@ services:
     command:
     - python
     - -m
-    - services.dcm
+    - zenoqi.services.dcm
     - --stack
     - /etc/zenoqi/stack.compose.yaml
     - --config
@@ -77,7 +77,7 @@ services:
     command:
     - python
     - -m
-    - services.robotpose
+    - zenoqi.services.robotpose
     - --stack
     - /etc/zenoqi/stack.compose.yaml
     - --config
@@ -101,7 +101,7 @@ services:
     command:
     - python
     - -m
-    - services.motion
+    - zenoqi.services.motion
     - --stack
     - /etc/zenoqi/stack.compose.yaml
     - --config

@@ -8,7 +8,7 @@ generation draws a population, scores it, and refits mean and spread to the best
           \sigma \leftarrow \max(\mathrm{std}(x_{elite}), \sigma_{min})
 
 :func:`cross_entropy` is that loop, pure (numpy in, numpy out). The shell below plays each
-candidate open-loop on :class:`robot_sim.sim.NaoSim` from a start posture. What to search is a
+candidate open-loop on :class:`zenoqi.robot_sim.sim.NaoSim` from a start posture. What to search is a
 *spec* file (Python) defining
 
 - ``START``: the start posture; ``TEMPLATE``: a keyframe list as in ``transitions.yaml``;
@@ -18,7 +18,7 @@ candidate open-loop on :class:`robot_sim.sim.NaoSim` from a start posture. What 
   ``AFTER`` [s], ``POP``, ``ELITE``, ``ITERS``, ``JITTER``/``JIT_FROM``/``SEEDS`` (score the mean
   over copies whose durations and angles are jittered by up to ``JITTER``, for robustness).
 
-``python -m lab.keyframe_search SPEC.py`` prints each generation and then the best
+``python -m zenoqi.lab.keyframe_search SPEC.py`` prints each generation and then the best
 keyframes as YAML. A run of 400 candidates takes a few minutes on two cores.
 """
 from __future__ import annotations
@@ -94,8 +94,8 @@ class Spec:
         return kfs
 
     def play(self, kfs: list[dict[str, Any]]):
-        from robot_sim.sim import NaoSim
-        from services.motion.postures.graph import Transition, _keyframe
+        from zenoqi.robot_sim.sim import NaoSim
+        from zenoqi.services.motion.postures.graph import Transition, _keyframe
 
         from .transitions import run_open_loop
         t = Transition("search", self.ns["START"], "?", tuple(_keyframe("search", i, k) for i, k in enumerate(kfs)))

@@ -1,5 +1,5 @@
 """Transitions played open-loop on the simulator, the way their keyframes were tuned:
-``python -m lab.transitions --film SitDown`` renders one as a filmstrip PNG, ``--expect NAME``
+``python -m zenoqi.lab.transitions --film SitDown`` renders one as a filmstrip PNG, ``--expect NAME``
 prints where each keyframe leaves the robot (what its ``expect`` records), and with no option
 the graph's groups and transitions are listed."""
 from __future__ import annotations
@@ -10,12 +10,12 @@ from pathlib import Path
 
 import numpy as np
 
-from services.motion.postures.graph import FEET_ALL_KG, Expect, Transition, default_graph, keyframe_trajectory
+from zenoqi.services.motion.postures.graph import FEET_ALL_KG, Expect, Transition, default_graph, keyframe_trajectory
 
 
 def run_open_loop(sim, transition: Transition, after: float = 1.0, dt: float = 0.01,
                   on_step: Callable[[object], None] | None = None) -> None:
-    """Play ``transition`` on a :class:`robot_sim.sim.NaoSim` as the DCM would (targets
+    """Play ``transition`` on a :class:`zenoqi.robot_sim.sim.NaoSim` as the DCM would (targets
     interpolated linearly between keyframes), then ``after`` seconds more."""
     joints = list(sim.actuators)
     angles, times = keyframe_trajectory(sim.joint_angles(), transition, joints)
@@ -33,8 +33,8 @@ def film(name: str, out: str, every: float = 0.25) -> Path:
     """Run one transition open-loop in the simulator from its start posture; save a filmstrip."""
     import os
     os.environ.setdefault("MUJOCO_GL", "osmesa")
-    from robot_sim.render import Renderer, filmstrip, save_png
-    from robot_sim.sim import NaoSim
+    from zenoqi.robot_sim.render import Renderer, filmstrip, save_png
+    from zenoqi.robot_sim.sim import NaoSim
     g = default_graph()
     t = next((t for t in g.transitions if t.name == name), None)
     if t is None:
@@ -57,8 +57,8 @@ def film(name: str, out: str, every: float = 0.25) -> Path:
 def expectations(name: str) -> list[Expect]:
     """Play one transition open-loop on the simulator from its start posture; where each
     keyframe leaves the robot (what its ``expect`` records)."""
-    from robot_sim.sim import NaoSim
-    from shared_memory import keys as K
+    from zenoqi.robot_sim.sim import NaoSim
+    from zenoqi.shared_memory import keys as K
     t = next((t for t in default_graph().transitions if t.name == name), None)
     if t is None:
         raise SystemExit(f"unknown transition {name!r}")

@@ -34,7 +34,7 @@ from typing import Any
 
 import msgpack
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .description import lola as P
 from .sim import NaoSim

@@ -12,7 +12,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .description import motors
 from .description import table as nao_table

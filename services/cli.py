@@ -5,6 +5,7 @@
     zenoqi call SERVICE METHOD ARGS   zenoqi services
     zenoqi info SERVICE [METHOD]      (qicli's info: methods, signatures, help)
     zenoqi up [--stack FILE]          zenoqi down
+    zenoqi init DIR                   (an editable copy of the shipped configuration)
 
 Values and arguments are read as YAML scalars or flow collections (``1``, ``0.5``, ``true``,
 ``[1, 2]``, ``{a: 1}``); anything else is a string. ``--json`` prints machine-readable output.
@@ -24,10 +25,10 @@ from typing import Any
 
 import yaml
 
-from shared_memory import keys as K
-from shared_memory.errors import ZenoqiError
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import ZenoqiError
 
-from .runtime.config import ConfigError, StackConfig, load_model, resolve, resolve_file
+from .runtime.config import ConfigError, StackConfig, load_model, resolve_file
 
 
 class UsageError(Exception):
@@ -57,7 +58,7 @@ def positive_seconds(text: str) -> float:
 
 def namespace(text: str) -> str:
     """``--namespace``: a robot's namespace, as the key layout takes it."""
-    from shared_memory.zconf import Keys
+    from zenoqi.shared_memory.zconf import Keys
     try:
         return Keys(text).ns
     except ValueError as exc:
@@ -117,7 +118,7 @@ def _fmt(v: Any) -> str:
 
 
 def session_for(args: argparse.Namespace):
-    from shared_memory.client import Session
+    from zenoqi.shared_memory.client import Session
     stack = _stack(args)
     password = None
     if args.password_file:
@@ -149,7 +150,14 @@ class Unreachable(Exception):
 
 
 def _stack(args: argparse.Namespace) -> StackConfig:
-    return load_model(resolve(args.stack, "stack.yaml"), StackConfig)
+    return load_model(resolve_file(args.stack, "stack.yaml"), StackConfig)
+
+
+def read_files(stack_path: Path, names: list[str] | None = None) -> list[Path]:
+    """The configuration files a stack reads: the stack file, then each service's."""
+    stack = load_model(stack_path, StackConfig)
+    return [stack_path.resolve()] + [(stack_path.parent / e.config).resolve() for n, e in stack.services.items()
+                                     if e.config and (names is None or n in names)]
 
 
 # -- commands ---------------------------------------------------------------------------
@@ -256,6 +264,7 @@ def cmd_up(args: argparse.Namespace) -> int:
     from .runtime.launcher import Supervisor, pid_file
     stack_path = resolve_file(args.stack, "stack.yaml")
     sup = Supervisor(stack_path, names=args.only or None, log_dir=args.log_dir)
+    print("config: " + ", ".join(map(str, read_files(stack_path, sup.names))), flush=True)
     pf = pid_file(sup.stack.namespace)
     if pf.exists():
         try:
@@ -303,6 +312,28 @@ def cmd_down(args: argparse.Namespace) -> int:
     return 1
 
 
+def cmd_init(args: argparse.Namespace) -> int:
+    """An editable copy of the configuration zenoqi ships (stack, services, posture references):
+    the way to make a robot's own; ``--stack DIR/stack.yaml`` (or ``ZENOQI_CONFIG_DIR=DIR``) uses it."""
+    import shutil
+
+    from zenoqi import CONFIGS
+    dest = Path(args.dir)
+    shipped = sorted(CONFIGS.glob("*.yaml"))
+    there = [f.name for f in shipped if (dest / f.name).exists()]
+    if there and not args.force:
+        raise UsageError(f"{dest} already holds {', '.join(there)}: give --force to overwrite them")
+    try:
+        dest.mkdir(parents=True, exist_ok=True)
+        for f in shipped:
+            shutil.copyfile(f, dest / f.name)
+    except OSError as exc:
+        raise UsageError(f"cannot write the configuration to {dest}: {exc.strerror or exc}") from None
+    print(f"wrote {len(shipped)} files to {dest.resolve()}: {', '.join(f.name for f in shipped)}\n"
+          f"edit them, then: zenoqi --stack {dest / 'stack.yaml'} up")
+    return 0
+
+
 def cmd_router(args: argparse.Namespace) -> int:
     from .runtime.router import run
     try:
@@ -326,7 +357,8 @@ def _common(p: argparse.ArgumentParser, suppress: bool = False) -> None:
     """The options every command takes; ``suppress``: no defaults (a subcommand's copy, so
     that an option given after the subcommand wins and one not given leaves the main one)."""
     d = (lambda v: argparse.SUPPRESS) if suppress else (lambda v: v)
-    p.add_argument("--stack", default=d(None), help="stack config (default configs/stack.yaml)")
+    p.add_argument("--stack", default=d(None),
+                   help="stack config (default: $ZENOQI_CONFIG_DIR's stack.yaml, else the shipped one)")
     p.add_argument(
         "--connect", type=endpoint, default=d(None), help="Zenoh endpoint of the robot, e.g. tcp/192.168.1.12:7447"
     )
@@ -351,7 +383,9 @@ def _common_everywhere(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    import zenoqi
     p = argparse.ArgumentParser(prog="zenoqi", description="NAOqi's programming model over Zenoh.")
+    p.add_argument("--version", action="version", version=f"zenoqi {zenoqi.__version__}")
     _common(p)
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -393,6 +427,10 @@ def build_parser() -> argparse.ArgumentParser:
     up.set_defaults(func=cmd_up)
     dn = sub.add_parser("down", help="stop a stack started with 'zenoqi up'")
     dn.set_defaults(func=cmd_down)
+    ini = sub.add_parser("init", help="write an editable copy of the shipped configuration to DIR")
+    ini.add_argument("dir")
+    ini.add_argument("--force", action="store_true", help="overwrite the files DIR holds")
+    ini.set_defaults(func=cmd_init)
     rt = sub.add_parser("router", help="run a Zenoh router for a stack over several hosts")
     rt.add_argument("--listen", nargs="*", help="endpoints (default: all interfaces at the stack's router port)")
     rt.set_defaults(func=cmd_router)
@@ -409,7 +447,7 @@ def _extend(sub: argparse._SubParsersAction) -> None:
     """Commands of the other packages (simulator, benchmarks) register here when present."""
     import importlib
     import importlib.util
-    for mod in ("robot_sim.cli", "services.bench", "services.view.cli"):
+    for mod in ("zenoqi.robot_sim.cli", "zenoqi.services.bench", "zenoqi.services.view.cli"):
         if importlib.util.find_spec(mod) is not None:
             importlib.import_module(mod).register(sub)
 

@@ -22,9 +22,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.zconf import Keys
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.zconf import Keys
 
 from .runtime.config import StackConfig, config_dir, load_model
 from .runtime.launcher import Supervisor
@@ -52,7 +52,7 @@ def wait_sim(dcm, until_ms: int) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="services.demo", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="zenoqi.services.demo", description=__doc__.splitlines()[0])
     ap.add_argument("--view", action="store_true", help="show the run live in the browser (zenoqi view)")
     ap.add_argument("--screenshot", help="with a headless Chromium, save the view just after the push here")
     args = ap.parse_args(argv)
@@ -178,7 +178,7 @@ def _pictures(snapshots: list[tuple[float, list[float]]], marks: list[int]) -> N
     if not snapshots:
         print("no ground truth received: no picture")
         return
-    from robot_sim.render import filmstrip, replay_frames, save_png  # first: it picks the GL backend
+    from zenoqi.robot_sim.render import filmstrip, replay_frames, save_png  # first: it picks the GL backend
     if len(marks) == 2:  # three frames of the walk, then five of the push and the fall
         picks = np.concatenate([np.linspace(marks[0], marks[1] - 1, 3), np.linspace(marks[1], len(snapshots) - 1, 5)])
         picks = picks.round().astype(int)

@@ -13,14 +13,15 @@ from typing import Any
 _LAZY = {
     "connect": "client", "Session": "client", "ALMemoryFastAccess": "fast_access", "motion": None,
     **{n: "errors" for n in ("ZenoqiError", "UnknownServiceError", "UnknownMethodError", "BadArgumentsError",
-                             "RemoteException", "CallTimeoutError", "KeyNotFoundError", "BadPayloadError")},
+                             "RemoteException", "CallTimeoutError", "ServiceLostError", "KeyNotFoundError",
+                             "BadPayloadError", "MotionRefused", "AccessDenied")},
 }
 __all__ = list(_LAZY)
 
 
 def __getattr__(name: str) -> Any:
     if name not in _LAZY:
-        raise AttributeError(f"module 'shared_memory' has no attribute {name!r}")
+        raise AttributeError(f"module 'zenoqi.shared_memory' has no attribute {name!r}")
     where = _LAZY[name]
     module = importlib.import_module(f".{where or name}", __name__)
     return module if where is None else getattr(module, name)

@@ -2,7 +2,7 @@
 
 A NAOqi user's ALMemory code ports by changing the import and the connect line::
 
-    from shared_memory import connect
+    from zenoqi.shared_memory import connect
     session = connect("tcp/127.0.0.1:7447")
     memory = session.service("ALMemory")
     memory.insertData("myKey", 42)

@@ -1,6 +1,6 @@
 """NAOqi SDK's ``motion`` constants, importable next to ``connect``::
 
-    from shared_memory import connect, motion
+    from zenoqi.shared_memory import connect, motion
     session.service("ALMotion").getPosition("Head", motion.FRAME_TORSO, True)
 """
 #: spaces (frames) of ALMotion's Cartesian methods

@@ -12,7 +12,7 @@ from .zconf import Keys
 
 
 class Caller(Protocol):
-    """What a proxy needs of its session (:class:`shared_memory.session.Session`)."""
+    """What a proxy needs of its session (:class:`zenoqi.shared_memory.session.Session`)."""
 
     keys: Keys
     z: zenoh.Session

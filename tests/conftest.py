@@ -20,7 +20,7 @@ from housekeeping import (  # noqa: F401
     pytest_terminal_summary,
 )
 
-from services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
+from zenoqi.services.bench.rig import free_ports  # noqa: F401  (the tests' ports: below the ephemeral range)
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
@@ -77,9 +77,9 @@ def stack_factory(tmp_path):
 @pytest.fixture
 def almemory(tmp_path):
     """ALMemory as a real process; yields (stack_path, client session)."""
-    from services.runtime.config import StackConfig, load_model
-    from services.runtime.launcher import Supervisor
-    from shared_memory.client import Session
+    from zenoqi.services.runtime.config import StackConfig, load_model
+    from zenoqi.services.runtime.launcher import Supervisor
+    from zenoqi.shared_memory.client import Session
 
     path = write_stack(tmp_path, ["ALMemory"])
     sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
@@ -95,15 +95,15 @@ def almemory(tmp_path):
 
 def cli(*args: str, stack: Path, timeout: float = 30.0):
     import subprocess
-    return subprocess.run([sys.executable, "-m", "services.cli", "--stack", str(stack), *args],
+    return subprocess.run([sys.executable, "-m", "zenoqi.services.cli", "--stack", str(stack), *args],
                           capture_output=True, text=True, timeout=timeout)
 
 
 @contextlib.contextmanager
 def running_stack(tmp_path: Path, services: list[str], clock: str = "wall", **kw):
     """``services`` as real processes on a fresh stack file; yields (stack config, supervisor)."""
-    from services.runtime.config import StackConfig, load_model
-    from services.runtime.launcher import Supervisor
+    from zenoqi.services.runtime.config import StackConfig, load_model
+    from zenoqi.services.runtime.launcher import Supervisor
     path = write_stack(tmp_path, services, clock=clock, **kw)
     sup = Supervisor(path, log_dir=tmp_path / "logs", restart=False)
     sup.start(wait_timeout=60)
@@ -117,7 +117,7 @@ def running_stack(tmp_path: Path, services: list[str], clock: str = "wall", **kw
 def bench_rig():
     """The benchmarks' harness (the four services on the simulated NAO, sim clock, taps on its
     truth), one for a test module."""
-    from services.bench.harness import Rig
+    from zenoqi.services.bench.harness import Rig
     r = Rig()
     try:
         yield r

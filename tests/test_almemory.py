@@ -5,8 +5,8 @@ import msgpack
 import pytest
 from conftest import wait_for
 
-from shared_memory.codec import encode
-from shared_memory.errors import (
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import (
     BadArgumentsError,
     KeyNotFoundError,
     UnknownMethodError,
@@ -96,7 +96,7 @@ def test_sensor_frames_are_judged_then_ingested(almemory):
     """A DCM frame (packed with its schema) is ingested; one that goes back, jumps a billion
     cycles ahead, holds a NaN or only some of the schema's keys is refused, counted and said in
     ALMemory/LastError, and changes no key."""
-    from shared_memory.frame import Schema, pack_frame
+    from zenoqi.shared_memory.frame import Schema, pack_frame
     _, s, _ = almemory
     m = s.service("ALMemory")
     fsr, angle = (
@@ -158,9 +158,9 @@ def test_bad_input_gets_clear_errors_and_nothing_is_lost(almemory):
 
 
 def test_persistence_across_restart(tmp_path, stack_factory):
-    from services.runtime.config import StackConfig, load_model
-    from services.runtime.launcher import Supervisor
-    from shared_memory.client import Session
+    from zenoqi.services.runtime.config import StackConfig, load_model
+    from zenoqi.services.runtime.launcher import Supervisor
+    from zenoqi.shared_memory.client import Session
 
     db = tmp_path / "mem.msgpack"
     path = stack_factory(["ALMemory"], service_configs={"ALMemory": {"persist_path": str(db)}})
@@ -191,7 +191,7 @@ def test_post_wait_isrunning_and_result(almemory):
     assert isinstance(ok, int) and ok != bad
     assert m.wait(ok, 5000) is False and m.isRunning(ok) is False  # NAOqi's wait: False, it returned
     assert m.result(ok) == [1, 2]
-    from shared_memory.errors import KeyNotFoundError
+    from zenoqi.shared_memory.errors import KeyNotFoundError
     with pytest.raises(KeyNotFoundError, match="never/inserted"):
         m.result(bad, 5000)
     with pytest.raises(ValueError, match="no posted task 999"):
@@ -206,7 +206,7 @@ def test_posted_inserts_are_pipelined_in_order_and_each_gets_its_answer(almemory
     assert all(m.result(i, 10000) is None for i in ids[-200:])  # (older finished tasks are pruned, KEEP_DONE)
     assert m.getListData([f"pipe/k{i}" for i in range(50)]) == list(range(2950, 3000))  # the last of each, in order
     good, bad = m.post.insertData("pipe/ok", 1), m.post.insertData("", 2)  # an empty key: refused
-    from shared_memory.errors import ZenoqiError
+    from zenoqi.shared_memory.errors import ZenoqiError
     with pytest.raises(ZenoqiError, match="key"):
         m.result(bad, 10000)
     assert m.result(good, 10000) is None and m.getData("pipe/ok") == 1  # its batch-mate went in
@@ -221,6 +221,6 @@ def test_wait_answers_as_naoqi_false_once_the_call_returned(almemory):
     m.insertData("slowly", 1)
     task = m.post.getData("slowly")
     assert m.wait(task, 0) is False  # 0: for ever, and it returned
-    from shared_memory import motion
+    from zenoqi import motion
     assert motion.TO_RAD * 180 == pytest.approx(3.141592653589793) and motion.TO_DEG * motion.TO_RAD == 1.0
     assert motion.SPACE_NAO == motion.FRAME_ROBOT

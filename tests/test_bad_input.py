@@ -10,11 +10,11 @@ import time
 import pytest
 from conftest import write_stack
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory.client import Session
-from shared_memory.codec import decode, encode
-from shared_memory.errors import BadArgumentsError, KeyNotFoundError, ZenoqiError
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import decode, encode
+from zenoqi.shared_memory.errors import BadArgumentsError, KeyNotFoundError, ZenoqiError
 
 MARKER = ("badinput/marker", {"kept": [1, 2.5, "three"]})
 NAN, INF = math.nan, math.inf
@@ -327,8 +327,8 @@ def test_almotion_before_any_frame_neither_reads_nor_moves_the_robot(tmp_path):
     (a made-up posture), and a motion is refused (a plan from zero angles would jump)."""
     from conftest import running_stack
 
-    from shared_memory import connect
-    from shared_memory.errors import MotionRefused
+    from zenoqi import connect
+    from zenoqi.shared_memory.errors import MotionRefused
     with running_stack(tmp_path, ["ALMemory", "ALMotion"], clock="wall") as (cfg, _):
         with connect(f"tcp/127.0.0.1:{cfg.ports['ALMemory']}") as s:
             m = s.service("ALMotion")

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from services.bench import rig
-from services.bench.timing import _hist_pct, _report
+from zenoqi.services.bench import rig
+from zenoqi.services.bench.timing import _hist_pct, _report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,7 +49,7 @@ def test_histogram_percentiles_and_the_timing_report(tmp_path, capsys):
 
 def test_the_cheap_benchmarks_run_as_commands():
     for what in (["scheduler", "--seconds", "0.2"], ["sim"]):
-        r = subprocess.run([sys.executable, "-m", "services.bench", *what], cwd=ROOT, capture_output=True,
+        r = subprocess.run([sys.executable, "-m", "zenoqi.services.bench", *what], cwd=ROOT, capture_output=True,
                            text=True, timeout=120)
         assert r.returncode == 0, r.stderr
         assert what[0] in r.stdout and "machine:" in r.stdout

@@ -3,8 +3,8 @@ import math
 
 import pytest
 
-from services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, picture
-from services.bench.walk_sim import odometry_error
+from zenoqi.services.bench.walk import PUSH_DIRECTIONS, PUSHES, TARGETS, cases, in_frame, picture
+from zenoqi.services.bench.walk_sim import odometry_error
 
 
 def test_a_move_is_seen_from_where_the_robot_stood_and_turns_add_up():

@@ -8,10 +8,10 @@ import time
 
 from conftest import running_stack, wait_for
 
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.codec import encode
-from shared_memory.zconf import ZenohSettings
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.zconf import ZenohSettings
 
 BIG = 64 * 1024 * 1024
 

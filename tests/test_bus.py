@@ -6,10 +6,10 @@ import threading
 
 import pytest
 
-from services.motion.bus import MotionBus, OwnershipError
-from services.motion.snapshot import Snapshot
-from services.motion.tasks import POSITION, PREEMPTED, STIFFNESS, resources
-from shared_memory import keys as K
+from zenoqi.services.motion.bus import MotionBus, OwnershipError
+from zenoqi.services.motion.snapshot import Snapshot
+from zenoqi.services.motion.tasks import POSITION, PREEMPTED, STIFFNESS, resources
+from zenoqi.shared_memory import keys as K
 
 
 class World:

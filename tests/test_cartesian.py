@@ -4,11 +4,11 @@ short."""
 import numpy as np
 import pytest
 
-from robot_sim.description.postures import get
-from services.motion.cartesian import frames as F
-from services.motion.cartesian.effectors import EFFECTORS, effector
-from services.motion.cartesian.ik import EffectorModel, Task, mask_rows
-from shared_memory.errors import BadArgumentsError
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.services.motion.cartesian import frames as F
+from zenoqi.services.motion.cartesian.effectors import EFFECTORS, effector
+from zenoqi.services.motion.cartesian.ik import EffectorModel, Task, mask_rows
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 STAND = get("StandInit").angles
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from test_fall_manager_process import Rig, started
 
-from services.motion.cartesian import frames as F
-from shared_memory import motion
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi import motion
+from zenoqi.services.motion.cartesian import frames as F
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 
 class CartesianRig(Rig):

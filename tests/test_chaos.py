@@ -2,7 +2,7 @@
 processes with the launcher restarting them; what the full bench reports must hold on each."""
 import pytest
 
-from services.bench.chaos import VICTIMS, bench_chaos
+from zenoqi.services.bench.chaos import VICTIMS, bench_chaos
 
 
 def test_one_kill_of_each_service_leaves_no_hung_call_no_lost_key_and_the_right_state(capsys):

@@ -7,7 +7,7 @@ import time
 import pytest
 from conftest import cli
 
-from shared_memory.errors import ZenoqiError
+from zenoqi.shared_memory.errors import ZenoqiError
 
 
 def test_memory_set_get_list(almemory):
@@ -54,7 +54,7 @@ def test_errors_are_readable(almemory):
 
 def test_watch_prints_changes(almemory):
     stack, s, _ = almemory
-    p = subprocess.Popen([sys.executable, "-m", "services.cli", "--stack", str(stack), "--json",
+    p = subprocess.Popen([sys.executable, "-m", "zenoqi.services.cli", "--stack", str(stack), "--json",
                           "watch", "watched", "--count", "2", "--seconds", "20"],
                          stdout=subprocess.PIPE, text=True)
     m = s.service("ALMemory")
@@ -107,7 +107,7 @@ def test_a_users_mistakes_get_one_line_and_no_traceback(almemory, tmp_path):
     assert time.monotonic() - t < 2 + 3.0, f"took {time.monotonic() - t:.1f} s on a 2 s timeout"  # interpreter start-up
     # a reader that goes away ends the listing quietly
     for reader in ("head -1", "true"):
-        p = subprocess.run(["bash", "-c", f"set -o pipefail; {sys.executable} -m services.cli --stack {stack} "
+        p = subprocess.run(["bash", "-c", f"set -o pipefail; {sys.executable} -m zenoqi.services.cli --stack {stack} "
                             f"memory list cli/ | {reader}"], capture_output=True, text=True, timeout=60)
         assert p.returncode == 0 and "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, (reader, p.stderr)
 

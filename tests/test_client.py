@@ -11,10 +11,10 @@ from pathlib import Path
 import pytest
 from conftest import running_stack
 
-from shared_memory import connect
-from shared_memory.codec import encode
-from shared_memory.errors import CallTimeoutError, UnknownServiceError
-from shared_memory.zconf import Keys
+from zenoqi import connect
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import CallTimeoutError, UnknownServiceError
+from zenoqi.shared_memory.zconf import Keys
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -83,7 +83,7 @@ def test_a_slow_service_is_a_timeout_saying_how_long(stack):
 def test_a_script_that_subscribes_ends_by_itself(stack):
     script = textwrap.dedent(f"""
         import time
-        from shared_memory import connect
+        from zenoqi import connect
         session = connect({stack!r})
         memory = session.service("ALMemory")
         got = []
@@ -102,9 +102,9 @@ def test_a_script_that_subscribes_ends_by_itself(stack):
 
 
 def test_fast_access_mirrors_frames_and_inserts_in_the_client(stack):
-    from shared_memory import ALMemoryFastAccess
-    from shared_memory import keys as K
-    from shared_memory.errors import KeyNotFoundError
+    from zenoqi import ALMemoryFastAccess
+    from zenoqi.shared_memory import keys as K
+    from zenoqi.shared_memory.errors import KeyNotFoundError
     angle, count = K.inertial("AngleX"), "DCM/CycleStats/Count"
     with connect(stack) as s:
         mem = s.service("ALMemory")

@@ -4,7 +4,7 @@ import msgpack
 import numpy as np
 import pytest
 
-from shared_memory.codec import CodecError, decode, encode, type_name
+from zenoqi.shared_memory.codec import CodecError, decode, encode, type_name
 
 
 def test_types_survive_exactly():

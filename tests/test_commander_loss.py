@@ -9,12 +9,12 @@ import time
 import pytest
 from conftest import wait_for, write_stack
 
-from robot_sim.description.geometry import trunk_tilt
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.errors import ServiceLostError
+from zenoqi.robot_sim.description.geometry import trunk_tilt
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import ServiceLostError
 
 LEGS = [j for j in K.MOTOR_JOINTS if j in K.CHAINS["LLeg"] + K.CHAINS["RLeg"]]
 
@@ -241,7 +241,7 @@ def test_a_restarted_dcm_takes_its_clock_only_from_almemory(watch):
     """A queryable over ALMemory's data keys (``nao/*/data/DCM/*``), replying on the concrete
     keys the restarted DCM reads its clock from, is not ALMemory: its answer is ignored, and DCM
     time goes on from the last frame ALMemory holds (before: "time goes on from 1000000.000 s")."""
-    from shared_memory.codec import encode
+    from zenoqi.shared_memory.codec import encode
     w = watch()
     w.sim_sleep(1.0)
 

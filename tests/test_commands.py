@@ -3,9 +3,9 @@ import math
 
 import pytest
 
-from services.motion import commands as dcm
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.services.motion import commands as dcm
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 LIM = dcm.JointLimits()
 
@@ -54,7 +54,7 @@ def test_set_angles_plan_takes_at_least_a_cycle_at_the_speed_asked():
 
 
 def test_bezier_keys_pass_through_their_angles_and_bend_between():
-    from services.motion.commands import BEZIER_POINTS, bezier
+    from zenoqi.services.motion.commands import BEZIER_POINTS, bezier
     # a key at 1 s with flat handles, then one at 2 s: the curve ends on each key
     keys = [[0.5, [3, -0.3, 0.0], [3, 0.3, 0.0]], [0.0, [3, -0.3, 0.0], [3, 0.3, 0.0]]]
     al, tl = bezier(["HeadYaw"], [[1.0, 2.0]], [keys], {"HeadYaw": 0.0})

@@ -14,9 +14,9 @@ import time
 import yaml
 from conftest import CONFIGS, REPO, free_ports
 
-from services.runtime.compose import MOUNT, render
-from services.runtime.config import StackConfig, load_model
-from shared_memory.client import Session
+from zenoqi.services.runtime.compose import MOUNT, render
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.shared_memory.client import Session
 
 COMPOSE = REPO / "docker" / "compose.yaml"
 DOCKERFILE = REPO / "docker" / "Dockerfile"

@@ -21,8 +21,8 @@ import yaml
 from conftest import free_ports
 from housekeeping import record_part
 
-from shared_memory.client import Session
-from shared_memory.zconf import ZenohSettings
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.zconf import ZenohSettings
 
 REPO = Path(__file__).resolve().parents[1]
 ENGINE = shutil.which("podman") or shutil.which("docker")
@@ -102,7 +102,7 @@ def test_compose_brings_the_stack_up_a_host_client_drives_it_and_it_goes_down(im
         endpoint = f"tcp/127.0.0.1:{port}"
         listed, deadline = "", time.monotonic() + 120
         while time.monotonic() < deadline:  # as a user would: the CLI on the host, through the port
-            r = subprocess.run([sys.executable, "-m", "services.cli", "--connect", endpoint, "services"],
+            r = subprocess.run([sys.executable, "-m", "zenoqi.services.cli", "--connect", endpoint, "services"],
                                capture_output=True, text=True, timeout=60, cwd=REPO)
             listed = r.stdout
             if r.returncode == 0 and all(s in listed for s in ("ALMemory", "DCM", "ALRobotPose", "ALMotion")):

@@ -3,13 +3,13 @@ import time
 
 import pytest
 
-from services.dcm.backends import create
-from services.dcm.service import DCM, DCMConfig
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.errors import BadArgumentsError
+from zenoqi.services.dcm.backends import create
+from zenoqi.services.dcm.service import DCM, DCMConfig
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 
 def offline_dcm(backend="mock"):
@@ -18,8 +18,8 @@ def offline_dcm(backend="mock"):
 
 
 def prime(dcm):
-    from services.dcm.commands import Timeline
-    from shared_memory import keys as K
+    from zenoqi.services.dcm.commands import Timeline
+    from zenoqi.shared_memory import keys as K
     for j in K.MOTOR_JOINTS:
         dcm.timelines[K.joint_position_actuator(j)] = Timeline(0.0)
         dcm.timelines[K.joint_hardness_actuator(j)] = Timeline(0.0)
@@ -52,7 +52,7 @@ def test_set_clamps_and_rejects():
     notes = dcm.set(["HeadPitch/Position/Actuator/Value", "ClearAll", [[2.0, 100]]])
     assert notes and "clamped to 0.5149" in notes[0]
     assert dcm.timelines[K.joint_position_actuator("HeadPitch")].pending == [(100.0, 0.514872)]
-    from services.dcm.commands import CommandError
+    from zenoqi.services.dcm.commands import CommandError
     with pytest.raises(CommandError, match="unknown actuator 'Nose"):
         dcm.set(["Nose/Position/Actuator/Value", "ClearAll", [[0.0, 0]]])
     with pytest.raises(CommandError, match="update type"):
@@ -69,7 +69,7 @@ def test_alias_forms():
     dcm.setAlias(["head", "ClearAll", "time-mixed", [[[0.5, 50]], [[-0.5, 60], [-0.6, 70]]]])
     assert dcm.timelines[K.joint_position_actuator("HeadYaw")].pending == [(50.0, 0.5)]
     assert len(dcm.timelines[K.joint_position_actuator("HeadPitch")].pending) == 2
-    from services.dcm.commands import CommandError
+    from zenoqi.services.dcm.commands import CommandError
     with pytest.raises(CommandError, match="2 values"):
         dcm.setAlias(["head", "ClearAll", "time-separate", 0, [1, 2], [[0.1], [0.2, 0.3]]])
     assert dcm.timelines[K.joint_position_actuator("HeadPitch")].pending[0] == (60.0, -0.5)  # untouched
@@ -135,7 +135,7 @@ def test_set_moves_simulated_joint_seen_through_almemory(stack):
 def test_bad_actuator_payload_keeps_dcm_up(stack):
     s, sup = stack
     s.z.put("nao/DCM/actuators", b"\xc1garbage")
-    from shared_memory.codec import encode
+    from zenoqi.shared_memory.codec import encode
     s.z.put("nao/DCM/actuators", encode(["Nose/Position/Actuator/Value", "ClearAll", [[0, 0]]]))
     mem = s.service("ALMemory")
     v = wait_value(mem, "DCM/LastError", lambda v: "Nose" in v)
@@ -156,7 +156,7 @@ def test_command_trace_stamps_arrival_and_backend_write(stack):
                                           "HeadPitch/Position/Actuator/Value"]
     for _k, arrival, written in trace:
         assert before < arrival <= written < time.monotonic()  # one clock for every process
-    from shared_memory.errors import ZenoqiError
+    from zenoqi.shared_memory.errors import ZenoqiError
     with pytest.raises(ZenoqiError, match="count must be an int in 1..1024"):
         dcm.getCommandTrace(0)
 
@@ -208,9 +208,9 @@ def test_under_the_sim_clock_a_command_sent_before_the_ack_is_applied_in_the_nex
     import zenoh
     from conftest import running_stack
 
-    from services.dcm.recorder import read_commands
-    from shared_memory.codec import decode, encode
-    from shared_memory.zconf import Keys
+    from zenoqi.services.dcm.recorder import read_commands
+    from zenoqi.shared_memory.codec import decode, encode
+    from zenoqi.shared_memory.zconf import Keys
     rec, n = tmp_path / "rec.mcap", 300
     with running_stack(tmp_path, ["DCM"], clock="sim", overrides={"sim_participants": ["Tester"]},
                        service_configs={"DCM": {"backend": "mock", "backend_params": {}, "record": str(rec),
@@ -288,8 +288,8 @@ def test_a_simulator_that_goes_unstable_is_the_dcms_error_state_until_the_robot_
     pose: finite frames of a robot that jumped. The backend says so at that step and refuses to
     read until the robot is placed again, so the DCM stays in its error state (not "ok"),
     publishing nothing and taking no command, until then."""
-    from services.dcm.backends.base import BackendError
-    from services.dcm.commands import CommandError
+    from zenoqi.services.dcm.backends.base import BackendError
+    from zenoqi.services.dcm.commands import CommandError
     monkeypatch.chdir(tmp_path)  # MuJoCo writes its warning to MUJOCO_LOG.TXT in the working directory
     dcm = DCM(DCMConfig(backend="mujoco", backend_params={"posture": "StandInit", "settle_s": 0.2}), StackConfig())
     b = dcm.backend

@@ -1,7 +1,7 @@
 """The DCM's timed-command semantics, pinned by a table of cases."""
 import pytest
 
-from services.dcm.commands import MAX_PENDING, CommandError, Timeline, parse_commands
+from zenoqi.services.dcm.commands import MAX_PENDING, CommandError, Timeline, parse_commands
 
 # (pending before, update type, new commands, now, expected pending after) ; times in ms
 CASES = [

@@ -11,12 +11,12 @@ import msgpack
 import pytest
 from conftest import wait_for, write_stack
 
-from robot_sim.description import lola as P
-from services.dcm.backends import BackendError, create
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
+from zenoqi.robot_sim.description import lola as P
+from zenoqi.services.dcm.backends import BackendError, create
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
 
 FAKE = Path(__file__).with_name("fake_lola.py")
 
@@ -151,7 +151,7 @@ def test_lola_errors_are_clear(peer, tmp_path):
 
 
 def test_lola_needs_the_wall_clock(tmp_path):
-    from services.dcm.service import DCM, DCMConfig
+    from zenoqi.services.dcm.service import DCM, DCMConfig
     with pytest.raises(ValueError, match="clock: wall"):
         DCM(DCMConfig(backend="lola"), StackConfig(clock="sim"))
 
@@ -194,7 +194,7 @@ def test_dcm_and_almemory_processes_on_the_fake_lola(peer, tmp_path):
         assert "lola backend" in mem.getData("DCM/Status")
         assert wait(lambda: errors) and "lola backend" in errors[0]
         assert dcm.getStatus()["status"].startswith("error")  # up, answering, and saying why
-        from shared_memory.errors import ZenoqiError
+        from zenoqi.shared_memory.errors import ZenoqiError
         with pytest.raises(ZenoqiError, match="error state .*command refused"):  # the safe state
             dcm.set(["HeadPitch/Position/Actuator/Value", "ClearAll", [[0.2, 0]]])
 

@@ -4,13 +4,13 @@ import time
 import pytest
 from conftest import write_stack
 
-from robot_sim.sim import NaoSim
-from services.dcm.backends import BackendError, create
-from services.dcm.recorder import Recorder, read_commands, read_frames
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.dcm.backends import BackendError, create
+from zenoqi.services.dcm.recorder import Recorder, read_commands, read_frames
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
 
 
 def test_recorder_then_replay_backend_gives_back_every_frame(tmp_path):

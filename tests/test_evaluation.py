@@ -2,7 +2,7 @@
 (silent on a benign run, a fall caught before impact in its sector, legs limp), not timings."""
 import pytest
 
-from services.bench import falls as ev
+from zenoqi.services.bench import falls as ev
 
 
 @pytest.fixture(scope="module")

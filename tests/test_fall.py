@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from robot_sim.description.geometry import locate
-from robot_sim.sim import NaoSim
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.detectors import (
+from zenoqi.robot_sim.description.geometry import locate
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.motion.fall_manager.detectors import (
     LEG_JOINTS,
     UPPER_JOINTS,
     ExtrapolatedComDetector,
@@ -16,11 +16,11 @@ from services.motion.fall_manager.detectors import (
     TiltDetector,
     VirtualPolygonDetector,
 )
-from services.motion.fall_manager.kinematics import Kinematics, relative
-from services.motion.fall_manager.pipeline import FallPipeline
-from services.motion.fall_manager.sectors import sector
-from services.motion.fall_manager.support import Support
-from shared_memory import keys as K
+from zenoqi.services.motion.fall_manager.kinematics import Kinematics, relative
+from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
+from zenoqi.services.motion.fall_manager.sectors import sector
+from zenoqi.services.motion.fall_manager.support import Support
+from zenoqi.shared_memory import keys as K
 
 SQ = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]], float)
 WIDE = np.array([[0, -0.1], [0.1, -0.1], [0.1, 0.1], [0, 0.1]], float)
@@ -107,9 +107,9 @@ def test_the_extrapolated_com_sees_a_rigid_tip_from_its_first_frame():
 def test_the_extrapolated_com_stays_silent_on_a_sideways_walk():
     """The walk engine on the simulated NAO (encoder and FSR noise), the pipeline in shadow
     mode: the XCoM never leaves the virtual polygon (its worst margin stays inside)."""
-    from robot_sim.description.postures import get
-    from services.motion.walk.engine import WalkEngine
-    from services.motion.walk.feedback import Sensed
+    from zenoqi.robot_sim.description.postures import get
+    from zenoqi.services.motion.walk.engine import WalkEngine
+    from zenoqi.services.motion.walk.feedback import Sensed
     sim = NaoSim(seed=1, encoder_noise=0.002, fsr_noise=0.02)
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     eng = WalkEngine()
@@ -289,8 +289,8 @@ def test_a_robot_knocked_off_its_feet_is_judged_on_the_feet_it_just_stood_on():
 
 def _recorded(tmp_path, name, frames):
     """``frames`` written by the DCM's recorder, read back through the replay backend."""
-    from services.dcm.backends import create
-    from services.dcm.recorder import Recorder
+    from zenoqi.services.dcm.backends import create
+    from zenoqi.services.dcm.recorder import Recorder
     rec = Recorder(tmp_path / f"{name}.mcap")
     for k, v in enumerate(frames):
         rec.frame(k, k * 0.01, v)
@@ -308,9 +308,9 @@ def _recorded(tmp_path, name, frames):
 def test_on_recorded_frames_the_xcom_fires_on_a_push_before_the_virtual_polygon_and_never_on_a_walk(tmp_path):
     """The push and the walk recorded as the DCM records them, replayed by the replay backend,
     judged frame by frame by the pipeline ALMotion runs (every detector in shadow mode)."""
-    from robot_sim.description.postures import get
-    from services.motion.walk.engine import WalkEngine
-    from services.motion.walk.feedback import Sensed
+    from zenoqi.robot_sim.description.postures import get
+    from zenoqi.services.motion.walk.engine import WalkEngine
+    from zenoqi.services.motion.walk.feedback import Sensed
     sim = NaoSim(seed=2, encoder_noise=0.002, fsr_noise=0.02)
     sim.set_posture("StandInit", settle=1.0, stiffness=1.0)
     push = []

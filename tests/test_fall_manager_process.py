@@ -11,11 +11,11 @@ import time
 import pytest
 from conftest import write_stack
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 FEET_BODIES = {"LAnkleRoll", "RAnkleRoll"}
 
@@ -143,7 +143,7 @@ def test_push_is_caught_before_impact_in_its_sector_and_legs_go_limp(rig, direct
     # cut at once (the patent), but for a backward fall: the legs squat first, then go limp
     assert cut and [c[2][-1][0] for c in cut][:2] == ([1.0, 0.0] if sector == "Back" else [0.0]), cut
     # the sector's protective movement, every joint of it commanded to its posture
-    from services.motion.fall_manager.detectors import DEFAULT_REFLEXES
+    from zenoqi.services.motion.fall_manager.detectors import DEFAULT_REFLEXES
     moved = {c[0].split("/")[0]: c[2][-1][0] for batch in rig.actuator_cmds for c in batch if "/Position/" in c[0]}
     posture = DEFAULT_REFLEXES[sector]
     assert {j: moved.get(j) for j in posture} == pytest.approx(posture), (sector, moved)
@@ -271,11 +271,11 @@ def test_the_fall_is_decided_in_the_first_frame_that_shows_it(tmp_path, flood):
     the cut is neither delayed nor lost behind the telemetry."""
     from contextlib import nullcontext
 
-    from services.bench.rig import FOUR, Flood, stack
-    from services.dcm.recorder import read_commands, read_frames
-    from services.motion.fall_manager.config import FallManagerConfig
-    from services.motion.fall_manager.pipeline import FallPipeline
-    from shared_memory import keys as K
+    from zenoqi.services.bench.rig import FOUR, Flood, stack
+    from zenoqi.services.dcm.recorder import read_commands, read_frames
+    from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+    from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
+    from zenoqi.shared_memory import keys as K
     rec = tmp_path / "push.mcap"
     with stack(FOUR, "sim", {"DCM": {"record": str(rec)}}) as st:
         st.session.service("ALMotion").wakeUp()

@@ -8,9 +8,9 @@ import time
 import pytest
 from conftest import running_stack
 
-from services.dcm.faults import FAULTS, fault_params
-from shared_memory import connect
-from shared_memory.errors import BadArgumentsError
+from zenoqi import connect
+from zenoqi.services.dcm.faults import FAULTS, fault_params
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 
 def test_defaults_fill_in_and_good_values_pass():

@@ -2,7 +2,7 @@
 import numpy as np
 from PIL import Image
 
-from services.bench.figures import _broken, histograms, timeseries
+from zenoqi.services.bench.figures import _broken, histograms, timeseries
 
 
 def test_a_histogram_panel_per_series_with_its_marks(tmp_path):

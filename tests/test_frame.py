@@ -9,11 +9,11 @@ import time
 import pytest
 from conftest import cli, running_stack, wait_for
 
-from robot_sim.sim import NaoSim
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.codec import decode, encode
-from shared_memory.frame import FrameError, FrameReader, Schema, UnknownSchema, pack_frame
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import decode, encode
+from zenoqi.shared_memory.frame import FrameError, FrameReader, Schema, UnknownSchema, pack_frame
 
 
 @pytest.fixture(scope="module")
@@ -95,7 +95,7 @@ def frame(c: int, t: float, **values) -> dict:
 
 
 def test_the_judge_believes_a_dcm_stream_and_refuses_jumps_stale_frames_and_nan():
-    from shared_memory.frame import FrameJudge
+    from zenoqi.shared_memory.frame import FrameJudge
     j = FrameJudge()
     assert j.judge(frame(10, 0.10), now=0.0) is None
     assert j.judge(frame(11, 0.11), now=0.01) is None
@@ -117,7 +117,7 @@ def test_the_judge_believes_a_dcm_stream_and_refuses_jumps_stale_frames_and_nan(
 
 
 def test_the_judge_lets_a_stalled_dcm_go_on_and_follows_a_restarted_one():
-    from shared_memory.frame import FrameJudge
+    from zenoqi.shared_memory.frame import FrameJudge
     j = FrameJudge(resync_after=25)
     assert j.judge(frame(100, 1.0), now=0.0) is None
     # stopped for 3 s: its next frame is 300 cycles and 3 s on, after as long a wait
@@ -154,7 +154,7 @@ def test_a_forged_frame_stalls_no_cycle_through_the_processes(tmp_path):
     """Frames a billion cycles ahead, going back, or holding a NaN, put on the sensor topic of a
     sim-clock stack: ALMotion and ALRobotPose refuse and count them, their cycles go on (a
     setAngles still moves the head), and the DCM's time keeps its pace."""
-    from shared_memory.frame import follow_schemas
+    from zenoqi.shared_memory.frame import follow_schemas
     with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim",
                        service_configs={n: {"stats_every_s": 0.2} for n in ("ALMotion", "ALRobotPose")}) as (stack, _):
         z = stack.client_zenoh().open()

@@ -7,15 +7,15 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from services.almemory.service import ALMemory
-from services.dcm.service import DCM
-from services.motion.service import ALMotion
-from services.robotpose.service import ALRobotPose
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory.client import Session
-from shared_memory.codec import encode
-from shared_memory.errors import RemoteException, ZenoqiError
+from zenoqi.services.almemory.service import ALMemory
+from zenoqi.services.dcm.service import DCM
+from zenoqi.services.motion.service import ALMotion
+from zenoqi.services.robotpose.service import ALRobotPose
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import RemoteException, ZenoqiError
 
 CLASSES = {"ALMemory": ALMemory, "DCM": DCM, "ALRobotPose": ALRobotPose, "ALMotion": ALMotion}
 METHODS = sorted((svc, name) for svc, cls in CLASSES.items() for name in dir(cls)

@@ -8,9 +8,9 @@ import time
 
 from conftest import free_ports
 
-from services.runtime.gateway import Gateway
-from shared_memory.codec import decode, encode
-from shared_memory.zconf import ZenohSettings
+from zenoqi.services.runtime.gateway import Gateway
+from zenoqi.shared_memory.codec import decode, encode
+from zenoqi.shared_memory.zconf import ZenohSettings
 
 
 def test_a_silent_upstream_ties_up_two_workers_and_no_more():

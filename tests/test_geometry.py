@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from robot_sim.description.geometry import (
+from zenoqi.robot_sim.description.geometry import (
     clockwise_angle,
     closest_point,
     contains,

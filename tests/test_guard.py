@@ -4,10 +4,10 @@ before the frame thread's check starts; a fall is seen by its count, even by a c
 looks only once it is over (a stalled cycle, or a Falling shorter than a cycle)."""
 import threading
 
-from robot_sim.sim import NaoSim
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.guard import FallGuard
-from shared_memory import keys as K
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.motion.fall_manager.guard import FallGuard
+from zenoqi.shared_memory import keys as K
 
 
 class Host:

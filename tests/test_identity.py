@@ -5,9 +5,9 @@ import time
 import pytest
 from conftest import running_stack
 
-from shared_memory.client import Session
-from shared_memory.codec import encode
-from shared_memory.errors import AccessDenied
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import AccessDenied
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Sensor/Value"
 
@@ -55,7 +55,7 @@ def test_an_impostor_is_ignored_beside_the_service_and_named_alone(plain):
 def test_getdata_reads_the_data_queryable_and_trusts_only_almemory_there(plain):
     """The proxy's getData goes by ALMemory's data queryable (no RPC dispatch): an impostor
     answering that key is not believed, and a key ALMemory lacks still gets NAOqi's error."""
-    from shared_memory.errors import KeyNotFoundError
+    from zenoqi.shared_memory.errors import KeyNotFoundError
     with Session(plain.client_zenoh().open(), timeout=3) as atk, Session(plain.client_zenoh().open(), timeout=3) as s:
         mem = s.service("ALMemory")
         mem.insertData("identity/data", [1, "two"])

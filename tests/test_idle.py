@@ -6,14 +6,14 @@ import threading
 
 import pytest
 
-from robot_sim.description.postures import get
-from services.motion.bus import MotionBus
-from services.motion.commands import JointLimits
-from services.motion.idle import BREATH, POSTURE, RESUME_MS, IdleControl
-from services.motion.snapshot import Snapshot
-from services.motion.tasks import POSITION, resources
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.services.motion.bus import MotionBus
+from zenoqi.services.motion.commands import JointLimits
+from zenoqi.services.motion.idle import BREATH, POSTURE, RESUME_MS, IdleControl
+from zenoqi.services.motion.snapshot import Snapshot
+from zenoqi.services.motion.tasks import POSITION, resources
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 STAND = get("StandInit").angles
 
@@ -101,7 +101,7 @@ def test_bad_chains_and_configs_are_refused_and_the_amplitude_clipped():
 
 
 def test_smart_stiffness_lowers_a_still_arm_and_gives_it_back_when_it_moves():
-    from services.motion.smart_stiffness import FLOOR, SmartStiffness
+    from zenoqi.services.motion.smart_stiffness import FLOOR, SmartStiffness
     r = Robot()
     smart = SmartStiffness(r.bus)
     smart.set_enabled(True)
@@ -137,8 +137,8 @@ def test_smart_stiffness_keeps_the_stiffness_a_user_sets_on_a_joint_it_lowered()
     """setStiffnesses on a lowered arm: that value is the joint's. Smart Stiffness neither
     lowers it at once nor raises it past it when the arm is pushed (it used to restore the
     stiffness it had been given before the user's, in the cycle the user's task expired)."""
-    from services.motion.joints import JointControl
-    from services.motion.smart_stiffness import FLOOR, STILL_MS, SmartStiffness
+    from zenoqi.services.motion.joints import JointControl
+    from zenoqi.services.motion.smart_stiffness import FLOOR, STILL_MS, SmartStiffness
     r = Robot()
     smart = SmartStiffness(r.bus)
     joints = JointControl(r.bus, JointLimits())

@@ -1,6 +1,6 @@
 """ALMemory's journal (services/almemory/journal.py): records, a torn tail, replay."""
-from services.almemory import journal as wal
-from shared_memory.store import KeyStore
+from zenoqi.services.almemory import journal as wal
+from zenoqi.shared_memory.store import KeyStore
 
 
 def test_records_replay_in_order_over_the_snapshot(tmp_path):

@@ -3,7 +3,7 @@ simulator."""
 import numpy as np
 import pytest
 
-from lab.keyframe_search import Spec, cross_entropy
+from zenoqi.lab.keyframe_search import Spec, cross_entropy
 
 
 def test_cross_entropy_finds_the_maximum_inside_the_box():

@@ -14,9 +14,14 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("services", "robot_sim", "shared_memory", "lab")
 
 
+def _z(name: str) -> str:
+    """A module's import name: the concern folders are zenoqi's subpackages."""
+    return f"zenoqi.{name}" if name.split(".")[0] in PACKAGES else name
+
+
 def _module(path: Path) -> str:
     parts = list(path.relative_to(ROOT).with_suffix("").parts)
-    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+    return _z(".".join(parts[:-1] if parts[-1] == "__init__" else parts))
 
 
 def _imports(path: Path, top_level_only: bool) -> set[str]:
@@ -48,20 +53,22 @@ def _known() -> set[str]:
 
 
 def _violations(files: list[Path], forbidden: tuple[str, ...], allowed: tuple[str, ...] = (), top: bool = False):
+    forbidden, allowed = tuple(map(_z, forbidden)), tuple(map(_z, allowed))
     return [(_module(p), m) for p in files for m in _imports(p, top)
             if m.startswith(forbidden) and not m.startswith(allowed)]
 
 
 def test_the_description_imports_nothing_of_the_simulator_or_the_services():
     files = _files("robot_sim/description")
-    assert files and not _violations(files, ("services", "robot_sim"), ("robot_sim.description",))
+    assert files and not _violations(files, ("services", "robot_sim"), ("zenoqi.robot_sim.description",))
 
 
 def test_the_description_loads_no_network_stack():
     """NAOqi's names (shared_memory.keys) come without the client and Zenoh."""
-    code = ("import sys, robot_sim.description.postures, robot_sim.description.kinematic_model, "
-            "services.motion.tasks; "
-            "print(sorted(m for m in sys.modules if m.startswith(('zenoh', 'shared_memory.client', 'msgpack'))))")
+    code = ("import sys, zenoqi.robot_sim.description.postures, zenoqi.robot_sim.description.kinematic_model, "
+            "zenoqi.services.motion.tasks; "
+            "print(sorted(m for m in sys.modules "
+            "if m.startswith(('zenoh', 'zenoqi.shared_memory.client', 'msgpack'))))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
@@ -83,7 +90,7 @@ def _bus_reaches(path: Path) -> list[tuple[int, str]]:
 
 
 def test_motion_parts_reach_the_world_only_through_the_bus_interface():
-    from services.motion.bus import MotionBus
+    from zenoqi.services.motion.bus import MotionBus
     bus = MotionBus(lambda _c: None, lambda _d: None, lambda *_a: None, None, 1.0, 20.0)
     public = {a for a in dir(bus) if not a.startswith("_")} - BUS_PRIVATE
     parts = [p for p in _files("services/motion") if p.name not in ("service.py", "bus.py")]
@@ -102,7 +109,7 @@ KEY_AND_METHOD = {"robotIsWakeUp"}
 
 def _key_literals(path: Path) -> list[tuple[int, str]]:
     """String literals (and f-strings' fixed heads) in ``path`` that spell an ALMemory key."""
-    import shared_memory.keys as keys
+    import zenoqi.shared_memory.keys as keys
     names = {v for v in vars(keys).values() if isinstance(v, str) and "/" in v} - {keys.DEV}
     out = []
     for n in ast.walk(ast.parse(path.read_text())):
@@ -160,31 +167,32 @@ def test_nothing_that_runs_imports_the_offline_tools():
 #: what ALMotion's parts may import of the motion package: the bus and what it speaks of (tasks,
 #: snapshots, commands, config), joint control (the one motion part others play their moves
 #: through), the pure helpers of their own folder; never the shell, never another part
-MOTION_SHARED = ("services.motion.bus", "services.motion.tasks", "services.motion.snapshot",
-                 "services.motion.commands", "services.motion.config", "services.motion.joints")
+M = "zenoqi.services.motion"
+MOTION_SHARED = (f"{M}.bus", f"{M}.tasks", f"{M}.snapshot",
+                 f"{M}.commands", f"{M}.config", f"{M}.joints")
 #: the part-to-part imports kept, each for a pure piece the other part owns
 MOTION_SHARED_BY = {
-    ("services.motion.cartesian.control", "services.motion.fall_manager.support"): "the inertial vertical",
-    ("services.motion.self_collision", "services.motion.cartesian.ik"): "the arms' kinematic model",
+    (f"{M}.cartesian.control", f"{M}.fall_manager.support"): "the inertial vertical",
+    (f"{M}.self_collision", f"{M}.cartesian.ik"): "the arms' kinematic model",
 }
-MOTION_PARTS = ("services.motion.walk", "services.motion.postures", "services.motion.cartesian",
-                "services.motion.fall_manager", "services.motion.idle", "services.motion.smart_stiffness",
-                "services.motion.safe_state", "services.motion.self_collision")
+MOTION_PARTS = (f"{M}.walk", f"{M}.postures", f"{M}.cartesian",
+                f"{M}.fall_manager", f"{M}.idle", f"{M}.smart_stiffness",
+                f"{M}.safe_state", f"{M}.self_collision")
 
 
 def test_motion_parts_import_no_other_part_and_not_the_shell():
     bad = []
     for p in _files("services/motion"):
         mod = _module(p)
-        if mod in ("services.motion.service", "services.motion", "services.motion.__main__", "services.motion.config"):
+        if mod in (f"{M}.service", M, f"{M}.__main__", f"{M}.config"):
             continue  # the shell and its entry point, and the config that gathers every part's
         own = next((part for part in MOTION_PARTS if mod == part or mod.startswith(part + ".")), None)
         for m in _imports(p, False):
-            if not m.startswith("services.motion") or m.startswith(MOTION_SHARED) or m == "services.motion":
+            if not m.startswith(M) or m.startswith(MOTION_SHARED) or m == M:
                 continue
             if any(mod == a and m.startswith(b) for a, b in MOTION_SHARED_BY):
                 continue
-            if m.startswith("services.motion.service") or own is None or not (m == own or m.startswith(own + ".")):
+            if m.startswith(f"{M}.service") or own is None or not (m == own or m.startswith(own + ".")):
                 bad.append((mod, m))
     assert not bad, f"motion parts importing another part or the shell: {bad}"
 
@@ -209,9 +217,10 @@ def test_controllers_and_the_lola_backend_load_no_simulator():
     files = _files("services/motion") + [ROOT / "services/dcm/backends/lola.py", ROOT / "robot_sim/description/lola.py"]
     # nothing of the simulator, not even inside a function: the tools that play moves on it
     # (the keyframe search, the transitions' filmstrips) live in lab/
-    assert not _violations(files, ("robot_sim", "mujoco"), ("robot_sim.description",))
-    code = ("import sys, services.motion.service, services.dcm.backends.lola; "
-            "print(sorted(m for m in sys.modules if m.startswith(('robot_sim.sim', 'robot_sim.render', 'mujoco'))))")
+    assert not _violations(files, ("robot_sim", "mujoco"), ("zenoqi.robot_sim.description",))
+    code = ("import sys, zenoqi.services.motion.service, zenoqi.services.dcm.backends.lola; "
+            "print(sorted(m for m in sys.modules "
+            "if m.startswith(('zenoqi.robot_sim.sim', 'zenoqi.robot_sim.render', 'mujoco'))))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
@@ -238,3 +247,13 @@ def test_no_import_circles():
     for m in graph:
         if m not in state:
             visit(m, [m])
+
+
+def test_every_import_names_zenoqi_s_subpackages_not_bare_top_level_names():
+    """The concern folders install as zenoqi's subpackages (a wheel squats no generic name such
+    as ``services``): a bare ``import services`` would fail outside the checkout, and in it load a
+    second copy of every module beside zenoqi's."""
+    files = _files(*PACKAGES, "tests", "tools", "docker")
+    bare = [(str(p.relative_to(ROOT)), m) for p in files if "rootfs" not in str(p)
+            for m in _imports(p, False) if m.split(".")[0] in PACKAGES]
+    assert not bare, f"bare top-level imports of zenoqi's subpackages: {bare}"

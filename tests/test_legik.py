@@ -3,8 +3,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from robot_sim.description.postures import get
-from services.motion.walk.legik import LEG_UNKNOWNS, LegIK
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.services.motion.walk.legik import LEG_UNKNOWNS, LegIK
 
 
 def test_round_trip_from_a_perturbed_start():

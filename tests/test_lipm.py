@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from services.motion.walk.lipm import PreviewController, preview_gains
+from zenoqi.services.motion.walk.lipm import PreviewController, preview_gains
 
 
 def test_com_follows_a_zmp_step_and_anticipates_it():
@@ -43,7 +43,7 @@ def test_preview_gains_validate_and_the_window_is_checked():
 
 
 def test_shared_gains_are_computed_once_per_millimetre_of_height_and_read_only():
-    from services.motion.walk.lipm import shared_gains
+    from zenoqi.services.motion.walk.lipm import shared_gains
     a, b = shared_gains(0.01, 0.2601, 100), shared_gains(0.01, 0.2604, 100)
     assert a is b  # the same height to the millimetre: no second Riccati iteration
     exact = preview_gains(0.01, 0.2604, 100)

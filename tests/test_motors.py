@@ -3,9 +3,9 @@ simulated servos held to it."""
 import numpy as np
 import pytest
 
-from robot_sim.description import table
-from robot_sim.description.motors import joint_motor, torque_bounds
-from robot_sim.sim import NaoSim
+from zenoqi.robot_sim.description import table
+from zenoqi.robot_sim.description.motors import joint_motor, torque_bounds
+from zenoqi.robot_sim.sim import NaoSim
 
 
 def test_no_load_speeds_are_the_model_velocity_limits():

@@ -4,9 +4,9 @@ import math
 
 import pytest
 
-from services.motion.walk.engine import MoveConfig
-from services.motion.walk.move_config import NAMES, apply, rows
-from shared_memory.errors import BadArgumentsError
+from zenoqi.services.motion.walk.engine import MoveConfig
+from zenoqi.services.motion.walk.move_config import NAMES, apply, rows
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 BASE = MoveConfig()
 

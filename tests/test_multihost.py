@@ -32,7 +32,7 @@ class Remote:
 
     def __call__(self, *args, ok=True):
         r = self.hosts.run(
-            "c", [PY, "-m", "services.cli", "--stack", str(self.stack), "--json", "--timeout", "10", *args]
+            "c", [PY, "-m", "zenoqi.services.cli", "--stack", str(self.stack), "--json", "--timeout", "10", *args]
         )
         if ok and r.returncode != 0:
             raise AssertionError(f"zenoqi {' '.join(args)} failed ({r.returncode}): {r.stderr[-800:]}")
@@ -56,7 +56,7 @@ def test_services_on_two_hosts_a_client_on_a_third_and_a_router_restart(tmp_path
         stack = write_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="wall",
                             overrides={"router": router, "ports": {}, "host": "0.0.0.0"})
         rlog = tmp_path / "router.log"
-        cli = [PY, "-m", "services.cli", "--stack", str(stack)]
+        cli = [PY, "-m", "zenoqi.services.cli", "--stack", str(stack)]
         r = hosts.popen("r", [*cli, "router"], rlog)
         wait_file(rlog, "router up")
         for host, names in (("a", ["ALMemory", "DCM"]), ("b", ["ALRobotPose", "ALMotion"])):

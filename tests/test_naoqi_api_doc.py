@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from services.almemory.service import ALMemory
-from services.dcm.service import DCM
-from services.motion.postures.robot_posture import ALRobotPosture
-from services.motion.service import ALMotion
+from zenoqi.services.almemory.service import ALMemory
+from zenoqi.services.dcm.service import DCM
+from zenoqi.services.motion.postures.robot_posture import ALRobotPosture
+from zenoqi.services.motion.service import ALMotion
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "NAOQI_API.md"
 SERVICES = {"ALMotion": ALMotion, "ALRobotPosture": ALRobotPosture, "ALMemory": ALMemory, "DCM": DCM}

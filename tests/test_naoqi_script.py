@@ -7,7 +7,7 @@ from pathlib import Path
 
 from conftest import running_stack
 
-from shared_memory import connect
+from zenoqi import connect
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "tests" / "naoqi_scripts" / "almotion_tour.py"
@@ -51,3 +51,23 @@ def test_the_naoqi_whole_body_script_runs_without_a_fall(tmp_path):
             for ev in ("ALMotion/RobotIsFalling", "robotHasFallen"):  # never raised: no such event
                 assert ev not in mem.getEventList() or mem.getEventHistory(ev) == [], r.stdout[-1500:]
             assert s.service("ALRobotPosture").getPosture() == "Crouch"
+
+
+README = ROOT / "README.md"
+
+
+def test_the_readme_s_python_example_runs_as_written(tmp_path):
+    """The README's example, through ``import zenoqi``, run as a user runs it (its address the
+    only change: the test stack's port)."""
+    text = README.read_text()
+    block = text.split("```python\n", 1)[1].split("```", 1)[0]
+    assert block.startswith("import zenoqi\n")
+    with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim") as (cfg, _):
+        script = tmp_path / "example.py"
+        script.write_text(block.replace("tcp/127.0.0.1:7447", f"tcp/127.0.0.1:{cfg.ports['ALMemory']}"))
+        r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+        lines = r.stdout.splitlines()
+        assert "myEvent: {'hello': 'world'}" in lines, r.stdout
+        walked = next(line for line in lines if line.startswith("True ["))  # result(task): moveTo's True
+        assert float(walked.split("[")[1].split(",")[0]) > 0.4, walked  # and the robot 0.5 m on

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from services.motion.walk.odometry import LegOdometry, support_foot
+from zenoqi.services.motion.walk.odometry import LegOdometry, support_foot
 
 
 def H(x, y, yaw=0.0, z=-0.3):

@@ -3,10 +3,10 @@ each keyframed transition played open-loop on the simulated NAO."""
 import numpy as np
 import pytest
 
-from lab.transitions import expectations, run_open_loop
-from robot_sim.description.postures import both_sides
-from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.postures.graph import (
+from zenoqi.lab.transitions import expectations, run_open_loop
+from zenoqi.robot_sim.description.postures import both_sides
+from zenoqi.robot_sim.sim import NaoSim, rpy_from_quat
+from zenoqi.services.motion.postures.graph import (
     Expect,
     Keyframe,
     PostureGraph,

@@ -1,6 +1,6 @@
 """ALRobotPosture's getPosture: the predefined posture nearest the joints, within the pose."""
-from robot_sim.description.postures import get
-from services.motion.postures.robot_posture import closest_posture
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.services.motion.postures.robot_posture import closest_posture
 
 
 def test_the_nearest_posture_of_the_pose_is_named():

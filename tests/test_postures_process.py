@@ -8,7 +8,7 @@ for a fall. (What silences the acting one here is the pre-filter: see docs/POSTU
 """
 import pytest
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 
 @pytest.fixture(scope="module")
@@ -87,8 +87,8 @@ def test_from_either_side_it_rolls_onto_its_back_and_gets_up(rig):
     which side; goToPosture("Stand") straightens the body, which rolls it onto its back, then
     rolls onto the belly and stands up (before the side transitions it was refused: no plan
     from Unknown)."""
-    from robot_sim.description.postures import lying_pose
-    from shared_memory import keys as K
+    from zenoqi.robot_sim.description.postures import lying_pose
+    from zenoqi.shared_memory import keys as K
     rig.reset(False)  # placed on a side: where a push lands depends on the reflex of the day
     rig.dcm.injectFault("posture", {"name": "LyingLeft"})
     rig.wait(1000)

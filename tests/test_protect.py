@@ -2,8 +2,8 @@
 played through the DCM's timelines; the protective movement against no fall manager at all."""
 import pytest
 
-from services.bench.protect import play, summary
-from services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.bench.protect import play, summary
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
 
 
 @pytest.mark.parametrize("direction,impulse", [(180.0, 3.0), (0.0, 4.5)], ids=["backward squat", "forward arms"])
@@ -19,7 +19,7 @@ def test_the_reflex_brings_the_head_down_slower_than_no_fall_manager(direction, 
 
 
 def test_the_summary_counts_a_head_that_never_touched_as_zero():
-    from services.bench.protect import Landing
+    from zenoqi.services.bench.protect import Landing
     res = {"on": [Landing(True, 0.0, 10.0, 50.0), Landing(True, 1.0, 30.0, 50.0), Landing(True, 0.4, 20.0, 60.0)],
            "off": [Landing(True, 1.5, 40.0, None), Landing(True, 1.0, 50.0, None), Landing(False, 0.0, 5.0, None)]}
     line = summary(res)

@@ -14,9 +14,9 @@ import pytest
 from conftest import cli, running_stack
 from pydantic import ValidationError
 
-from services.runtime.config import RealtimeConfig
-from shared_memory import connect
-from shared_memory.errors import MotionRefused
+from zenoqi import connect
+from zenoqi.services.runtime.config import RealtimeConfig
+from zenoqi.shared_memory.errors import MotionRefused
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -34,7 +34,7 @@ def zenoh_threads(stack_dir: Path, module: str) -> dict[str, int]:
             cmd = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
         except OSError:
             continue
-        if f"services.{module}".encode() in cmd and any(str(stack_dir).encode() in a for a in cmd):
+        if f"zenoqi.services.{module}".encode() in cmd and any(str(stack_dir).encode() in a for a in cmd):
             found = {}
             for tid in os.listdir(f"/proc/{pid}/task"):
                 name = Path(f"/proc/{pid}/task/{tid}/comm").read_text().strip()
@@ -57,8 +57,8 @@ def test_the_config_is_validated():
 def test_apply_changes_the_calling_thread_only():
     script = textwrap.dedent("""
         import os, threading, json
-        from services.runtime.config import RealtimeConfig
-        from services.runtime import realtime
+        from zenoqi.services.runtime.config import RealtimeConfig
+        from zenoqi.services.runtime import realtime
         other = {}
         t = threading.Thread(target=lambda: other.update(p=os.sched_getscheduler(0)))
         state = realtime.apply(RealtimeConfig(policy="fifo", priority=10, lock_memory=True, cpu=0), "test")
@@ -125,7 +125,7 @@ def test_commands_travel_first_and_undropped_frames_next(tmp_path):
 
     import zenoh
 
-    from services.runtime.config import StackConfig, load_model
+    from zenoqi.services.runtime.config import StackConfig, load_model
     with running_stack(tmp_path, ["ALMemory", "DCM", "ALRobotPose", "ALMotion"], clock="sim") as (cfg, _):
         seen: dict[str, set] = {"actuators": set(), "sensors": set(), "insert": set()}
         lock = threading.Lock()

@@ -5,8 +5,8 @@ import sys
 import numpy as np
 from PIL import Image
 
-from robot_sim.render import Renderer, convex_hull, sole_polygon
-from robot_sim.sim import NaoSim
+from zenoqi.robot_sim.render import Renderer, convex_hull, sole_polygon
+from zenoqi.robot_sim.sim import NaoSim
 
 
 def test_convex_hull():
@@ -32,7 +32,7 @@ def test_cli_render(tmp_path):
         [
             sys.executable,
             "-m",
-            "services.cli",
+            "zenoqi.services.cli",
             "sim",
             "render",
             "held",
@@ -51,6 +51,6 @@ def test_cli_render(tmp_path):
     )
     assert r.returncode == 0, r.stderr
     assert Image.open(out).size == (120, 90)
-    r = subprocess.run([sys.executable, "-m", "services.cli", "sim", "render", "dance", "--out", str(out)],
+    r = subprocess.run([sys.executable, "-m", "zenoqi.services.cli", "sim", "render", "dance", "--out", str(out)],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "unknown scenario 'dance'" in r.stderr

@@ -4,17 +4,17 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from robot_sim import scenarios
-from robot_sim.description import mjcf, motors, table
-from robot_sim.description.postures import postures
-from robot_sim.sim import NaoSim, rpy_from_quat
-from shared_memory import keys as K
+from zenoqi.robot_sim import scenarios
+from zenoqi.robot_sim.description import mjcf, motors, table
+from zenoqi.robot_sim.description.postures import postures
+from zenoqi.robot_sim.sim import NaoSim, rpy_from_quat
+from zenoqi.shared_memory import keys as K
 
 SHARED = table.Path(__file__).resolve().parents[2] / "shared" / "data" / "nao_v6_model.yaml"
 
 
 def test_generated_mjcf_is_up_to_date():
-    assert mjcf.MJCF.read_text() == mjcf.generate_mjcf(), "run: python -m robot_sim.description.mjcf"
+    assert mjcf.MJCF.read_text() == mjcf.generate_mjcf(), "run: python -m zenoqi.robot_sim.description.mjcf"
 
 
 @pytest.mark.skipif(not SHARED.exists(), reason="shared/ not beside the checkout")
@@ -86,7 +86,7 @@ def test_a_limp_crouch_or_sit_holds_on_its_gear_friction(posture, monkeypatch):
     """NAOqi's rest(): crouched (the arms laid down first, as rest() does) or sitting, then
     limp; the geared joints keep the posture. Without the gear train's friction (the servos'
     own only) the same Crouch folds."""
-    from robot_sim.description.postures import LIMP_ARMS, get
+    from zenoqi.robot_sim.description.postures import LIMP_ARMS, get
 
     def limp(share):
         monkeypatch.setattr(motors, "BACKDRIVE_SHARE", share)

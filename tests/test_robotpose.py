@@ -5,14 +5,14 @@ import numpy as np
 import pytest
 from conftest import CONFIGS, write_stack
 
-from robot_sim.sim import NaoSim
-from services.robotpose.classifier import JOINTS, Classifier, Reference, load_references, sample
-from services.robotpose.config import RobotPoseConfig
-from services.robotpose.estimator import PoseEstimator, PoseTracker
-from services.robotpose.references import CLASSES, record, rest_references
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory.client import Session
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.robotpose.classifier import JOINTS, Classifier, Reference, load_references, sample
+from zenoqi.services.robotpose.config import RobotPoseConfig
+from zenoqi.services.robotpose.estimator import PoseEstimator, PoseTracker
+from zenoqi.services.robotpose.references import CLASSES, record, rest_references
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory.client import Session
 
 REFS = CONFIGS / "robot_pose_references.yaml"
 
@@ -121,7 +121,7 @@ def test_the_arms_and_the_head_do_not_change_the_posture(pose_service):
     draws more), leave every posture the legs and the trunk say."""
     import math
 
-    from services.bench.pose import limbs_anywhere
+    from zenoqi.services.bench.pose import limbs_anywhere
     sim = NaoSim(seed=1)
     sim.set_posture("StandInit")
     sim.set_targets({"LShoulderPitch": math.radians(-40), "LShoulderRoll": math.radians(25), "LElbowYaw": 0.0,

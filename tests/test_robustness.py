@@ -7,10 +7,10 @@ import time
 
 import pytest
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory.client import Session
-from shared_memory.errors import MotionRefused, ZenoqiError
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import MotionRefused, ZenoqiError
 
 
 def until(pred, timeout=30.0, what="condition"):

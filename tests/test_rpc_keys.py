@@ -6,9 +6,9 @@ import time
 import pytest
 from conftest import running_stack
 
-from shared_memory.client import Session
-from shared_memory.codec import decode, encode
-from shared_memory.errors import AccessDenied, KeyNotFoundError
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import decode, encode
+from zenoqi.shared_memory.errors import AccessDenied, KeyNotFoundError
 
 HEAD = "Device/SubDeviceList/HeadYaw/Position/Actuator/Value"
 
@@ -49,7 +49,7 @@ def test_a_wildcard_query_never_reaches_a_method(dcm_stack, key):
 def test_concrete_calls_still_work_and_the_error_is_typed(dcm_stack):
     s = dcm_stack
     assert isinstance(s.service("DCM").getTime(), (int, float))
-    from services.runtime.rpc import RpcServer
+    from zenoqi.services.runtime.rpc import RpcServer
     srv = RpcServer.__new__(RpcServer)
     srv.service, srv._prefix = "DCM", "nao/DCM/rpc/"
     assert srv.method_of("nao/DCM/rpc/set") == "set"

@@ -6,10 +6,10 @@ import time
 import pytest
 from conftest import free_ports
 
-from services.runtime.rpc import RpcServer, rpc, rpc_methods
-from shared_memory.client import Session
-from shared_memory.errors import CallTimeoutError
-from shared_memory.zconf import Keys, ZenohSettings
+from zenoqi.services.runtime.rpc import RpcServer, rpc, rpc_methods
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import CallTimeoutError
+from zenoqi.shared_memory.zconf import Keys, ZenohSettings
 
 
 class Busy:

@@ -4,12 +4,12 @@ import threading
 
 import pytest
 
-from services.motion.bus import MotionBus
-from services.motion.safe_state import SafeState
-from services.motion.snapshot import Snapshot
-from services.motion.tasks import POSITION, resources
-from shared_memory import keys as K
-from shared_memory.errors import MotionRefused
+from zenoqi.services.motion.bus import MotionBus
+from zenoqi.services.motion.safe_state import SafeState
+from zenoqi.services.motion.snapshot import Snapshot
+from zenoqi.services.motion.tasks import POSITION, resources
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import MotionRefused
 
 
 def test_the_safe_state_stops_everything_and_says_why_until_frames_come_back():

@@ -1,8 +1,8 @@
 """The scheduler against a fake clock: deadlines, overruns, skipping, statistics."""
 import pytest
 
-from services.runtime.clock import Clock, SimClock
-from services.runtime.scheduler import RingBuffer, Scheduler
+from zenoqi.services.runtime.clock import Clock, SimClock
+from zenoqi.services.runtime.scheduler import RingBuffer, Scheduler
 
 
 class FakeClock(Clock):
@@ -182,8 +182,8 @@ def test_a_cycle_that_stops_while_frames_arrive_is_said_and_its_clock_follows_th
     """The shell's watch on its own cycle (under the sim clock, in DCM time): believed frames a
     second past the last cycle make it say so once and follow them, which ends the cycle's
     wait; the next cycle says it runs again."""
-    from services.runtime.config import ServiceConfig, StackConfig
-    from services.runtime.shell import Service, Shell
+    from zenoqi.services.runtime.config import ServiceConfig, StackConfig
+    from zenoqi.services.runtime.shell import Service, Shell
     shell = Shell(Service(ServiceConfig(period_ms=20), StackConfig(clock="sim")))
     shell.clock = clock = SimClock(lambda c: None, timeout=1.0)
     shell.scheduler = Scheduler(0.02, clock)

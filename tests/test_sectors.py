@@ -1,7 +1,7 @@
 """The patent's fall-direction sectors: boundaries and validation."""
 import pytest
 
-from services.motion.fall_manager.sectors import DEFAULT_SECTORS, sector, validate_sectors
+from zenoqi.services.motion.fall_manager.sectors import DEFAULT_SECTORS, sector, validate_sectors
 
 
 @pytest.mark.parametrize("angle,name", [

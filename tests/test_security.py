@@ -11,14 +11,14 @@ import yaml
 import zenoh
 from conftest import free_ports, write_stack
 
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from services.runtime.security import Security, access_control
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.codec import encode
-from shared_memory.errors import AccessDenied, ZenoqiError
-from shared_memory.zconf import ZenohSettings
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.services.runtime.security import Security, access_control
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import AccessDenied, ZenoqiError
+from zenoqi.shared_memory.zconf import ZenohSettings
 
 WHY = certs.available()
 SERVICES = ["ALMemory", "DCM", "ALRobotPose", "ALMotion"]
@@ -62,7 +62,7 @@ def secure(tmp_path_factory):
                      "public_listen": [f"tcp/127.0.0.1:{public_port}"]}},
         service_configs={"DCM": {"backend_params": {"posture": "StandInit", "stiffness": 1.0}}})
     log = open(tmp / "router.log", "wb")
-    router = subprocess.Popen([sys.executable, "-m", "services.cli", "--stack", str(stack), "router"],
+    router = subprocess.Popen([sys.executable, "-m", "zenoqi.services.cli", "--stack", str(stack), "router"],
                               stdout=log, stderr=subprocess.STDOUT)
     end = time.monotonic() + 20
     while "gateway up" not in (tmp / "router.log").read_text() and time.monotonic() < end:
@@ -232,7 +232,7 @@ def test_an_operator_and_an_anonymous_client_cannot_reach_the_receivers(secure):
     topic reach no client's subscriber; 100 forged schemas leave a client's reader at its bound;
     64 MB messages from an operator (to the router) and from an anonymous client (to the gateway)
     are dropped by the transport, and the robot does not notice."""
-    from shared_memory.frame import pack_frame
+    from zenoqi.shared_memory.frame import pack_frame
     cfg, users, port = secure
     with session(cfg, "operator", users["operator"]) as op, \
             Session(ZenohSettings(mode="client", connect=[f"tcp/127.0.0.1:{port}"]).open(), timeout=2) as anon:
@@ -265,12 +265,13 @@ def test_an_operator_and_an_anonymous_client_cannot_reach_the_receivers(secure):
 
 
 def test_security_config_errors_are_clear(tmp_path):
-    from services.runtime.config import ConfigError
+    from zenoqi.services.runtime.config import ConfigError
     bad = tmp_path / "stack.yaml"
     bad.write_text(yaml.safe_dump({"security": {"ca_certificate": "ca.pem", "users_file": "u.txt"}}))
     with pytest.raises(ConfigError, match="security: needs a 'router' endpoint"):
         load_model(bad, StackConfig)
-    bad.write_text(yaml.safe_dump({"router": "tls/127.0.0.1:7447", "services": {"DCM": {"module": "services.dcm"}},
+    bad.write_text(yaml.safe_dump({"router": "tls/127.0.0.1:7447",
+                                   "services": {"DCM": {"module": "zenoqi.services.dcm"}},
                                    "security": {"ca_certificate": "ca.pem", "users_file": "u.txt"}}))
     cfg = load_model(bad, StackConfig)
     with pytest.raises(ConfigError, match="users_file: cannot read u.txt"):
@@ -328,7 +329,7 @@ def test_wildcard_calls_and_puts_never_reach_the_actuators(secure):
 
 
 def decode_body(reply):
-    from shared_memory.codec import decode
+    from zenoqi.shared_memory.codec import decode
     try:
         return decode(reply.ok.payload.to_bytes())
     except Exception:

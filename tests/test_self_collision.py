@@ -3,10 +3,10 @@ new contacts, an arm driven into the torso found and refused, a resting contact 
 import numpy as np
 import pytest
 
-from robot_sim.description.postures import get, postures
-from services.motion.self_collision import CollisionProtection, SelfCollision, segment_distance
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.description.postures import get, postures
+from zenoqi.services.motion.self_collision import CollisionProtection, SelfCollision, segment_distance
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 STAND = dict(get("StandInit").angles)
 INTO_TORSO = {"LShoulderPitch": 0.8, "LShoulderRoll": -0.31, "LElbowYaw": 0.0, "LElbowRoll": -1.54}

@@ -15,15 +15,15 @@ import msgpack
 import pytest
 from conftest import wait_for, write_stack
 
-from robot_sim.description import lola as P
-from robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sensor_fields
-from robot_sim.sim import NaoSim
-from services.bench.harness import SUPPORT_BODIES
-from services.bench.lola import SimLolaProcess
-from services.runtime.config import StackConfig, load_model
-from services.runtime.launcher import Supervisor
-from shared_memory import keys as K
-from shared_memory.client import Session
+from zenoqi.robot_sim.description import lola as P
+from zenoqi.robot_sim.lola_server import FRAME_BYTES, encode_frame, parse_command, sensor_fields
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.bench.harness import SUPPORT_BODIES
+from zenoqi.services.bench.lola import SimLolaProcess
+from zenoqi.services.runtime.config import StackConfig, load_model
+from zenoqi.services.runtime.launcher import Supervisor
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
 
 PY = sys.executable
 #: the leg joints the fall reflex cuts at once (the pelvis, LHipYawPitch, follows 300 ms later)

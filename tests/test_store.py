@@ -1,7 +1,7 @@
 import pytest
 
-from shared_memory.errors import BadArgumentsError, KeyNotFoundError
-from shared_memory.store import KeyStore
+from zenoqi.shared_memory.errors import BadArgumentsError, KeyNotFoundError
+from zenoqi.shared_memory.store import KeyStore
 
 
 def make():

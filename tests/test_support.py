@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from services.motion.fall_manager.support import analyse, ground_rotation, imu_vertical, projection_axis
+from zenoqi.services.motion.fall_manager.support import analyse, ground_rotation, imu_vertical, projection_axis
 
 
 def foot(x0, y0, z=-0.3, lx=0.16, ly=0.08):

@@ -1,8 +1,8 @@
 """The task arbiter: joint claims, replacement, refusal by exclusive tasks, kill, expiry."""
 import pytest
 
-from services.motion.tasks import DONE, POSITION, STIFFNESS, TaskArbiter, resources
-from shared_memory.errors import MotionRefused
+from zenoqi.services.motion.tasks import DONE, POSITION, STIFFNESS, TaskArbiter, resources
+from zenoqi.shared_memory.errors import MotionRefused
 
 LEGS = ["LHipPitch", "LKneePitch", "RHipPitch", "RKneePitch"]
 

@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 from housekeeping import record_part
 
-from services.bench.rig import free_ports, stack
+from zenoqi.services.bench.rig import free_ports, stack
 
 pytest.importorskip("rerun")
 pytest.importorskip("websocket")
-from services.view.body import RobotBody, ground_to_world, rotation_rpy  # noqa: E402
-from services.view.browser import HeadlessChromium, find_chromium, wait_for_entities  # noqa: E402
-from services.view.process import ViewProcess, spawn  # noqa: E402
+from zenoqi.services.view.body import RobotBody, ground_to_world, rotation_rpy  # noqa: E402
+from zenoqi.services.view.browser import HeadlessChromium, find_chromium, wait_for_entities  # noqa: E402
+from zenoqi.services.view.process import ViewProcess, spawn  # noqa: E402
 
 BODIES = ("Torso", "HeadPitch", "LKneePitch", "RKneePitch", "LAnkleRoll", "RAnkleRoll", "LElbowRoll", "RElbowRoll")
 GROUND = ("first_polygon", "virtual_polygon", "com")
@@ -65,7 +65,7 @@ def robot_pixels(png: bytes) -> int:
 
 
 def test_pose_from_a_frame_stands_the_robot_on_the_floor():
-    from robot_sim.sim import NaoSim
+    from zenoqi.robot_sim.sim import NaoSim
     sim = NaoSim(seed=1)
     sim.set_posture("StandInit")
     body = RobotBody()
@@ -84,9 +84,9 @@ def test_pose_from_a_frame_stands_the_robot_on_the_floor():
 
 
 def test_ground_frame_points_land_on_the_floor_under_the_feet():
-    from robot_sim.sim import NaoSim
-    from services.motion.fall_manager.config import FallManagerConfig
-    from services.motion.fall_manager.pipeline import FallPipeline
+    from zenoqi.robot_sim.sim import NaoSim
+    from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+    from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
     sim = NaoSim(seed=2)
     sim.set_posture("StandInit")
     sim.set_stiffness(1.0)
@@ -112,11 +112,11 @@ def test_live_the_view_draws_the_polygons_almotion_publishes():
 
     import rerun as rr
 
-    from robot_sim.sim import NaoSim
-    from services.motion.fall_manager.config import FallManagerConfig
-    from services.motion.fall_manager.guard import FallGuard
-    from services.view.scene import Scene
-    from shared_memory import keys as K
+    from zenoqi.robot_sim.sim import NaoSim
+    from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+    from zenoqi.services.motion.fall_manager.guard import FallGuard
+    from zenoqi.services.view.scene import Scene
+    from zenoqi.shared_memory import keys as K
     sim = NaoSim(seed=2)
     sim.set_posture("StandInit")
     sim.set_stiffness(1.0)
@@ -194,7 +194,7 @@ def test_view_of_a_dcm_recording(tmp_path):
 def test_spawning_the_view_imports_neither_rerun_nor_mujoco():
     """The demo spawns the view and then renders with OSMesa: importing MuJoCo first (through
     the view's modules) had it pick another GL backend, and the demo's pictures failed."""
-    code = ("import sys, services.view.process; "
+    code = ("import sys, zenoqi.services.view.process; "
             "bad = [m for m in ('mujoco', 'rerun') if m in sys.modules]; sys.exit(bool(bad) and str(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stdout + out.stderr

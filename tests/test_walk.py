@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from robot_sim.description.postures import get
-from services.bench.walk_sim import DIRECTIONS, NOISE, SEQUENCE, walk
-from services.motion.walk.engine import (
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.services.bench.walk_sim import DIRECTIONS, NOISE, SEQUENCE, walk
+from zenoqi.services.motion.walk.engine import (
     HEADING_FIX_MAX,
     MIN_SEPARATION,
     MoveConfig,
@@ -14,7 +14,7 @@ from services.motion.walk.engine import (
     next_footstep,
     relative_pose,
 )
-from services.motion.walk.feedback import Sensed
+from zenoqi.services.motion.walk.feedback import Sensed
 
 
 def test_footsteps_never_cross_and_respect_the_move_config():

@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from services.motion.walk.feedback import FLAT_LIMIT, Balance, Sensed
-from services.motion.walk.move_config import MoveConfig
-from shared_memory import keys as K
+from zenoqi.services.motion.walk.feedback import FLAT_LIMIT, Balance, Sensed
+from zenoqi.services.motion.walk.move_config import MoveConfig
+from zenoqi.shared_memory import keys as K
 
 LEGS = {
     f"{s}{j}": 0.0 for s in "LR" for j in ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from test_fall_manager_process import Rig, started
 
-from robot_sim.sim import rpy_from_quat
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.sim import rpy_from_quat
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 
 class WalkRig(Rig):

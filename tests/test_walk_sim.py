@@ -1,7 +1,7 @@
 """walk_sim's command line: a setting it does not know, or a bad value, is refused by name."""
 import pytest
 
-from services.bench.walk_sim import main
+from zenoqi.services.bench.walk_sim import main
 
 
 @pytest.mark.parametrize("setting, named", [("nope=1", "nope"), ("push_gain=9", "push_gain")])

@@ -5,11 +5,11 @@ import time
 import pytest
 from pydantic import ValidationError
 
-from robot_sim.description.geometry import trunk_tilt
-from robot_sim.description.postures import lying_pose
-from services.dcm.watchdog import COMMANDED, LIMP, LOST, NONE, Watchdog, WatchdogConfig
-from services.motion.fall_manager.start import judge_start
-from services.runtime.lockstep import LockstepClock
+from zenoqi.robot_sim.description.geometry import trunk_tilt
+from zenoqi.robot_sim.description.postures import lying_pose
+from zenoqi.services.dcm.watchdog import COMMANDED, LIMP, LOST, NONE, Watchdog, WatchdogConfig
+from zenoqi.services.motion.fall_manager.start import judge_start
+from zenoqi.services.runtime.lockstep import LockstepClock
 
 
 def test_nothing_is_taken_over_before_a_commander_was_seen():

@@ -4,9 +4,9 @@ reaching out is balanced, the CoM goes over one foot and back, the balancer yiel
 and bad calls are clear errors."""
 import pytest
 
-from shared_memory import keys as K
-from shared_memory import motion
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi import motion
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 #: NAOqi's documented Cartesian torso example: the torso to 25 cm over the feet
 TORSO_EXAMPLE = ("Torso", motion.FRAME_ROBOT, [0.0, 0.0, 0.25, 0.0, 0.0, 0.0], 0.2, motion.AXIS_MASK_ALL)

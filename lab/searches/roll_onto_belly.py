@@ -2,7 +2,7 @@
 from LyingBack, three asymmetric keyframes then LyingBelly, scored on how far the chest faces
 the floor at the end (1 on the belly, -1 on the back), less a little for the head's contact.
 
-    .venv/bin/python -m lab.keyframe_search lab/searches/roll_onto_belly.py --seed 6
+    .venv/bin/python -m zenoqi.lab.keyframe_search lab/searches/roll_onto_belly.py --seed 6
 """
 import mujoco
 import numpy as np

@@ -3,7 +3,7 @@
 LoLA speaks msgpack with the *old* spec (strings as raw bytes, no bin type) and float32
 values. A sensor frame is a map of named arrays (``Position``, ``FSR``, ...); fields are read
 by name because encoders disagree on their order. Joint arrays follow LoLA's 25-motor order
-(:data:`shared_memory.keys.MOTOR_JOINTS`): there is no RHipYawPitch, which follows
+(:data:`zenoqi.shared_memory.keys.MOTOR_JOINTS`): there is no RHipYawPitch, which follows
 LHipYawPitch mechanically and is reported as a copy of it.
 """
 from __future__ import annotations
@@ -13,7 +13,7 @@ from typing import Any
 import msgpack
 import numpy as np
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .table import center_of_pressure, fsr_positions
 

@@ -9,7 +9,7 @@
   robot geoms collide with the floor only;
 - a site for every frame of the table (FSRs, soles, hands, IMU, ...).
 
-Regenerate after changing the table: ``python -m robot_sim.description.mjcf``.
+Regenerate after changing the table: ``python -m zenoqi.robot_sim.description.mjcf``.
 """
 from __future__ import annotations
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import yaml
 
-from shared_memory.keys import BODY_JOINTS
+from zenoqi.shared_memory.keys import BODY_JOINTS
 
 PATH = Path(__file__).resolve().parent / "data" / "postures.yaml"
 #: joints whose angle changes sign between the left and right side

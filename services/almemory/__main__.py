@@ -1,4 +1,4 @@
-"""``python -m services.almemory``: run ALMemory."""
+"""``python -m zenoqi.services.almemory``: run ALMemory."""
 import sys
 
 from ..runtime.shell import main_for

@@ -28,9 +28,9 @@ import struct
 from pathlib import Path
 from typing import Any
 
-from shared_memory.codec import CodecError, decode, encode
-from shared_memory.errors import KeyNotFoundError
-from shared_memory.store import KeyStore
+from zenoqi.shared_memory.codec import CodecError, decode, encode
+from zenoqi.shared_memory.errors import KeyNotFoundError
+from zenoqi.shared_memory.store import KeyStore
 
 _LEN = struct.Struct(">I")
 

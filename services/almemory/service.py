@@ -1,6 +1,6 @@
 """ALMemory: NAOqi's shared memory over Zenoh.
 
-- a store of the latest value and timestamp of every key (:class:`~shared_memory.store.KeyStore`);
+- a store of the latest value and timestamp of every key (:class:`~zenoqi.shared_memory.store.KeyStore`);
 - the DCM sensor frame ingested as individual keys;
 - events: declared, raised (by RPC or by any process publishing on ``event/<name>``),
   recorded with a bounded history, delivered to subscribers through Zenoh;
@@ -20,12 +20,12 @@ from typing import Any
 import zenoh
 from pydantic import Field
 
-from shared_memory import keys as K
-from shared_memory.codec import CodecError, decode, encode, type_name
-from shared_memory.errors import BadArgumentsError
-from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
-from shared_memory.store import KeyStore
-from shared_memory.zconf import is_concrete, refuse_wide
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.codec import CodecError, decode, encode, type_name
+from zenoqi.shared_memory.errors import BadArgumentsError
+from zenoqi.shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
+from zenoqi.shared_memory.store import KeyStore
+from zenoqi.shared_memory.zconf import is_concrete, refuse_wide
 
 from ..runtime.config import ServiceConfig
 from ..runtime.rpc import rpc
@@ -458,7 +458,3 @@ class ALMemory(Service[ALMemoryConfig]):
         with self.store.lock:
             return [[k, type_name(self.store.get(k)), self._descriptions.get(k, "")] for k in keys]
 
-    @rpc
-    def version(self) -> str:
-        from importlib.metadata import version
-        return version("zenoqi")

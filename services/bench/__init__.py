@@ -47,6 +47,8 @@ def run(args: argparse.Namespace) -> int:
     from .walk import bench_walk
     print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, "
           f"Python {platform.python_version()}, {os.cpu_count()} cores")
+    from ..runtime.config import config_dir
+    print(f"config: the stacks are copied from {config_dir().resolve()}")
     what = args.what
     if what in ("memory", "all"):
         bench_memory()
@@ -165,7 +167,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def main() -> int:
-    p = argparse.ArgumentParser(prog="python -m services.bench")
+    p = argparse.ArgumentParser(prog="python -m zenoqi.services.bench")
     sub = p.add_subparsers(dest="cmd", required=True)
     register(sub)
     return run(p.parse_args(["bench", *sys.argv[1:]]))

@@ -1,4 +1,4 @@
-"""``python -m services.bench WHAT``."""
+"""``python -m zenoqi.services.bench WHAT``."""
 import sys
 
 from . import main

@@ -37,8 +37,8 @@ from typing import Any
 
 import numpy as np
 
-from shared_memory import keys as K
-from shared_memory.errors import ZenoqiError
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import ZenoqiError
 
 from .harness import SUPPORT_BODIES
 from .rig import FOUR, Stack, stack

@@ -5,8 +5,8 @@ import random
 import sys
 import time
 
-from shared_memory import keys as K
-from shared_memory.codec import encode
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.codec import encode
 
 from .rig import pct, progress, stack
 

@@ -7,10 +7,10 @@ import time
 
 import numpy as np
 
-from robot_sim.sim import NaoSim
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.pipeline import FallPipeline
-from services.motion.fall_manager.sectors import sector
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
+from zenoqi.services.motion.fall_manager.sectors import sector
 
 from .rig import pct
 

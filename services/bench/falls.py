@@ -21,10 +21,10 @@ from typing import Any
 
 import numpy as np
 
-from robot_sim.description.geometry import signed_distance
-from robot_sim.description.postures import POSES
-from services.motion.fall_manager.sectors import sector
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.geometry import signed_distance
+from zenoqi.robot_sim.description.postures import POSES
+from zenoqi.services.motion.fall_manager.sectors import sector
+from zenoqi.shared_memory import keys as K
 
 from .figures import histograms, timeseries
 from .harness import ACTING, DETECTORS, Rig
@@ -602,6 +602,6 @@ def protected_filmstrip(suite: list[Run], path: Path, frames: int = 8) -> Path |
     snaps = run.result["protected"]["snapshots"] if run else []
     if len(snaps) < frames:
         return None
-    from robot_sim.render import filmstrip, replay_frames, save_png
+    from zenoqi.robot_sim.render import filmstrip, replay_frames, save_png
     picks = np.linspace(0, min(len(snaps) - 1, 20), frames).round().astype(int)  # the first second
     return save_png(filmstrip(replay_frames([snaps[i][1] for i in picks], 300, 250), columns=frames // 2), path)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import time
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .rig import FOUR, Flood, stack
 from .timing import phase_figures, read_stats

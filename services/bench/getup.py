@@ -15,7 +15,7 @@ import sys
 import time
 from collections import Counter
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .harness import Rig
 

@@ -10,8 +10,8 @@ import threading
 import time
 from contextlib import ExitStack
 
-from services.motion.fall_manager.config import FallManagerConfig
-from shared_memory import keys as K
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.shared_memory import keys as K
 
 from .rig import FOUR, stack
 

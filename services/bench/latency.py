@@ -8,9 +8,9 @@ from __future__ import annotations
 import threading
 import time
 
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.pipeline import FallPipeline
-from shared_memory import keys as K
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
+from zenoqi.shared_memory import keys as K
 
 from ..runtime.config import RealtimeConfig
 from ..runtime.realtime import CallbackThreads, promote_transport
@@ -63,7 +63,7 @@ TAP = RealtimeConfig(policy="fifo", priority=60)
 def _wake(motion, until: float) -> bool:
     """wakeUp, again while ALMotion refuses it for its safe state (under a flood, ALMemory's copy
     of the safe-state key may lag ALMotion's own); False if it still refuses at ``until``."""
-    from shared_memory.errors import MotionRefused
+    from zenoqi.shared_memory.errors import MotionRefused
     while True:
         try:
             motion.wakeUp()

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from ..view.browser import renice
 from .rig import FOUR, stack
@@ -44,8 +44,9 @@ class SimLolaProcess:
         # the robot behind LoLA keeps the wall's time on a real NAO whatever else runs: the
         # simulated one is favoured over the machine's other work (nice -10 where allowed), or
         # a busy machine slows its physics and the walk through LoLA fails
-        self.proc = subprocess.Popen([sys.executable, "-m", "services.cli", "sim", "lola", "--socket", self.socket,
-                                      "--posture", posture, "--stiffness", str(stiffness), *extra],
+        self.proc = subprocess.Popen([sys.executable, "-m", "zenoqi.services.cli", "sim", "lola",
+                                      "--socket", self.socket, "--posture", posture,
+                                      "--stiffness", str(stiffness), *extra],
                                      stdout=open(self.log, "wb"), stderr=subprocess.STDOUT,
                                      preexec_fn=lambda: renice(-10))
         end = time.monotonic() + 30

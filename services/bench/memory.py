@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shared_memory.codec import encode
+from zenoqi.shared_memory.codec import encode
 
 from .rig import pct, stack
 
@@ -48,7 +48,7 @@ def bench_memory(n: int = 2000) -> None:
             m.getListData(keys)
             lat.append(time.perf_counter() - t)
         print(f"memory: getListData of 100 keys: {pct(lat)}")
-        from shared_memory import ALMemoryFastAccess
+        from zenoqi.shared_memory import ALMemoryFastAccess
         fast = ALMemoryFastAccess(s)
         fast.connectToVariables(keys[:20])
         for _ in range(100):

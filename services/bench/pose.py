@@ -5,12 +5,12 @@ import time
 
 import numpy as np
 
-from robot_sim.description.postures import Posture, get
-from robot_sim.sim import NaoSim
-from services.robotpose.config import RobotPoseConfig
-from services.robotpose.estimator import PoseEstimator
-from services.robotpose.references import CLASSES, move_limbs, random_limbs
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.postures import Posture, get
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.robotpose.config import RobotPoseConfig
+from zenoqi.services.robotpose.estimator import PoseEstimator
+from zenoqi.services.robotpose.references import CLASSES, move_limbs, random_limbs
+from zenoqi.shared_memory import keys as K
 
 from ..runtime.config import config_dir
 from .rig import pct
@@ -37,7 +37,7 @@ LEFT_RAD = 0.35
 
 
 def _up(v: dict) -> np.ndarray:
-    from services.motion.fall_manager.support import imu_vertical
+    from zenoqi.services.motion.fall_manager.support import imu_vertical
     return imu_vertical(v[K.inertial("AngleX")], v[K.inertial("AngleY")])
 
 

@@ -18,11 +18,11 @@ from typing import Any
 
 import numpy as np
 
-from robot_sim.sim import NaoSim
-from services.dcm.commands import Timeline, parse_commands
-from services.motion.fall_manager.config import FallManagerConfig
-from services.motion.fall_manager.pipeline import FallPipeline
-from shared_memory import keys as K
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.services.dcm.commands import Timeline, parse_commands
+from zenoqi.services.motion.fall_manager.config import FallManagerConfig
+from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
+from zenoqi.shared_memory import keys as K
 
 HEAD_BODIES = {"HeadPitch", "HeadYaw"}
 NOISE: dict[str, Any] = {"encoder_noise": 0.002, "fsr_noise": 0.02}
@@ -121,7 +121,7 @@ def per_sector(res: Mapping[str, list[Landing]], pushes: list[tuple[float, float
     """One line per sector the pushes fell towards (the patent's sectors of the push's
     direction): the falls, the median head speed with and without the fall manager and their
     ratio, and the median peak head acceleration with and without."""
-    from services.motion.fall_manager.sectors import sector
+    from zenoqi.services.motion.fall_manager.sectors import sector
     med = lambda xs: float(np.median(xs)) if xs else math.nan  # noqa: E731
     lines = [f"{'sector':8s} {'falls':>6s} {'head on':>8s} {'off':>6s} {'ratio':>6s} {'peak on':>8s} {'off':>6s}"]
     for name in ("Forward", "Right", "Back", "Left"):

@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.zconf import Keys
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.zconf import Keys
 
 from ..runtime.config import StackConfig, config_dir, load_model
 from ..runtime.launcher import Supervisor
@@ -141,7 +141,7 @@ def _flood(stack_file: str, clients: int, size: int, stop, sent) -> None:
     """The flood's process: ``clients`` threads, a session each, putting until ``stop``."""
     import zenoh
 
-    from shared_memory.codec import encode
+    from zenoqi.shared_memory.codec import encode
     cfg = load_model(Path(stack_file), StackConfig)
     key = Keys(cfg.namespace).insert()
 

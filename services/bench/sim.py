@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import time
 
-from robot_sim.sim import NaoSim
-from shared_memory.codec import encode
-from shared_memory.frame import Schema, pack_frame
+from zenoqi.robot_sim.sim import NaoSim
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.frame import Schema, pack_frame
 
 
 def bench_sim(seconds: float = 20.0) -> None:

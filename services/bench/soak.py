@@ -12,7 +12,7 @@ import threading
 import time
 from pathlib import Path
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .figures import histograms
 from .rig import FOUR, STANDING, Hammer, Stack, progress, stack

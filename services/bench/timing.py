@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .figures import histograms
 from .latency import bench_latency

@@ -21,8 +21,8 @@ def _cpu_s(pid: int) -> float:
 def bench_view(seconds: float = 60.0, rate_hz: float = 30.0, browser: bool = True) -> None:
     """Three phases of ``seconds``: no view; ``zenoqi view`` subscribed; the view and a headless
     Chromium showing its page (the browser's loading is left out of the phases)."""
-    from services.view.browser import HeadlessChromium, find_chromium, wait_for_entities
-    from services.view.process import spawn
+    from zenoqi.services.view.browser import HeadlessChromium, find_chromium, wait_for_entities
+    from zenoqi.services.view.process import spawn
     names = FOUR[1:]
     browser = browser and find_chromium() is not None
     phases = []

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from services.motion.walk.engine import MoveConfig
+from zenoqi.services.motion.walk.engine import MoveConfig
 
 from .harness import ACTING, Rig
 from .walk_sim import odometry_error

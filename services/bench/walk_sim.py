@@ -2,11 +2,11 @@
 
 Every 20 ms the engine reads one frame of the simulator's sensors and makes two 10 ms points;
 the DCM plays each point in the cycle after the one it was made for (the 10 ms the processes
-take), as :mod:`services.motion.walk.controller` and the DCM do. No Zenoh, no services: what
+take), as :mod:`zenoqi.services.motion.walk.controller` and the DCM do. No Zenoh, no services: what
 the walk's own tests and its tuning need, many runs a minute. ``bench walk`` measures the walk
 through the real processes.
 
-``python -m services.bench.walk_sim`` prints the robustness table the defaults were tuned on;
+``python -m zenoqi.services.bench.walk_sim`` prints the robustness table the defaults were tuned on;
 ``--pushes`` the pushes at five moments of the gait; ``--set NAME=VALUE`` changes a setting.
 """
 from __future__ import annotations
@@ -19,14 +19,14 @@ from typing import Any
 
 import numpy as np
 
-from robot_sim.description.postures import get
-from robot_sim.sim import NaoSim, rpy_from_quat
-from services.motion.fall_manager.kinematics import Kinematics
-from services.motion.walk.engine import WalkEngine
-from services.motion.walk.feedback import Sensed
-from services.motion.walk.move_config import MoveConfig
-from services.motion.walk.odometry import LegOdometry, support_foot
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.robot_sim.sim import NaoSim, rpy_from_quat
+from zenoqi.services.motion.fall_manager.kinematics import Kinematics
+from zenoqi.services.motion.walk.engine import WalkEngine
+from zenoqi.services.motion.walk.feedback import Sensed
+from zenoqi.services.motion.walk.move_config import MoveConfig
+from zenoqi.services.motion.walk.odometry import LegOdometry, support_foot
+from zenoqi.shared_memory import keys as K
 
 #: the sensor noise of ``bench falls``' and ``bench walk``'s robot
 NOISE: dict[str, Any] = {"encoder_noise": 0.002, "fsr_noise": 0.02}
@@ -210,7 +210,7 @@ def pushes_over_phases(cfg: MoveConfig | None, impulse: float, out=sys.stdout) -
 
 def main(argv: list[str] | None = None) -> None:
     import argparse
-    p = argparse.ArgumentParser(prog="python -m services.bench.walk_sim", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m zenoqi.services.bench.walk_sim", description=__doc__.splitlines()[0])
     p.add_argument("--pushes", action="store_true", help="pushes of 0.5, 1.0, 1.5 N*s at 5 moments of the gait "
                                                           "instead of the tuning table")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",

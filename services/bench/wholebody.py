@@ -17,13 +17,13 @@ import sys
 
 import numpy as np
 
-from robot_sim.description.geometry import signed_distance
-from robot_sim.description.postures import get
-from robot_sim.description.table import joint_limits
-from services.motion.cartesian import frames as F
-from services.motion.cartesian.ik import EffectorModel
-from shared_memory import keys as K
-from shared_memory import motion
+from zenoqi.robot_sim.description.geometry import signed_distance
+from zenoqi.robot_sim.description.postures import get
+from zenoqi.robot_sim.description.table import joint_limits
+from zenoqi.services.motion.cartesian import frames as F
+from zenoqi.services.motion.cartesian.ik import EffectorModel
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory import motion
 
 from .harness import Rig
 

@@ -1,4 +1,4 @@
-"""``python -m services.dcm``: run the DCM."""
+"""``python -m zenoqi.services.dcm``: run the DCM."""
 import sys
 
 from ..runtime.shell import main_for

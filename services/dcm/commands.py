@@ -19,7 +19,7 @@ import bisect
 import math
 from dataclasses import dataclass, field
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 UPDATE_TYPES = (K.MERGE, K.CLEAR_ALL, K.CLEAR_AFTER, K.CLEAR_BEFORE)
 #: NAOqi's limit of pending commands per actuator

@@ -14,8 +14,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 _REQUIRED = object()
 
@@ -59,7 +59,7 @@ class Flag:
 
 
 def _postures() -> tuple[str, ...]:
-    from robot_sim.description.postures import postures
+    from zenoqi.robot_sim.description.postures import postures
     return tuple(postures())
 
 

@@ -21,7 +21,7 @@ from typing import Any
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
-from shared_memory.zconf import Keys
+from zenoqi.shared_memory.zconf import Keys
 
 FRAME, COMMAND = "zenoqi.DCMFrame", "zenoqi.DCMCommand"
 _FRAME_SCHEMA = {"type": "object", "title": FRAME,

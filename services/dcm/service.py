@@ -17,13 +17,13 @@ from typing import Any, Literal
 import zenoh
 from pydantic import Field
 
-from robot_sim.description.geometry import trunk_tilt
-from robot_sim.description.table import joint_limits as description_limits
-from shared_memory import keys as K
-from shared_memory.codec import CodecError, decode, encode
-from shared_memory.errors import BadArgumentsError
-from shared_memory.frame import Schema, pack_frame
-from shared_memory.zconf import Keys, is_concrete, refuse_wide
+from zenoqi.robot_sim.description.geometry import trunk_tilt
+from zenoqi.robot_sim.description.table import joint_limits as description_limits
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.codec import CodecError, decode, encode
+from zenoqi.shared_memory.errors import BadArgumentsError
+from zenoqi.shared_memory.frame import Schema, pack_frame
+from zenoqi.shared_memory.zconf import Keys, is_concrete, refuse_wide
 
 from ..runtime.clock import Clock, FrameClock
 from ..runtime.config import ServiceConfig

@@ -17,7 +17,7 @@ teams keep below their main process on LoLA:
 
 This is not a second fall manager: no polygon, no sectors, one threshold. Pure logic here (the
 DCM turns the orders into its own timed commands); the tilt is
-:func:`robot_sim.description.geometry.trunk_tilt`.
+:func:`zenoqi.robot_sim.description.geometry.trunk_tilt`.
 """
 from __future__ import annotations
 
@@ -27,8 +27,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from robot_sim.description.postures import get as posture
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.postures import get as posture
+from zenoqi.shared_memory import keys as K
 
 from .commands import Timeline
 

@@ -1,4 +1,4 @@
-"""``python -m services.motion``: run ALMotion."""
+"""``python -m zenoqi.services.motion``: run ALMotion."""
 import sys
 
 from ..runtime.shell import main_for

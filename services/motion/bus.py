@@ -17,8 +17,8 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-from shared_memory import keys as K
-from shared_memory.errors import MotionRefused
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import MotionRefused
 
 from .snapshot import Snapshot
 from .tasks import DONE, POSITION, Task, TaskArbiter, resource_of

@@ -2,7 +2,7 @@
 
 Every motion of ALMotion reaches the robot as ``DCM.set`` commands on the actuator topic:
 ``[actuator, "ClearAll", [[value, time_ms], ...]]`` (the form is
-:func:`shared_memory.keys.dcm_command`). ``ClearAll`` drops what was pending on that actuator,
+:func:`zenoqi.shared_memory.keys.dcm_command`). ``ClearAll`` drops what was pending on that actuator,
 so the newest command of a joint always wins at the DCM; which task may send it is the task
 arbiter's business (``tasks.py``), not this module's.
 
@@ -16,9 +16,9 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from robot_sim.description.table import joint_limits
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.robot_sim.description.table import joint_limits
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 Points = list[list[float]]
 

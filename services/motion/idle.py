@@ -18,10 +18,10 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-from robot_sim.description.postures import get as get_posture
-from robot_sim.description.postures import of_pose
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.robot_sim.description.postures import get as get_posture
+from zenoqi.robot_sim.description.postures import of_pose
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 from .bus import MotionBus
 from .commands import JointLimits

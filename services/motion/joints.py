@@ -10,8 +10,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 from . import commands as dcm
 from .bus import MotionBus

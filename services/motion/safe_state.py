@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Callable
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .bus import MotionBus
 

@@ -20,9 +20,9 @@ from functools import lru_cache
 import numpy as np
 import pinocchio as pin
 
-from robot_sim.description.table import load_table
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.description.table import load_table
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 from .cartesian.ik import EffectorModel
 

@@ -24,11 +24,11 @@ from typing import Any
 
 import zenoh
 
-from shared_memory import keys as K
-from shared_memory.codec import CodecError, decode
-from shared_memory.errors import BadArgumentsError, MotionRefused
-from shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
-from shared_memory.zconf import refuse_wide
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.codec import CodecError, decode
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
+from zenoqi.shared_memory.zconf import refuse_wide
 
 from ..runtime.rpc import RpcServer, rpc, rpc_methods, rpc_unlocked
 from ..runtime.shell import Context, Service

@@ -19,7 +19,7 @@ was given: the fall manager set the stiffness.
 """
 from __future__ import annotations
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .bus import MotionBus
 from .tasks import STIFFNESS, Task, resources

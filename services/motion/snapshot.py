@@ -10,7 +10,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 
 @dataclass(frozen=True)

@@ -27,8 +27,8 @@ import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from shared_memory import keys as K
-from shared_memory.errors import MotionRefused
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import MotionRefused
 
 POSITION, STIFFNESS = "Position", "Stiffness"
 DONE = "done"

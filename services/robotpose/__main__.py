@@ -1,4 +1,4 @@
-"""``python -m services.robotpose``: run ALRobotPose."""
+"""``python -m zenoqi.services.robotpose``: run ALRobotPose."""
 import sys
 
 from ..runtime.shell import main_for

@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from services.motion.fall_manager.support import imu_vertical
-from shared_memory import keys as K
+from zenoqi.services.motion.fall_manager.support import imu_vertical
+from zenoqi.shared_memory import keys as K
 
 #: the joints compared: the legs' and the pelvis's, what carries the robot. The arms and the head
 #: are left out: a standing robot waving an arm is standing (with them, the arm that NAOqi's

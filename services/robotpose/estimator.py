@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from ..runtime.config import ConfigError
 from .classifier import Classifier, Weights, contact_share, load_references, sample

@@ -1,6 +1,6 @@
 """Build the reference posture file from the simulated robot at rest in each posture.
 
-``python -m services.robotpose.references`` rewrites ``configs/robot_pose_references.yaml``:
+``python -m zenoqi.services.robotpose.references`` rewrites ``configs/robot_pose_references.yaml``:
 for each posture of ``robot_sim/description/data/postures.yaml`` the robot is put down, left to settle,
 checked to be at rest, and its legs' joint angles, the feet's loads (shares of the full load) and
 inertial angles recorded.
@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from robot_sim.description.postures import POSES
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.postures import POSES
+from zenoqi.shared_memory import keys as K
 
 from ..runtime.config import config_dir
 from .classifier import JOINTS, contact_share
@@ -69,7 +69,7 @@ def move_limbs(sim, goal: dict[str, float], seconds: float = 1.0, hold: float = 
 
 def random_limbs(rng: np.random.Generator) -> dict[str, float]:
     """The head and the arms at angles drawn uniformly over their whole range."""
-    from robot_sim.description.table import joint_limits
+    from zenoqi.robot_sim.description.table import joint_limits
     limits = joint_limits()
     return {j: float(rng.uniform(limits[j][0], limits[j][1])) for j in FREE_JOINTS}
 
@@ -79,8 +79,8 @@ def record(name: str, settle: float = 2.0, offsets: tuple[dict[str, float], floa
     """One reference entry, from the simulator at rest in posture ``name`` (optionally set off by
     ``offsets`` = (joint offsets, torso roll offset, torso pitch offset), left limp, or with the
     head and arms then moved to ``limbs``)."""
-    from robot_sim.description.postures import Posture, get
-    from robot_sim.sim import NaoSim
+    from zenoqi.robot_sim.description.postures import Posture, get
+    from zenoqi.robot_sim.sim import NaoSim
     sim = NaoSim()
     p = get(name)
     if offsets is not None:
@@ -112,7 +112,7 @@ def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VA
              base: dict[str, float] | None = None, limp: bool = False, label: str | None = None) -> list[dict]:
     """Up to ``count`` perturbed settles of ``name`` (its joints first set off by ``base``) that
     stayed in the posture (a few tries each)."""
-    from robot_sim.description.postures import get
+    from zenoqi.robot_sim.description.postures import get
     out: list = []
     joints = list(get(name).angles)
     for _attempt in range(3 * count):
@@ -133,7 +133,7 @@ def variants(name: str, nominal: dict, rng: np.random.Generator, count: int = VA
 def limb_variants(name: str, nominal: dict, rng: np.random.Generator, count: int = LIMB_VARIANTS) -> list[dict]:
     """Up to ``count`` settles of ``name`` with the head and arms anywhere (a few tries each)
     that stayed in the posture."""
-    from services.motion.fall_manager.support import imu_vertical
+    from zenoqi.services.motion.fall_manager.support import imu_vertical
     up0 = imu_vertical(nominal["imu"]["AngleX"], nominal["imu"]["AngleY"])
     out: list = []
     for _attempt in range(4 * count):
@@ -151,7 +151,7 @@ def limb_variants(name: str, nominal: dict, rng: np.random.Generator, count: int
 
 def rest_references(rng: np.random.Generator, count: int = VARIANTS) -> list[dict]:
     """The Crouch rest() leaves: the arms laid down by the knees, every joint limp."""
-    from robot_sim.description.postures import LIMP_ARMS, get
+    from zenoqi.robot_sim.description.postures import LIMP_ARMS, get
     arms = {j: a - get("Crouch").angles[j] for j, a in LIMP_ARMS.items()}
     nominal = record("Crouch", offsets=(arms, 0.0, 0.0), label="CrouchRest", limp=True)
     return [nominal] + variants("Crouch", nominal, rng, count, base=arms, limp=True, label="CrouchRest")
@@ -181,7 +181,7 @@ def write(path: Path | None = None) -> Path:
         f"{VARIANT_TORSO_SD}) rad, seed {SEED}) and settled.\n"
         f"# Then {LIMB_VARIANTS} with the head and arms anywhere in their range (seed {SEED + 1}), moved there\n"
         "# and settled.\n"
-        "# Regenerate with: python -m services.robotpose.references\n"
+        "# Regenerate with: python -m zenoqi.services.robotpose.references\n"
     )
     data = build(progress=lambda n: print(f"  recorded {n}", flush=True))
     body = ["references:"]

@@ -1,6 +1,6 @@
 """ALRobotPose: every 20 ms, the posture of the robot from the DCM sensor frame.
 
-Pure core: :class:`~services.robotpose.estimator.PoseEstimator` (the classifier over the
+Pure core: :class:`~zenoqi.services.robotpose.estimator.PoseEstimator` (the classifier over the
 reference postures, the feet's contacts, the debouncing). The shell publishes each cycle's
 state on ``<ns>/ALRobotPose/state`` and the keys ``robotPose`` / ``robotPoseSince``, and raises ``robotPoseChanged`` and
 ``PostureFamilyChanged`` once the new pose has held for ``stable_ms``.
@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from ..runtime.rpc import rpc
 from ..runtime.shell import Context, Service

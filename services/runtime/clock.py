@@ -1,6 +1,6 @@
 """Clocks the scheduler runs on: ``wall`` (real time) and ``sim`` (ticks from the DCM).
 
-Both expose ``now()`` and ``sleep_until(t)`` so that :class:`~services.runtime.scheduler.Scheduler`
+Both expose ``now()`` and ``sleep_until(t)`` so that :class:`~zenoqi.services.runtime.scheduler.Scheduler`
 is the same code in either mode. The sim clock also tells the DCM when this service has
 finished a tick, which is what lets a simulated run go faster than real time and stay
 deterministic (the lockstep of ROS's use_sim_time with a synchronous simulator).

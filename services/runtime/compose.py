@@ -42,7 +42,7 @@ def render(stack_path: Path) -> dict[str, Any]:
 
     port = stack.router.rsplit(":", 1)[-1]
     services: dict[str, Any] = {
-        "router": container(["python", "-m", "services.cli", "--stack", f"{MOUNT}/{stack_path.name}", "router"],
+        "router": container(["python", "-m", "zenoqi.services.cli", "--stack", f"{MOUNT}/{stack_path.name}", "router"],
                             ports=[f"{port}:{port}"]),
     }
     for name in stack.services:

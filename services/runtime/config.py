@@ -1,4 +1,6 @@
-"""Validated configuration: one stack file plus one file per service, all in ``configs/``.
+"""Validated configuration: one stack file plus one file per service, all in one folder: the
+shipped one (``configs/``, package data of the wheel), ``$ZENOQI_CONFIG_DIR``, or a copy that
+``zenoqi init DIR`` wrote and ``--stack DIR/stack.yaml`` names.
 
 A bad file raises :class:`ConfigError` naming the file and the field; service entry points
 turn it into exit status 2.
@@ -12,15 +14,15 @@ from typing import Literal, TypeVar
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, field_validator, model_validator
 
-from shared_memory.zconf import Keys, ZenohSettings
+from zenoqi import CONFIGS
+from zenoqi.shared_memory.zconf import Keys, ZenohSettings
 
 from . import security as sec
 
-REPO_CONFIGS = Path(__file__).resolve().parents[2] / "configs"
-
 
 def config_dir() -> Path:
-    return Path(os.environ.get("ZENOQI_CONFIG_DIR", REPO_CONFIGS))
+    """Where a config not given by path is looked for: ``$ZENOQI_CONFIG_DIR``, else the shipped one."""
+    return Path(os.environ.get("ZENOQI_CONFIG_DIR", CONFIGS))
 
 
 class ConfigError(Exception):
@@ -34,6 +36,14 @@ class Strict(BaseModel):
 class ServiceEntry(Strict):
     module: str
     config: str | None = None
+
+    @field_validator("module")
+    @classmethod
+    def _zenoqi_module(cls, v: str) -> str:
+        head = v.split(".")[0]
+        if head in ("services", "shared_memory", "robot_sim"):  # the checkout's folder, not an import name
+            raise ValueError(f"module {v!r}: zenoqi's modules are imported under zenoqi; write 'zenoqi.{v}'")
+        return v
 
 
 class StackConfig(Strict):

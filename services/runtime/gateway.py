@@ -16,10 +16,10 @@ from typing import Any
 
 import zenoh
 
-from shared_memory.codec import encode
-from shared_memory.errors import AccessDenied, CallTimeoutError
-from shared_memory.identity import Identities, replier_of
-from shared_memory.zconf import Keys, is_concrete
+from zenoqi.shared_memory.codec import encode
+from zenoqi.shared_memory.errors import AccessDenied, CallTimeoutError
+from zenoqi.shared_memory.identity import Identities, replier_of
+from zenoqi.shared_memory.zconf import Keys, is_concrete
 
 from .security import READ_METHODS
 

@@ -16,7 +16,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from shared_memory.zconf import Keys
+from zenoqi.shared_memory.zconf import Keys
 
 from .config import StackConfig, load_model
 

@@ -11,7 +11,7 @@ import logging
 import signal
 import threading
 
-from shared_memory.zconf import ZenohSettings
+from zenoqi.shared_memory.zconf import ZenohSettings
 
 from .gateway import Gateway
 

@@ -20,8 +20,8 @@ from typing import Any
 import zenoh
 from pydantic import ConfigDict, ValidationError, validate_call
 
-from shared_memory.codec import CodecError, decode, encode
-from shared_memory.errors import (
+from zenoqi.shared_memory.codec import CodecError, decode, encode
+from zenoqi.shared_memory.errors import (
     AccessDenied,
     BadArgumentsError,
     BadPayloadError,
@@ -30,7 +30,7 @@ from shared_memory.errors import (
     UnknownMethodError,
     ZenoqiError,
 )
-from shared_memory.zconf import is_concrete
+from zenoqi.shared_memory.zconf import is_concrete
 
 log = logging.getLogger(__name__)
 

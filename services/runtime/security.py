@@ -28,7 +28,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from shared_memory.zconf import Keys
+from zenoqi.shared_memory.zconf import Keys
 
 #: the DCM's RPC methods that move the robot (the actuator topic's other door)
 DCM_COMMAND_METHODS = ("set", "setAlias", "createAlias", "injectFault")

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import gc
-import importlib.metadata
 import inspect
 import logging
 import signal
@@ -21,12 +20,13 @@ from typing import Any, ClassVar, Generic, TypeVar
 
 import zenoh
 
-from shared_memory import keys as K
-from shared_memory.codec import CodecError, decode, encode
-from shared_memory.errors import UnknownMethodError
-from shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
-from shared_memory.identity import Identities, replier_of
-from shared_memory.zconf import Keys, refuse_wide
+import zenoqi
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.codec import CodecError, decode, encode
+from zenoqi.shared_memory.errors import UnknownMethodError
+from zenoqi.shared_memory.frame import FrameJudge, FrameReader, UnknownSchema, follow_schemas
+from zenoqi.shared_memory.identity import Identities, replier_of
+from zenoqi.shared_memory.zconf import Keys, refuse_wide
 
 from . import realtime
 from .clock import Clock, SimClock, WallClock
@@ -217,10 +217,7 @@ class Service(Generic[C]):
     @rpc
     def version(self) -> str:
         """NAOqi's: the version of the software serving this module (zenoqi's)."""
-        try:
-            return importlib.metadata.version("zenoqi")
-        except importlib.metadata.PackageNotFoundError:  # run from a checkout that is not installed
-            return "unknown"
+        return zenoqi.__version__
 
     def on_frame(self, frame: dict) -> None:
         self.frame = frame

@@ -19,9 +19,9 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from robot_sim.description.mjcf import MJCF
-from robot_sim.sim import lowest_point
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.mjcf import MJCF
+from zenoqi.robot_sim.sim import lowest_point
+from zenoqi.shared_memory import keys as K
 
 #: NAO V6's plastic shell is white; the feet's sole boxes a blue-grey so the stance reads
 ROBOT_RGB = (236, 236, 242)

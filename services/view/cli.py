@@ -33,11 +33,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _stack_parts(args: argparse.Namespace):
     """The stack, and ALMotion's and ALRobotPose's configs (for a log: their pipeline and classifier)."""
-    from services.motion.config import MotionConfig
-    from services.robotpose.config import RobotPoseConfig
-    from services.runtime.config import StackConfig, load_model, resolve_file
+    from zenoqi.services.motion.config import MotionConfig
+    from zenoqi.services.robotpose.config import RobotPoseConfig
+    from zenoqi.services.runtime.config import StackConfig, load_model, resolve_file
     path = resolve_file(args.stack, "stack.yaml")
     stack = load_model(path, StackConfig)
+    print(f"zenoqi view: config {path.resolve()}", flush=True)
 
     def service(name: str, model):
         entry = stack.services.get(name)
@@ -46,7 +47,7 @@ def _stack_parts(args: argparse.Namespace):
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from services.motion.fall_manager.pipeline import FallPipeline
+    from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
 
     from .scene import Scene
     from .server import serve
@@ -70,12 +71,12 @@ def cmd_view(args: argparse.Namespace) -> int:
     session = None
     try:
         if args.log:
-            from services.robotpose.estimator import PoseEstimator
+            from zenoqi.services.robotpose.estimator import PoseEstimator
             n = play_log(args.log, scene, PoseEstimator(robotpose, config_dir).pose_of, args.until, args.every)
             print(f"zenoqi view: {n} frames of {args.log} logged", flush=True)
             print(f"zenoqi view: open {view.url}", flush=True)
         else:
-            from services.cli import session_for
+            from zenoqi.services.cli import session_for
             session = session_for(args)
             source = LiveSource(session, scene, args.rate)
             print(f"zenoqi view: open {view.url}", flush=True)

@@ -19,9 +19,9 @@ class ViewProcess(subprocess.Popen):
 def spawn(stack_path: str | Path, *extra: str, nice: int = 0) -> tuple[ViewProcess, str]:
     """``zenoqi view`` on a stack as its own process (``extra``: its options); returns the
     process, once it serves, and the page's address. Its output is drained on a thread.
-    ``nice``: its niceness (as :class:`services.view.browser.HeadlessChromium`'s)."""
+    ``nice``: its niceness (as :class:`zenoqi.services.view.browser.HeadlessChromium`'s)."""
     view = ViewProcess(
-        [sys.executable, "-m", "services.cli", "--stack", str(stack_path), "view", *extra],
+        [sys.executable, "-m", "zenoqi.services.cli", "--stack", str(stack_path), "view", *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,

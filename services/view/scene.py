@@ -24,7 +24,7 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .body import ROBOT_RGB, SOLE_RGB, RobotBody, ground_to_world
 

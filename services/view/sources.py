@@ -15,10 +15,10 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from services.dcm.recorder import read_commands, read_frames
-from shared_memory import keys as K
-from shared_memory.client import Session
-from shared_memory.errors import ZenoqiError
+from zenoqi.services.dcm.recorder import read_commands, read_frames
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.client import Session
+from zenoqi.shared_memory.errors import ZenoqiError
 
 from .scene import Scene
 

@@ -9,7 +9,7 @@ Usage: python almotion_wholebody.py tcp/127.0.0.1:7447
 import sys
 import time
 
-from shared_memory import connect, motion  # NAOqi: import qi; import motion
+from zenoqi import connect, motion  # NAOqi: import qi; import motion
 
 calls = 0
 

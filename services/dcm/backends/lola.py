@@ -19,8 +19,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from robot_sim.description import lola as P
-from shared_memory import keys as K
+from zenoqi.robot_sim.description import lola as P
+from zenoqi.shared_memory import keys as K
 
 from .base import Backend, BackendError, parse_params
 
@@ -259,7 +259,7 @@ class LolaBackend(Backend):
         if kind == "posture":
             # the replies until the DCM takes the new posture over hold it, stiff, where the
             # simulator puts it (not the old targets and stiffness: a fallen robot's are limp)
-            from robot_sim.description.postures import get
+            from zenoqi.robot_sim.description.postures import get
             angles = get(str(params.get("name"))).angles
             with self._lock:
                 self._positions.update({j: angles[j] for j in K.MOTOR_JOINTS if j in angles})

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 from .base import Backend
 

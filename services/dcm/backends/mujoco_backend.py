@@ -8,7 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from .base import Backend, BackendError, parse_params
 
 if TYPE_CHECKING:
-    from robot_sim.sim import NaoSim
+    from zenoqi.robot_sim.sim import NaoSim
 
 
 class MujocoParams(BaseModel):
@@ -27,7 +27,7 @@ class MujocoBackend(Backend):
 
     def configure(self, params: dict[str, Any]) -> None:
         self.params = parse_params("mujoco", MujocoParams, params)
-        from robot_sim.description.postures import get
+        from zenoqi.robot_sim.description.postures import get
         get(self.params.posture)  # fails now, with the list, on an unknown posture
         self._sim: NaoSim | None = None
         #: MuJoCo's resets seen, and why the simulation is unsound (None: it is sound)
@@ -40,7 +40,7 @@ class MujocoBackend(Backend):
         return self._sim
 
     def activate(self) -> None:
-        from robot_sim.sim import NaoSim
+        from zenoqi.robot_sim.sim import NaoSim
         p = self.params
         self._sim = NaoSim(seed=p.seed, encoder_noise=p.encoder_noise, fsr_noise=p.fsr_noise)
         # settle holding the posture, then leave the stiffness the config asks for

@@ -23,8 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 from ..bus import MotionBus
 from ..fall_manager.support import imu_vertical

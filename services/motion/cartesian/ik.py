@@ -22,9 +22,9 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from robot_sim.description.kinematic_model import pinocchio_model
-from robot_sim.description.table import joint_map
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.kinematic_model import pinocchio_model
+from zenoqi.robot_sim.description.table import joint_map
+from zenoqi.shared_memory import keys as K
 
 from .effectors import EFFECTORS, Effector
 

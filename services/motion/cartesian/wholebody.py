@@ -27,9 +27,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from robot_sim.description.geometry import convex_hull, signed_distance
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.description.geometry import convex_hull, signed_distance
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 from .. import commands as dcm
 from ..bus import MotionBus

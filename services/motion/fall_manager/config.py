@@ -5,7 +5,7 @@ from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from shared_memory.keys import BODY_JOINTS
+from zenoqi.shared_memory.keys import BODY_JOINTS
 
 from ...runtime.config import Strict
 from .detectors import DEFAULT_TIMING

@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from robot_sim.description.geometry import clockwise_angle, locate, trunk_tilt
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.geometry import clockwise_angle, locate, trunk_tilt
+from zenoqi.shared_memory import keys as K
 
 from .. import commands as dcm
 from .sectors import DEFAULT_SECTORS, sector

@@ -23,8 +23,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from robot_sim.description.geometry import trunk_tilt
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.geometry import trunk_tilt
+from zenoqi.shared_memory import keys as K
 
 from .config import FallManagerConfig
 from .pipeline import FallPipeline

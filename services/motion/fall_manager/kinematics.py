@@ -16,9 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from robot_sim.description.kinematic_model import pinocchio_model
-from robot_sim.description.table import load_table, sole_box
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.kinematic_model import pinocchio_model
+from zenoqi.robot_sim.description.table import load_table, sole_box
+from zenoqi.shared_memory import keys as K
 
 
 @dataclass(frozen=True)

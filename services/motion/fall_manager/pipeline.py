@@ -10,8 +10,8 @@ from typing import Any
 
 import numpy as np
 
-from robot_sim.description.geometry import trunk_tilt
-from shared_memory import keys as K
+from zenoqi.robot_sim.description.geometry import trunk_tilt
+from zenoqi.shared_memory import keys as K
 
 from .config import FallManagerConfig
 from .detectors import (

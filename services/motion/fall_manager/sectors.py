@@ -2,7 +2,7 @@
 
 Angles follow the patent: measured from x (forward), **clockwise positive**, in degrees in
 (-180, 180]: 0 forward, +90 right, -90 left, 180 backward
-(:func:`robot_sim.description.geometry.clockwise_angle`).
+(:func:`zenoqi.robot_sim.description.geometry.clockwise_angle`).
 """
 from __future__ import annotations
 

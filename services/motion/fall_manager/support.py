@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from robot_sim.description.geometry import convex_hull
+from zenoqi.robot_sim.description.geometry import convex_hull
 
 FEET = ("LFoot", "RFoot")
 

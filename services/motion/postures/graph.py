@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from robot_sim.description.postures import both_sides, postures
-from robot_sim.description.table import joint_map
+from zenoqi.robot_sim.description.postures import both_sides, postures
+from zenoqi.robot_sim.description.table import joint_map
 
 PATH = Path(__file__).resolve().parent / "transitions.yaml"
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from robot_sim.description.postures import of_pose
-from robot_sim.description.postures import postures as posture_table
+from zenoqi.robot_sim.description.postures import of_pose
+from zenoqi.robot_sim.description.postures import postures as posture_table
 
 from ...runtime.rpc import rpc
 from ..snapshot import Snapshot

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import logging
 
-from robot_sim.description.postures import LIMP_ARMS, POSES, lying_pose, of_pose
-from robot_sim.description.postures import postures as posture_table
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.description.postures import LIMP_ARMS, POSES, lying_pose, of_pose
+from zenoqi.robot_sim.description.postures import postures as posture_table
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 from .. import commands as dcm
 from ..bus import MotionBus

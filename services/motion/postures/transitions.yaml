@@ -3,12 +3,12 @@
 # `interpolate`: groups of postures reached from each other by one whole-body joint
 # interpolation (timed by the slowest joint at the requested speed); every posture is in one.
 # `transitions`: keyframed moves from one posture to another, tuned on the simulated NAO
-# (`python -m services.motion.postures.graph --film NAME` renders one). Joints are given for
+# (`python -m zenoqi.services.motion.postures.graph --film NAME` renders one). Joints are given for
 # the left side (and the head); the right side mirrors them. A keyframe holds the joints it
 # does not name; `posture: X` sends every joint to posture X. `t` is the keyframe's duration
 # [s]: these moves are run at the speed they were tuned at, whatever the requested speed.
 # `expect`: where the keyframe leaves the robot when it ends, as its tuning run on the simulator
-# left it (`python -m services.motion.postures.graph --expect NAME` prints them): the trunk's
+# left it (`python -m zenoqi.services.motion.postures.graph --expect NAME` prints them): the trunk's
 # inertial [AngleX, AngleY] and whether the feet carry the robot. goToPosture checks each one
 # (within 0.7 rad of that attitude; the feet over 2.5 kg); a phase that ends elsewhere stops the
 # move there, and the next try plans from the pose the robot is in.

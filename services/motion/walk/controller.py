@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from robot_sim.description.postures import get as get_posture
-from shared_memory import keys as K
-from shared_memory.errors import BadArgumentsError, MotionRefused
+from zenoqi.robot_sim.description.postures import get as get_posture
+from zenoqi.shared_memory import keys as K
+from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 
 from ..bus import MotionBus
 from ..tasks import POSITION, STIFFNESS, Task, resources

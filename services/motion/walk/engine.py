@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
-from robot_sim.description.table import load_table, sole_box
+from zenoqi.robot_sim.description.table import load_table, sole_box
 
 from .compliance import static_torques
 from .feedback import Balance, Sensed

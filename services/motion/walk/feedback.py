@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from shared_memory import keys as K
+from zenoqi.shared_memory import keys as K
 
 FEET = ("LFoot", "RFoot")
 #: a foot carrying less than this share of the weight is not steered by its FSRs

@@ -17,8 +17,8 @@ from collections.abc import Mapping
 import numpy as np
 import pinocchio as pin
 
-from robot_sim.description.kinematic_model import pinocchio_model
-from robot_sim.description.table import joint_map
+from zenoqi.robot_sim.description.kinematic_model import pinocchio_model
+from zenoqi.robot_sim.description.table import joint_map
 
 LEG_UNKNOWNS: tuple[str, ...] = (
     "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",

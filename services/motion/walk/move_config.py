@@ -15,7 +15,7 @@ import annotated_types as at
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from shared_memory.errors import BadArgumentsError
+from zenoqi.shared_memory.errors import BadArgumentsError
 
 
 class MoveConfig(BaseModel):
