@@ -113,7 +113,8 @@ def test_a_move_config_shortens_the_planned_steps(rig):
         rig.motion.move(0.2, 0.0, 0.0, config)
         try:
             rig.wait(1200)
-            _, now, planned, _ = rig.motion.getFootSteps()
+            now, fixed, changeable = rig.motion.getFootSteps()
+            planned = fixed + changeable
             feet = {"LLeg": now[0], "RLeg": now[1]}
             gaps = []
             for leg, pose, _t in planned:  # each step measured from the other foot, along x
@@ -280,7 +281,7 @@ def test_walk_refused_when_it_must_be_and_bad_arguments(rig):
 def test_naoqi_walk_and_resource_queries(rig):
     m = rig.motion
     m.moveInit()
-    assert m.getRobotVelocity() == [0.0, 0.0, 0.0] and m.getFootSteps()[2] == []
+    assert m.getRobotVelocity() == [0.0, 0.0, 0.0] and m.getFootSteps() == [[], [], []]
     x0 = m.getRobotPosition(True)
     task = m.post.moveTo(0.3, 0.0, 0.0)
     rig.wait_for(lambda: m.moveIsActive(), 5000, "walking")
@@ -295,8 +296,10 @@ def test_naoqi_walk_and_resource_queries(rig):
 
 def _walk_queries(rig, m, x0):
     assert m.getRobotVelocity()[0] > 0.0  # moveTo steers forward
-    legs, now, planned, _ = m.getFootSteps()
-    assert legs == ["LLeg", "RLeg"] and len(now) == 2 and planned and {p[0] for p in planned} <= {"LLeg", "RLeg"}
+    now, fixed, changeable = m.getFootSteps()  # NAOqi's three parts: the feet, steps under way, steps to come
+    assert len(now) == 2 and all(len(f) == 3 for f in now) and len(fixed) <= 1 and changeable
+    assert {p[0] for p in fixed + changeable} <= {"LLeg", "RLeg"}
+    assert all(s[2] > fixed[0][2] for s in changeable) if fixed else True  # the fixed one ends first
     end = [x0[0] + 0.3 * math.cos(x0[2]), x0[1] + 0.3 * math.sin(x0[2])]  # 0.3 m ahead of where it began
     assert m.getNextRobotPosition()[:2] == pytest.approx(end, abs=0.02)
     assert m.areResourcesAvailable(["LLeg"]) is False and m.areResourcesAvailable(["Head"]) is True

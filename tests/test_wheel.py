@@ -151,6 +151,16 @@ with zenoqi.connect({url!r}) as s:
         other = run(bin_ / "zenoqi", "--stack", mine, "--json", "services")  # another robot's name: none of it up
         assert other.returncode == 0 and json.loads(other.stdout) == {}, other.stderr
 
+        # the simulator, a benchmark (its own stack, from the package's configuration) and the view
+        render = run(bin_ / "zenoqi", "sim", "render", "push", "--out", "push.png")
+        assert render.returncode == 0 and (work / "push.png").stat().st_size > 10_000, render.stderr[-2000:]
+        bench = run(bin_ / "zenoqi", "bench", "memory", timeout=300)
+        assert bench.returncode == 0, bench.stdout[-2000:] + bench.stderr[-2000:]
+        copied = next(x for x in bench.stdout.splitlines() if x.startswith("config: "))
+        assert str(bin_.parent) in copied and "inserts/s" in bench.stdout, copied
+        view = run(bin_ / "zenoqi", "view", "--seconds", "1")  # installed without the 'view' extra
+        assert view.returncode == 2 and "pip install 'zenoqi[view]'" in view.stderr, view.stderr[-2000:]
+
         down = run(bin_ / "zenoqi", "down", timeout=60)
         assert down.returncode == 0 and down.stdout.strip() == "down", down.stderr
         assert up.wait(30) == 0

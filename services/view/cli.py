@@ -47,6 +47,11 @@ def _stack_parts(args: argparse.Namespace):
 
 
 def cmd_view(args: argparse.Namespace) -> int:
+    import importlib.util
+    if importlib.util.find_spec("rerun") is None:  # an optional dependency: the view's extra
+        print("error: zenoqi view needs Rerun's SDK, which zenoqi installs as its 'view' extra: "
+              "pip install 'zenoqi[view]'", file=sys.stderr)
+        return 2
     from zenoqi.services.motion.fall_manager.pipeline import FallPipeline
 
     from .scene import Scene

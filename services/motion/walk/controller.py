@@ -407,15 +407,21 @@ class WalkController:
         return compose(mid, np.array([-w.mid0[0], -w.mid0[1], 0.0])).tolist()
 
     def foot_steps(self) -> list:
-        """NAOqi's getFootSteps: [leg names, their [x, y, theta] now, the planned steps as
-        [leg, [x, y, theta], end time s], and (none here) the steps still open to change]."""
+        """NAOqi's getFootSteps, its three parts: the feet now (``[x, y, theta]`` of LLeg, then
+        RLeg), the steps that can no longer change (under way: setFootSteps with
+        ``clearExisting`` keeps them) and those that can (planned, not begun), each step
+        ``[leg, [x, y, theta] where it lands, the time it ends (s)]``, in the walk's frame."""
         w = self.walker
         legs = {"LFoot": "LLeg", "RFoot": "RLeg"}
         if not w.active:
-            return [["LLeg", "RLeg"], [], [], []]
+            return [[], [], []]
         now = [w.feet["LFoot"].tolist(), w.feet["RFoot"].tolist()]
-        planned = [[legs[s.swing], s.swing_to.tolist(), float(s.t1)] for s in w.steps if s.t1 > w.t]
-        return [["LLeg", "RLeg"], now, planned, []]
+
+        def step(s) -> list:
+            return [legs[s.swing], s.swing_to.tolist(), float(s.t1)]
+        fixed = [step(s) for s in w.steps if s.t0 <= w.t < s.t1]
+        changeable = [step(s) for s in w.steps if s.t0 > w.t]
+        return [now, fixed, changeable]
 
     def position(self, use_sensors: bool) -> list[float]:
         return (self.odo.pose if use_sensors else self.walker.odometry).tolist()
