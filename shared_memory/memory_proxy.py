@@ -86,8 +86,7 @@ class ALMemoryProxy(ServiceProxy):
     def _start(self, method: str, args: tuple, kwargs: dict) -> int:
         if method != "insertData" or kwargs or len(args) != 2:
             return super()._start(method, args, kwargs)
-        task_id = self._next_id
-        self._next_id += 1
+        task_id = self._new_id()
         self._prune()
         task = self._tasks[task_id] = _Task(None)
         with self._lock:

@@ -1,6 +1,8 @@
 """The generic service proxy: attribute access becomes a remote call, and NAOqi's ``post``."""
 from __future__ import annotations
 
+import secrets
+import time
 from collections.abc import Callable
 from typing import Any, Protocol
 
@@ -38,12 +40,15 @@ BLOCKING_CALLS: dict[str, frozenset[str]] = {
     "ALRobotPosture": frozenset({"goToPosture", "applyPosture"}),
 }
 BLOCKING_TIMEOUT_S = 600.0
+#: the services whose posted calls run as ALMotion's motion tasks (``stop(id)`` ends them)
+MOTION_SERVICES = frozenset({"ALMotion", "ALRobotPosture"})
 
 
 class ServiceProxy:
     """Attribute access becomes a remote call: ``proxy.getData("k")``. As NAOqi's ALProxy:
     ``proxy.post.moveTo(1, 0, 0)`` starts a call and returns its id at once;
-    ``proxy.wait(id, timeout_ms)`` and ``proxy.isRunning(id)`` follow it, and (zenoqi's own)
+    ``proxy.wait(id, timeout_ms)`` and ``proxy.isRunning(id)`` follow it, ``proxy.stop(id)`` asks
+    it to stop, and (zenoqi's own)
     ``proxy.result(id)`` gives its value or raises its error. ``wait`` answers as NAOqi's does:
     True when the time ran out with the call still running, False once it has returned, so a
     ported ``while motion.wait(task, 100): ...`` loop runs while the call does."""
@@ -55,7 +60,6 @@ class ServiceProxy:
         self._session = session
         self._name = name
         self._tasks: dict[int, _Task] = {}
-        self._next_id = 1
         #: how many tasks there may be before the next post scans for finished ones
         self._scan_at = 0
 
@@ -66,11 +70,19 @@ class ServiceProxy:
     #: finished posted calls kept for wait/result; older ones are pruned
     KEEP_DONE = 256
 
+    def _new_id(self) -> int:
+        """A posted call's id. It goes with the call (NAOqi's broker task id, in getTaskList's
+        rows), so it is drawn at random: unique across clients, whose motion tasks ALMotion lists
+        together."""
+        task_id = secrets.randbelow(2 ** 31 - 1) + 1
+        while task_id in self._tasks:
+            task_id = secrets.randbelow(2 ** 31 - 1) + 1
+        return task_id
+
     def _start(self, method: str, args: tuple, kwargs: dict) -> int:
-        task_id = self._next_id
-        self._next_id += 1
+        task_id = self._new_id()
         self._prune()
-        self._tasks[task_id] = _Task(lambda: self._session.call(self._name, method, *args,
+        self._tasks[task_id] = _Task(lambda: self._session.call(self._name, method, *args, _post=task_id,
                                                                 _timeout=self.POST_TIMEOUT_S, **kwargs))
         return task_id
 
@@ -100,6 +112,21 @@ class ServiceProxy:
 
     def _ended(self, task_id: int, timeout_ms: int) -> bool:
         return self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
+
+    def stop(self, task_id: int) -> None:
+        """NAOqi's ``stop``: ask the posted call to stop, and return at once. A motion call
+        stops as ``killTask`` stops its tasks (the walk in double support); a call that
+        started no motion task has nothing to stop (NAOqi: no stop callback), and runs on."""
+        task = self._task(task_id)
+        if self._name not in MOTION_SERVICES:
+            return
+        end = time.monotonic() + 1.0  # a call just posted may not have booked its task yet
+        while not task.done.is_set():
+            rows = [r for r in self._session.call("ALMotion", "getTaskList") if r[2] == task_id]
+            for row in rows:
+                self._session.call("ALMotion", "killTask", row[1])
+            if rows or time.monotonic() > end or task.done.wait(0.02):
+                return
 
     def isRunning(self, task_id: int) -> bool:
         return not self._task(task_id).done.is_set()

@@ -149,7 +149,7 @@ class Session:
             return self._presence_cond.wait_for(lambda: self._presence[service][1] != before[1], grace)
 
     def call(self, service: str, method: str, *args: Any, _timeout: float | None = None,
-             **kwargs: Any) -> Any:
+             _post: int | None = None, **kwargs: Any) -> Any:
         """Call ``service.method(*args, **kwargs)`` remotely; raise its typed error on failure.
 
         A service not reachable yet (just started, or this session still learning the routes)
@@ -158,7 +158,10 @@ class Session:
         if _timeout is None and method in BLOCKING_CALLS.get(service, ()):
             timeout = max(timeout, BLOCKING_TIMEOUT_S)
         # the deadline lets the service drop the call unrun if it waited in a queue past our time
-        payload = encode({"args": list(args), "kwargs": kwargs, "deadline": time.time() + timeout})
+        req = {"args": list(args), "kwargs": kwargs, "deadline": time.time() + timeout}
+        if _post is not None:  # a posted call: its id, which the service's tasks carry (stop)
+            req["post"] = _post
+        payload = encode(req)
         key = self.keys.rpc(service, method)
         t0 = time.monotonic()
         first = True

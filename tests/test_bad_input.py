@@ -244,6 +244,8 @@ RAW_CALLS = [
     ("ALMemory", "getData", encode(["x" * (5 * 1024 * 1024)]), "BadPayloadError", r"exceeds the limit of 4194304"),
     ("DCM", "getTime", encode({"args": [0], "deadline": "soon"}), "BadPayloadError", r"'deadline' must be a finite"),
     ("DCM", "getTime", encode({"args": [0], "deadline": NAN}), "BadPayloadError", r"'deadline' must be a finite time"),
+    ("DCM", "getTime", encode({"args": [0], "post": "id"}), "BadPayloadError", r"'post' must be a posted call's id"),
+    ("DCM", "getTime", encode({"args": [0], "post": -1}), "BadPayloadError", r"'post' must be a posted call's id"),
     ("ALMemory", "getData", encode({"kwargs": {"key": "a", "extra": 1}}), "BadArgumentsError",
      r"argument extra: Unexpected keyword argument"),
     ("ALMemory", "getData", encode({"kwargs": {"nokey": 1}}), "BadArgumentsError", r"argument key: Missing required"),

@@ -50,4 +50,7 @@ def test_timed_tasks_expire_done_and_kill_all_says_why():
 def test_task_rows_name_their_resources():
     a = TaskArbiter()
     t, _ = a.start("stiffnessInterpolation", resources(["HeadYaw"], STIFFNESS), 1500.0)
-    assert a.rows() == [["stiffnessInterpolation", t.id, ["HeadYaw/Stiffness"], 1.5]]
+    posted, _ = a.start("angleInterpolation", resources(["LElbowRoll"]), 1500.0, broker=77)
+    # NAOqi's: [name, motion id, broker task id, priority, resources, removed on collision]
+    assert a.rows() == [["stiffnessInterpolation", t.id, 0, 0, ["HeadYaw/Stiffness"], False],
+                        ["angleInterpolation", posted.id, 77, 0, ["LElbowRoll/Position"], False]]

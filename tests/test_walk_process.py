@@ -236,7 +236,7 @@ def test_the_walk_owns_the_legs_a_leg_command_is_refused_and_killTask_ends_it(ri
     rig.motion.move(0.1, 0.0, 0.0)
     rig.wait(600)
     walk = [t for t in rig.motion.getTaskList() if t[0] == "move"]
-    assert len(walk) == 1 and "LKneePitch/Position" in walk[0][2] and "LKneePitch/Stiffness" in walk[0][2]
+    assert len(walk) == 1 and "LKneePitch/Position" in walk[0][4] and "LKneePitch/Stiffness" in walk[0][4]
     rig.wait_for(lambda: [t[1] for t in rig.mem.getData("ALMotion/Tasks")] == [walk[0][1]], 1000, "ALMotion/Tasks")
     knee = rig.motion.getAngles("LKneePitch", False)[0]
     with pytest.raises(MotionRefused, match=rf"LKneePitch in use by task {walk[0][1]} \(move\); stopMove or killTask"):
@@ -380,3 +380,33 @@ def test_no_walk_with_the_feet_off_the_ground(rig):
     finally:
         rig.dcm.injectFault("hold", {"on": False})
         rig.standing()
+
+
+def test_stop_ends_a_posted_motion_as_naoqi_s_stop_does(rig):
+    """NAOqi's post and stop: a posted call's id is its task's broker id in getTaskList
+    ([name, motion id, broker id, priority, resources, removed on collision]) and
+    ``stop(id)`` ends it at once; ``wait`` then says it returned. A posted walk stops standing."""
+    m = rig.motion
+    head = m.post.angleInterpolation("HeadYaw", 1.0, 4.0, True)
+    rig.wait_for(lambda: any(t[2] == head for t in m.getTaskList()), 3000, "the head's task listed")
+    row = next(t for t in m.getTaskList() if t[2] == head)
+    assert row[0] == "angleInterpolation" and row[3] == 0 and "HeadYaw/Position" in row[4] and row[5] is False
+    rig.wait(600)
+    m.stop(head)
+    assert m.wait(head, 5000) is False  # returned, 3 s before its motion would have ended
+    with pytest.raises(MotionRefused, match="killed"):
+        m.result(head)
+    yaw = m.getAngles("HeadYaw", True)[0]
+    rig.wait(1000)
+    assert 0.02 < yaw < 0.6 and abs(m.getAngles("HeadYaw", True)[0] - yaw) < 0.05, yaw  # stopped where it was
+    assert not any(t[2] == head for t in m.getTaskList())
+    walk = m.post.moveTo(1.0, 0.0, 0.0)
+    rig.wait_for(m.moveIsActive, 5000, "walking")
+    rig.wait(800)
+    x0 = m.getRobotPosition(True)[0]
+    m.stop(walk)
+    assert m.wait(walk, 30000) is False and m.moveIsActive() is False
+    assert m.getRobotPosition(True)[0] - x0 < 0.3  # far short of the metre
+    assert m.getFallManagerState()["state"] == "Monitoring"
+    m.stop(walk)  # a call that ended: nothing to stop
+    m.angleInterpolation("HeadYaw", 0.0, 1.0, True)

@@ -37,11 +37,13 @@ class MotionBus:
                  event: Callable[[str, Any], None], cond: threading.Condition, timeout_s: float,
                  period_ms: float, reflex_lock: threading.Lock | None = None, *,
                  latest: Callable[[], Snapshot] | None = None, blind: Callable[[], str | None] | None = None,
-                 fall_state: Callable[[], str] | None = None, falls: Callable[[], int] | None = None) -> None:
+                 fall_state: Callable[[], str] | None = None, falls: Callable[[], int] | None = None,
+                 posted: Callable[[], int] | None = None) -> None:
         """The shell's I/O (``send`` to the DCM, ``insert`` into ALMemory, ``event``), its lock
         (``cond``), and what it knows that the parts must ask: ``latest`` (the frame and pose
         as they are now, not a cycle behind), ``blind`` (why the robot is in the safe state, or
-        None), ``fall_state`` and ``falls`` (the fall manager's state and its count of falls)."""
+        None), ``fall_state`` and ``falls`` (the fall manager's state and its count of falls),
+        ``posted`` (the id of the posted call being served, 0 if none: its tasks carry it)."""
         self.send_raw, self.insert, self.event = send, insert, event
         #: held by the fall check while it decides and sends a reflex: no part's command can
         #: slip in after the reflex's (a stiff leg after the cut) once the fall is decided
@@ -57,6 +59,7 @@ class MotionBus:
         self.fall_state: Callable[[], str] = fall_state or (lambda: "Monitoring")
         #: a task begun before the latest fall is over, even before the cycle sees the fall
         self.falls: Callable[[], int] = falls or (lambda: 0)
+        self.posted: Callable[[], int] = posted or (lambda: 0)
 
     # -- what may move now ------------------------------------------------------------------
     def refuse_if_blind(self, what: str) -> None:
@@ -166,7 +169,7 @@ class MotionBus:
         """A new task (see :class:`TaskArbiter`); the joints of tasks it replaced not taken over
         by it are held where they are, so no half-ended motion plays on."""
         task, replaced = self.tasks.start(name, wanted, self.snapshot.time_ms, end_ms, exclusive, background,
-                                          self.falls())
+                                          self.falls(), 0 if background else self.posted())
         left = {j for t in replaced for j, kind in t.resources if kind == POSITION} - set(task.joints)
         if left:
             self.hold(sorted(left))

@@ -30,7 +30,7 @@ from zenoqi.shared_memory.errors import BadArgumentsError, MotionRefused
 from zenoqi.shared_memory.motion import FRAME_ROBOT, FRAME_TORSO
 from zenoqi.shared_memory.zconf import refuse_wide
 
-from ..runtime.rpc import RpcServer, rpc, rpc_methods, rpc_unlocked
+from ..runtime.rpc import POSTED, RpcServer, rpc, rpc_methods, rpc_unlocked
 from ..runtime.shell import Context, Service
 from . import commands as dcm
 from .bus import MotionBus
@@ -114,7 +114,8 @@ class ALMotion(Service[MotionConfig]):
         self.fall = fall = FallGuard(cfg.fall_manager, reflex_lock, command, self._event)
         self.bus = bus = MotionBus(command, ctx.memory_insert, self._event, threading.Condition(ctx.lock),
                                    cfg.blocking_timeout_s, cfg.period_ms, reflex_lock, latest=self._latest,
-                                   blind=lambda: self.safe.why, fall_state=lambda: fall.state, falls=lambda: fall.falls)
+                                   blind=lambda: self.safe.why, fall_state=lambda: fall.state, falls=lambda: fall.falls,
+                                   posted=POSTED.get)
         self.collision = CollisionProtection()
         self.joints = JointControl(bus, dcm.JointLimits(), self.collision.check)
         self.postures = PostureRunner(bus, self.joints, cfg.posture_speed_fraction)
@@ -403,7 +404,8 @@ class ALMotion(Service[MotionConfig]):
 
     @rpc
     def getTaskList(self) -> list[list]:
-        """The running motion tasks: [name, motion id, resources, start time s] each."""
+        """NAOqi's: the running motion tasks, each [name, motion id, broker task id (the posted
+        call's id; 0 when not posted), priority, resources, removed on collision]."""
         return self.bus.tasks.rows()
 
     @rpc

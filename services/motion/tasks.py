@@ -61,6 +61,8 @@ class Task:
     #: the fall manager's fall count when the task began: a task begun before the latest fall
     #: is over, whether or not the cycle has ended it yet
     epoch: int = 0
+    #: the posted call that started it (NAOqi's BrokerTaskID; 0: not posted)
+    broker: int = 0
 
     @property
     def joints(self) -> list[str]:
@@ -71,8 +73,10 @@ class Task:
         return self.ended is None
 
     def row(self) -> list:
-        """NAOqi's getTaskList entry: [name, motion id, resources, start time s]."""
-        return [self.name, self.id, [f"{j}/{r}" for j, r in sorted(self.resources)], self.start_ms / 1000.0]
+        """NAOqi's getTaskList entry: [name, motion id, broker task id (the posted call's; 0:
+        not posted), priority (one level here: 0), resources ("Joint/Position" or
+        "Joint/Stiffness"), removed on collision (False: NAOqi's own)]."""
+        return [self.name, self.id, self.broker, 0, [f"{j}/{r}" for j, r in sorted(self.resources)], False]
 
 
 def resources(joints: Iterable[str], *kinds: str) -> frozenset[tuple[str, str]]:
@@ -117,7 +121,8 @@ class TaskArbiter:
                                     f"in use by task {t.id} ({t.name}); stopMove or killTask({t.id}) first")
 
     def start(self, name: str, wanted: frozenset[tuple[str, str]], now_ms: float, end_ms: float | None = None,
-              exclusive: bool = False, background: bool = False, epoch: int = 0) -> tuple[Task, list[Task]]:
+              exclusive: bool = False, background: bool = False, epoch: int = 0,
+              broker: int = 0) -> tuple[Task, list[Task]]:
         """Book ``wanted`` for a new task: refused when an exclusive task holds any of it,
         else the tasks holding it are ended. Returns the task and the tasks it replaced.
 
@@ -132,7 +137,8 @@ class TaskArbiter:
                                  f"({held[0].name}) holds")
         self.preempt(epoch)
         self.check(name, wanted, exclusive)
-        task = Task(next(self._ids), name, wanted, exclusive, now_ms, end_ms, background=background, epoch=epoch)
+        task = Task(next(self._ids), name, wanted, exclusive, now_ms, end_ms, background=background, epoch=epoch,
+                    broker=broker)
         replaced = self.conflicts(wanted, exclusive)
         for t in replaced:
             self.end(t, f"replaced by task {task.id} ({name})")

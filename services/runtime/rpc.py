@@ -1,7 +1,8 @@
 """RPC over Zenoh queryables: ``<ns>/<Service>/rpc/<method>``.
 
-Request payload: msgpack ``{"args": [...], "kwargs": {...}, "deadline": epoch s}`` (a bare list is
-taken as args; the deadline, optional, is when the caller gives up).
+Request payload: msgpack ``{"args": [...], "kwargs": {...}, "deadline": epoch s, "post": id}`` (a
+bare list is taken as args; the deadline, optional, is when the caller gives up; post, optional,
+the id of a posted call, which the tasks it starts carry: ``stop(id)``).
 Reply: ``{"ok": result}``, or an error reply ``{"type": ..., "message": ...}``. Arguments are
 validated against the method's type hints (pydantic ``validate_call``) before it runs.
 """
@@ -15,6 +16,7 @@ import threading
 import time
 from collections.abc import Callable, Iterable, Mapping
 from concurrent.futures import ThreadPoolExecutor
+from contextvars import ContextVar
 from typing import Any
 
 import zenoh
@@ -31,6 +33,10 @@ from zenoqi.shared_memory.errors import (
     ZenoqiError,
 )
 from zenoqi.shared_memory.zconf import is_concrete
+
+#: the id of the posted call being served (NAOqi's broker task id; 0: a call not posted): the
+#: motion tasks it starts carry it, so that the caller's ``stop(id)`` finds them
+POSTED: ContextVar[int] = ContextVar("posted", default=0)
 
 log = logging.getLogger(__name__)
 
@@ -109,6 +115,7 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
             f"{service} has no method {method!r} (methods: {', '.join(sorted(methods))})")
     args: list = []
     kwargs: dict = {}
+    post = 0
     if payload:
         try:
             req = decode(payload, max_bytes)
@@ -117,9 +124,13 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
         if isinstance(req, list):
             args = req
         elif isinstance(req, dict):
-            if unknown := sorted(map(str, set(req) - {"args", "kwargs", "deadline"})):
+            if unknown := sorted(map(str, set(req) - {"args", "kwargs", "deadline", "post"})):
                 raise BadPayloadError(f"{service}.{method}: unknown request field(s) {', '.join(map(repr, unknown))}; "
-                                      f"a request is a map {{args, kwargs, deadline}} or a list of arguments")
+                                      f"a request is a map {{args, kwargs, deadline, post}} or a list of arguments")
+            post = req.get("post", 0)
+            if isinstance(post, bool) or not isinstance(post, int) or not 0 <= post < 2 ** 63:
+                raise BadPayloadError(f"{service}.{method}: 'post' must be a posted call's id (an integer in "
+                                      f"[0, 2**63)), got {post!r}")
             args = req.get("args", [])
             kwargs = req.get("kwargs", {})
             deadline = req.get("deadline")
@@ -138,6 +149,7 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
         else:
             raise BadPayloadError(
                 f"{service}.{method}: request must be a map {{args, kwargs}} or a list of arguments")
+    token = POSTED.set(post)
     try:
         if lock is None or getattr(fn, "__zenoqi_unlocked__", False):
             return fn(*args, **kwargs)
@@ -156,6 +168,8 @@ def dispatch(service: str, methods: dict[str, Callable], method: str, payload: b
     except Exception as exc:
         log.exception("%s.%s raised", service, method)
         raise RemoteException(f"{service}.{method} raised {type(exc).__name__}: {exc}") from None
+    finally:
+        POSTED.reset(token)
 
 
 class RpcServer:

@@ -166,7 +166,7 @@ def main(url):
     motion_service.post.angleInterpolation("HeadYaw", 0.5, 3.0, True)
     time.sleep(0.5)
     tasks = show("getTaskList", motion_service.getTaskList())
-    head = [t for t in tasks if "HeadYaw/Position" in t[2]]
+    head = [t for t in tasks if "HeadYaw/Position" in t[4]]  # [name, motion id, broker id, priority, resources, ...]
     show("killTask", motion_service.killTask(head[0][1]) if head else None)
     show("killAll", motion_service.killAll())
 
