@@ -410,3 +410,28 @@ def test_stop_ends_a_posted_motion_as_naoqi_s_stop_does(rig):
     assert m.getFallManagerState()["state"] == "Monitoring"
     m.stop(walk)  # a call that ended: nothing to stop
     m.angleInterpolation("HeadYaw", 0.0, 1.0, True)
+
+
+def test_chains_are_listed_as_naoqi_2_8_on_a_v6_and_their_lists_go_back_into_commands(rig):
+    """getBodyNames / getJointNames / getAngles / getLimits list RHipYawPitch (it follows
+    LHipYawPitch: one motor), so "RLeg" is 6 joints and "Body" 26; a script that passes those
+    lists back (NAOqi's read-then-command pattern) is taken, the slaved value ignored."""
+    m = rig.motion
+    body = m.getBodyNames("Body")
+    assert len(body) == 26 and "RHipYawPitch" in body and m.getJointNames("Body") == body
+    assert m.getBodyNames("RLeg") == ["RHipYawPitch", "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch",
+                                      "RAnkleRoll"]
+    angles = m.getAngles(body, True)
+    assert len(angles) == 26  # the simulator measures RHipYawPitch, a mechanism's width from LHipYawPitch
+    assert angles[body.index("RHipYawPitch")] == pytest.approx(angles[body.index("LHipYawPitch")], abs=0.01)
+    assert len(m.getLimits("Body")) == 26 and len(m.getStiffnesses("RLeg")) == 6
+    leg = m.getAngles("RLeg", False)
+    m.setAngles("RLeg", leg, 0.1)  # its 6 values back: the robot holds its pose
+    m.angleInterpolation(m.getJointNames("RLeg"), [[a] for a in leg], [[0.5]] * 6, True)
+    m.setStiffnesses("Body", [1.0] * 26)
+    m.setStiffnesses("Body", [1.0] * 25)  # one per motor, as before
+    with pytest.raises(BadArgumentsError, match="6 joints but 4 angles|5 joints but 4 angles"):
+        m.setAngles("RLeg", leg[:4], 0.1)
+    rig.wait(300)
+    assert m.getAngles("RLeg", True) == pytest.approx(leg, abs=0.05)
+    assert m.getFallManagerState()["state"] == "Monitoring"

@@ -27,14 +27,30 @@ def nonempty(what: str, **lists: list) -> None:
 HANDS = ("LHand", "RHand")
 
 
-def names(x: Any) -> list[str]:
-    """Joint or chain names as ALMotion takes them ("Body", "LArm", a joint or a list); the
-    slaved RHipYawPitch is left out of a chain."""
+def naoqi_names(x: Any) -> list[str]:
+    """Joint or chain names as NAOqi 2.8 lists them on a V6 (getBodyNames, getAngles...):
+    RHipYawPitch included, which follows LHipYawPitch ("RLeg" is 6 joints, "Body" 26)."""
     try:
-        out = K.expand(x)
+        return K.expand(x)
     except ValueError as exc:
         raise BadArgumentsError(str(exc)) from None
+
+
+def names(x: Any) -> list[str]:
+    """The joints a command to ``x`` moves: the slaved RHipYawPitch is left out of a list of
+    several (LHipYawPitch has the priority, as in NAOqi; alone, it is commanded)."""
+    out = naoqi_names(x)
     return [n for n in out if n != "RHipYawPitch"] if len(out) > 1 else out
+
+
+def per_joint(x: Any, values: list) -> list:
+    """``values`` given one per joint of NAOqi's list of ``x`` (RHipYawPitch's too, as a
+    script that reads getBodyNames and getAngles passes them back) or one per joint moved:
+    those of the joints moved (:func:`names`)."""
+    full = naoqi_names(x)
+    if len(full) > 1 and "RHipYawPitch" in full and len(values) == len(full):
+        return [v for j, v in zip(full, values) if j != "RHipYawPitch"]
+    return values
 
 
 class JointControl:
@@ -46,7 +62,7 @@ class JointControl:
     # -- stiffness ------------------------------------------------------------------------
     def set_stiffnesses(self, joint_names: Any, stiffnesses: Any) -> None:
         joints = names(joint_names)
-        vals = dcm.finite(dcm.as_list(stiffnesses), "setStiffnesses", "stiffnesses")
+        vals = per_joint(joint_names, dcm.finite(dcm.as_list(stiffnesses), "setStiffnesses", "stiffnesses"))
         if len(vals) == 1:
             vals = vals * len(joints)
         if len(vals) != len(joints):
@@ -61,7 +77,7 @@ class JointControl:
         self.bus.send(task, [c for j, s in zip(joints, vals) for c in dcm.stiffness([j], s, now)])
 
     def get_stiffnesses(self, joint_names: Any) -> list[float]:
-        joints = names(joint_names)
+        joints = naoqi_names(joint_names)
         snap = self.bus.read("getStiffnesses")
         return [snap.stiffness(j) for j in joints]
 
@@ -71,6 +87,7 @@ class JointControl:
         nonempty("stiffnessInterpolation", stiffnessLists=sl, timeLists=tl)
         if not isinstance(sl[0], list):
             sl, tl = [sl] * len(joints), [tl] * len(joints)
+        sl, tl = per_joint(joint_names, sl), per_joint(joint_names, tl)
         self.bus.refuse_if_reflex("stiffnessInterpolation")
         self.bus.refuse_if_blind("stiffnessInterpolation")
         # checked before the joints are booked: a refused call leaves no task behind
@@ -96,7 +113,7 @@ class JointControl:
                    wait: bool = False) -> None:
         """setAngles / changeAngles (non-blocking) and angleInterpolationWithSpeed (``wait``)."""
         joints = names(joint_names)
-        vals = dcm.finite(dcm.as_list(angles), what, "angles")
+        vals = per_joint(joint_names, dcm.finite(dcm.as_list(angles), what, "angles"))
         if len(vals) != len(joints):
             raise BadArgumentsError(f"ALMotion.{what}: {len(joints)} joints but {len(vals)} angles")
         fraction = dcm.finite([fraction], what, "fractionMaxSpeed")[0]
@@ -114,6 +131,7 @@ class JointControl:
         nonempty("angleInterpolation", angleLists=al, timeLists=tl)
         if len(joints) == 1 and not isinstance(al[0], list):
             al, tl = [al], [tl]
+        al, tl = per_joint(joint_names, al), per_joint(joint_names, tl)
         self.bus.check_joint_command("angleInterpolation")
         self.interpolate(joints, al, tl, absolute, "angleInterpolation", wait=True)
 
@@ -149,6 +167,7 @@ class JointControl:
         tl, cp = dcm.as_list(times), dcm.as_list(control_points)
         if len(joints) == 1 and tl and not isinstance(tl[0], (list, tuple)):
             tl, cp = [tl], [cp]
+        tl, cp = per_joint(joint_names, tl), per_joint(joint_names, cp)
         self.bus.check_joint_command("angleInterpolationBezier")
         al, tl = dcm.bezier(joints, tl, cp, self.bus.snapshot.angles(sensors=False))
         self.interpolate(joints, al, tl, True, "angleInterpolationBezier", wait=True)
@@ -169,7 +188,7 @@ class JointControl:
         return snap.time_ms, end
 
     def get_angles(self, joint_names: Any, use_sensors: bool) -> list[float]:
-        joints = names(joint_names)
+        joints = naoqi_names(joint_names)
         a = self.bus.read("getAngles").angles(sensors=bool(use_sensors))
         return [a[j] for j in joints]
 
@@ -177,7 +196,7 @@ class JointControl:
         """Per joint: [min angle, max angle, max velocity, max torque] as in NAOqi."""
         lim = self.limits
         return [[*lim.range[j if j != "RHipYawPitch" else "LHipYawPitch"], lim.speed[j], lim.torque[j]]
-                for j in names(joint_names)]
+                for j in naoqi_names(joint_names)]
 
     def hand(self, hand: str, value: float) -> None:
         if hand not in HANDS:

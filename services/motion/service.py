@@ -40,7 +40,7 @@ from .cartesian.wholebody import WholeBody
 from .config import MotionConfig
 from .fall_manager.guard import FallGuard
 from .idle import BREATH, POSTURE, IdleControl
-from .joints import JointControl, names
+from .joints import JointControl, names, naoqi_names
 from .postures.robot_posture import ALRobotPosture
 from .postures.runner import PostureRunner
 from .safe_state import SafeState
@@ -340,7 +340,8 @@ class ALMotion(Service[MotionConfig]):
 
     @rpc
     def getBodyNames(self, name: str) -> list[str]:
-        return names(name)
+        """NAOqi 2.8's on a V6: RHipYawPitch listed ("RLeg" 6 names, "Body" 26)."""
+        return naoqi_names(name)
 
     @rpc
     def openHand(self, handName: str) -> None:
@@ -352,7 +353,8 @@ class ALMotion(Service[MotionConfig]):
 
     @rpc
     def getJointNames(self, name: str) -> list[str]:
-        return names(name)
+        """As getBodyNames."""
+        return naoqi_names(name)
 
     @rpc
     def getSensorNames(self) -> list[str]:

@@ -29,9 +29,13 @@ class Snapshot:
     def angles(self, sensors: bool = True) -> dict[str, float]:
         """Every body joint's measured (``sensors``) or commanded angle [rad]."""
         key = K.joint_position_sensor if sensors else K.joint_position_actuator
-        return {j: float(self.values.get(key(j), 0.0)) for j in K.BODY_JOINTS}
+        out = {j: float(self.values.get(key(j), 0.0)) for j in K.BODY_JOINTS}
+        out["RHipYawPitch"] = float(self.values.get(key("RHipYawPitch"), out["LHipYawPitch"]))  # one motor
+        return out
 
     def stiffness(self, joint: str) -> float:
+        if joint == "RHipYawPitch":  # no actuator of its own: LHipYawPitch's motor
+            joint = "LHipYawPitch"
         return float(self.values.get(K.joint_hardness_actuator(joint), 0.0))
 
     def limp(self, joints: list[str], below: float = 1e-9) -> list[str]:
