@@ -263,6 +263,9 @@ EV_MOVE_FAILED = "ALMotion/MoveFailed"
 #: zenoqi's: a keyframed posture move stopped because a phase ended elsewhere than planned
 EV_POSTURE_PHASE_FAILED = "ALMotion/PostureMoveFailed"
 EV_SENSOR_FRAMES_LOST = "ALMotion/SensorFramesLost"
+#: zenoqi's: a Cartesian target out of the chain's reach, gone to as near as it can
+#: ({method, effector, distanceLeft m, angleLeft rad})
+EV_CARTESIAN_OUT_OF_REACH = "ALMotion/Cartesian/OutOfReach"
 EV_SENSOR_FRAMES_RESUMED = "ALMotion/SensorFramesResumed"
 #: NAOqi's notification event (ALNotificationManager's): what ALMotion tells a person
 EV_NOTIFICATION_ADDED = "ALNotificationManager/NotificationAdded"

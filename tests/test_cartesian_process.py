@@ -1,7 +1,7 @@
 """Cartesian control through the real processes (sim clock): the effectors where the
 simulator's truth has them, setPositions and positionInterpolations reaching their targets on
-the simulated NAO, the torso lowered over fixed feet, and unreachable or malformed targets
-refused with what was wrong."""
+the simulated NAO, the torso lowered over fixed feet, an arm's target out of reach gone to as near
+as it can (and said), a torso's refused, and malformed targets refused with what was wrong."""
 import math
 
 import numpy as np
@@ -124,11 +124,26 @@ def test_self_collision_protection_refuses_an_arm_driven_into_the_torso(rig):
 
 def test_unreachable_and_malformed_targets_are_refused_with_what_was_wrong(rig):
     m = rig.motion
-    far = (measured(rig, "RArm") + [0.5, 0, 0, 0, 0, 0]).tolist()
-    before = m.getAngles("RArm", False)
-    with pytest.raises(MotionRefused, match=r"RArm cannot reach its target: 0\.[2-5]\d\d m"):
-        m.setPositions("RArm", motion.FRAME_TORSO, far, 0.5, motion.AXIS_MASK_VEL)
-    assert m.getAngles("RArm", False) == pytest.approx(before)  # nothing sent
+    # an arm's target out of reach: as NAOqi, it goes as near as it can, and that is said
+    arm = m.getAngles("RArm", False)
+    heard = []
+    sub = rig.mem.subscriber("ALMotion/Cartesian/OutOfReach")
+    sub.signal.connect(heard.append)
+    start = measured(rig, "RArm")
+    far = (start + [0.5, 0, 0, 0, 0, 0]).tolist()
+    m.setPositions("RArm", motion.FRAME_TORSO, far, 0.5, motion.AXIS_MASK_VEL)
+    rig.wait(2000)
+    now = measured(rig, "RArm")
+    assert now[0] > start[0] + 0.02 and now[0] < far[0] - 0.2, (start, now)  # towards it, as far as it goes
+    rig.wait_for(lambda: heard, 2000, "the out-of-reach event")
+    said = heard[0]
+    assert said["effector"] == "RArm" and said["method"] == "setPositions" and 0.2 < said["distanceLeft"] < 0.5
+    # a torso target out of reach is refused: part of the way might tip the robot over
+    before = m.getAngles("Body", False)
+    with pytest.raises(MotionRefused, match=r"Torso cannot reach its target: 0\.\d\d\d m"):
+        m.setPositions("Torso", motion.FRAME_ROBOT, [0.0, 0.0, 0.6, 0, 0, 0], 0.3, 63)
+    assert m.getAngles("Body", False) == pytest.approx(before)  # nothing sent
+    m.angleInterpolation("RArm", [[a] for a in arm], [[1.0]] * len(arm), True)
     cases = [
         (("LArm", 5, [0] * 6, 0.5, 7), "space must be 0 \\(FRAME_TORSO\\), 1 \\(FRAME_WORLD\\) or 2"),
         (("LArm", 0, [0] * 6, 0.5, 0), "axis mask is an integer in 1..63"),

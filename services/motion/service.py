@@ -57,7 +57,8 @@ ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
 #: the events ALMotion also tells a person of, when notifications are on (NAOqi's default)
 NOTIFY = {K.EV_ROBOT_HAS_FALLEN: ("warning", "I have fallen."),
           K.EV_MOVE_FAILED: ("warning", "I cannot walk: {0}."),
-          K.EV_SENSOR_FRAMES_LOST: ("error", "My sensors are silent: I stopped moving.")}
+          K.EV_SENSOR_FRAMES_LOST: ("error", "My sensors are silent: I stopped moving."),
+          K.EV_CARTESIAN_OUT_OF_REACH: ("info", "I cannot reach that: {0[effector]} goes as near as it can.")}
 
 
 #: why NAOqi's names ALMotion does not serve are not served (``not_served``)
@@ -272,7 +273,7 @@ class ALMotion(Service[MotionConfig]):
         self.ctx.raise_event(name, value)
         if self.notifications and name in NOTIFY:
             severity, text = NOTIFY[name]
-            detail = value[0] if isinstance(value, list) and value else value
+            detail = value[0] if isinstance(value, list) and value else value  # {0[key]} for a map
             self.ctx.raise_event(K.EV_NOTIFICATION_ADDED, {"message": text.format(detail), "severity": severity,
                                                            "source": name})
 

@@ -7,10 +7,13 @@ odometry (``FRAME_WORLD``). Outputs: joint motions through :class:`..joints.Join
 a Cartesian command is a joint task like any other (it books its joints; the fall reflex ends
 it). The inverse kinematics runs outside the service's lock, under a lock of this part's own
 (its model is shared by the calls), so that no cycle waits for it; only booking the task and
-sending the commands take the service's lock. A target given in a space is placed with that space as the
-sensors see it now, then
-solved on the commanded model, as NAOqi plans. A target the chain cannot reach is refused,
-with the effector and the distance left, and nothing is sent.
+sending the commands take the service's lock. A target given in a space is placed with that
+space as the sensors see it now, then solved on the commanded model, as NAOqi plans.
+
+A target an arm or the head cannot reach is gone to as near as the chain can, as NAOqi does,
+and said (``ALMotion/Cartesian/OutOfReach``, and a notification where those are on). A torso
+target out of reach is refused, with the distance left, and nothing is sent: part of the way to
+a pose the legs cannot hold may tip the robot.
 """
 from __future__ import annotations
 
@@ -132,14 +135,17 @@ class CartesianControl:
 
     # -- commands ------------------------------------------------------------------------------------
     def set_positions(self, names: Any, spaces: Any, targets: Any, fraction: float, masks: Any,
-                      what: str = "setPositions", relative: bool = False, nearest: bool = False) -> None:
+                      what: str = "setPositions", relative: bool = False, nearest: bool | None = None) -> None:
         """Non-blocking: every effector to its target at ``fraction`` of its joints' speed
-        (``nearest``: an unreachable target is gone to as near as the chain can, and logged)."""
+        (``nearest``: an unreachable target is gone to as near as the chain can, and said; None:
+        so for an arm or the head, refused for the torso)."""
         effs = self._names(names, what)
         with self.model_lock:
             paths = self._paths(effs, spaces, [[t] for t in self._each(targets, names, what)],
                                 [[1.0]] * len(effs), masks, what, relative)
-            angles = self._solve([(p, 0.0) for p in paths], what, nearest=nearest)
+            short: dict[str, tuple[float, float]] = {}
+            angles = self._solve([(p, 0.0) for p in paths], what, nearest=nearest, short=short)
+        self._say_short(short, what)
         joints = [j for j in angles if j != "RHipYawPitch"]
         with self.bus.planning():  # booked and sent on one snapshot
             self.joints.set_angles(joints, [angles[j] for j in joints], fraction, True, what)
@@ -160,16 +166,20 @@ class CartesianControl:
                 raise BadArgumentsError(f"ALMotion.{what}: {e}: times must be positive and increasing, got {t}")
             path_l.append(p)
             time_l.append(t)
+        short: dict[str, tuple[float, float]] = {}
         with self.model_lock:
-            angle_lists, time_lists = self._sample(effs, spaces, path_l, time_l, masks, what, relative)
+            angle_lists, time_lists = self._sample(effs, spaces, path_l, time_l, masks, what, relative, short)
+        self._say_short(short, what)
         joints = list(angle_lists)
         self.bus.check_joint_command(what)  # and again when booked, under the service's lock
         self.joints.interpolate(joints, [angle_lists[j] for j in joints], [time_lists[j] for j in joints],
                                 True, what, wait=True)
 
     def _sample(self, effs: list[str], spaces: Any, path_l: list, time_l: list, masks: Any, what: str,
-                relative: bool) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
-        """Each effector's path solved at its samples: per joint, the angles and their times."""
+                relative: bool, short: dict[str, tuple[float, float]] | None = None,
+                ) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
+        """Each effector's path solved at its samples: per joint, the angles and their times
+        (``short``: what each effector fell short by, at worst along its path)."""
         plan = self._paths(effs, spaces, path_l, time_l, masks, what, relative)
         owner: dict[str, str] = {}
         for p in plan:
@@ -185,7 +195,7 @@ class CartesianControl:
                 # frames) need the interpreter, and a busy thread's periodic hand-over of it came
                 # too rarely for them (frames held back for over 300 ms during a long plan)
                 time.sleep(YIELD_S)
-                sol = self._solve([(p, f)], what, keep_seed=True)
+                sol = self._solve([(p, f)], what, keep_seed=True, short=short)
                 for j in p.effector.joints:
                     if j != "RHipYawPitch":
                         angle_lists.setdefault(j, []).append(sol[j])
@@ -285,10 +295,12 @@ class CartesianControl:
 
     # -- solving -------------------------------------------------------------------------------------
     def _solve(self, points: list[tuple[Path, float]], what: str, keep_seed: bool = False,
-               nearest: bool = False) -> dict[str, float]:
+               nearest: bool | None = None, short: dict[str, tuple[float, float]] | None = None,
+               ) -> dict[str, float]:
         """The joint angles that put each path's effector at its pose ``f`` along; from the
         commanded angles, or (``keep_seed``) from the model's last solution. Out of reach:
-        refused, or (``nearest``) the nearest pose, logged."""
+        refused, or (``nearest``; None: unless the torso moves) the nearest pose, what is left
+        noted in ``short`` (the worst of each effector)."""
         m = self.model
         if not keep_seed:
             m.set(self.bus.snapshot.angles(sensors=False))
@@ -303,11 +315,23 @@ class CartesianControl:
         # along a path: a path stays on one branch of the arm's solutions (a jump to another
         # would fling a joint at full speed), and is refused where that branch cannot follow
         sol = m.solve(tasks, enough=np.inf if keep_seed else min(REACH_M, REACH_RAD))
+        torso = any(p.effector.name == "Torso" for p, _ in points)
         for name, (dp, dr) in sol.left.items():
-            if (dp > REACH_M or dr > REACH_RAD) and nearest:
-                log.warning("ALMotion.%s: %s goes as near as it can: %.3f m and %.2f rad left", what, name, dp, dr)
-            elif dp > REACH_M or dr > REACH_RAD:
-                who = "Torso" if any(p.effector.name == "Torso" for p, _ in points) else name
-                raise MotionRefused(f"ALMotion.{what}: {who} cannot reach its target: {dp:.3f} m and {dr:.2f} rad "
-                                    "left on the axes of its mask")
+            if not (dp > REACH_M or dr > REACH_RAD):
+                continue
+            if nearest if nearest is not None else not torso:
+                if short is not None:
+                    was = short.get(name, (0.0, 0.0))
+                    short[name] = (max(was[0], dp), max(was[1], dr))
+            else:
+                raise MotionRefused(f"ALMotion.{what}: {'Torso' if torso else name} cannot reach its target: "
+                                    f"{dp:.3f} m and {dr:.2f} rad left on the axes of its mask")
         return sol.angles
+
+    def _say_short(self, short: dict[str, tuple[float, float]], what: str) -> None:
+        """Each effector that goes only as near as it can: logged, and an event (NAOqi says
+        nothing and moves; a script can hear this)."""
+        for name, (dp, dr) in short.items():
+            log.warning("ALMotion.%s: %s goes as near as it can: %.3f m and %.2f rad left", what, name, dp, dr)
+            self.bus.event(K.EV_CARTESIAN_OUT_OF_REACH, {"method": what, "effector": name,
+                                                         "distanceLeft": dp, "angleLeft": dr})
