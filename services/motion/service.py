@@ -811,10 +811,10 @@ class ALMotion(Service[MotionConfig]):
                                     f"{targetCoordinate!r}")
         with self.ctx.lock:
             self.wholebody.check_effector_control(effectorName)
-            soft = self.wholebody.optimization[effectorName]
         target, mask = ([0.0, 0.0, 0.0, *vals], 56) if effectorName == "Head" else ([*vals, 0.0, 0.0, 0.0], 7)
+        # hard or soft (wbEnableEffectorOptimization), out of reach it goes as near as it can, said
         self.cartesian.set_positions(effectorName, FRAME_ROBOT, target, 0.5, mask, "wbSetEffectorControl",
-                                     nearest=soft)
+                                     nearest=True)
         with self.ctx.lock:
             self.wholebody.hold(effectorName, F.transform_of(target), mask)
 

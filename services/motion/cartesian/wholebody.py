@@ -116,6 +116,7 @@ class WholeBody:
         self.effector_control[name] = bool(on)
 
     def set_optimization(self, name: str, on: bool) -> None:
+        """Kept for NAOqi's callers; a soft target behaves as a hard one (both go as near as they can)."""
         self._effector(name, "wbEnableEffectorOptimization")
         self.optimization[name] = bool(on)
 

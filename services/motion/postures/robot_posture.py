@@ -58,12 +58,24 @@ class ALRobotPosture:
 
     @rpc
     def getPosture(self) -> str:
-        snap = self._snapshot()
-        return closest_posture(snap.pose, snap.angles(sensors=True), self._names)
+        return self._current(self._snapshot())
 
     @rpc
     def getPostureFamily(self) -> str:
-        return str(self._snapshot().family or UNKNOWN)
+        snap = self._snapshot()
+        name = self._current(snap)
+        return posture_table()[name].family if name != UNKNOWN else str(snap.family or UNKNOWN)
+
+    def _current(self, snap: Snapshot) -> str:
+        """The posture the robot is in: ALRobotPose's pose of this cycle first, then its debounced
+        one. The debounced pose lags a move that has just ended (a Sit-to-StandInit move passes
+        through Crouch), and NAOqi's getPosture names the posture goToPosture reached at once."""
+        angles = snap.angles(sensors=True)
+        for pose in (snap.raw_pose, snap.pose):
+            name = closest_posture(pose, angles, self._names)
+            if name != UNKNOWN:
+                return name
+        return UNKNOWN
 
     @rpc
     def getPostureList(self) -> list[str]:
