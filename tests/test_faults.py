@@ -67,7 +67,11 @@ def test_through_the_dcm_nan_never_reaches_the_simulator_and_the_switch_turns_fa
     with running_stack(tmp_path, ["ALMemory", "DCM"], clock="sim") as (cfg, _sup):
         with connect(f"tcp/127.0.0.1:{cfg.ports['ALMemory']}") as s:
             dcm, mem = s.service("DCM"), s.service("ALMemory")
-            before = mem.getData("Device/SubDeviceList/LKneePitch/Position/Sensor/Value")
+            knee_key = "Device/SubDeviceList/LKneePitch/Position/Sensor/Value"
+            end = time.monotonic() + 30
+            while knee_key not in mem.getDataList("LKneePitch") and time.monotonic() < end:
+                time.sleep(0.05)  # ALMemory's first frame (a busy machine takes its time)
+            before = mem.getData(knee_key)
             for kind, params in (("push", {"direction": math.nan, "impulse": 3.0}),
                                  ("encoder", {"joint": "LKneePitch", "mode": "drift", "amount": math.nan}),
                                  ("inertial_spike", {"sensor": "AngleY", "value": math.nan})):
