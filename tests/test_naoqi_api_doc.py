@@ -13,6 +13,8 @@ from zenoqi.services.motion.postures.robot_posture import ALRobotPosture
 from zenoqi.services.motion.service import ALMotion
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "NAOQI_API.md"
+#: NAOqi 2.8's method names per module, from its C++ SDK's proxy headers: the page's denominator
+SDK = Path(__file__).resolve().parent / "data" / "naoqi28_api.txt"
 SERVICES = {"ALMotion": ALMotion, "ALRobotPosture": ALRobotPosture, "ALMemory": ALMemory, "DCM": DCM}
 #: client-side NAOqi calls (qi's subscriber object), not RPCs of the service
 CLIENT_SIDE = {"ALMemory": {"subscriber"}}
@@ -42,6 +44,25 @@ def test_the_page_matches_the_service(service):
     counts = re.search(rf"^\| {service} \| (\d+) \| (\d+) \| (\d+) \| (\d+) \|$", DOC.read_text(), re.M)
     got = [sum(s == k for s in rows.values()) for k in ("yes", "partly", "no")] + [len(rows)]
     assert [int(g) for g in counts.groups()] == got, f"the counts of {service} at the top are {got}"
+
+
+def sdk_names() -> dict[str, set[str]]:
+    out: dict[str, set[str]] = {}
+    for line in SDK.read_text().splitlines():
+        if m := re.match(r"^\[(\w+)[^\]]*\]\s+(.*)", line):
+            out.setdefault(m.group(1), set()).update(m.group(2).split())
+    return out
+
+
+def test_the_rows_are_the_sdk_s_names():
+    """Each service's table is NAOqi 2.8's SDK names, every one of them and no other (names of
+    other versions and zenoqi's own are listed apart, not counted)."""
+    sdk, rows = sdk_names(), tables()
+    assert set(sdk) == set(SERVICES)
+    assert sum(len(v) for v in sdk.values()) == 104 + 32 + 8 + 8
+    for service, names in sdk.items():
+        assert set(rows[service]) == names, (f"{service}: not rows {sorted(names - set(rows[service]))}, "
+                                             f"rows beyond the SDK {sorted(set(rows[service]) - names)}")
 
 
 def test_every_rpc_is_on_the_page():

@@ -98,6 +98,15 @@ def test_the_com_goes_over_one_foot_and_back(rig, balancer):
         want = feet[0][1] if leg == "LLeg" else feet[1][1] if leg == "RLeg" else (feet[0][1] + feet[1][1]) / 2
         assert com[1] == pytest.approx(want, abs=0.008), (leg, com, feet)
         assert _memory(rig, K.WB_COM_MARGIN) > 0.01
+    # NAOqi 2.8's undocumented speed form: the same shift, timed by a fraction of the fastest
+    m.wbGoToBalance("Legs", 2.0)
+    m.wbGoToBalanceWithSpeed("LLeg", 0.5)
+    rig.wait(600)
+    com, left = m.getCOM("Body", motion.FRAME_ROBOT, True), m.getPosition("LLeg", motion.FRAME_ROBOT, True)
+    assert com[1] == pytest.approx(left[1], abs=0.008)
+    m.wbGoToBalance("Legs", 2.0)
+    with pytest.raises(BadArgumentsError, match=r"fractionMaxSpeed must be in \(0, 1\]"):
+        m.wbGoToBalanceWithSpeed("LLeg", 0.0)
     assert m.getFallManagerState()["state"] == "Monitoring" and rig.torso_z > 0.25
 
 

@@ -59,7 +59,10 @@ class ALMemory(Service[ALMemoryConfig]):
     default_config = "almemory.yaml"
     not_served = {
         "getDataOnChange": "NAOqi 1.x's blocking wait for a change, deprecated: subscribe to the key instead",
-        "getDataPtr": "a pointer into the local process's memory: meaningless across Zenoh",
+        **dict.fromkeys(("getDataPtr", "getIntPtr", "getFloatPtr"),
+                        "a pointer into the local process's memory: meaningless across Zenoh"),
+        "addMapping": "NAOqi 2's bridge from a qi service's signal to an ALMemory event: zenoqi's services have no "
+                      "qi signals; each raises its ALMemory events itself",
         "getExtractorEvent": "NAOqi's extractor modules (vision, audio) are not part of zenoqi",
         "unregisterModuleReference": "NAOqi's module lifetime bookkeeping; a zenoqi client holds no module reference",
     }

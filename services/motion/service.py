@@ -52,6 +52,8 @@ from .walk.controller import WALK_POSTURE, WalkController
 log = logging.getLogger("zenoqi.motion")
 #: wbGoToBalance says it fell short beyond this distance of the CoM from its target [m]
 WB_REACHED_M = 0.01
+#: wbGoToBalanceWithSpeed's shift at full speed [s] (the balancer's own ramp takes the CoM there smoothly)
+WB_BALANCE_FASTEST_S = 1.0
 #: postures on the feet (the only ones wakeUp and rest may end in)
 ON_FEET = ("Stand", "StandInit", "StandZero", "Crouch")
 #: the events ALMotion also tells a person of, when notifications are on (NAOqi's default)
@@ -80,6 +82,8 @@ class ALMotion(Service[MotionConfig]):
                          "setTangentialSecurityDistance", "getTangentialSecurityDistance"), NO_AVOIDANCE),
         "getChainClosestObstaclePosition": "no obstacles are sensed",
         **dict.fromkeys(("setDiagnosisEffectEnabled", "getDiagnosisEffectEnabled"), NO_DIAGNOSIS),
+        "animation": "NAOqi 2.8's undocumented player of .qianim animation files: zenoqi has none; play the "
+                     "keyframes with angleInterpolation or angleInterpolationBezier",
     }
 
     def __init__(self, config: MotionConfig, stack, config_dir=None) -> None:
@@ -787,6 +791,15 @@ class ALMotion(Service[MotionConfig]):
         if err is not None and err > WB_REACHED_M:  # as NAOqi: as near as it can, and said
             log.warning("wbGoToBalance(%s): the CoM is %.3f m from the support's centre (a joint at its limit): "
                         "as near as the legs can", supportLeg, err)
+
+    @rpc
+    def wbGoToBalanceWithSpeed(self, supportLeg: str, fractionMaxSpeed: float) -> None:
+        """NAOqi 2.8's undocumented form of wbGoToBalance: the CoM over ``supportLeg`` at a
+        fraction of the fastest shift (``WB_BALANCE_FASTEST_S`` at 1.0)."""
+        f = dcm.finite([fractionMaxSpeed], "wbGoToBalanceWithSpeed", "fractionMaxSpeed")[0]
+        if not 0.0 < f <= 1.0:
+            raise BadArgumentsError(f"ALMotion.wbGoToBalanceWithSpeed: fractionMaxSpeed must be in (0, 1], got {f}")
+        self.wbGoToBalance(supportLeg, WB_BALANCE_FASTEST_S / f)
 
     @rpc
     def wbEnableEffectorControl(self, effectorName: str, isEnabled: bool) -> None:
