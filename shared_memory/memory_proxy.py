@@ -2,6 +2,7 @@
 ``subscribeToEvent``), read and heard straight from Zenoh."""
 from __future__ import annotations
 
+import queue
 import threading
 from collections.abc import Callable
 from typing import Any
@@ -147,6 +148,16 @@ class ALMemoryProxy(ServiceProxy):
             self._session.call(self._name, "unsubscribeToEvent", name, "client")
         except Exception:
             pass  # ALMemory gone: nothing to unregister
+
+    def getDataOnChange(self, key: str, deprecatedParameter: Any = 0) -> Any:
+        """NAOqi 1.x's: block until ``key`` changes (its next insert, or the event's next raise)
+        and return the new value; for ever, as NAOqi (subscribe to the key not to wait)."""
+        got: queue.SimpleQueue = queue.SimpleQueue()
+        sub = self._listen(key, lambda _key, value, _message: got.put(value))
+        try:
+            return got.get()
+        finally:
+            self._unlisten(key, sub)
 
     def subscriber(self, name: str) -> Subscriber:
         """``memory.subscriber("evt").signal.connect(cb)``: cb(value) on each raise/change."""

@@ -1,6 +1,6 @@
 """NAOqi SDK's ``motion`` constants, importable next to ``connect``::
 
-    from zenoqi.shared_memory import connect, motion
+    from zenoqi import connect, motion
     session.service("ALMotion").getPosition("Head", motion.FRAME_TORSO, True)
 """
 #: spaces (frames) of ALMotion's Cartesian methods
@@ -9,6 +9,16 @@ FRAME_WORLD = 1
 FRAME_ROBOT = 2
 #: NAOqi's older names of the same spaces
 SPACE_TORSO, SPACE_WORLD, SPACE_NAO = FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT
+FRAMES = (FRAME_TORSO, FRAME_WORLD, FRAME_ROBOT)
+#: a motion relative to where the robot is, or absolute (angleInterpolation's isAbsolute)
+MVT_RELATIVE = 0
+MVT_ABSOLUTE = 1
+#: the angles or positions commanded, or measured (the useSensors flags)
+COMMANDS = 0
+SENSORS = 1
+#: NAOqi 1.x's interpolation types (a linear ramp, or a smooth one)
+INTERPOLATION_LINEAR = 0
+INTERPOLATION_SMOOTH = 1
 #: NAOqi's degree <-> radian factors
 TO_RAD = 0.017453292519943295
 TO_DEG = 57.29577951308232

@@ -1,4 +1,5 @@
 """ALMemory as a real process, used from the client over Zenoh on loopback."""
+import threading
 import time
 
 import msgpack
@@ -198,6 +199,20 @@ def test_post_wait_isrunning_and_result(almemory):
         m.wait(999)
 
 
+def test_get_data_on_change_blocks_until_the_key_changes(almemory):
+    """NAOqi 1.x's getDataOnChange: the caller waits for the key's next value."""
+    _, s, _ = almemory
+    m = s.service("ALMemory")
+    m.insertData("changing", 1)
+    timer = threading.Timer(0.5, lambda: m.insertData("changing", 2))
+    t = time.monotonic()
+    timer.start()
+    try:
+        assert m.getDataOnChange("changing", 0) == 2 and time.monotonic() - t >= 0.45
+    finally:
+        timer.cancel()
+
+
 def test_posted_inserts_are_pipelined_in_order_and_each_gets_its_answer(almemory):
     _, s, _ = almemory
     m = s.service("ALMemory")
@@ -223,4 +238,6 @@ def test_wait_answers_as_naoqi_false_once_the_call_returned(almemory):
     assert m.wait(task, 0) is False  # 0: for ever, and it returned
     from zenoqi import motion
     assert motion.TO_RAD * 180 == pytest.approx(3.141592653589793) and motion.TO_DEG * motion.TO_RAD == 1.0
-    assert motion.SPACE_NAO == motion.FRAME_ROBOT
+    assert motion.SPACE_NAO == motion.FRAME_ROBOT and motion.FRAMES == (0, 1, 2)
+    assert (motion.MVT_RELATIVE, motion.MVT_ABSOLUTE, motion.COMMANDS, motion.SENSORS) == (0, 1, 0, 1)
+    assert (motion.INTERPOLATION_LINEAR, motion.INTERPOLATION_SMOOTH) == (0, 1)

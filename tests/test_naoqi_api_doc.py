@@ -17,7 +17,7 @@ DOC = Path(__file__).resolve().parents[1] / "docs" / "NAOQI_API.md"
 SDK = Path(__file__).resolve().parent / "data" / "naoqi28_api.txt"
 SERVICES = {"ALMotion": ALMotion, "ALRobotPosture": ALRobotPosture, "ALMemory": ALMemory, "DCM": DCM}
 #: client-side NAOqi calls (qi's subscriber object), not RPCs of the service
-CLIENT_SIDE = {"ALMemory": {"subscriber"}}
+CLIENT_SIDE = {"ALMemory": {"subscriber", "getDataOnChange"}}
 
 
 def rpcs(cls) -> set[str]:

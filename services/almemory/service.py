@@ -58,7 +58,6 @@ class ALMemory(Service[ALMemoryConfig]):
     config_model = ALMemoryConfig
     default_config = "almemory.yaml"
     not_served = {
-        "getDataOnChange": "NAOqi 1.x's blocking wait for a change, deprecated: subscribe to the key instead",
         **dict.fromkeys(("getDataPtr", "getIntPtr", "getFloatPtr"),
                         "a pointer into the local process's memory: meaningless across Zenoh"),
         "addMapping": "NAOqi 2's bridge from a qi service's signal to an ALMemory event: zenoqi's services have no "
