@@ -45,7 +45,8 @@ SHOWS = {
     "almotion_moveToward": lambda o: o["moved"][0] > 0.03 and o["moved"][1] > 0.1,
     "almotion_moveToWithConfig": lambda o: o["arrived"] is True and _near(o["moved x"], 0.15, 0.04)
     and o["default MaxStepX"] > 0.02,
-    "almotion_setFootSteps": lambda o: _near(o["moved x"], 0.04, 0.025),
+    # the left foot 4 cm past the right, the right 4 cm past it, the feet closed: 6 to 8 cm on
+    "almotion_setFootSteps": lambda o: 0.04 < o["moved x"] < 0.1,
     "almotion_getFootSteps": lambda o: o["parts"] == 3 and len(o["feet now"]) == 2
     and o["steps that cannot change"] <= 1 and o["steps that can"] >= 1
     and set(o["legs"]) <= {"LLeg", "RLeg"},

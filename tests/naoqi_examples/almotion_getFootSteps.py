@@ -11,8 +11,11 @@ def main(session):
     motion_service.wakeUp()
     motion_service.moveTo(0.02, 0.0, 0.0)
     motion_service.move(0.1, 0.0, 0.0)
-    time.sleep(1.5)
     footSteps = motion_service.getFootSteps()
+    deadline = time.time() + 30.0
+    while not footSteps[2] and time.time() < deadline:  # the walk's first steps planned
+        time.sleep(0.1)
+        footSteps = motion_service.getFootSteps()
     motion_service.stopMove()
     motion_service.waitUntilMoveIsFinished()
     print("parts:", len(footSteps))

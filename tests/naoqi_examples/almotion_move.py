@@ -10,7 +10,9 @@ def main(session):
     motion_service.wakeUp()
     start = motion_service.getRobotPosition(False)
     motion_service.move(0.1, 0.0, 0.0)
-    time.sleep(3.0)
+    deadline = time.time() + 30.0  # walk until 5 cm are behind (on a slow simulator, 3 s are not)
+    while motion_service.getRobotPosition(False)[0] - start[0] < 0.05 and time.time() < deadline:
+        time.sleep(0.1)
     print("velocity:", motion_service.getRobotVelocity())
     motion_service.stopMove()
     motion_service.waitUntilMoveIsFinished()

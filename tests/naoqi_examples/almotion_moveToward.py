@@ -10,9 +10,13 @@ def main(session):
     motion_service.wakeUp()
     start = motion_service.getRobotPosition(False)
     motion_service.moveToward(0.5, 0.0, 0.0, [["Frequency", 1.0]])
-    time.sleep(3.0)
+    deadline = time.time() + 30.0
+    while motion_service.getRobotPosition(False)[0] - start[0] < 0.06 and time.time() < deadline:
+        time.sleep(0.1)
     motion_service.moveToward(0.0, 0.0, 0.5)
-    time.sleep(2.0)
+    deadline = time.time() + 30.0
+    while motion_service.getRobotPosition(False)[2] - start[2] < 0.2 and time.time() < deadline:
+        time.sleep(0.1)
     motion_service.stopMove()
     motion_service.waitUntilMoveIsFinished()
     end = motion_service.getRobotPosition(False)

@@ -14,7 +14,9 @@ def main(session):
     motion_service.wbEnableBalanceConstraint(True, "Legs")
     motion_service.wbEnableEffectorControl("Head", True)
     motion_service.wbSetEffectorControl("Head", [0.0, 0.0, 0.4])
-    time.sleep(3.0)
+    deadline = time.time() + 30.0
+    while motion_service.getAngles("HeadYaw", True)[0] < 0.3 and time.time() < deadline:
+        time.sleep(0.1)
     print("head yaw:", motion_service.getAngles("HeadYaw", True)[0])
     motion_service.wbEnableEffectorControl("Head", False)
     motion_service.wbEnable(False)
