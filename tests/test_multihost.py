@@ -73,7 +73,7 @@ def test_services_on_two_hosts_a_client_on_a_third_and_a_router_restart(tmp_path
         zq("call", "ALMotion", "wakeUp")
         assert zq("call", "ALMotion", "robotIsWakeUp") is True
         angles = zq("call", "ALMotion", "getAngles", "Body", "true")
-        assert len(angles) == 25  # Body less RHipYawPitch, which LHipYawPitch drives
+        assert len(angles) == 26  # Body as NAOqi 2.8 lists it on a V6, RHipYawPitch too
         key = "Device/SubDeviceList/LKneePitch/Hardness/Actuator/Value"
         assert zq("memory", "get", key)[key] == pytest.approx(1.0, abs=0.01)
         before = zq("memory", "get", "DCM/CycleStats/Count")["DCM/CycleStats/Count"]
