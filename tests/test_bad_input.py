@@ -194,7 +194,7 @@ CASES = [
     ("ALMemory", "removeData", ["no/such/key/at/all"], r"ALMemory has no key"),
     ("ALMemory", "removeData", ["a*"], r"'\*' may not appear in a key name"),
     ("ALMemory", "getDataList", [5], r"argument filter: Input should be a valid string"),
-    ("ALMemory", "getDataOnChange", ["k", "x"], r"ALMemory.getDataOnChange: NAOqi's, not served by zenoqi: NAOqi 1.x"),
+    ("ALMemory", "addMapping", ["s", "sig", "ev"], r"ALMemory.addMapping: NAOqi's, not served by zenoqi: NAOqi 2"),
     ("ALMemory", "getDataPtr", ["k"], r"not served by zenoqi: a pointer into the local process's memory"),
     ("ALMotion", "getChainClosestObstaclePosition", ["LArm", 0], r"not served by zenoqi: no obstacles are sensed"),
     ("ALMotion", "setOrthogonalSecurityDistance", [0.1], r"not served by zenoqi: zenoqi's walk has no obstacle"),
