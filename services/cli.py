@@ -153,13 +153,6 @@ def _stack(args: argparse.Namespace) -> StackConfig:
     return load_model(resolve_file(args.stack, "stack.yaml"), StackConfig)
 
 
-def read_files(stack_path: Path, names: list[str] | None = None) -> list[Path]:
-    """The configuration files a stack reads: the stack file, then each service's."""
-    stack = load_model(stack_path, StackConfig)
-    return [stack_path.resolve()] + [(stack_path.parent / e.config).resolve() for n, e in stack.services.items()
-                                     if e.config and (names is None or n in names)]
-
-
 # -- commands ---------------------------------------------------------------------------
 def cmd_memory(args: argparse.Namespace) -> int:
     with session_for(args) as s:
@@ -264,7 +257,7 @@ def cmd_up(args: argparse.Namespace) -> int:
     from .runtime.launcher import Supervisor, pid_file
     stack_path = resolve_file(args.stack, "stack.yaml")
     sup = Supervisor(stack_path, names=args.only or None, log_dir=args.log_dir)
-    print("config: " + ", ".join(map(str, read_files(stack_path, sup.names))), flush=True)
+    print("config: " + ", ".join(map(str, sup.config_files())), flush=True)
     pf = pid_file(sup.stack.namespace)
     if pf.exists():
         try:

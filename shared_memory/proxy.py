@@ -114,9 +114,10 @@ class ServiceProxy:
         return self._task(task_id).done.wait(None if timeout_ms <= 0 else timeout_ms / 1000.0)
 
     def stop(self, task_id: int) -> None:
-        """NAOqi's ``stop``: ask the posted call to stop, and return at once. A motion call
-        stops as ``killTask`` stops its tasks (the walk in double support); a call that
-        started no motion task has nothing to stop (NAOqi: no stop callback), and runs on."""
+        """NAOqi's ``stop``: ask the posted call to stop, without waiting for it to end (at most
+        a second while a call just posted books its task). A motion call stops as ``killTask``
+        stops its tasks (the walk in double support); a call that started no motion task has
+        nothing to stop (NAOqi: no stop callback), and runs on."""
         task = self._task(task_id)
         if self._name not in MOTION_SERVICES:
             return

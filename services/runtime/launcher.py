@@ -62,11 +62,19 @@ class Supervisor:
         self._lock = threading.Lock()
         self._monitor: threading.Thread | None = None
 
-    def command(self, name: str) -> list[str]:
+    def config_file(self, name: str) -> Path | None:
+        """The service's own config file (beside the stack file), None when it has none."""
         entry = self.stack.services[name]
-        argv = [sys.executable, "-m", entry.module, "--stack", str(self.stack_path)]
-        if entry.config:
-            argv += ["--config", str((self.stack_path.parent / entry.config).resolve())]
+        return (self.stack_path.parent / entry.config).resolve() if entry.config else None
+
+    def config_files(self) -> list[Path]:
+        """What the started services read: the stack file, then each one's own."""
+        return [self.stack_path] + [f for n in self.names if (f := self.config_file(n)) is not None]
+
+    def command(self, name: str) -> list[str]:
+        argv = [sys.executable, "-m", self.stack.services[name].module, "--stack", str(self.stack_path)]
+        if (cfg := self.config_file(name)) is not None:
+            argv += ["--config", str(cfg)]
         return argv
 
     def _spawn(self, child: Child) -> None:

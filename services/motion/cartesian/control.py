@@ -300,7 +300,7 @@ class CartesianControl:
         """The joint angles that put each path's effector at its pose ``f`` along; from the
         commanded angles, or (``keep_seed``) from the model's last solution. Out of reach:
         refused, or (``nearest``; None: unless the torso moves) the nearest pose, what is left
-        noted in ``short`` (the worst of each effector)."""
+        noted in ``short`` (the worst of each effector; without ``short`` to say it in, refused)."""
         m = self.model
         if not keep_seed:
             m.set(self.bus.snapshot.angles(sensors=False))
@@ -319,10 +319,9 @@ class CartesianControl:
         for name, (dp, dr) in sol.left.items():
             if not (dp > REACH_M or dr > REACH_RAD):
                 continue
-            if nearest if nearest is not None else not torso:
-                if short is not None:
-                    was = short.get(name, (0.0, 0.0))
-                    short[name] = (max(was[0], dp), max(was[1], dr))
+            if (nearest if nearest is not None else not torso) and short is not None:
+                was = short.get(name, (0.0, 0.0))  # said by the caller (_say_short), once a call
+                short[name] = (max(was[0], dp), max(was[1], dr))
             else:
                 raise MotionRefused(f"ALMotion.{what}: {'Torso' if torso else name} cannot reach its target: "
                                     f"{dp:.3f} m and {dr:.2f} rad left on the axes of its mask")

@@ -64,7 +64,6 @@ class WholeBody:
         self.balance = False
         self.support = "Legs"
         self.effector_control = {e: False for e in CONTROLLED}
-        self.optimization = {e: False for e in CONTROLLED}
         #: wbGoToBalance under way: the CoM target it started from, and its start and end [DCM ms]
         self._ramp: tuple[np.ndarray, float, float] | None = None
         #: the torso's height [m] and rotation (3x3) in the robot frame a torso target asked for
@@ -116,9 +115,9 @@ class WholeBody:
         self.effector_control[name] = bool(on)
 
     def set_optimization(self, name: str, on: bool) -> None:
-        """Kept for NAOqi's callers; a soft target behaves as a hard one (both go as near as they can)."""
+        """NAOqi's soft targets: the name is checked, and nothing changes (a soft target behaves
+        as a hard one here: both go as near as they can)."""
         self._effector(name, "wbEnableEffectorOptimization")
-        self.optimization[name] = bool(on)
 
     def check_effector_control(self, name: str) -> None:
         """wbSetEffectorControl's precondition: the balancer on, the effector under its control."""
